@@ -1,0 +1,46 @@
+# rtgi: real-time global illumination after Zigo (2008). One project; the layout is
+# apps -> engine -> render interface <- backends (see README.md).
+cmake_minimum_required(VERSION 3.20)
+project(rtgi VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RTGI_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RTGI_BUILD_BENCHMARKS "Build rtgi-bench (Google Benchmark)" ON)
+option(RTGI_BUILD_FUZZERS "Build libFuzzer harnesses (needs clang)" OFF)
+option(RTGI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(cmake/Dependencies.cmake)
+include(cmake/Warnings.cmake)
+
+if(RTGI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where the installed programs find their shaders and fonts; the build tree uses the
+# source tree's copy so no install step is needed to run from build/.
+set(RTGI_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/rtgi")
+
+add_subdirectory(engine)
+add_subdirectory(backends)
+add_subdirectory(apps)
+if(RTGI_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(RTGI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RTGI_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+install(DIRECTORY shaders/ DESTINATION ${RTGI_DATA_INSTALL_DIR}/shaders)

@@ -1,0 +1,13 @@
+add_subdirectory(null)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gl/CMakeLists.txt)
+  add_subdirectory(gl)
+endif()
+# One table of every backend built in: applications call rtgi::registerBuiltinBackends().
+add_library(rtgi_backends BuiltinBackends.cpp)
+target_include_directories(rtgi_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rtgi_backends PUBLIC rtgi_render PRIVATE rtgi_backend_null)
+if(TARGET rtgi_backend_gl)
+  target_link_libraries(rtgi_backends PRIVATE rtgi_backend_gl)
+  target_compile_definitions(rtgi_backends PRIVATE RTGI_HAVE_GL_BACKEND=1)
+endif()
+rtgi_warnings(rtgi_backends)

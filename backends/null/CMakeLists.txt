@@ -1,0 +1,4 @@
+add_library(rtgi_backend_null NullDriver.cpp)
+target_include_directories(rtgi_backend_null PUBLIC ${PROJECT_SOURCE_DIR}/backends)
+target_link_libraries(rtgi_backend_null PUBLIC rtgi_render)
+rtgi_warnings(rtgi_backend_null)

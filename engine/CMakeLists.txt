@@ -1,0 +1,6 @@
+# Libraries in dependency order: core <- render <- model/scene/ao.
+foreach(part core render model scene ao reference)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,58 @@
+#include "core/Log.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+
+namespace rtgi {
+namespace {
+
+std::mutex& sinkMutex() { static std::mutex m; return m; }
+LogSink& currentSink() { static LogSink s; return s; }
+
+LogLevel thresholdFromEnvironment() {
+    const char* v = std::getenv("RTGI_LOG");
+    if (!v) return LogLevel::Warning;
+    if (!std::strcmp(v, "debug")) return LogLevel::Debug;
+    if (!std::strcmp(v, "info")) return LogLevel::Info;
+    if (!std::strcmp(v, "error")) return LogLevel::Error;
+    return LogLevel::Warning;
+}
+
+} // namespace
+
+std::string_view toString(LogLevel level) {
+    switch (level) {
+    case LogLevel::Debug: return "debug";
+    case LogLevel::Info: return "info";
+    case LogLevel::Warning: return "warning";
+    case LogLevel::Error: return "error";
+    }
+    return "?";
+}
+
+void log(LogLevel level, std::string_view message) {
+    std::lock_guard lock(sinkMutex());
+    if (currentSink()) {
+        currentSink()(level, message);
+        return;
+    }
+    static const LogLevel threshold = thresholdFromEnvironment();
+    if (level < threshold) return;
+    std::fprintf(stderr, "rtgi %.*s: %.*s\n", int(toString(level).size()), toString(level).data(),
+                 int(message.size()), message.data());
+}
+
+ScopedLogSink::ScopedLogSink(LogSink sink) {
+    std::lock_guard lock(sinkMutex());
+    previous_ = std::move(currentSink());
+    currentSink() = std::move(sink);
+}
+
+ScopedLogSink::~ScopedLogSink() {
+    std::lock_guard lock(sinkMutex());
+    currentSink() = std::move(previous_);
+}
+
+} // namespace rtgi

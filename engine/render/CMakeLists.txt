@@ -1,0 +1,11 @@
+# The backend interface: handles, descriptions, validation, device and context fronts.
+# Includes no GL header; backends implement IBackendDriver.
+add_library(rtgi_render
+  Formats.cpp
+  Validation.cpp
+  CRenderDevice.cpp
+  CRenderContext.cpp
+  BackendRegistry.cpp
+)
+target_link_libraries(rtgi_render PUBLIC rtgi_core)
+rtgi_warnings(rtgi_render)

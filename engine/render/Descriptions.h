@@ -1,0 +1,194 @@
+#pragma once
+// Plain description structs for everything a device creates. Zero means default in
+// every field, so `TextureDesc{.width = 256, .height = 256}` is a complete RGBA8
+// shader-readable texture, and designated initialisers name only what differs:
+//
+//     auto gbufferNormal = device.createTexture({
+//         .width = w, .height = h, .format = Format::RGBA16F,
+//         .bind = Bind::RenderTarget | Bind::ShaderResource, .label = "gbuffer.normal"});
+//     auto rtv = device.createRenderTargetView({.texture = gbufferNormal});
+//
+// Labels show up in validation messages and in the device's resource report.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "render/Formats.h"
+#include "render/Handles.h"
+
+namespace rtgi::render {
+
+// ---- Buffers -------------------------------------------------------------------------
+
+enum class BufferUsage : std::uint8_t {
+    Default = 0,   // written once at creation (static geometry)
+    Dynamic,       // updated now and then (per-frame uniforms)
+    Stream,        // rewritten every frame (CPU-animated vertices)
+};
+
+namespace Bind {
+// Bit flags saying how a resource may be bound. For buffers zero means Vertex; for
+// textures zero means ShaderResource.
+enum : std::uint32_t {
+    Vertex = 1u << 0,
+    Index = 1u << 1,
+    Uniform = 1u << 2,
+    ShaderResource = 1u << 3,
+    RenderTarget = 1u << 4,
+    DepthStencil = 1u << 5,
+};
+} // namespace Bind
+
+struct BufferDesc {
+    std::size_t size = 0;              // bytes; must be > 0
+    BufferUsage usage = BufferUsage::Default;
+    std::uint32_t bind = 0;            // Bind::Vertex | Bind::Index | Bind::Uniform
+    const void* initialData = nullptr; // `size` bytes, or null for uninitialised
+    std::string label;
+};
+
+// ---- Textures and views --------------------------------------------------------------
+
+struct TextureDesc {
+    std::uint32_t width = 0;           // 1 .. DeviceLimits::maxTextureSize
+    std::uint32_t height = 0;
+    std::uint32_t mipLevels = 0;       // 0 means 1; kFullMipChain means down to 1x1
+    Format format = Format::Default;
+    std::uint32_t bind = 0;            // Bind::ShaderResource | RenderTarget | DepthStencil
+    const void* initialData = nullptr; // level 0, tightly packed rows, bottom row first
+    std::string label;
+};
+inline constexpr std::uint32_t kFullMipChain = 0xFFFFFFFFu;
+
+struct RenderTargetViewDesc {
+    TextureHandle texture;
+    std::uint32_t mipLevel = 0;
+};
+
+struct DepthStencilViewDesc {
+    TextureHandle texture;
+};
+
+struct ShaderResourceViewDesc {
+    TextureHandle texture;
+    std::uint32_t firstMip = 0;
+    std::uint32_t mipCount = 0;        // 0 means all levels from firstMip
+};
+
+// ---- Samplers ------------------------------------------------------------------------
+
+enum class Filter : std::uint8_t { Default = 0, Linear = Default, Nearest };
+enum class MipFilter : std::uint8_t { Default = 0, None = Default, Nearest, Linear };
+enum class AddressMode : std::uint8_t { Default = 0, Repeat = Default, ClampToEdge, MirroredRepeat, ClampToBorder };
+
+struct SamplerDesc {
+    Filter minFilter = Filter::Default;
+    Filter magFilter = Filter::Default;
+    MipFilter mipFilter = MipFilter::Default;
+    AddressMode addressU = AddressMode::Default;
+    AddressMode addressV = AddressMode::Default;
+    std::uint32_t maxAnisotropy = 0;   // 0 or 1: off
+    std::array<float, 4> borderColor{};
+    std::string label;
+};
+
+// ---- Shader programs -----------------------------------------------------------------
+
+// A name in the shader bound to a numbered slot, as D3D's register(b0)/register(t0).
+struct SlotBinding {
+    std::string name;
+    std::uint32_t slot = 0;
+};
+
+inline constexpr std::size_t kMaxUniformSlots = 8;
+inline constexpr std::size_t kMaxTextureSlots = 16;
+
+struct ProgramDesc {
+    std::string vertexSource;          // complete GLSL source (the backend adds nothing)
+    std::string fragmentSource;
+    std::string vertexName;            // file names used in compile errors: "gbuffer.vert"
+    std::string fragmentName;
+    std::array<SlotBinding, kMaxUniformSlots> uniformBlocks{};   // empty name: unused
+    std::array<SlotBinding, kMaxTextureSlots> textures{};
+    std::string label;
+};
+
+// ---- Pipeline state ------------------------------------------------------------------
+
+enum class Topology : std::uint8_t { Default = 0, Triangles = Default, TriangleStrip, Lines, Points };
+enum class CullMode : std::uint8_t { Default = 0, Back = Default, Front, None };
+enum class CompareFunc : std::uint8_t { Default = 0, Less = Default, LessEqual, Greater, GreaterEqual, Equal, NotEqual, Always, Never };
+enum class BlendFactor : std::uint8_t { Default = 0, One = Default, Zero, SrcAlpha, OneMinusSrcAlpha, DstColor, SrcColor };
+enum class Toggle : std::uint8_t { Default = 0, On, Off };
+
+inline constexpr std::size_t kMaxVertexAttributes = 12;
+inline constexpr std::size_t kMaxVertexBuffers = 4;
+inline constexpr std::size_t kMaxRenderTargets = 8;
+
+struct VertexAttribute {
+    VertexFormat format = VertexFormat::None;   // None: slot unused
+    std::uint32_t location = 0;                 // layout(location = N) in the shader
+    std::uint32_t offset = 0;                   // bytes from the vertex's start
+    std::uint32_t buffer = 0;                   // vertex-buffer slot
+};
+
+struct VertexBufferLayout {
+    std::uint32_t stride = 0;          // 0: the buffer slot is unused
+    bool perInstance = false;          // advance once per instance, not per vertex
+};
+
+struct VertexLayout {
+    std::array<VertexAttribute, kMaxVertexAttributes> attributes{};
+    std::array<VertexBufferLayout, kMaxVertexBuffers> buffers{};
+};
+
+struct RasterState {
+    CullMode cull = CullMode::Default;
+    bool frontClockwise = false;       // default: counter-clockwise faces are front
+    bool wireframe = false;
+    float depthBias = 0.0f;
+    float slopeScaledDepthBias = 0.0f;
+};
+
+struct DepthState {
+    Toggle test = Toggle::Default;     // Default: on
+    Toggle write = Toggle::Default;    // Default: on
+    CompareFunc compare = CompareFunc::Default;
+};
+
+struct BlendState {
+    bool enabled = false;
+    BlendFactor src = BlendFactor::Default;
+    BlendFactor dst = BlendFactor::Default;
+};
+
+struct PipelineDesc {
+    ProgramHandle program;
+    VertexLayout layout;               // all-empty: the vertex shader makes its own vertices
+    Topology topology = Topology::Default;
+    RasterState raster;
+    DepthState depth;
+    BlendState blend;
+    std::string label;
+};
+
+// ---- Drawing -------------------------------------------------------------------------
+
+enum class IndexType : std::uint8_t { Default = 0, UInt32 = Default, UInt16 };
+
+struct Viewport {
+    std::int32_t x = 0, y = 0;
+    std::uint32_t width = 0, height = 0;   // 0: the bound target's size
+    float minDepth = 0.0f, maxDepth = 1.0f;
+};
+
+struct Rect {
+    std::uint32_t x = 0, y = 0, width = 0, height = 0;   // width/height 0: whole texture
+};
+
+struct ClearColor {
+    float r = 0, g = 0, b = 0, a = 0;
+};
+
+} // namespace rtgi::render
