@@ -1,0 +1,2 @@
+include(api.cmake)
+add_subdirectory(context)
