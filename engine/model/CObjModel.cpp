@@ -1,0 +1,379 @@
+#include "model/CObjModel.h"
+
+#include <cmath>
+#include <cstring>
+#include <string_view>
+
+#include "core/Log.h"
+#include "model/MtlParser.h"
+#include "model/Normals.h"
+#include "model/Polygon.h"
+#include "model/detail/FlatHash.h"
+#include "model/detail/Text.h"
+
+namespace rtgi {
+
+namespace {
+
+using namespace detail;
+
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+// Element counts stay below 2^31 so an index always fits the 32-bit index buffer.
+constexpr std::size_t kMaxElements = std::size_t(1) << 31;
+
+struct Slot {
+    std::string group;
+    std::string material;  // empty: no usemtl
+    std::size_t triangles = 0;
+};
+
+class ObjParser {
+public:
+    ObjParser(std::string_view text, const std::string& name, const LoadOptions& opt, C3DModel& out)
+        : text_(text), name_(name), opt_(opt), out_(out) {}
+
+    void run() {
+        reserve();
+        parseLines();
+        opt_.report(0.75f);
+        buildModel();
+        loadMaterials();
+        opt_.report(1.0f);
+    }
+
+private:
+    std::string_view text_;
+    const std::string& name_;
+    const LoadOptions& opt_;
+    C3DModel& out_;
+    std::uint64_t line_ = 0;
+
+    std::vector<glm::vec3> pos_, nrm_;
+    std::vector<glm::vec2> uv_;
+    // Per triangle corner: position, uv, normal indices (kNone when absent).
+    std::vector<std::uint32_t> cv_, ct_, cn_;
+    std::vector<std::uint32_t> triSlot_, triGroup_;
+    std::vector<Slot> slots_;
+    std::vector<std::string> mtllibs_;
+    std::string group_ = "default", material_;
+    std::uint32_t slot_ = kNone;
+    std::uint32_t smooth_ = 0;
+    bool anyMissingNormal_ = false;
+
+    // Reused per face, so faces allocate nothing.
+    std::vector<std::uint32_t> fv_, ft_, fn_, local_;
+    std::vector<glm::vec3> poly_;
+
+    [[noreturn]] void fail(const std::string& what) const { throw Error(whereLine(name_, line_), what); }
+
+    void reserve() {
+        // Rough per-line sizes of typical exporters; over-reserving costs address space,
+        // not memory, and avoids most regrowth copies.
+        std::size_t est = text_.size() / 40 + 16;
+        pos_.reserve(est);
+        uv_.reserve(est);
+        cv_.reserve(est * 3);
+        ct_.reserve(est * 3);
+        cn_.reserve(est * 3);
+        triSlot_.reserve(est);
+        triGroup_.reserve(est);
+    }
+
+    void parseLines() {
+        const char* p = text_.data();
+        const char* end = p + text_.size();
+        std::uint64_t nextReport = 1 << 16;
+        while (p < end) {
+            ++line_;
+            const char* eol = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)));
+            if (!eol) eol = end;
+            if (line_ >= nextReport) {
+                nextReport = line_ + (1 << 16);
+                opt_.checkCancel(name_);
+                opt_.report(0.7f * float(double(p - text_.data()) / double(text_.size())));
+            }
+            parseLine(skipSpace(p, eol), eol);
+            p = eol + (eol < end ? 1 : 0);
+        }
+    }
+
+    float number(const char*& p, const char* e) {
+        float f;
+        if (!parseFloat(p, e, f)) fail("expected a number");
+        if (!std::isfinite(f)) fail("coordinate is not a finite number");
+        return f;
+    }
+
+    bool more(const char* p, const char* e) const { return skipSpace(p, e) < e; }
+
+    void parseLine(const char* p, const char* e) {
+        if (p == e) return;
+        const char c = p[0];
+        const char c1 = p + 1 < e ? p[1] : ' ';
+        if (c == 'v') {
+            if (isSpace(c1)) {
+                p += 1;
+                float x = number(p, e), y = number(p, e), z = number(p, e);
+                if (pos_.size() >= kMaxElements) fail("too many vertices");
+                pos_.push_back({x, y, z});
+            } else if (c1 == 't' && (p + 2 == e || isSpace(p[2]))) {
+                p += 2;
+                float u = number(p, e);
+                float v = more(p, e) ? number(p, e) : 0.0f;
+                if (uv_.size() >= kMaxElements) fail("too many texture coordinates");
+                uv_.push_back({u, v});
+            } else if (c1 == 'n' && (p + 2 == e || isSpace(p[2]))) {
+                p += 2;
+                float x = number(p, e), y = number(p, e), z = number(p, e);
+                if (nrm_.size() >= kMaxElements) fail("too many normals");
+                nrm_.push_back({x, y, z});
+            }
+            return;  // vp and other v* statements: ignored
+        }
+        if (c == 'f' && isSpace(c1)) return face(p + 1, e);
+        const char* t = skipToken(p, e);
+        std::string_view key(p, std::size_t(t - p));
+        if (key == "o" || key == "g") {
+            auto n = restOfLine(t, e);
+            group_ = n.empty() ? std::string("default") : std::string(n);
+            slot_ = kNone;
+        } else if (key == "usemtl") {
+            material_ = std::string(restOfLine(t, e));
+            slot_ = kNone;
+        } else if (key == "s") {
+            auto v = restOfLine(t, e);
+            if (v == "off" || v.empty()) smooth_ = 0;
+            else {
+                const char* q = v.data();
+                std::int64_t n;
+                if (!parseInt(q, v.data() + v.size(), n)) fail("expected a smoothing group number or off");
+                smooth_ = std::uint32_t(n);
+                if (n < 0 || n > 0xFFFFFFFEll) smooth_ = 1;
+            }
+        } else if (key == "mtllib") {
+            auto v = restOfLine(t, e);
+            if (!v.empty()) mtllibs_.emplace_back(v);
+        }
+        // l, p, #, and statements we do not render (curves, cstype, ...) are skipped.
+    }
+
+    std::uint32_t resolve(std::int64_t i, std::size_t count, const char* what) {
+        if (i > 0 && std::uint64_t(i) <= count) return std::uint32_t(i - 1);
+        if (i < 0 && std::uint64_t(-i) <= count) return std::uint32_t(std::int64_t(count) + i);
+        fail(std::string(what) + " index " + std::to_string(i) + " out of range (" +
+             std::to_string(count) + " defined so far)");
+    }
+
+    void face(const char* p, const char* e) {
+        fv_.clear();
+        ft_.clear();
+        fn_.clear();
+        bool missingN = false;
+        for (;;) {
+            p = skipSpace(p, e);
+            if (p == e) break;
+            std::int64_t iv, it = 0, in = 0;
+            if (!parseInt(p, e, iv)) fail("malformed face corner");
+            std::uint32_t v = resolve(iv, pos_.size(), "vertex"), t = kNone, n = kNone;
+            if (p < e && *p == '/') {
+                ++p;
+                if (p < e && *p != '/' && !isSpace(*p)) {
+                    if (!parseInt(p, e, it)) fail("malformed texture index");
+                    t = resolve(it, uv_.size(), "texture coordinate");
+                }
+                if (p < e && *p == '/') {
+                    ++p;
+                    if (p < e && !isSpace(*p)) {
+                        if (!parseInt(p, e, in)) fail("malformed normal index");
+                        n = resolve(in, nrm_.size(), "normal");
+                    }
+                }
+            }
+            if (p < e && !isSpace(*p)) fail("malformed face corner");
+            missingN |= n == kNone;
+            fv_.push_back(v);
+            ft_.push_back(t);
+            fn_.push_back(n);
+        }
+        const std::size_t k = fv_.size();
+        if (k < 3) return;  // a point or a line
+        if (slot_ == kNone) slot_ = findSlot();
+        anyMissingNormal_ |= missingN;
+        if (k == 3) {
+            emit(0, 1, 2);
+            return;
+        }
+        poly_.resize(k);
+        for (std::size_t i = 0; i < k; ++i) poly_[i] = pos_[fv_[i]];
+        local_.clear();
+        triangulatePolygon(poly_, local_);
+        for (std::size_t i = 0; i + 2 < local_.size(); i += 3) emit(local_[i], local_[i + 1], local_[i + 2]);
+    }
+
+    void emit(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        if (triSlot_.size() >= kMaxElements / 3) fail("too many triangles");
+        for (std::uint32_t i : {a, b, c}) {
+            cv_.push_back(fv_[i]);
+            ct_.push_back(ft_[i]);
+            cn_.push_back(fn_[i]);
+        }
+        triSlot_.push_back(slot_);
+        triGroup_.push_back(smooth_);
+        ++slots_[slot_].triangles;
+    }
+
+    std::uint32_t findSlot() {
+        for (std::size_t i = slots_.size(); i-- > 0;)
+            if (slots_[i].group == group_ && slots_[i].material == material_) return std::uint32_t(i);
+        slots_.push_back({group_, material_, 0});
+        return std::uint32_t(slots_.size() - 1);
+    }
+
+    void computeMissingNormals() {
+        // Only triangles with a corner lacking a normal take part; their computed normals
+        // are appended to the normal array, deduplicated per (position, normal) so that
+        // corners that end up equal share a vertex.
+        std::vector<std::uint32_t> tris, tv, groups;
+        const std::size_t n = triSlot_.size();
+        for (std::size_t f = 0; f < n; ++f)
+            if (cn_[3 * f] == kNone || cn_[3 * f + 1] == kNone || cn_[3 * f + 2] == kNone) {
+                tris.push_back(std::uint32_t(f));
+                tv.insert(tv.end(), {cv_[3 * f], cv_[3 * f + 1], cv_[3 * f + 2]});
+                groups.push_back(triGroup_[f]);
+            }
+        std::vector<glm::vec3> corner;
+        computeCornerNormals(pos_, tv, groups, SmoothingMode::GroupId, corner);
+        FlatHash96 seen(tv.size() / 2);
+        nrm_.reserve(nrm_.size() + tv.size() / 2);
+        for (std::size_t i = 0; i < tris.size(); ++i)
+            for (int k = 0; k < 3; ++k) {
+                std::uint32_t& cn = cn_[3 * std::size_t(tris[i]) + k];
+                if (cn != kNone) continue;
+                const glm::vec3& nv = corner[3 * i + k];
+                std::uint32_t bx, by, bz;
+                std::memcpy(&bx, &nv.x, 4);
+                std::memcpy(&by, &nv.y, 4);
+                std::memcpy(&bz, &nv.z, 4);
+                // Key on position and two components, then check the third; collisions
+                // on the full key are impossible, on this one merely rare.
+                std::uint32_t id = std::uint32_t(nrm_.size());
+                std::uint32_t got = seen.findOrInsert({tv[3 * i + k], bx, by ^ (bz * 0x9E3779B1u)}, id);
+                if (got == id || nrm_[got] != nv) {
+                    got = id;
+                    nrm_.push_back(nv);
+                }
+                cn = got;
+            }
+    }
+
+    void buildModel() {
+        if (anyMissingNormal_) computeMissingNormals();
+        const std::size_t corners = cv_.size();
+        FlatHash96 map(corners / 2 + 16);
+        std::vector<std::uint32_t> vindex(corners);
+        out_.vertices.reserve(corners / 2 + 16);
+        for (std::size_t i = 0; i < corners; ++i) {
+            std::uint32_t id = std::uint32_t(out_.vertices.size());
+            std::uint32_t got = map.findOrInsert({cv_[i], ct_[i], cn_[i]}, id);
+            if (got == id) {
+                Vertex v;
+                v.position = pos_[cv_[i]];
+                if (ct_[i] != kNone) v.uv = uv_[ct_[i]];
+                glm::vec3 nn = nrm_[cn_[i]];
+                float len = glm::length(nn);
+                // Files store unnormalised or zero normals; the renderer wants unit ones.
+                v.normal = (len > 0.0f && std::isfinite(len)) ? nn / len : glm::vec3(0, 0, 1);
+                out_.vertices.push_back(v);
+            }
+            vindex[i] = got;
+        }
+        out_.meshes.resize(slots_.size());
+        for (std::size_t s = 0; s < slots_.size(); ++s) {
+            out_.meshes[s].name = slots_[s].group;
+            out_.meshes[s].indices.reserve(slots_[s].triangles * 3);
+        }
+        for (std::size_t f = 0; f < triSlot_.size(); ++f) {
+            auto& idx = out_.meshes[triSlot_[f]].indices;
+            idx.insert(idx.end(), {vindex[3 * f], vindex[3 * f + 1], vindex[3 * f + 2]});
+        }
+        // Free the parse arrays before materials: peak memory matters for big scenes.
+        std::vector<std::uint32_t>().swap(cv_);
+        std::vector<std::uint32_t>().swap(ct_);
+        std::vector<std::uint32_t>().swap(cn_);
+    }
+
+    void loadMaterials() {
+        std::vector<MtlMaterial> lib;
+        for (const auto& name : mtllibs_) {
+            std::optional<std::vector<std::byte>> bytes;
+            if (opt_.readFile) bytes = opt_.readFile(name);
+            if (!bytes) {
+                // "mtllib a.mtl b.mtl" names two files; a name with spaces names one.
+                bool any = false;
+                const char* q = name.data();
+                const char* qe = q + name.size();
+                if (opt_.readFile && name.find(' ') != std::string::npos) {
+                    while ((q = skipSpace(q, qe)) < qe) {
+                        const char* t = skipToken(q, qe);
+                        std::string part(q, std::size_t(t - q));
+                        q = t;
+                        if (auto b = opt_.readFile(part)) {
+                            append(lib, *b, part);
+                            any = true;
+                        }
+                    }
+                }
+                if (!any) logWarning(name_ + ": material library '" + name + "' not found");
+                continue;
+            }
+            append(lib, *bytes, name);
+        }
+        for (auto& m : lib) {
+            Material mat = m.material;
+            for (int r = 0; r < kTextureRoleCount; ++r)
+                if (!m.textureNames[r].empty()) mat.textures[r] = textureIndex(m.textureNames[r]);
+            out_.materials.push_back(std::move(mat));
+        }
+        for (std::size_t s = 0; s < slots_.size(); ++s) {
+            const std::string& want = slots_[s].material;
+            if (want.empty()) continue;
+            int found = -1;
+            for (std::size_t i = 0; i < out_.materials.size() && found < 0; ++i)
+                if (out_.materials[i].name == want) found = int(i);
+            if (found < 0) {
+                logWarning(name_ + ": material '" + want + "' is not defined; using a default");
+                Material d;
+                d.name = want;
+                out_.materials.push_back(d);
+                found = int(out_.materials.size() - 1);
+            }
+            out_.meshes[s].material = found;
+        }
+    }
+
+    void append(std::vector<MtlMaterial>& lib, const std::vector<std::byte>& bytes, const std::string& name) {
+        std::string storage;
+        auto text = decodeText(bytes, storage);
+        auto more = parseMtl(text, name);
+        for (auto& m : more) lib.push_back(std::move(m));
+    }
+
+    int textureIndex(const std::string& name) {
+        for (std::size_t i = 0; i < out_.textures.size(); ++i)
+            if (out_.textures[i].name == name) return int(i);
+        out_.textures.push_back({name, {}});
+        return int(out_.textures.size() - 1);
+    }
+};
+
+} // namespace
+
+CObjModel::CObjModel(std::span<const std::byte> data, const std::string& name, const LoadOptions& options) {
+    format = "obj";
+    sourceName = name;
+    std::string storage;
+    std::string_view text = detail::decodeText(data, storage);
+    ObjParser(text, name, options, *this).run();
+}
+
+} // namespace rtgi

@@ -1,0 +1,43 @@
+#pragma once
+// What every loader takes besides the bytes: how to read companion files (an OBJ's MTL
+// libraries), where to report progress, and when to stop.
+//
+//     rtgi::LoadOptions opt;
+//     opt.progress = &myAtomicFloat;    // 0..1, written from the loading thread
+//     opt.cancel = &myAtomicBool;       // set it and the loader throws LoadCancelled
+//     opt.readFile = [](const std::string& rel) { return myArchive.read(rel); };
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Error.h"
+
+namespace rtgi {
+
+// Thrown when LoadOptions::cancel is set during a load; nothing is half-built.
+class LoadCancelled : public Error {
+public:
+    explicit LoadCancelled(const std::string& name) : Error(name, "loading cancelled") {}
+};
+
+// Reads a file named relative to the model (as the model writes it); nothing when it is
+// not there. The file-based factory resolves names case-insensitively.
+using CompanionReader = std::function<std::optional<std::vector<std::byte>>(const std::string& name)>;
+
+struct LoadOptions {
+    std::atomic<float>* progress = nullptr;
+    const std::atomic<bool>* cancel = nullptr;
+    CompanionReader readFile;  // empty: companions are reported missing
+
+    void report(float fraction) const {
+        if (progress) progress->store(fraction, std::memory_order_relaxed);
+    }
+    void checkCancel(const std::string& name) const {
+        if (cancel && cancel->load(std::memory_order_relaxed)) throw LoadCancelled(name);
+    }
+};
+
+} // namespace rtgi
