@@ -24,7 +24,11 @@ bool updateGolden() {
 } // namespace
 
 bool loadPng(const std::filesystem::path& path, Image& out) {
-    auto in = OIIO::ImageInput::open(path.string());
+    // Pixels are stored as they are, alpha unassociated: without this OIIO premultiplies
+    // on read and divides on write, and a pixel with alpha < 255 would not round-trip.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path.string(), &config);
     if (!in) {
         (void)OIIO::geterror();   // clear OIIO's per-thread error so it does not pile up
         return false;
@@ -58,6 +62,7 @@ void savePng(const std::filesystem::path& path, const Image& image) {
     auto out = OIIO::ImageOutput::create(path.string());
     if (!out) throw std::runtime_error(path.string() + ": no image writer: " + OIIO::geterror());
     OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
     if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.pixels.data())) {
         const std::string why = out->geterror();
         throw std::runtime_error(path.string() + ": cannot write: " + why);

@@ -211,8 +211,11 @@ TEST(GLContext, GlfwWithoutDisplayFailsClearly) {
     }
 }
 
-// EGL and OSMesa in one process: both are Mesa, sharing libglapi's notion of the current
-// context, so each switch needs makeCurrent and a fresh loadFunctions.
+// EGL and OSMesa in one process. Both are Mesa and share libglapi's current dispatch,
+// which glvnd does not know about: EglContext::makeCurrent therefore releases and rebinds
+// even when glvnd thinks its context is current (without that, returning to EGL after
+// OSMesa drew through a dead table: glGetString gave ""). Each switch of provider calls
+// loadFunctions again, as GLApi.h asks.
 TEST(GLContext, EglAndOsmesaInOneProcess) {
     std::unique_ptr<IGLContext> egl, osmesa;
     Image a = createAndDraw({.provider = "egl", .width = kSize, .height = kSize}, egl);
@@ -222,15 +225,32 @@ TEST(GLContext, EglAndOsmesaInOneProcess) {
     auto same = rtgi::test::compareImages(a, b, {.maxChannelDiff = 1, .maxFailingFraction = 0.0});
     EXPECT_TRUE(same.pass) << "EGL against OSMesa: " << same.message;
 
+    // contextInfo().debugContext tells the two apart: EGL asked for a debug context,
+    // OSMesa has none.
     egl->makeCurrent();
     rtgi::gl::loadFunctions(*egl);
+    EXPECT_TRUE(rtgi::gl::contextInfo().debugContext) << "still the OSMesa context";
     expectTriangle(drawTriangle());
     osmesa->makeCurrent();
     rtgi::gl::loadFunctions(*osmesa);
+    EXPECT_FALSE(rtgi::gl::contextInfo().debugContext) << "still the EGL context";
     expectTriangle(drawTriangle());
     osmesa.reset();
     egl->makeCurrent();
     rtgi::gl::loadFunctions(*egl);
+    expectTriangle(drawTriangle());
+}
+
+// The other order, and destroying the context that is not current.
+TEST(GLContext, OsmesaThenEglInOneProcess) {
+    std::unique_ptr<IGLContext> egl, osmesa;
+    expectTriangle(createAndDraw({.provider = "osmesa", .width = kSize, .height = kSize}, osmesa));
+    expectTriangle(createAndDraw({.provider = "egl", .width = kSize, .height = kSize}, egl));
+    osmesa->makeCurrent();
+    rtgi::gl::loadFunctions(*osmesa);
+    EXPECT_FALSE(rtgi::gl::contextInfo().debugContext) << "still the EGL (debug) context";
+    expectTriangle(drawTriangle());
+    egl.reset();
     expectTriangle(drawTriangle());
 }
 

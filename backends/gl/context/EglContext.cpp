@@ -126,6 +126,11 @@ public:
 
     const char* providerName() const override { return "egl"; }
     void makeCurrent() override {
+        // glvnd skips an eglMakeCurrent of the context it thinks is current, but another
+        // Mesa front end in the process (OSMesa) may have rebound Mesa's dispatch since;
+        // releasing first makes the driver bind this context again.
+        if (eglGetCurrentContext() == context_)
+            eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (!eglMakeCurrent(display_, surface_, surface_, context_))
             fail("eglMakeCurrent: " + eglErrorName(eglGetError()));
     }
