@@ -48,6 +48,7 @@ public:
     bool readPixels(const render::TextureRecord& t, std::uint32_t mip, const render::Rect& r, render::ReadFormat f,
                     void* out) override;
     bool readDefault(const render::Rect& r, void* out) override;
+    void blitToDefault(const render::TextureRecord&, std::uint32_t, std::uint32_t) override {}
     void beginTimer(render::NativeId) override {}
     void endTimer(render::NativeId) override {}
     std::optional<std::uint64_t> timerResultNs(render::NativeId, bool) override { return 0; }

@@ -331,6 +331,18 @@ bool CRenderContext::readDefault(std::uint32_t width, std::uint32_t height, std:
     return ok;
 }
 
+void CRenderContext::blitToDefault(TextureHandle texture, std::uint32_t width, std::uint32_t height) {
+    auto* t = device_.lookup(device_.textures_, texture, "presented texture");
+    if (!t) return;
+    if (!isColorFormat(t->rec.format)) {
+        device_.validation_.fail(ValidationError::ReadbackFormat, "only colour textures can be presented");
+        return;
+    }
+    device_.driver_->blitToDefault(t->rec, width, height);
+    afterBackendCall("blitToDefault");
+    targetsValid_ = false;   // the driver bound the default framebuffer
+}
+
 // ---- timing --------------------------------------------------------------------------
 
 void CRenderContext::beginTimer(TimerQueryHandle query) {

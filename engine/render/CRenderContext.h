@@ -70,6 +70,8 @@ public:
     bool readPixels(TextureHandle texture, std::vector<std::byte>& out, ReadFormat format = ReadFormat::RGBA8,
                     const Rect& rect = {}, std::uint32_t mip = 0);
     bool readDefault(std::uint32_t width, std::uint32_t height, std::vector<std::byte>& outRGBA8);
+    // Copies a colour texture to the window's back buffer (scaled); a no-op headless.
+    void blitToDefault(TextureHandle texture, std::uint32_t width, std::uint32_t height);
 
     // GPU timing: begin/end bracket work; the result arrives some frames later.
     void beginTimer(TimerQueryHandle query);

@@ -131,6 +131,8 @@ public:
     virtual bool readPixels(const TextureRecord& texture, std::uint32_t mip, const Rect& rect,
                             ReadFormat format, void* out) = 0;
     virtual bool readDefault(const Rect& rect, void* outRGBA8) = 0;
+    // Shows a colour texture in the window's back buffer, scaled to width x height.
+    virtual void blitToDefault(const TextureRecord& texture, std::uint32_t width, std::uint32_t height) = 0;
     virtual void beginTimer(NativeId query) = 0;
     virtual void endTimer(NativeId query) = 0;
     virtual std::optional<std::uint64_t> timerResultNs(NativeId query, bool wait) = 0;

@@ -1,0 +1,52 @@
+#include "gl/CGLSLProgram.h"
+
+namespace rtgi::gl {
+
+CGLSLProgram::CGLSLProgram(const render::ProgramDesc& desc) {
+    const std::string vsName = desc.vertexName.empty() ? desc.label + ".vert" : desc.vertexName;
+    const std::string fsName = desc.fragmentName.empty() ? desc.label + ".frag" : desc.fragmentName;
+    CGLSLShader vs(GL_VERTEX_SHADER, desc.vertexSource, {vsName});
+    CGLSLShader fs(GL_FRAGMENT_SHADER, desc.fragmentSource, {fsName});
+    errors_ = vs.errors() + fs.errors();
+    if (!vs.shader() || !fs.shader()) return;
+
+    GLuint p = glCreateProgram();
+    glAttachShader(p, vs.shader());
+    glAttachShader(p, fs.shader());
+    glLinkProgram(p);
+    glDetachShader(p, vs.shader());
+    glDetachShader(p, fs.shader());
+    GLint ok = GL_FALSE;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        GLint length = 0;
+        glGetProgramiv(p, GL_INFO_LOG_LENGTH, &length);
+        std::string log(std::size_t(std::max(length, 1)), '\0');
+        glGetProgramInfoLog(p, GLsizei(log.size()), nullptr, log.data());
+        errors_ += vsName + " + " + fsName + ": link: " + log.c_str();
+        glDeleteProgram(p);
+        return;
+    }
+    for (const auto& b : desc.uniformBlocks) {
+        if (b.name.empty()) continue;
+        GLuint index = glGetUniformBlockIndex(p, b.name.c_str());
+        // A block the compiler optimised away is not an error: the shader just ignores it.
+        if (index != GL_INVALID_INDEX) glUniformBlockBinding(p, index, b.slot);
+    }
+    GLint previous = 0;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &previous);
+    glUseProgram(p);
+    for (const auto& t : desc.textures) {
+        if (t.name.empty()) continue;
+        GLint location = glGetUniformLocation(p, t.name.c_str());
+        if (location >= 0) glUniform1i(location, GLint(t.slot));
+    }
+    glUseProgram(GLuint(previous));
+    program_ = p;
+}
+
+CGLSLProgram::~CGLSLProgram() {
+    if (program_) glDeleteProgram(program_);
+}
+
+} // namespace rtgi::gl

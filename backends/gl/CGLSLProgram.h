@@ -1,0 +1,33 @@
+#pragma once
+// A linked GLSL program and its slots (thesis 4.2.2: "provides communication between
+// shaders and application").
+//
+// Uniforms travel in uniform blocks bound to numbered slots, and samplers to numbered
+// texture units, the way Direct3D binds cbuffers and textures to registers. The slot
+// tables of render::ProgramDesc are applied once here, after linking, so GLSL 3.30
+// shaders need no `layout(binding = N)` (a 4.20 feature).
+#include <string>
+
+#include "gl/CGLSLShader.h"
+#include "render/Descriptions.h"
+
+namespace rtgi::gl {
+
+class CGLSLProgram {
+public:
+    explicit CGLSLProgram(const render::ProgramDesc& desc);
+    ~CGLSLProgram();
+    CGLSLProgram(const CGLSLProgram&) = delete;
+    CGLSLProgram& operator=(const CGLSLProgram&) = delete;
+
+    GLuint program() const { return program_; }
+    const std::string& errors() const { return errors_; }
+    // Gives up ownership (the driver keeps the GL name in its tables).
+    GLuint release() { GLuint p = program_; program_ = 0; return p; }
+
+private:
+    GLuint program_ = 0;
+    std::string errors_;
+};
+
+} // namespace rtgi::gl

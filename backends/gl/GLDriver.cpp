@@ -1,0 +1,480 @@
+#include "gl/GLDriver.h"
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+#include "gl/CGLSLProgram.h"
+#include "gl/CGLTexture.h"
+#include "gl/GLFormats.h"
+
+namespace rtgi::gl {
+using namespace render;
+
+namespace {
+
+const char* errorName(GLenum e) {
+    switch (e) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return "GL error";
+    }
+}
+
+GLenum bufferTarget(std::uint32_t bind) {
+    if (bind & Bind::Index) return GL_ELEMENT_ARRAY_BUFFER;
+    if (bind & Bind::Uniform) return GL_UNIFORM_BUFFER;
+    return GL_ARRAY_BUFFER;
+}
+
+render::NativeId nextPipelineId() {
+    static render::NativeId id = 0;
+    return ++id;
+}
+
+} // namespace
+
+GLDriver::GLDriver(const GLDriverOptions& options) : options_(options) {
+    info_.backend = "gl";
+    info_.renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    info_.version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    GLint maxSize = 0, maxDraw = 0, maxColor = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    glGetIntegerv(GL_MAX_DRAW_BUFFERS, &maxDraw);
+    glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &maxColor);
+    info_.limits.maxTextureSize = std::uint32_t(std::max(maxSize, 1));
+    info_.limits.maxRenderTargets = std::uint32_t(std::clamp(std::min(maxDraw, maxColor), 1, int(kMaxRenderTargets)));
+    info_.timerQueries = true;   // ARB_timer_query is core in GL 3.3
+
+    // Core profiles draw nothing without a vertex array object; one serves every draw.
+    glGenVertexArrays(1, &vao_);
+    glBindVertexArray(vao_);
+    glGenSamplers(1, &defaultSampler_);
+    glSamplerParameteri(defaultSampler_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(defaultSampler_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(defaultSampler_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(defaultSampler_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    // Seamless sampling state that every pass wants and no pass changes.
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    glDisable(GL_DITHER);
+}
+
+GLDriver::~GLDriver() {
+    glBindVertexArray(0);
+    glDeleteVertexArrays(1, &vao_);
+    glDeleteSamplers(1, &defaultSampler_);
+}
+
+std::string GLDriver::takeError() {
+    std::string e = std::move(pendingError_);
+    pendingError_.clear();
+    if (!options_.checkErrors) return e;
+    for (GLenum g = glGetError(); g != GL_NO_ERROR; g = glGetError())
+        if (e.empty()) e = errorName(g);
+    return e;
+}
+
+// ---- resources -----------------------------------------------------------------------
+
+NativeId GLDriver::createBuffer(const BufferDesc& desc) {
+    GLuint b = 0;
+    glGenBuffers(1, &b);
+    const GLenum target = bufferTarget(desc.bind);
+    const GLenum usage = desc.usage == BufferUsage::Default   ? GL_STATIC_DRAW
+                         : desc.usage == BufferUsage::Dynamic ? GL_DYNAMIC_DRAW
+                                                              : GL_STREAM_DRAW;
+    // Element buffers bind to the VAO: create through GL_COPY_WRITE_BUFFER to leave it alone.
+    (void)target;
+    glBindBuffer(GL_COPY_WRITE_BUFFER, b);
+    glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(desc.size), desc.initialData, usage);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+    return b;
+}
+
+void GLDriver::destroyBuffer(NativeId buffer) {
+    GLuint b = GLuint(buffer);
+    glDeleteBuffers(1, &b);
+    // GL unbinds a deleted buffer from the VAO; our shadow must agree.
+    for (auto& v : lastVertex_)
+        if (v.buffer == buffer) v = {};
+    if (lastIndexBuffer_ == buffer) lastIndexBuffer_ = 0;
+    for (auto& u : lastUniform_)
+        if (u.native == buffer) u = {};
+    lastVertexPipeline_ = 0;
+}
+
+void GLDriver::updateBuffer(NativeId buffer, std::size_t offset, const void* data, std::size_t size) {
+    glBindBuffer(GL_COPY_WRITE_BUFFER, GLuint(buffer));
+    glBufferSubData(GL_COPY_WRITE_BUFFER, GLintptr(offset), GLsizeiptr(size), data);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+}
+
+NativeId GLDriver::createTexture(const TextureDesc& desc, const TextureRecord& rec) {
+    for (auto& t : lastTexture_) t = 0;   // create binds GL_TEXTURE_2D on the active unit
+    return CGLTexture::create(rec, desc.initialData);
+}
+
+void GLDriver::destroyTexture(NativeId texture) {
+    GLuint t = GLuint(texture);
+    glDeleteTextures(1, &t);
+    for (auto& s : lastTexture_)
+        if (s == texture) s = 0;
+}
+
+void GLDriver::updateTexture(const TextureRecord& texture, std::uint32_t mip, const void* data) {
+    for (auto& t : lastTexture_) t = 0;
+    CGLTexture::upload(texture, mip, data);
+}
+
+void GLDriver::generateMips(const TextureRecord& texture) {
+    for (auto& t : lastTexture_) t = 0;
+    CGLTexture::generateMips(texture);
+}
+
+// GL binds textures, not views: a view's native id is its texture's name. (GL 4.3's
+// texture views would give shader-resource views their own mip range; passes that read
+// one level use textureLod/texelFetch, so the 3.3 path needs none.)
+NativeId GLDriver::createView(ViewKind, const ViewRecord& view) { return view.texture.native; }
+
+void GLDriver::destroyView(ViewKind kind, const ViewRecord& view) {
+    if (kind != ViewKind::ShaderResource) fbos_.forgetView(view.handleId, kind == ViewKind::DepthStencil);
+}
+
+NativeId GLDriver::createSampler(const SamplerDesc& d) {
+    GLuint s = 0;
+    glGenSamplers(1, &s);
+    const bool linear = d.minFilter == Filter::Linear;
+    GLenum minFilter = linear ? GL_LINEAR : GL_NEAREST;
+    if (d.mipFilter == MipFilter::Nearest) minFilter = linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
+    if (d.mipFilter == MipFilter::Linear) minFilter = linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
+    glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GLint(minFilter));
+    glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, d.magFilter == Filter::Linear ? GL_LINEAR : GL_NEAREST);
+    glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GLint(glAddress(d.addressU)));
+    glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GLint(glAddress(d.addressV)));
+    glSamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, d.borderColor.data());
+    if (d.maxAnisotropy > 1 && GLEW_EXT_texture_filter_anisotropic)
+        glSamplerParameterf(s, GL_TEXTURE_MAX_ANISOTROPY_EXT, float(d.maxAnisotropy));
+    return s;
+}
+
+void GLDriver::destroySampler(NativeId sampler) {
+    GLuint s = GLuint(sampler);
+    glDeleteSamplers(1, &s);
+    for (auto& x : lastSampler_)
+        if (x == sampler) x = 0;
+}
+
+NativeId GLDriver::createProgram(const ProgramDesc& desc, std::string& errorLog) {
+    CGLSLProgram program(desc);
+    errorLog = program.errors();
+    lastProgram_ = 0;
+    return program.release();
+}
+
+void GLDriver::destroyProgram(NativeId program) {
+    if (lastProgram_ == GLuint(program)) {
+        glUseProgram(0);
+        lastProgram_ = 0;
+    }
+    glDeleteProgram(GLuint(program));
+}
+
+// Pipeline state is applied from its description at draw time; the id only lets the
+// shadow state see that the pipeline did not change.
+NativeId GLDriver::createPipeline(const PipelineDesc&, NativeId) { return nextPipelineId(); }
+void GLDriver::destroyPipeline(NativeId pipeline) {
+    if (lastPipeline_ == pipeline) lastPipeline_ = 0;
+    if (lastVertexPipeline_ == pipeline) lastVertexPipeline_ = 0;
+}
+
+NativeId GLDriver::createTimerQuery() {
+    GLuint q = 0;
+    glGenQueries(1, &q);
+    return q;
+}
+
+void GLDriver::destroyTimerQuery(NativeId query) {
+    GLuint q = GLuint(query);
+    glDeleteQueries(1, &q);
+}
+
+// ---- targets and clears --------------------------------------------------------------
+
+void GLDriver::bindTargets(const TargetSet& t) {
+    bool complete = true;
+    GLuint fbo = fbos_.get(t, &complete);
+    if (!complete) pendingError_ = "framebuffer incomplete for the bound targets";
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    currentFbo_ = fbo;
+}
+
+void GLDriver::setTargets(const TargetSet& targets) {
+    currentTargets_ = targets;
+    bindTargets(targets);
+    viewport_ = {0, 0, targets.width, targets.height, 0, 1};
+    glViewport(0, 0, GLsizei(targets.width), GLsizei(targets.height));
+    glDepthRange(0.0, 1.0);
+}
+
+void GLDriver::setViewport(const Viewport& v) {
+    viewport_ = v;
+    glViewport(v.x, v.y, GLsizei(v.width), GLsizei(v.height));
+    glDepthRange(v.minDepth, v.maxDepth);
+}
+
+void GLDriver::invalidateShadow() { lastPipeline_ = 0; }
+
+void GLDriver::clearColor(const TargetSet& current, const ViewRecord& view, const ClearColor& c) {
+    const float rgba[4] = {c.r, c.g, c.b, c.a};
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    invalidateShadow();
+    for (std::uint32_t i = 0; i < current.colorCount; ++i)
+        if (current.colors[i].handleId == view.handleId && currentFbo_ != 0) {
+            glClearBufferfv(GL_COLOR, GLint(i), rgba);
+            return;
+        }
+    // Not bound now: clear it through its own FBO, then restore the bound one.
+    TargetSet single;
+    single.colorCount = 1;
+    single.colors[0] = view;
+    glBindFramebuffer(GL_FRAMEBUFFER, fbos_.get(single));
+    glClearBufferfv(GL_COLOR, 0, rgba);
+    glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
+}
+
+void GLDriver::clearDepthStencil(const TargetSet& current, const ViewRecord& view, float depth, std::uint8_t stencil) {
+    glDepthMask(GL_TRUE);
+    glStencilMask(0xFF);
+    invalidateShadow();
+    const bool bound = current.hasDepth && current.depth.handleId == view.handleId && currentFbo_ != 0;
+    if (!bound) {
+        TargetSet single;
+        single.hasDepth = true;
+        single.depth = view;
+        glBindFramebuffer(GL_FRAMEBUFFER, fbos_.get(single));
+    }
+    if (view.texture.format == Format::Depth24Stencil8) glClearBufferfi(GL_DEPTH_STENCIL, 0, depth, stencil);
+    else glClearBufferfv(GL_DEPTH, 0, &depth);
+    if (!bound) glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
+}
+
+void GLDriver::clearDefault(const ClearColor& c, float depth) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    invalidateShadow();
+    glClearColor(c.r, c.g, c.b, c.a);
+    glClearDepth(depth);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
+}
+
+// ---- drawing -------------------------------------------------------------------------
+
+void GLDriver::applyPipeline(const DrawState& s) {
+    if (lastProgram_ != GLuint(s.program)) {
+        glUseProgram(GLuint(s.program));
+        lastProgram_ = GLuint(s.program);
+    }
+    if (lastPipeline_ == s.pipeline) return;
+    lastPipeline_ = s.pipeline;
+    const PipelineDesc& p = *s.pipelineDesc;
+
+    if (p.raster.cull == CullMode::None) glDisable(GL_CULL_FACE);
+    else {
+        glEnable(GL_CULL_FACE);
+        glCullFace(p.raster.cull == CullMode::Front ? GL_FRONT : GL_BACK);
+    }
+    glFrontFace(p.raster.frontClockwise ? GL_CW : GL_CCW);
+    glPolygonMode(GL_FRONT_AND_BACK, p.raster.wireframe ? GL_LINE : GL_FILL);
+    if (p.raster.depthBias != 0 || p.raster.slopeScaledDepthBias != 0) {
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(p.raster.slopeScaledDepthBias, p.raster.depthBias);
+    } else {
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    if (p.depth.test == Toggle::Off) glDisable(GL_DEPTH_TEST);
+    else {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(glCompare(p.depth.compare));
+    }
+    glDepthMask(p.depth.write == Toggle::Off ? GL_FALSE : GL_TRUE);
+    if (p.blend.enabled) {
+        glEnable(GL_BLEND);
+        glBlendFunc(glBlend(p.blend.src), glBlend(p.blend.dst));
+    } else {
+        glDisable(GL_BLEND);
+    }
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+void GLDriver::applyVertexInput(const DrawState& s, std::uint32_t firstInstance) {
+    const VertexLayout& layout = s.pipelineDesc->layout;
+    bool same = lastVertexPipeline_ == s.pipeline;
+    for (std::uint32_t b = 0; b < kMaxVertexBuffers && same; ++b)
+        same = lastVertex_[b].buffer == s.vertexBuffers[b].native && lastVertex_[b].offset == s.vertexBuffers[b].offset &&
+               lastVertex_[b].firstInstance == firstInstance;
+    if (same) return;
+    std::uint32_t enabled = 0;
+    for (const auto& a : layout.attributes) {
+        if (a.format == VertexFormat::None) continue;
+        const auto& bl = layout.buffers[a.buffer];
+        const GLVertexFormat f = glVertexFormat(a.format);
+        // GL 3.3 has no base instance for attributes: start instance data at firstInstance.
+        const std::size_t offset = s.vertexBuffers[a.buffer].offset + a.offset +
+                                   (bl.perInstance ? std::size_t(firstInstance) * bl.stride : 0);
+        glBindBuffer(GL_ARRAY_BUFFER, GLuint(s.vertexBuffers[a.buffer].native));
+        const void* pointer = reinterpret_cast<const void*>(offset);
+        if (f.integer) glVertexAttribIPointer(a.location, f.components, f.type, GLsizei(bl.stride), pointer);
+        else glVertexAttribPointer(a.location, f.components, f.type, f.normalized, GLsizei(bl.stride), pointer);
+        glVertexAttribDivisor(a.location, bl.perInstance ? 1 : 0);
+        enabled |= 1u << a.location;
+    }
+    for (std::uint32_t loc = 0; loc < 32; ++loc) {
+        const bool want = enabled & (1u << loc), have = enabledAttributes_ & (1u << loc);
+        if (want && !have) glEnableVertexAttribArray(loc);
+        if (!want && have) glDisableVertexAttribArray(loc);
+    }
+    enabledAttributes_ = enabled;
+    lastVertexPipeline_ = s.pipeline;
+    for (std::uint32_t b = 0; b < kMaxVertexBuffers; ++b)
+        lastVertex_[b] = {s.vertexBuffers[b].native, s.vertexBuffers[b].offset, firstInstance};
+}
+
+void GLDriver::applyResources(const DrawState& s) {
+    for (std::uint32_t u = 0; u < kMaxUniformSlots; ++u) {
+        const BoundBuffer& b = s.uniformBuffers[u];
+        if (!b.native) continue;
+        BoundBuffer& last = lastUniform_[u];
+        if (last.native == b.native && last.offset == b.offset && last.size == b.size) continue;
+        glBindBufferRange(GL_UNIFORM_BUFFER, u, GLuint(b.native), GLintptr(b.offset), GLsizeiptr(b.size));
+        last = b;
+    }
+    for (std::uint32_t t = 0; t < kMaxTextureSlots; ++t) {
+        const BoundTexture& bt = s.textures[t];
+        const NativeId sampler = bt.sampler ? bt.sampler : defaultSampler_;
+        if (bt.view && lastTexture_[t] != bt.view) {
+            glActiveTexture(GL_TEXTURE0 + t);
+            glBindTexture(GL_TEXTURE_2D, GLuint(bt.view));
+            lastTexture_[t] = bt.view;
+        }
+        if (bt.view && lastSampler_[t] != sampler) {
+            glBindSampler(t, GLuint(sampler));
+            lastSampler_[t] = sampler;
+        }
+    }
+}
+
+void GLDriver::draw(const DrawState& s, const DrawCall& c) {
+    applyPipeline(s);
+    applyVertexInput(s, c.firstInstance);
+    applyResources(s);
+    const GLenum mode = glTopology(s.pipelineDesc->topology);
+    if (c.indexed) {
+        if (lastIndexBuffer_ != s.indexBuffer.native) {
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, GLuint(s.indexBuffer.native));
+            lastIndexBuffer_ = s.indexBuffer.native;
+        }
+        const bool u16 = s.indexType == IndexType::UInt16;
+        const std::size_t offset = s.indexBuffer.offset + std::size_t(c.first) * (u16 ? 2 : 4);
+        glDrawElementsInstancedBaseVertex(mode, GLsizei(c.count), u16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
+                                          reinterpret_cast<const void*>(offset), GLsizei(c.instanceCount), c.baseVertex);
+    } else {
+        glDrawArraysInstanced(mode, GLint(c.first), GLsizei(c.count), GLsizei(c.instanceCount));
+    }
+}
+
+// ---- copies and readback -------------------------------------------------------------
+
+GLuint GLDriver::singleTextureFbo(const TextureRecord& t, std::uint32_t mip) {
+    GLuint fbo = 0;
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    GLenum attachment = GL_COLOR_ATTACHMENT0;
+    if (isDepthFormat(t.format))
+        attachment = t.format == Format::Depth24Stencil8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
+    glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, GLuint(t.native), GLint(mip));
+    if (attachment == GL_COLOR_ATTACHMENT0) {
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+        glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    } else {
+        glReadBuffer(GL_NONE);
+        glDrawBuffer(GL_NONE);
+    }
+    return fbo;
+}
+
+void GLDriver::copyTexture(const TextureRecord& dst, const TextureRecord& src) {
+    GLuint read = singleTextureFbo(src, 0), drawFbo = singleTextureFbo(dst, 0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, read);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFbo);
+    const GLbitfield mask = isDepthFormat(src.format) ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT;
+    glBlitFramebuffer(0, 0, GLint(src.width), GLint(src.height), 0, 0, GLint(dst.width), GLint(dst.height), mask,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
+    glDeleteFramebuffers(1, &read);
+    glDeleteFramebuffers(1, &drawFbo);
+}
+
+bool GLDriver::readPixels(const TextureRecord& t, std::uint32_t mip, const Rect& r, ReadFormat format, void* out) {
+    GLuint fbo = singleTextureFbo(t, mip);
+    const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    if (complete) {
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        GLenum fmt = GL_RGBA, type = GL_UNSIGNED_BYTE;
+        if (format == ReadFormat::RGBA32F) type = GL_FLOAT;
+        if (format == ReadFormat::R32F) {
+            fmt = isDepthFormat(t.format) ? GL_DEPTH_COMPONENT : GL_RED;
+            type = GL_FLOAT;
+        }
+        glReadPixels(GLint(r.x), GLint(r.y), GLsizei(r.width), GLsizei(r.height), fmt, type, out);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
+    glDeleteFramebuffers(1, &fbo);
+    return complete;
+}
+
+bool GLDriver::readDefault(const Rect& r, void* out) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(GLint(r.x), GLint(r.y), GLsizei(r.width), GLsizei(r.height), GL_RGBA, GL_UNSIGNED_BYTE, out);
+    glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
+    return true;
+}
+
+void GLDriver::blitToDefault(const TextureRecord& t, std::uint32_t width, std::uint32_t height) {
+    GLuint read = singleTextureFbo(t, 0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, read);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, GLint(t.width), GLint(t.height), 0, 0, GLint(width), GLint(height), GL_COLOR_BUFFER_BIT,
+                      GL_LINEAR);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &read);
+    currentFbo_ = 0;
+    currentTargets_ = TargetSet{};
+    currentTargets_.defaultFramebuffer = true;
+}
+
+// ---- timing --------------------------------------------------------------------------
+
+void GLDriver::beginTimer(NativeId query) { glBeginQuery(GL_TIME_ELAPSED, GLuint(query)); }
+void GLDriver::endTimer(NativeId) { glEndQuery(GL_TIME_ELAPSED); }
+
+std::optional<std::uint64_t> GLDriver::timerResultNs(NativeId query, bool wait) {
+    GLuint q = GLuint(query);
+    if (!wait) {
+        GLint available = 0;
+        glGetQueryObjectiv(q, GL_QUERY_RESULT_AVAILABLE, &available);
+        if (!available) return std::nullopt;
+    }
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
+    return std::uint64_t(ns);
+}
+
+void GLDriver::finish() { glFinish(); }
+
+} // namespace rtgi::gl

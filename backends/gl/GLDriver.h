@@ -1,0 +1,95 @@
+#pragma once
+// The OpenGL core-profile driver behind render::IBackendDriver.
+//
+// Runs on GL 3.3 and up (4.5 on Mesa's llvmpipe). It keeps a shadow of the state it last
+// set so per-draw calls skip what did not change. In debug mode every call is followed by
+// a glGetError check and KHR_debug messages go to the engine log (GLDebug.h); errors
+// surface through takeError() as RTGI-V-BACKEND-FAILURE, which render tests treat as
+// failures.
+#include <unordered_map>
+
+#include "gl/GLFramebufferCache.h"
+#include "gl/GLApi.h"
+#include "render/IBackendDriver.h"
+
+namespace rtgi::gl {
+
+struct GLDriverOptions {
+    bool checkErrors = true;     // glGetError after each call (cheap on Mesa)
+};
+
+class GLDriver final : public render::IBackendDriver {
+public:
+    explicit GLDriver(const GLDriverOptions& options);
+    ~GLDriver() override;
+
+    render::DeviceInfo info() const override { return info_; }
+
+    render::NativeId createBuffer(const render::BufferDesc& desc) override;
+    void destroyBuffer(render::NativeId buffer) override;
+    void updateBuffer(render::NativeId buffer, std::size_t offset, const void* data, std::size_t size) override;
+    render::NativeId createTexture(const render::TextureDesc& desc, const render::TextureRecord& rec) override;
+    void destroyTexture(render::NativeId texture) override;
+    void updateTexture(const render::TextureRecord& texture, std::uint32_t mip, const void* data) override;
+    void generateMips(const render::TextureRecord& texture) override;
+    render::NativeId createView(render::ViewKind kind, const render::ViewRecord& view) override;
+    void destroyView(render::ViewKind kind, const render::ViewRecord& view) override;
+    render::NativeId createSampler(const render::SamplerDesc& desc) override;
+    void destroySampler(render::NativeId sampler) override;
+    render::NativeId createProgram(const render::ProgramDesc& desc, std::string& errorLog) override;
+    void destroyProgram(render::NativeId program) override;
+    render::NativeId createPipeline(const render::PipelineDesc& desc, render::NativeId program) override;
+    void destroyPipeline(render::NativeId pipeline) override;
+    render::NativeId createTimerQuery() override;
+    void destroyTimerQuery(render::NativeId query) override;
+
+    void setTargets(const render::TargetSet& targets) override;
+    void setViewport(const render::Viewport& viewport) override;
+    void clearColor(const render::TargetSet& current, const render::ViewRecord& view, const render::ClearColor& c) override;
+    void clearDepthStencil(const render::TargetSet& current, const render::ViewRecord& view, float depth,
+                           std::uint8_t stencil) override;
+    void clearDefault(const render::ClearColor& color, float depth) override;
+    void draw(const render::DrawState& state, const render::DrawCall& call) override;
+    void copyTexture(const render::TextureRecord& dst, const render::TextureRecord& src) override;
+    bool readPixels(const render::TextureRecord& texture, std::uint32_t mip, const render::Rect& rect,
+                    render::ReadFormat format, void* out) override;
+    bool readDefault(const render::Rect& rect, void* out) override;
+    void blitToDefault(const render::TextureRecord& texture, std::uint32_t width, std::uint32_t height) override;
+    void beginTimer(render::NativeId query) override;
+    void endTimer(render::NativeId query) override;
+    std::optional<std::uint64_t> timerResultNs(render::NativeId query, bool wait) override;
+    void finish() override;
+    std::string takeError() override;
+
+private:
+    void applyPipeline(const render::DrawState& s);
+    void applyVertexInput(const render::DrawState& s, std::uint32_t firstInstance);
+    void applyResources(const render::DrawState& s);
+    void bindTargets(const render::TargetSet& t);
+    GLuint singleTextureFbo(const render::TextureRecord& t, std::uint32_t mip);   // caller deletes
+    void invalidateShadow();
+
+    render::DeviceInfo info_;
+    GLDriverOptions options_;
+    GLuint vao_ = 0;
+    GLuint defaultSampler_ = 0;
+    GLFramebufferCache fbos_;
+    render::TargetSet currentTargets_;
+    GLuint currentFbo_ = 0;
+    render::Viewport viewport_;
+    std::string pendingError_;
+
+    // Shadow of what GL has bound now.
+    render::NativeId lastPipeline_ = 0;
+    GLuint lastProgram_ = 0;
+    std::uint32_t enabledAttributes_ = 0;
+    struct VertexBinding { render::NativeId buffer = 0; std::size_t offset = 0; std::uint32_t firstInstance = 0; };
+    VertexBinding lastVertex_[render::kMaxVertexBuffers];
+    render::NativeId lastVertexPipeline_ = 0;
+    render::NativeId lastIndexBuffer_ = 0;
+    render::NativeId lastTexture_[render::kMaxTextureSlots] = {};
+    render::NativeId lastSampler_[render::kMaxTextureSlots] = {};
+    render::BoundBuffer lastUniform_[render::kMaxUniformSlots] = {};
+};
+
+} // namespace rtgi::gl
