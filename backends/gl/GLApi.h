@@ -18,11 +18,13 @@
 // context glvnd made current -- not to an OSMesa one. So this header redirects each of
 // them, by macro, to a pointer that loadFunctions fills too (glClear -> rtgi_gl11_glClear;
 // the list is generated from glew.h by gen_gl_api.cmake). Consequences:
-//  - include this header before any other GL header, and GLFW with GLFW_INCLUDE_NONE;
-//    a later <GL/gl.h> would redeclare the macro names as functions (glew.h already
-//    blocks gl.h and glext.h);
+//  - include this header before any other GL header. glew.h's guards keep a later
+//    <GL/gl.h>, <GL/glext.h> or <GLFW/glfw3.h> from declaring GL functions again; a
+//    header included BEFORE it that declared glClear would make the calls bypass us;
 //  - never include <GL/osmesa.h> in the same translation unit (it includes gl.h);
-//  - taking &glClear gives our pointer's value, which is what a caller wants anyway.
+//  - taking &glClear gives our pointer's value, which is what a caller wants anyway;
+//  - never call glewInit, glewIsSupported or glewGetExtension: they go through GLX or
+//    libGL. Test GLEW_xxx flags or rtgi::gl::hasExtension instead.
 //
 // The pointers are process-wide. On one provider they are the same for every context
 // (the driver dispatches on the current context), but they differ between providers:
