@@ -21,7 +21,7 @@ function(rtgi_add_gtest name)
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600)
 endfunction()
 
-foreach(area core render model)
+foreach(area common core backend render model scene app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

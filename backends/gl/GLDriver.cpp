@@ -190,15 +190,18 @@ void GLDriver::destroyPipeline(NativeId pipeline) {
     if (lastVertexPipeline_ == pipeline) lastVertexPipeline_ = 0;
 }
 
+// A timer is a pair of GL_TIMESTAMP queries (start in the low 32 bits of the id, end in
+// the high): llvmpipe returns nonsense for GL_TIME_ELAPSED (about 9e11 ns for one draw,
+// measured on Mesa 22.3), while its timestamps are sound; pairs also allow nesting.
 NativeId GLDriver::createTimerQuery() {
-    GLuint q = 0;
-    glGenQueries(1, &q);
-    return q;
+    GLuint q[2] = {0, 0};
+    glGenQueries(2, q);
+    return NativeId(q[0]) | NativeId(q[1]) << 32;
 }
 
 void GLDriver::destroyTimerQuery(NativeId query) {
-    GLuint q = GLuint(query);
-    glDeleteQueries(1, &q);
+    GLuint q[2] = {GLuint(query & 0xFFFFFFFFu), GLuint(query >> 32)};
+    glDeleteQueries(2, q);
 }
 
 // ---- targets and clears --------------------------------------------------------------
@@ -460,19 +463,20 @@ void GLDriver::blitToDefault(const TextureRecord& t, std::uint32_t width, std::u
 
 // ---- timing --------------------------------------------------------------------------
 
-void GLDriver::beginTimer(NativeId query) { glBeginQuery(GL_TIME_ELAPSED, GLuint(query)); }
-void GLDriver::endTimer(NativeId) { glEndQuery(GL_TIME_ELAPSED); }
+void GLDriver::beginTimer(NativeId query) { glQueryCounter(GLuint(query & 0xFFFFFFFFu), GL_TIMESTAMP); }
+void GLDriver::endTimer(NativeId query) { glQueryCounter(GLuint(query >> 32), GL_TIMESTAMP); }
 
 std::optional<std::uint64_t> GLDriver::timerResultNs(NativeId query, bool wait) {
-    GLuint q = GLuint(query);
+    const GLuint start = GLuint(query & 0xFFFFFFFFu), end = GLuint(query >> 32);
     if (!wait) {
         GLint available = 0;
-        glGetQueryObjectiv(q, GL_QUERY_RESULT_AVAILABLE, &available);
+        glGetQueryObjectiv(end, GL_QUERY_RESULT_AVAILABLE, &available);
         if (!available) return std::nullopt;
     }
-    GLuint64 ns = 0;
-    glGetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
-    return std::uint64_t(ns);
+    GLuint64 t0 = 0, t1 = 0;
+    glGetQueryObjectui64v(start, GL_QUERY_RESULT, &t0);
+    glGetQueryObjectui64v(end, GL_QUERY_RESULT, &t1);
+    return std::uint64_t(t1 > t0 ? t1 - t0 : 0);
 }
 
 void GLDriver::finish() { glFinish(); }

@@ -1,0 +1,36 @@
+#pragma once
+// A device of each registered backend, for tests that every backend must pass.
+// GL runs on EGL (Mesa surfaceless in CI); when no EGL context can be made here the GL
+// case skips with the provider's own reason.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "BuiltinBackends.h"
+#include "core/Error.h"
+#include "render/BackendRegistry.h"
+#include "render/CRenderContext.h"
+
+namespace rtgi::test {
+
+class BackendTest : public ::testing::TestWithParam<std::string> {
+protected:
+    void SetUp() override {
+        registerBuiltinBackends();
+        try {
+            backend_ = render::createBackend(GetParam(), {.context = "egl", .width = 64, .height = 64});
+        } catch (const Error& e) {
+            GTEST_SKIP() << "backend " << GetParam() << " unavailable here: " << e.what();
+        }
+    }
+    render::CRenderDevice& dev() { return *backend_.device; }
+    render::CRenderContext& ctx() { return backend_.device->context(); }
+    render::ValidationError last() { return dev().validation().last(); }
+
+    render::BackendInstance backend_;
+};
+
+inline std::string backendName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
+} // namespace rtgi::test

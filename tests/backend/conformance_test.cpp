@@ -1,0 +1,265 @@
+// Interface conformance: every registered backend gives the same validation error ids
+// for the same mistakes, and the same results for the same correct calls.
+#include <cstring>
+
+#include "BackendFixture.h"
+#include "core/Log.h"
+
+namespace rtgi::test {
+namespace {
+using namespace render;
+
+const char* kVS = R"(#version 330 core
+layout(location = 0) in vec2 position;
+void main() { gl_Position = vec4(position, 0.0, 1.0); }
+)";
+const char* kFS = R"(#version 330 core
+layout(std140) uniform Params { vec4 color; };
+out vec4 fragColor;
+void main() { fragColor = color; }
+)";
+
+ProgramDesc simpleProgram() {
+    ProgramDesc d{.vertexSource = kVS, .fragmentSource = kFS, .vertexName = "simple.vert", .fragmentName = "simple.frag"};
+    d.uniformBlocks[0] = {"Params", 0};
+    return d;
+}
+
+PipelineDesc simplePipeline(ProgramHandle p) {
+    PipelineDesc d{.program = p};
+    d.layout.attributes[0] = {VertexFormat::Float2, 0, 0, 0};
+    d.layout.buffers[0] = {8, false};
+    d.raster.cull = CullMode::None;
+    d.depth.test = Toggle::Off;
+    return d;
+}
+
+using Conformance = BackendTest;
+
+TEST_P(Conformance, NullHandleIsReportedNotCrashed) {
+    dev().destroyTexture({});
+    EXPECT_EQ(last(), ValidationError::HandleNull);
+    ctx().setRenderTargets({RenderTargetViewHandle{}});
+    EXPECT_EQ(last(), ValidationError::HandleNull);
+}
+
+TEST_P(Conformance, StaleHandleAfterDestroy) {
+    auto t = dev().createTexture({.width = 4, .height = 4});
+    ASSERT_TRUE(t);
+    dev().destroyTexture(t);
+    dev().destroyTexture(t);
+    EXPECT_EQ(last(), ValidationError::HandleStale);
+    // The slot is reused with a new generation: the old handle still names nothing.
+    auto t2 = dev().createTexture({.width = 4, .height = 4});
+    ASSERT_TRUE(t2);
+    EXPECT_EQ(t.slot(), t2.slot());
+    EXPECT_NE(t.id, t2.id);
+    EXPECT_EQ(dev().texture(t), nullptr);
+    EXPECT_NE(dev().texture(t2), nullptr);
+    dev().destroyTexture(t2);
+}
+
+TEST_P(Conformance, ForgedHandleIsStale) {
+    dev().destroyBuffer(BufferHandle::make(4000, 77));
+    EXPECT_EQ(last(), ValidationError::HandleStale);
+    dev().destroyBuffer(BufferHandle{0xFFFFFFFFu});
+    EXPECT_EQ(last(), ValidationError::HandleStale);
+}
+
+TEST_P(Conformance, WrongViewTypeForFormat) {
+    auto depth = dev().createTexture({.width = 8, .height = 8, .format = Format::Depth32F,
+                                      .bind = Bind::DepthStencil | Bind::ShaderResource});
+    ASSERT_TRUE(depth);
+    EXPECT_FALSE(dev().createRenderTargetView({.texture = depth}));
+    EXPECT_EQ(last(), ValidationError::ViewFormatMismatch);
+    auto color = dev().createTexture({.width = 8, .height = 8, .bind = Bind::RenderTarget});
+    ASSERT_TRUE(color);
+    EXPECT_FALSE(dev().createDepthStencilView({.texture = color}));
+    EXPECT_EQ(last(), ValidationError::ViewFormatMismatch);
+    EXPECT_FALSE(dev().createTexture({.width = 8, .height = 8, .format = Format::R32F, .bind = Bind::DepthStencil}));
+    EXPECT_EQ(last(), ValidationError::ViewFormatMismatch);
+}
+
+TEST_P(Conformance, ViewNeedsBindFlag) {
+    auto t = dev().createTexture({.width = 8, .height = 8});   // ShaderResource only
+    EXPECT_FALSE(dev().createRenderTargetView({.texture = t}));
+    EXPECT_EQ(last(), ValidationError::TextureBindMissing);
+    EXPECT_TRUE(dev().createShaderResourceView({.texture = t}));
+}
+
+TEST_P(Conformance, TextureWithLiveViewsIsNotDestroyed) {
+    auto t = dev().createTexture({.width = 8, .height = 8, .bind = Bind::RenderTarget});
+    auto v = dev().createRenderTargetView({.texture = t});
+    ASSERT_TRUE(v);
+    dev().destroyTexture(t);
+    EXPECT_EQ(last(), ValidationError::TextureHasViews);
+    EXPECT_NE(dev().texture(t), nullptr);
+    dev().destroyRenderTargetView(v);
+    dev().destroyTexture(t);
+    EXPECT_EQ(dev().texture(t), nullptr);
+}
+
+TEST_P(Conformance, BadTextureDescriptions) {
+    EXPECT_FALSE(dev().createTexture({.width = 0, .height = 4}));
+    EXPECT_EQ(last(), ValidationError::TextureSize);
+    EXPECT_FALSE(dev().createTexture({.width = 1u << 20, .height = 4}));
+    EXPECT_EQ(last(), ValidationError::TextureSize);
+    EXPECT_FALSE(dev().createTexture({.width = 4, .height = 4, .mipLevels = 4}));
+    EXPECT_EQ(last(), ValidationError::TextureMipLevels);
+    EXPECT_FALSE(dev().createBuffer({.size = 0}));
+    EXPECT_EQ(last(), ValidationError::BufferSizeZero);
+}
+
+TEST_P(Conformance, DrawWithoutPipelineOrTarget) {
+    ctx().draw(3);
+    EXPECT_EQ(last(), ValidationError::DrawNoPipeline);
+    auto program = dev().createProgram(simpleProgram());
+    ASSERT_TRUE(program) << id(last());
+    auto pipeline = dev().createPipeline(simplePipeline(program));
+    ASSERT_TRUE(pipeline);
+    ctx().setPipeline(pipeline);
+    ctx().setRenderTargets(std::span<const RenderTargetViewHandle>{}, {});
+    EXPECT_EQ(last(), ValidationError::DrawNoTarget);
+    ctx().draw(3);
+    EXPECT_EQ(last(), ValidationError::DrawNoTarget);
+}
+
+TEST_P(Conformance, DrawChecksVertexBuffersAndRanges) {
+    auto color = dev().createTexture({.width = 8, .height = 8, .bind = Bind::RenderTarget});
+    auto rtv = dev().createRenderTargetView({.texture = color});
+    auto program = dev().createProgram(simpleProgram());
+    auto pipeline = dev().createPipeline(simplePipeline(program));
+    ctx().setRenderTargets({rtv});
+    ctx().setPipeline(pipeline);
+    ctx().draw(3);
+    EXPECT_EQ(last(), ValidationError::DrawVertexBufferMissing);
+    const float tri[6] = {-1, -1, 1, -1, 0, 1};
+    auto vb = dev().createBuffer({.size = sizeof tri, .initialData = tri});
+    ctx().setVertexBuffer(0, vb);
+    ctx().draw(4);   // one vertex past the end
+    EXPECT_EQ(last(), ValidationError::DrawRange);
+    ctx().drawIndexed(3);
+    EXPECT_EQ(last(), ValidationError::DrawIndexBufferMissing);
+    const std::uint32_t idx[3] = {0, 1, 2};
+    auto ib = dev().createBuffer({.size = sizeof idx, .bind = Bind::Index, .initialData = idx});
+    ctx().setIndexBuffer(ib);
+    ctx().drawIndexed(6);
+    EXPECT_EQ(last(), ValidationError::DrawRange);
+    ctx().setIndexBuffer(vb);
+    ctx().drawIndexed(3);
+    EXPECT_EQ(last(), ValidationError::BufferBindMissing);
+    // A resource destroyed while bound fails the next draw instead of drawing garbage.
+    dev().destroyBuffer(vb);
+    ctx().draw(3);
+    EXPECT_EQ(last(), ValidationError::HandleStale);
+}
+
+TEST_P(Conformance, TargetsMustMatchInSize) {
+    auto a = dev().createTexture({.width = 8, .height = 8, .bind = Bind::RenderTarget});
+    auto b = dev().createTexture({.width = 16, .height = 8, .bind = Bind::RenderTarget});
+    auto va = dev().createRenderTargetView({.texture = a});
+    auto vb = dev().createRenderTargetView({.texture = b});
+    ctx().setRenderTargets({va, vb});
+    EXPECT_EQ(last(), ValidationError::TargetSizeMismatch);
+    ctx().setRenderTargets({va, va});
+    EXPECT_EQ(last(), ValidationError::TargetSameTwice);
+}
+
+TEST_P(Conformance, SlotsOutOfRange) {
+    ctx().setShaderResource(kMaxTextureSlots, {});
+    EXPECT_EQ(last(), ValidationError::SlotRange);
+    ctx().setUniformBuffer(kMaxUniformSlots, {});
+    EXPECT_EQ(last(), ValidationError::SlotRange);
+    ctx().setVertexBuffer(kMaxVertexBuffers, {});
+    EXPECT_EQ(last(), ValidationError::SlotRange);
+}
+
+TEST_P(Conformance, PipelineLayoutIsChecked) {
+    auto program = dev().createProgram(simpleProgram());
+    PipelineDesc d = simplePipeline(program);
+    d.layout.buffers[0].stride = 4;   // a Float2 does not fit
+    EXPECT_FALSE(dev().createPipeline(d));
+    EXPECT_EQ(last(), ValidationError::PipelineLayout);
+    EXPECT_FALSE(dev().createPipeline({}));
+    EXPECT_EQ(last(), ValidationError::PipelineProgramMissing);
+}
+
+TEST_P(Conformance, ClearAndReadBack) {
+    auto t = dev().createTexture({.width = 4, .height = 2, .format = Format::RGBA32F,
+                                  .bind = Bind::RenderTarget | Bind::ShaderResource});
+    auto v = dev().createRenderTargetView({.texture = t});
+    ctx().setRenderTargets({v});
+    ctx().clearRenderTarget(v, {0.25f, 0.5f, 0.75f, 1.0f});
+    std::vector<std::byte> px;
+    ASSERT_TRUE(ctx().readPixels(t, px, ReadFormat::RGBA32F));
+    ASSERT_EQ(px.size(), 4u * 2 * 16);
+    float f[4];
+    std::memcpy(f, px.data() + 16 * 5, 16);
+    EXPECT_FLOAT_EQ(f[0], 0.25f);
+    EXPECT_FLOAT_EQ(f[1], 0.5f);
+    EXPECT_FLOAT_EQ(f[2], 0.75f);
+    EXPECT_FALSE(ctx().readPixels(t, px, ReadFormat::RGBA8, {3, 0, 2, 1}));
+    EXPECT_EQ(last(), ValidationError::ReadbackRange);
+}
+
+TEST_P(Conformance, CopyNeedsMatchingTextures) {
+    auto a = dev().createTexture({.width = 8, .height = 8});
+    auto b = dev().createTexture({.width = 8, .height = 8, .format = Format::R8});
+    ctx().copyTexture(a, b);
+    EXPECT_EQ(last(), ValidationError::CopyMismatch);
+}
+
+TEST_P(Conformance, TimerQueryStates) {
+    auto q = dev().createTimerQuery();
+    ASSERT_TRUE(q);
+    ctx().endTimer(q);
+    EXPECT_EQ(last(), ValidationError::TimerState);
+    EXPECT_FALSE(ctx().timerMilliseconds(q));
+    EXPECT_EQ(last(), ValidationError::TimerState);
+    auto q2 = dev().createTimerQuery();
+    ctx().beginTimer(q);
+    ctx().beginTimer(q2);
+    EXPECT_EQ(last(), ValidationError::TimerState);
+    ctx().endTimer(q);
+    auto ms = ctx().timerMilliseconds(q, true);
+    ASSERT_TRUE(ms);
+    EXPECT_GE(*ms, 0.0);
+}
+
+TEST_P(Conformance, CountsWhatItHolds) {
+    const auto before = dev().stats();
+    auto t = dev().createTexture({.width = 64, .height = 32, .format = Format::RGBA16F});
+    auto m = dev().createTexture({.width = 4, .height = 4, .mipLevels = kFullMipChain});
+    auto b = dev().createBuffer({.size = 1000});
+    auto s = dev().stats();
+    EXPECT_EQ(s.textures, before.textures + 2);
+    EXPECT_EQ(s.textureBytes, before.textureBytes + 64 * 32 * 8 + (16 + 4 + 1) * 4);
+    EXPECT_EQ(s.buffers, before.buffers + 1);
+    EXPECT_EQ(s.bufferBytes, before.bufferBytes + 1000);
+    dev().destroyTexture(t);
+    dev().destroyTexture(m);
+    dev().destroyBuffer(b);
+    EXPECT_EQ(dev().stats().textureBytes, before.textureBytes);
+}
+
+TEST_P(Conformance, FullPoolGivesInvalidHandle) {
+    std::vector<SamplerHandle> samplers;
+    ScopedLogSink quiet([](LogLevel, std::string_view) {});
+    for (int i = 0; i < 5000; ++i) {
+        auto s = dev().createSampler({});
+        if (!s) break;
+        samplers.push_back(s);
+    }
+    EXPECT_EQ(samplers.size(), 4096u);
+    EXPECT_EQ(last(), ValidationError::PoolExhausted);
+    for (auto s : samplers) dev().destroySampler(s);
+    EXPECT_TRUE(dev().createSampler({}));
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryBackend, Conformance,
+                         ::testing::ValuesIn(std::vector<std::string>(kBuiltinBackendNames.begin(),
+                                                                      kBuiltinBackendNames.end())),
+                         backendName);
+
+} // namespace
+} // namespace rtgi::test

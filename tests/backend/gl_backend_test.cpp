@@ -1,0 +1,181 @@
+// GL-specific behaviour behind the interface: real pixels, compile errors that name the
+// file and line, instancing, depth, timers. Runs on EGL and on OSMesa.
+#include <cstring>
+
+#include "BackendFixture.h"
+#include "core/Log.h"
+
+namespace rtgi::test {
+namespace {
+using namespace render;
+
+class GLBackend : public ::testing::TestWithParam<std::string> {
+protected:
+    void SetUp() override {
+        registerBuiltinBackends();
+        try {
+            backend_ = createBackend("gl", {.context = GetParam(), .width = 32, .height = 32});
+        } catch (const Error& e) {
+            GTEST_SKIP() << "GL on " << GetParam() << " unavailable here: " << e.what();
+        }
+        sink_ = std::make_unique<ScopedLogSink>([this](LogLevel l, std::string_view m) {
+            if (l == LogLevel::Error) errors_ += std::string(m) + "\n";
+        });
+    }
+    void TearDown() override { sink_.reset(); }
+    CRenderDevice& dev() { return *backend_.device; }
+    CRenderContext& ctx() { return dev().context(); }
+
+    struct Target { TextureHandle color, depth; RenderTargetViewHandle rtv; DepthStencilViewHandle dsv; };
+    Target makeTarget(std::uint32_t w, std::uint32_t h) {
+        Target t;
+        t.color = dev().createTexture({.width = w, .height = h, .bind = Bind::RenderTarget | Bind::ShaderResource});
+        t.depth = dev().createTexture({.width = w, .height = h, .format = Format::Depth32F, .bind = Bind::DepthStencil});
+        t.rtv = dev().createRenderTargetView({.texture = t.color});
+        t.dsv = dev().createDepthStencilView({.texture = t.depth});
+        return t;
+    }
+    std::array<std::uint8_t, 4> pixel(TextureHandle t, std::uint32_t x, std::uint32_t y) {
+        std::vector<std::byte> px;
+        EXPECT_TRUE(ctx().readPixels(t, px, ReadFormat::RGBA8, {x, y, 1, 1}));
+        std::array<std::uint8_t, 4> p{};
+        std::memcpy(p.data(), px.data(), 4);
+        return p;
+    }
+
+    BackendInstance backend_;
+    std::unique_ptr<ScopedLogSink> sink_;
+    std::string errors_;
+};
+
+const char* kVS = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec4 instanceOffsetColor;   // xy offset, z depth, w grey
+flat out float grey;
+void main() {
+    grey = instanceOffsetColor.w;
+    gl_Position = vec4(position.xy * 0.5 + instanceOffsetColor.xy, instanceOffsetColor.z, 1.0);
+}
+)";
+const char* kFS = R"(#version 330 core
+flat in float grey;
+out vec4 fragColor;
+void main() { fragColor = vec4(grey, grey, grey, 1.0); }
+)";
+
+ProgramDesc program() {
+    return {.vertexSource = kVS, .fragmentSource = kFS, .vertexName = "inst.vert", .fragmentName = "inst.frag"};
+}
+
+PipelineDesc pipeline(ProgramHandle p) {
+    PipelineDesc d{.program = p};
+    d.layout.attributes[0] = {VertexFormat::Float3, 0, 0, 0};
+    d.layout.attributes[1] = {VertexFormat::Float4, 1, 0, 1};
+    d.layout.buffers[0] = {12, false};
+    d.layout.buffers[1] = {16, true};
+    d.raster.cull = CullMode::None;
+    return d;
+}
+
+TEST_P(GLBackend, CompileErrorNamesFileAndLine) {
+    std::string log;
+    ScopedLogSink capture([&](LogLevel, std::string_view m) { log += m; });
+    ProgramDesc d = program();
+    d.fragmentSource = "#version 330 core\nout vec4 c;\nvoid main() { c = undefinedThing; }\n";
+    d.fragmentName = "broken.frag";
+    EXPECT_FALSE(dev().createProgram(d));
+    EXPECT_EQ(dev().validation().last(), ValidationError::ProgramCompile);
+    EXPECT_NE(log.find("broken.frag:3:"), std::string::npos) << log;
+    EXPECT_NE(log.find("RTGI-V-PROGRAM-COMPILE"), std::string::npos) << log;
+}
+
+TEST_P(GLBackend, InstancedQuadsWithDepthTest) {
+    auto t = makeTarget(32, 32);
+    auto p = dev().createProgram(program());
+    ASSERT_TRUE(p) << errors_;
+    auto pipe = dev().createPipeline(pipeline(p));
+    // A quad as two triangles (strip-free), indexed with 16-bit indices.
+    const float quad[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    const std::uint16_t idx[] = {0, 1, 2, 0, 2, 3};
+    // Instance 0 is a decoy skipped by firstInstance = 1. Instance 1: left, near, grey
+    // 0.25. Instance 2: overlapping, further, white: hidden where instance 1 is.
+    const float inst[] = {0, 0, -0.9f, 0.0f, -0.25f, 0, 0.1f, 0.25f, 0.25f, 0, 0.5f, 1.0f};
+    auto vb = dev().createBuffer({.size = sizeof quad, .initialData = quad});
+    auto ib = dev().createBuffer({.size = sizeof idx, .bind = Bind::Index, .initialData = idx});
+    auto ivb = dev().createBuffer({.size = sizeof inst, .initialData = inst});
+    ctx().setRenderTargets({t.rtv}, t.dsv);
+    ctx().setViewport({});
+    ctx().clearRenderTarget(t.rtv, {1, 0, 0, 1});
+    ctx().clearDepthStencil(t.dsv, 1.0f);
+    ctx().setPipeline(pipe);
+    ctx().setVertexBuffer(0, vb);
+    ctx().setVertexBuffer(1, ivb);
+    ctx().setIndexBuffer(ib, IndexType::UInt16);
+    ctx().drawIndexed(6, 0, 0, 2, 1);
+    EXPECT_EQ(dev().validation().count(), 0u) << errors_;
+    // Pixel rows start at the bottom. x = 4 is only instance 1 (covers x in [-0.75,0.25]).
+    EXPECT_EQ(pixel(t.color, 4, 16)[0], 64);
+    // x = 14 (ndc -0.09) both overlap: the nearer grey wins.
+    EXPECT_EQ(pixel(t.color, 14, 16)[0], 64);
+    // x = 26 (ndc 0.66) only instance 2: white.
+    EXPECT_EQ(pixel(t.color, 26, 16)[0], 255);
+    // Corner: clear colour; red channel 255, green 0.
+    auto corner = pixel(t.color, 0, 31);
+    EXPECT_EQ(corner[0], 255);
+    EXPECT_EQ(corner[1], 0);
+    EXPECT_TRUE(errors_.empty()) << errors_;
+}
+
+TEST_P(GLBackend, TimerMeasuresDraw) {
+    auto t = makeTarget(64, 64);
+    auto p = dev().createProgram(program());
+    auto pipe = dev().createPipeline(pipeline(p));
+    const float quad[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0};
+    const float inst[] = {0, 0, 0, 1};
+    auto vb = dev().createBuffer({.size = sizeof quad, .initialData = quad});
+    auto ivb = dev().createBuffer({.size = sizeof inst, .initialData = inst});
+    auto q = dev().createTimerQuery();
+    ctx().setRenderTargets({t.rtv}, t.dsv);
+    ctx().setPipeline(pipe);
+    ctx().setVertexBuffer(0, vb);
+    ctx().setVertexBuffer(1, ivb);
+    ctx().beginTimer(q);
+    ctx().draw(3);
+    ctx().endTimer(q);
+    auto ms = ctx().timerMilliseconds(q, true);
+    ASSERT_TRUE(ms);
+    EXPECT_GT(*ms, 0.0);
+    EXPECT_LT(*ms, 10000.0);
+    EXPECT_TRUE(errors_.empty()) << errors_;
+}
+
+TEST_P(GLBackend, DepthReadsBackAsFloat) {
+    auto t = makeTarget(8, 8);
+    ctx().setRenderTargets({t.rtv}, t.dsv);
+    ctx().clearDepthStencil(t.dsv, 0.375f);
+    std::vector<std::byte> px;
+    ASSERT_TRUE(ctx().readPixels(t.depth, px, ReadFormat::R32F));
+    float d = 0;
+    std::memcpy(&d, px.data() + 4 * 9, 4);
+    EXPECT_FLOAT_EQ(d, 0.375f);
+    EXPECT_FALSE(ctx().readPixels(t.depth, px, ReadFormat::RGBA8));
+    EXPECT_EQ(dev().validation().last(), ValidationError::ReadbackFormat);
+}
+
+TEST_P(GLBackend, CopyTextureCopiesPixels) {
+    auto a = makeTarget(8, 8);
+    auto b = makeTarget(8, 8);
+    ctx().setRenderTargets({a.rtv}, a.dsv);
+    ctx().clearRenderTarget(a.rtv, {0, 1, 0, 1});
+    ctx().clearRenderTarget(b.rtv, {0, 0, 1, 1});
+    ctx().copyTexture(b.color, a.color);
+    auto p = pixel(b.color, 3, 3);
+    EXPECT_EQ(p[1], 255);
+    EXPECT_EQ(p[2], 0);
+    EXPECT_TRUE(errors_.empty()) << errors_;
+}
+
+INSTANTIATE_TEST_SUITE_P(Contexts, GLBackend, ::testing::Values("egl", "osmesa"), backendName);
+
+} // namespace
+} // namespace rtgi::test
