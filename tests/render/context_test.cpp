@@ -259,7 +259,8 @@ TEST(GLContext, TwoEglContextsShareTheDisplay) {
     std::unique_ptr<IGLContext> first, second;
     expectTriangle(createAndDraw({.provider = "egl", .width = kSize, .height = kSize}, first));
     expectTriangle(createAndDraw({.provider = "egl", .width = kSize, .height = kSize}, second));
-    first.reset();
+    first.reset();                 // not current: must leave `second` current and working
+    expectTriangle(drawTriangle());
     second->makeCurrent();
     rtgi::gl::loadFunctions(*second);
     expectTriangle(drawTriangle());

@@ -121,7 +121,8 @@ public:
         if (surface_ != EGL_NO_SURFACE) eglDestroySurface(display_, surface_);
         eglDestroyContext(display_, context_);
         releaseDisplay(display_);
-        eglReleaseThread();
+        // eglReleaseThread would also unbind another context current on this thread.
+        if (eglGetCurrentContext() == EGL_NO_CONTEXT) eglReleaseThread();
     }
 
     const char* providerName() const override { return "egl"; }
