@@ -16,13 +16,11 @@ std::string jsonString(const std::string& s) {
     return o + "\"";
 }
 
-std::string num(float f) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.9g", double(f));
+std::string vec(const glm::vec3& v) {
+    char b[96];
+    std::snprintf(b, sizeof b, "[%.9g, %.9g, %.9g]", double(v.x), double(v.y), double(v.z));
     return b;
 }
-
-std::string vec(const glm::vec3& v) { return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]"; }
 
 Bounds boundsOrZero(const C3DModel& m) {
     Bounds b = m.bounds();

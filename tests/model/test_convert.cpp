@@ -1,0 +1,45 @@
+// rtgi-convert as a user runs it: exit codes and the JSON keys.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "TestData.h"
+
+namespace {
+struct Run { int rc; std::string out; };
+Run run(const std::string& args) {
+    std::string cmd = std::string(RTGI_CONVERT_EXE) + " " + args + " 2>&1";
+    Run r{0, {}};
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return {-1, {}};
+    std::array<char, 4096> buf;
+    std::size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+    int st = pclose(p);
+    r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return r;
+}
+} // namespace
+
+TEST(ConvertTool, ExitCodesAndJson) {
+    EXPECT_EQ(run("").rc, 2);
+    EXPECT_EQ(run("--bogus").rc, 2);
+    auto h = run("--help");
+    EXPECT_EQ(h.rc, 0);
+    EXPECT_NE(h.out.find("--info"), std::string::npos);
+    auto dir = rtgi::test::outputDir("convert");
+    { std::ofstream f(dir / "t.obj"); f << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"; }
+    { std::ofstream f(dir / "bad.obj"); f << "v 0 0 0\nf 1 2 3\n"; }
+    auto j = run("--info " + (dir / "t.obj").string() + " --json");
+    EXPECT_EQ(j.rc, 0) << j.out;
+    for (const char* k : {"\"format\": \"obj\"", "\"meshes\": 1", "\"triangles\": 1", "\"vertices\": 3", "\"materials\": 0",
+                          "\"frames\": 1", "\"animations\": []", "\"bounds\": {\"min\": [0, 0, 0], \"max\": [1, 1, 0]}"})
+        EXPECT_NE(j.out.find(k), std::string::npos) << k << " in " << j.out;
+    auto bad = run("--info " + (dir / "bad.obj").string());
+    EXPECT_EQ(bad.rc, 1);
+    EXPECT_NE(bad.out.find("bad.obj: line 2"), std::string::npos) << bad.out;
+    EXPECT_EQ(run("--info /nonexistent.obj").rc, 1);
+}
