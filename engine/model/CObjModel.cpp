@@ -1,5 +1,6 @@
 #include "model/CObjModel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string_view>
@@ -8,7 +9,6 @@
 #include "model/MtlParser.h"
 #include "model/Normals.h"
 #include "model/Polygon.h"
-#include "model/detail/FlatHash.h"
 #include "model/detail/Text.h"
 
 namespace rtgi {
@@ -230,11 +230,14 @@ private:
     }
 
     void computeMissingNormals() {
-        // Only triangles with a corner lacking a normal take part; their computed normals
-        // are appended to the normal array, deduplicated per (position, normal) so that
-        // corners that end up equal share a vertex.
+        // Only triangles with a corner lacking a normal take part; each such corner gets
+        // its computed normal appended. Equal normals at one position merge later, in
+        // buildModel, which compares values.
         std::vector<std::uint32_t> tris, tv, groups;
         const std::size_t n = triSlot_.size();
+        tris.reserve(n);
+        tv.reserve(3 * n);
+        groups.reserve(n);
         for (std::size_t f = 0; f < n; ++f)
             if (cn_[3 * f] == kNone || cn_[3 * f + 1] == kNone || cn_[3 * f + 2] == kNone) {
                 tris.push_back(std::uint32_t(f));
@@ -243,49 +246,71 @@ private:
             }
         std::vector<glm::vec3> corner;
         computeCornerNormals(pos_, tv, groups, SmoothingMode::GroupId, corner);
-        FlatHash96 seen(tv.size() / 2);
-        nrm_.reserve(nrm_.size() + tv.size() / 2);
+        if (nrm_.size() + corner.size() >= kMaxElements) fail("too many normals");
+        nrm_.reserve(nrm_.size() + corner.size());
         for (std::size_t i = 0; i < tris.size(); ++i)
             for (int k = 0; k < 3; ++k) {
                 std::uint32_t& cn = cn_[3 * std::size_t(tris[i]) + k];
                 if (cn != kNone) continue;
-                const glm::vec3& nv = corner[3 * i + k];
-                std::uint32_t bx, by, bz;
-                std::memcpy(&bx, &nv.x, 4);
-                std::memcpy(&by, &nv.y, 4);
-                std::memcpy(&bz, &nv.z, 4);
-                // Key on position and two components, then check the third; collisions
-                // on the full key are impossible, on this one merely rare.
-                std::uint32_t id = std::uint32_t(nrm_.size());
-                std::uint32_t got = seen.findOrInsert({tv[3 * i + k], bx, by ^ (bz * 0x9E3779B1u)}, id);
-                if (got == id || nrm_[got] != nv) {
-                    got = id;
-                    nrm_.push_back(nv);
-                }
-                cn = got;
+                cn = std::uint32_t(nrm_.size());
+                nrm_.push_back(corner[3 * i + k]);
             }
     }
 
     void buildModel() {
         if (anyMissingNormal_) computeMissingNormals();
+        // Vertices are unique (position, uv, normal value) triples. Corners are bucketed
+        // by position (a counting sort: linear, and its arrays stay cache-sized), then
+        // deduplicated within each bucket. Measured faster than one big hash table here,
+        // whose random probes miss the cache on every corner.
         const std::size_t corners = cv_.size();
-        FlatHash96 map(corners / 2 + 16);
+        const std::size_t np = pos_.size();
+        std::vector<std::uint32_t> start(np + 1, 0);
+        for (std::size_t i = 0; i < corners; ++i) ++start[cv_[i] + 1];
+        for (std::size_t p = 0; p < np; ++p) start[p + 1] += start[p];
+        std::vector<std::uint32_t> order(corners);
+        {
+            std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+            for (std::size_t i = 0; i < corners; ++i) order[cursor[cv_[i]]++] = std::uint32_t(i);
+        }
+        auto same = [&](std::uint32_t a, std::uint32_t b) {
+            return ct_[a] == ct_[b] && (cn_[a] == cn_[b] || nrm_[cn_[a]] == nrm_[cn_[b]]);
+        };
+        auto less = [&](std::uint32_t a, std::uint32_t b) {
+            if (ct_[a] != ct_[b]) return ct_[a] < ct_[b];
+            const glm::vec3 &x = nrm_[cn_[a]], &y = nrm_[cn_[b]];
+            if (x.x != y.x) return x.x < y.x;
+            if (x.y != y.y) return x.y < y.y;
+            return x.z < y.z;
+        };
         std::vector<std::uint32_t> vindex(corners);
-        out_.vertices.reserve(corners / 2 + 16);
-        for (std::size_t i = 0; i < corners; ++i) {
-            std::uint32_t id = std::uint32_t(out_.vertices.size());
-            std::uint32_t got = map.findOrInsert({cv_[i], ct_[i], cn_[i]}, id);
-            if (got == id) {
-                Vertex v;
-                v.position = pos_[cv_[i]];
-                if (ct_[i] != kNone) v.uv = uv_[ct_[i]];
-                glm::vec3 nn = nrm_[cn_[i]];
-                float len = glm::length(nn);
-                // Files store unnormalised or zero normals; the renderer wants unit ones.
-                v.normal = (len > 0.0f && std::isfinite(len)) ? nn / len : glm::vec3(0, 0, 1);
-                out_.vertices.push_back(v);
+        out_.vertices.reserve(corners / 3 + 16);
+        auto newVertex = [&](std::uint32_t c) {
+            Vertex v;
+            v.position = pos_[cv_[c]];
+            if (ct_[c] != kNone) v.uv = uv_[ct_[c]];
+            glm::vec3 nn = nrm_[cn_[c]];
+            float len = glm::length(nn);
+            // Files store unnormalised or zero normals; the renderer wants unit ones.
+            v.normal = (len > 0.0f && std::isfinite(len)) ? nn / len : glm::vec3(0, 0, 1);
+            out_.vertices.push_back(v);
+            return std::uint32_t(out_.vertices.size() - 1);
+        };
+        for (std::size_t p = 0; p < np; ++p) {
+            std::uint32_t* b = order.data() + start[p];
+            std::uint32_t* e = order.data() + start[p + 1];
+            if (e - b <= 64) {
+                for (std::uint32_t* i = b; i != e; ++i) {
+                    std::uint32_t* k = b;
+                    while (k != i && !same(*k, *i)) ++k;
+                    vindex[*i] = k != i ? vindex[*k] : newVertex(*i);
+                }
+            } else {
+                // A hostile or huge star: sort instead of comparing all pairs.
+                std::sort(b, e, less);
+                for (std::uint32_t* i = b; i != e; ++i)
+                    vindex[*i] = (i != b && same(i[-1], *i)) ? vindex[i[-1]] : newVertex(*i);
             }
-            vindex[i] = got;
         }
         out_.meshes.resize(slots_.size());
         for (std::size_t s = 0; s < slots_.size(); ++s) {
@@ -373,6 +398,9 @@ CObjModel::CObjModel(std::span<const std::byte> data, const std::string& name, c
     sourceName = name;
     std::string storage;
     std::string_view text = detail::decodeText(data, storage);
+    // Nothing but whitespace is not a model; a file with vertices and no faces is one.
+    if (text.find_first_not_of(" \t\r\n\v\f") == std::string_view::npos)
+        throw Error(whereLine(name, 1), "empty file");
     ObjParser(text, name, options, *this).run();
 }
 

@@ -14,7 +14,7 @@
 // Text may be UTF-8 (with or without BOM) or UTF-16 with BOM, with LF or CRLF ends and
 // no final newline.
 //
-// Errors (rtgi::Error, "file: line N: what"): a malformed number, an index of 0 or out of
+// Errors (rtgi::Error, "file: line N: what"): an empty file, a malformed number, an index of 0 or out of
 // range (indices must refer to vertices defined above, as the format says), NaN or Inf
 // coordinates (rejected, not sanitised: a broken file should say so), more than 2^31
 // elements. A usemtl naming an unknown material and a missing mtllib are warnings.

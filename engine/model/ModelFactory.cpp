@@ -5,6 +5,11 @@
 #include <cstdio>
 #include <memory>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "model/C3dsModel.h"
 #include "model/CMd2Model.h"
 #include "model/CObjModel.h"
@@ -54,6 +59,43 @@ std::vector<std::byte> readFileBytes(const std::filesystem::path& path) {
     return bytes;
 }
 
+namespace {
+// The model file mapped read-only: no zero-filled buffer, no copy, pages arrive as the
+// parser reads them. Falls back to reading when mapping is not possible (pipes, empty).
+class MappedFile {
+public:
+    explicit MappedFile(const std::filesystem::path& path) {
+        int fd = ::open(path.string().c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) throw Error(path.string(), "cannot open file");
+        struct stat st {};
+        if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+            void* p = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+            if (p != MAP_FAILED) {
+                data_ = static_cast<const std::byte*>(p);
+                size_ = std::size_t(st.st_size);
+            }
+        }
+        ::close(fd);
+        if (!data_) {
+            fallback_ = readFileBytes(path);
+            data_ = fallback_.data();
+            size_ = fallback_.size();
+        }
+    }
+    ~MappedFile() {
+        if (fallback_.empty() && data_) ::munmap(const_cast<std::byte*>(data_), size_);
+    }
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    std::span<const std::byte> bytes() const { return {data_, size_}; }
+
+private:
+    const std::byte* data_ = nullptr;
+    std::size_t size_ = 0;
+    std::vector<std::byte> fallback_;
+};
+} // namespace
+
 C3DModel loadModelFromMemory(std::span<const std::byte> data, const std::string& name, const LoadOptions& options) {
     C3DModel m;
     switch (detectFormat(data, name)) {
@@ -75,8 +117,8 @@ C3DModel loadModel(const std::filesystem::path& path, LoadOptions options) {
             if (p.empty()) return std::nullopt;
             return readFileBytes(p);
         };
-    auto bytes = readFileBytes(path);
-    C3DModel m = loadModelFromMemory(bytes, path.string(), options);
+    MappedFile file(path);
+    C3DModel m = loadModelFromMemory(file.bytes(), path.string(), options);
     resolveTexturePaths(m, dir);
     return m;
 }

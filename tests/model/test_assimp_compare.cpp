@@ -32,6 +32,8 @@ std::optional<std::size_t> assimpTriangles(const fs::path& p) {
 
 // Files where we differ from assimp on purpose (file name -> reason).
 const std::map<std::string, std::string> kKnownDifferences = {
+    {"box_UTF16BE.obj", "assimp 5.2 reads the UTF-16 BE text as garbage and finds 0 triangles; we decode it: 12"},
+    {"empty.obj", "zero bytes: assimp fails, we fail too (\"empty file\")"},
     {"malformed.obj", "out-of-range and zero indices: assimp fails, and so do we (error naming line 23)"},
 };
 

@@ -106,7 +106,10 @@ TEST(Obj, OddTextForms) {
     for (int i = 0; i < 5000; ++i)
         big += "v " + std::to_string(std::cos(i * 6.2831853 / 5000)) + " " + std::to_string(std::sin(i * 6.2831853 / 5000)) + " 0\n";
     big += "f";
-    for (int i = 1; i <= 5000; ++i) big += " " + std::to_string(i);
+    for (int i = 1; i <= 5000; ++i) {
+        big += ' ';
+        big += std::to_string(i);
+    }
     EXPECT_EQ(obj(big).triangleCount(), 4998u);
 }
 

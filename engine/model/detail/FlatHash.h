@@ -47,10 +47,17 @@ private:
         return c;
     }
     static std::size_t hash(const Key96& k) {
-        std::uint64_t h = (std::uint64_t(k.a) * 0x9E3779B97F4A7C15ull) ^
-                          (std::uint64_t(k.b) * 0xC2B2AE3D27D4EB4Full) ^
-                          (std::uint64_t(k.c) * 0x165667B19E3779F9ull);
-        return std::size_t(h ^ (h >> 29));
+        // The table masks low bits, and a product's low bits see only the factors' low
+        // bits; float keys (normal bits) carry their information high. A full 64-bit
+        // finaliser (MurmurHash3's fmix64) spreads every input bit over the result.
+        std::uint64_t h = (std::uint64_t(k.a) | std::uint64_t(k.b) << 32) ^
+                          (std::uint64_t(k.c) * 0x9E3779B97F4A7C15ull);
+        h ^= h >> 33;
+        h *= 0xFF51AFD7ED558CCDull;
+        h ^= h >> 33;
+        h *= 0xC4CEB9FE1A85EC53ull;
+        h ^= h >> 33;
+        return std::size_t(h);
     }
     void rehash(std::size_t capacity) {
         std::vector<Slot> old;
