@@ -21,3 +21,17 @@ if(NOT TARGET rtgi::openmesh)
     target_include_directories(rtgi::openmesh SYSTEM INTERFACE ${OPENMESH_INCLUDE_DIRS})
   endif()
 endif()
+
+# Debian's OpenImageIO config lists /usr/include/opencv4 among its include directories,
+# but libopenimageio-dev does not pull in OpenCV, and CMake refuses a target with a
+# missing include path. Keep only the paths that exist.
+get_target_property(_rtgi_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+if(_rtgi_oiio_inc)
+  set(_rtgi_oiio_kept "")
+  foreach(_dir IN LISTS _rtgi_oiio_inc)
+    if(EXISTS "${_dir}" OR _dir MATCHES "^\\$<")
+      list(APPEND _rtgi_oiio_kept "${_dir}")
+    endif()
+  endforeach()
+  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_rtgi_oiio_kept}")
+endif()

@@ -5,8 +5,11 @@ namespace rtgi::gl {
 CGLSLProgram::CGLSLProgram(const render::ProgramDesc& desc) {
     const std::string vsName = desc.vertexName.empty() ? desc.label + ".vert" : desc.vertexName;
     const std::string fsName = desc.fragmentName.empty() ? desc.label + ".frag" : desc.fragmentName;
-    CGLSLShader vs(GL_VERTEX_SHADER, desc.vertexSource, {vsName});
-    CGLSLShader fs(GL_FRAGMENT_SHADER, desc.fragmentSource, {fsName});
+    std::vector<std::string> vsFiles{vsName}, fsFiles{fsName};
+    vsFiles.insert(vsFiles.end(), desc.vertexIncludes.begin(), desc.vertexIncludes.end());
+    fsFiles.insert(fsFiles.end(), desc.fragmentIncludes.begin(), desc.fragmentIncludes.end());
+    CGLSLShader vs(GL_VERTEX_SHADER, desc.vertexSource, vsFiles);
+    CGLSLShader fs(GL_FRAGMENT_SHADER, desc.fragmentSource, fsFiles);
     errors_ = vs.errors() + fs.errors();
     if (!vs.shader() || !fs.shader()) return;
 

@@ -6,6 +6,7 @@ add_library(rtgi_render
   CRenderDevice.cpp
   CRenderContext.cpp
   BackendRegistry.cpp
+  CShaderSource.cpp
 )
 target_link_libraries(rtgi_render PUBLIC rtgi_core)
 rtgi_warnings(rtgi_render)

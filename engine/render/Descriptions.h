@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "render/Formats.h"
 #include "render/Handles.h"
@@ -109,6 +110,10 @@ struct ProgramDesc {
     std::string fragmentSource;
     std::string vertexName;            // file names used in compile errors: "gbuffer.vert"
     std::string fragmentName;
+    // Names for `#line N K` source numbers K >= 1 (included files), so an error inside an
+    // include names that file. CShaderSource fills these.
+    std::vector<std::string> vertexIncludes;
+    std::vector<std::string> fragmentIncludes;
     std::array<SlotBinding, kMaxUniformSlots> uniformBlocks{};   // empty name: unused
     std::array<SlotBinding, kMaxTextureSlots> textures{};
     std::string label;

@@ -1,0 +1,155 @@
+#include "app/CBasicApplication.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <numeric>
+
+#include "app/ImageFile.h"
+#include "core/Error.h"
+#include "core/Log.h"
+#include "render/CRenderContext.h"
+
+namespace rtgi {
+using namespace render;
+
+namespace {
+bool haveDisplay() {
+    const char* x = std::getenv("DISPLAY");
+    const char* w = std::getenv("WAYLAND_DISPLAY");
+    return (x && *x) || (w && *w);
+}
+} // namespace
+
+CBasicApplication::CBasicApplication() = default;
+
+CBasicApplication::~CBasicApplication() {
+    if (backend_.device) destroyFrameTargets();
+}
+
+void CBasicApplication::createFrameTargets(std::uint32_t w, std::uint32_t h) {
+    frameColor_ = device().createTexture({.width = w, .height = h, .format = Format::RGBA8,
+                                          .bind = Bind::RenderTarget | Bind::ShaderResource, .label = "frame.color"});
+    frameDepth_ = device().createTexture({.width = w, .height = h, .format = Format::Depth32F,
+                                          .bind = Bind::DepthStencil | Bind::ShaderResource, .label = "frame.depth"});
+    frameRtv_ = device().createRenderTargetView({.texture = frameColor_});
+    frameDsv_ = device().createDepthStencilView({.texture = frameDepth_});
+    if (!frameRtv_ || !frameDsv_) throw Error("cannot create the " + std::to_string(w) + "x" + std::to_string(h) + " frame targets");
+}
+
+void CBasicApplication::destroyFrameTargets() {
+    if (frameRtv_) device().destroyRenderTargetView(frameRtv_);
+    if (frameDsv_) device().destroyDepthStencilView(frameDsv_);
+    if (frameColor_) device().destroyTexture(frameColor_);
+    if (frameDepth_) device().destroyTexture(frameDepth_);
+    frameRtv_ = {};
+    frameDsv_ = {};
+    frameColor_ = frameDepth_ = {};
+}
+
+void CBasicApplication::renderFrame(CRenderContext& ctx, const RenderTargets& frame) {
+    if (!forward_) forward_ = std::make_unique<CForwardRenderer>(device(), resources());
+    forward_->render(ctx, scene(), camera(), viewport(), frame, timer().timeSeconds());
+}
+
+void CBasicApplication::saveScreenshot(const std::string& path) {
+    std::vector<std::byte> px;
+    if (!device().context().readPixels(frameColor_, px, ReadFormat::RGBA8))
+        throw Error(path, "cannot read the frame back for the screenshot");
+    const auto w = int(viewport_.width), h = int(viewport_.height);
+    // GL rows start at the bottom; image files start at the top.
+    std::vector<std::uint8_t> rows(px.size());
+    const std::size_t stride = std::size_t(w) * 4;
+    for (int y = 0; y < h; ++y)
+        std::memcpy(rows.data() + std::size_t(y) * stride, px.data() + std::size_t(h - 1 - y) * stride, stride);
+    // Opaque: the frame's alpha is whatever the last pass wrote, not coverage.
+    for (std::size_t i = 3; i < rows.size(); i += 4) rows[i] = 255;
+    writeImage(path, w, h, 4, rows.data());
+}
+
+void CBasicApplication::printStatistics(const std::vector<double>& ms) {
+    if (ms.empty()) return;
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    stats_.frames = ms.size();
+    stats_.meanMs = std::accumulate(ms.begin(), ms.end(), 0.0) / double(ms.size());
+    stats_.medianMs = sorted[sorted.size() / 2];
+    stats_.minMs = sorted.front();
+    stats_.maxMs = sorted.back();
+    if (options_.quiet) return;
+    const DeviceInfo info = device().info();
+    std::printf("%s: %llu frames %ux%u, %s/%s (%s): mean %.2f ms (%.1f fps), median %.2f, min %.2f, max %.2f ms, "
+                "%zu triangles%s\n",
+                options_.title.c_str(), static_cast<unsigned long long>(stats_.frames), viewport_.width,
+                viewport_.height, info.backend.c_str(), window().provider().c_str(), info.renderer.c_str(),
+                stats_.meanMs, 1000.0 / std::max(stats_.meanMs, 1e-6), stats_.medianMs, stats_.minMs, stats_.maxMs,
+                scene().triangleCount(), statisticsSuffix().c_str());
+    std::fflush(stdout);
+}
+
+int CBasicApplication::run(const ApplicationOptions& opts) {
+    options_ = opts;
+    try {
+        const bool windowed = !options_.headless && (options_.context == "glfw" || (options_.context.empty() && haveDisplay()));
+        BackendOptions bo;
+        bo.context = options_.context.empty() ? (windowed ? "glfw" : "egl") : options_.context;
+        if (options_.headless && bo.context == "glfw") throw Error("--headless cannot use the glfw context; use egl or osmesa");
+        bo.width = options_.width;
+        bo.height = options_.height;
+        bo.title = options_.title;
+        bo.debug = true;
+        backend_ = createBackend(options_.backend, bo);
+        window_ = std::make_unique<CRenderWindow>(*backend_.surface);
+        window_->setTitle(options_.title);
+        backend_.surface->attachInput(input_);
+        scene_ = std::make_unique<CDefaultSceneManager>(device());
+
+        const bool headless = !window_->windowed();
+        if (headless && options_.fixedStep == 0) options_.fixedStep = 1.0 / 60.0;
+        if (headless && options_.frames == 0) options_.frames = 60;
+        timer_.setFixedStep(options_.fixedStep);
+        if (!headless) timer_.setFrameCap(options_.frameCap);
+
+        // Headless frames have the requested size; a window's framebuffer may differ (HiDPI).
+        viewport_ = {0, 0, headless ? options_.width : window_->width(), headless ? options_.height : window_->height(), &camera_};
+        camera_.setPerspective(1.0471976f, 0.1f, 500.0f);
+        createFrameTargets(viewport_.width, viewport_.height);
+        createScene();
+
+        std::vector<double> frameMs;
+        auto& ctx = device().context();
+        while (!quit_) {
+            if (options_.frames && timer_.frame() >= options_.frames) break;
+            if (window_->shouldClose()) break;
+            const auto start = std::chrono::steady_clock::now();
+            backend_.surface->pollEvents();
+            timer_.tick();
+            input_.beginFrame();
+            update(timer_.deltaSeconds());
+            scene_->update(timer_.timeSeconds());
+            renderFrame(ctx, {frameRtv_, frameDsv_});
+            if (window_->windowed()) ctx.blitToDefault(frameColor_, window_->width(), window_->height());
+            backend_.surface->present();
+            // Closing each frame with finish() makes the measured time the frame's real cost.
+            ctx.finish();
+            frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        shutdown();
+        if (!options_.screenshot.empty()) saveScreenshot(options_.screenshot);
+        printStatistics(frameMs);
+        const std::size_t errors = device().validation().count();
+        if (errors) {
+            std::fprintf(stderr, "%s: %zu validation errors (first: %s)\n", options_.title.c_str(), errors,
+                         std::string(id(device().validation().errors().front())).c_str());
+            return 1;
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: error: %s\n", options_.title.c_str(), e.what());
+        return 1;
+    }
+}
+
+} // namespace rtgi

@@ -1,0 +1,84 @@
+#pragma once
+// Scene managers (thesis 4.2.2): own the scene graph and lights, decide which entities
+// take part in which pass, and draw them with whatever pipeline a pass has bound.
+//
+//     CDefaultSceneManager scene(device);
+//     scene.root().addChild("box").addEntity({.mesh = box});
+//     scene.lights().push_back({.name = "sun", .position = {0, 10, 0}});
+//     scene.update(time);                           // animators
+//     auto items = scene.collect(Pass::Geometry);   // what this pass draws
+//     ctx.setPipeline(gbufferPipeline);
+//     scene.draw(ctx, items);                       // per-object constants + textures
+//
+// CBasicSceneManager is the abstract base; CDefaultSceneManager draws everything it
+// holds (no culling), as the thesis's does.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/CRenderContext.h"
+#include "render/CRenderDevice.h"
+#include "scene/CLight.h"
+#include "scene/CSceneNode.h"
+#include "scene/SceneConstants.h"
+
+namespace rtgi {
+
+class CCamera;
+struct CViewport;
+
+struct DrawItem {
+    const CEntity* entity = nullptr;
+    glm::mat4 world{1.0f};
+};
+
+class CBasicSceneManager {
+public:
+    explicit CBasicSceneManager(render::CRenderDevice& device);
+    virtual ~CBasicSceneManager();
+    CBasicSceneManager(const CBasicSceneManager&) = delete;
+    CBasicSceneManager& operator=(const CBasicSceneManager&) = delete;
+
+    CSceneNode& root() { return root_; }
+    std::vector<CLight>& lights() { return lights_; }
+    const std::vector<CLight>& lights() const { return lights_; }
+
+    // Runs node and light animators for this scene time.
+    void update(double sceneTime);
+
+    // The entities that take part in a pass (any of the bits in passMask).
+    virtual std::vector<DrawItem> collect(std::uint32_t passMask) const = 0;
+
+    // Constants every pass shares for this camera and viewport.
+    FrameConstants frameConstants(const CCamera& camera, const CViewport& viewport, double sceneTime) const;
+
+    // Draws items with the bound pipeline: object constants in slot Slot::ObjectBlock,
+    // diffuse texture in Slot::DiffuseMap. Constants for all items go up in one update.
+    void draw(render::CRenderContext& ctx, std::span<const DrawItem> items);
+
+    std::size_t triangleCount() const;
+    glm::vec3 ambient{1.0f};
+    float ambientStrength = 0.35f;
+
+protected:
+    render::CRenderDevice& device_;
+    CSceneNode root_{"root"};
+    std::vector<CLight> lights_;
+
+private:
+    void ensureObjectCapacity(std::size_t objects);
+    render::BufferHandle objects_;
+    std::size_t objectCapacity_ = 0;
+    render::SamplerHandle materialSampler_;
+    std::vector<std::byte> staging_;
+};
+
+class CDefaultSceneManager final : public CBasicSceneManager {
+public:
+    using CBasicSceneManager::CBasicSceneManager;
+    std::vector<DrawItem> collect(std::uint32_t passMask) const override;
+};
+
+} // namespace rtgi

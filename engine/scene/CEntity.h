@@ -1,0 +1,37 @@
+#pragma once
+// What a scene node draws (thesis 4.2.2: "render mode, pass, shader, 3D model, FBO"):
+// a mesh on the GPU, its material, and which passes it takes part in.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <optional>
+
+#include "model/C3DModel.h"   // rtgi::Material
+
+namespace rtgi {
+
+class CMesh;
+
+namespace Pass {
+// Bit flags of the passes an entity takes part in.
+enum : std::uint32_t {
+    Geometry = 1u << 0,     // G-buffer / forward colour
+    Occluder = 1u << 1,     // counts as an occluder for AO
+    Overlay = 1u << 2,      // drawn after composite (gizmos, light markers)
+    Default = Geometry | Occluder,
+};
+} // namespace Pass
+
+struct CEntity {
+    enum class RenderMode { Perspective, Ortho };
+
+    std::shared_ptr<CMesh> mesh;
+    // Replaces every submesh's own material (built-in shapes use it to colour a mesh).
+    std::optional<Material> material;
+    std::uint32_t passes = Pass::Default;
+    RenderMode mode = RenderMode::Perspective;
+    bool selectable = true;
+};
+
+} // namespace rtgi

@@ -1,0 +1,79 @@
+#include "scene/CMesh.h"
+
+#include <map>
+
+#include "core/Error.h"
+#include "model/Image.h"
+#include "render/CRenderContext.h"
+
+namespace rtgi {
+
+void CMesh::upload(const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices) {
+    if (vertices.empty() || indices.empty()) throw Error(label_, "mesh has no triangles to upload");
+    vertices_ = device_.createBuffer({.size = vertices.size() * sizeof(Vertex), .bind = render::Bind::Vertex,
+                                      .initialData = vertices.data(), .label = label_ + ".vertices"});
+    indices_ = device_.createBuffer({.size = indices.size() * sizeof(std::uint32_t), .bind = render::Bind::Index,
+                                     .initialData = indices.data(), .label = label_ + ".indices"});
+    if (!vertices_ || !indices_) throw Error(label_, "the device could not create the mesh's buffers");
+    triangles_ = indices.size() / 3;
+    for (const Vertex& v : vertices) bounds_.add(v.position);
+    cpuVertices_ = vertices;
+    cpuIndices_ = indices;
+}
+
+std::shared_ptr<CMesh> CMesh::create(render::CRenderDevice& device, const MeshData& data, std::string label) {
+    std::shared_ptr<CMesh> m(new CMesh(device));
+    m->label_ = std::move(label);
+    m->upload(data.vertices, data.indices);
+    m->submeshes_.push_back({0, std::uint32_t(data.indices.size()), Material{}, {}});
+    return m;
+}
+
+std::shared_ptr<CMesh> CMesh::create(render::CRenderDevice& device, const C3DModel& model, std::string label) {
+    std::shared_ptr<CMesh> m(new CMesh(device));
+    m->label_ = std::move(label);
+    RenderArrays arrays = model.renderArrays();
+    m->upload(arrays.vertices, arrays.indices);
+
+    // One GPU texture per distinct file, made on first use.
+    std::map<int, render::ShaderResourceViewHandle> byTexture;
+    auto diffuseView = [&](int textureIndex) -> render::ShaderResourceViewHandle {
+        if (textureIndex < 0 || std::size_t(textureIndex) >= model.textures.size()) return {};
+        if (auto it = byTexture.find(textureIndex); it != byTexture.end()) return it->second;
+        const TextureRef& ref = model.textures[std::size_t(textureIndex)];
+        CImage img = ref.found() ? loadImage(ref.path) : fallbackImage();
+        // Image rows are top to bottom; GL's texture origin is the bottom row. Flip so
+        // the model's texture coordinates (OBJ/3DS: v up) address the right texel.
+        std::vector<std::uint8_t> flipped(img.pixels.size());
+        const std::size_t row = std::size_t(img.width) * 4;
+        for (int y = 0; y < img.height; ++y)
+            std::copy_n(img.pixels.data() + std::size_t(img.height - 1 - y) * row, row, flipped.data() + std::size_t(y) * row);
+        auto tex = device.createTexture({.width = std::uint32_t(img.width), .height = std::uint32_t(img.height),
+                                         .mipLevels = render::kFullMipChain, .format = render::Format::RGBA8,
+                                         .initialData = flipped.data(), .label = ref.name});
+        if (!tex) return byTexture[textureIndex] = {};
+        device.context().generateMips(tex);
+        auto view = device.createShaderResourceView({.texture = tex});
+        m->textures_.push_back(tex);
+        m->views_.push_back(view);
+        return byTexture[textureIndex] = view;
+    };
+    for (const DrawRange& r : arrays.ranges) {
+        Submesh s{r.firstIndex, r.indexCount, {}, {}};
+        if (r.material >= 0 && std::size_t(r.material) < model.materials.size()) {
+            s.material = model.materials[std::size_t(r.material)];
+            s.diffuse = diffuseView(s.material.texture(TextureRole::Diffuse));
+        }
+        if (s.indexCount) m->submeshes_.push_back(std::move(s));
+    }
+    return m;
+}
+
+CMesh::~CMesh() {
+    for (auto v : views_) device_.destroyShaderResourceView(v);
+    for (auto t : textures_) device_.destroyTexture(t);
+    if (vertices_) device_.destroyBuffer(vertices_);
+    if (indices_) device_.destroyBuffer(indices_);
+}
+
+} // namespace rtgi

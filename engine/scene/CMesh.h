@@ -1,0 +1,62 @@
+#pragma once
+// A mesh on the GPU: one vertex buffer, one index buffer, and submeshes that each draw a
+// range with one material (and its diffuse texture, if any).
+//
+//     auto box = CMesh::create(device, makeBox({1, 1, 1}), "box");
+//     auto sponza = CMesh::create(device, loadModel("sponza.obj"), "sponza");  // + textures
+//
+// Textures are decoded once (OpenImageIO), uploaded with mipmaps, and shared by every
+// submesh that names the same file. An untextured material binds no texture: nothing is
+// allocated for what a scene does not use.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/C3DModel.h"
+#include "render/CRenderDevice.h"
+#include "scene/MeshData.h"
+
+namespace rtgi {
+
+class CMesh {
+public:
+    struct Submesh {
+        std::uint32_t firstIndex = 0, indexCount = 0;
+        Material material;
+        render::ShaderResourceViewHandle diffuse;   // invalid: untextured
+    };
+
+    static std::shared_ptr<CMesh> create(render::CRenderDevice& device, const MeshData& data, std::string label);
+    static std::shared_ptr<CMesh> create(render::CRenderDevice& device, const C3DModel& model, std::string label);
+    ~CMesh();
+    CMesh(const CMesh&) = delete;
+    CMesh& operator=(const CMesh&) = delete;
+
+    render::BufferHandle vertexBuffer() const { return vertices_; }
+    render::BufferHandle indexBuffer() const { return indices_; }
+    const std::vector<Submesh>& submeshes() const { return submeshes_; }
+    std::size_t triangleCount() const { return triangles_; }
+    const Bounds& bounds() const { return bounds_; }
+    const std::string& label() const { return label_; }
+
+    // CPU copies kept for tools that need the geometry again (ray-traced reference AO).
+    const std::vector<Vertex>& cpuVertices() const { return cpuVertices_; }
+    const std::vector<std::uint32_t>& cpuIndices() const { return cpuIndices_; }
+
+private:
+    explicit CMesh(render::CRenderDevice& device) : device_(device) {}
+    void upload(const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices);
+
+    render::CRenderDevice& device_;
+    std::string label_;
+    render::BufferHandle vertices_, indices_;
+    std::vector<Submesh> submeshes_;
+    std::vector<render::TextureHandle> textures_;
+    std::vector<render::ShaderResourceViewHandle> views_;
+    std::vector<Vertex> cpuVertices_;
+    std::vector<std::uint32_t> cpuIndices_;
+    std::size_t triangles_ = 0;
+    Bounds bounds_;
+};
+
+} // namespace rtgi

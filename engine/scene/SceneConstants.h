@@ -1,0 +1,41 @@
+#pragma once
+// C++ mirrors of the std140 uniform blocks in shaders/include/frame.glsl.
+// Every member is a vec4 or mat4, so std140 adds no padding the compiler does not.
+#include <glm/glm.hpp>
+
+namespace rtgi {
+
+inline constexpr int kMaxLights = 8;
+
+struct FrameConstants {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::mat4 viewProjection{1.0f};
+    glm::vec4 cameraPosition{0.0f};
+    glm::vec4 ambientColor{1.0f, 1.0f, 1.0f, 0.35f};
+    glm::ivec4 lightCount{0};
+    glm::vec4 lightPositionRange[kMaxLights]{};
+    glm::vec4 lightColor[kMaxLights]{};
+    glm::vec4 viewport{0.0f};
+    glm::vec4 time{0.0f};
+};
+static_assert(sizeof(FrameConstants) == 3 * 64 + 3 * 16 + kMaxLights * 32 + 2 * 16);
+
+struct ObjectConstants {
+    glm::mat4 model{1.0f};
+    glm::mat4 normalMatrix{1.0f};
+    glm::vec4 diffuseOpacity{0.8f, 0.8f, 0.8f, 1.0f};
+    glm::vec4 specularShininess{0.0f};
+    glm::ivec4 flags{0};
+};
+static_assert(sizeof(ObjectConstants) == 2 * 64 + 3 * 16);
+
+// Uniform-block and texture slots shared by every scene pass.
+namespace Slot {
+inline constexpr std::uint32_t FrameBlock = 0;
+inline constexpr std::uint32_t ObjectBlock = 1;
+inline constexpr std::uint32_t PassBlock = 2;
+inline constexpr std::uint32_t DiffuseMap = 0;
+} // namespace Slot
+
+} // namespace rtgi
