@@ -1,0 +1,114 @@
+// rtgi-demo as a user runs it: headless on EGL and on OSMesa against one golden image,
+// the two context paths against each other, repeatability, the command line's errors,
+// and (under Xvfb) a real GLFW window.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "ImageCompare.h"
+#include "RunProgram.h"
+#include "TestData.h"
+
+namespace rtgi::test {
+namespace {
+
+const std::string kDemo = RTGI_DEMO_PATH;
+
+// llvmpipe's rasteriser is deterministic; the margin covers EGL/OSMesa differences in
+// rounding at triangle edges (seen: none, but a driver update may add some).
+const Tolerance kRenderTolerance{.maxChannelDiff = 3, .maxFailingFraction = 0.002};
+
+Image renderHeadless(const std::string& context, const std::string& name, int frames = 30) {
+    const auto out = outputDir("DemoTest") / (name + ".png");
+    std::filesystem::remove(out);
+    auto r = runProgram(kDemo, {"--headless", "--context", context, "--size", "256x256", "--frames",
+                                std::to_string(frames), "--screenshot", out.string()});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    Image img;
+    EXPECT_TRUE(loadPng(out, img)) << "no screenshot at " << out << "\n" << r.output;
+    return img;
+}
+
+TEST(DemoTest, EglMatchesGolden) {
+    Image img = renderHeadless("egl", "egl");
+    auto r = compareToGolden(img, goldenPath("demo/default-scene-256.png"), outputDir("DemoTest.EglMatchesGolden"),
+                             kRenderTolerance);
+    EXPECT_TRUE(r.pass) << r.message;
+}
+
+TEST(DemoTest, OsmesaMatchesGolden) {
+    Image img = renderHeadless("osmesa", "osmesa");
+    auto r = compareToGolden(img, goldenPath("demo/default-scene-256.png"), outputDir("DemoTest.OsmesaMatchesGolden"),
+                             kRenderTolerance);
+    EXPECT_TRUE(r.pass) << r.message;
+}
+
+TEST(DemoTest, EglAndOsmesaAgree) {
+    Image a = renderHeadless("egl", "agree-egl"), b = renderHeadless("osmesa", "agree-osmesa");
+    auto r = compareImages(a, b, kRenderTolerance);
+    EXPECT_TRUE(r.pass) << r.message;
+}
+
+TEST(DemoTest, FrameNIsTheSamePictureEveryRun) {
+    Image a = renderHeadless("egl", "repeat-a", 17), b = renderHeadless("egl", "repeat-b", 17);
+    auto r = compareImages(a, b, {.maxChannelDiff = 0, .maxFailingFraction = 0.0});
+    EXPECT_TRUE(r.pass) << r.message;
+    // ...and the scene moves: a later frame differs.
+    Image c = renderHeadless("egl", "repeat-c", 60);
+    EXPECT_FALSE(compareImages(a, c, {.maxChannelDiff = 8, .maxFailingFraction = 0.001}).pass)
+        << "frames 17 and 60 look the same: the moving light and object did not move";
+}
+
+TEST(DemoTest, PrintsOneLineOfStatistics) {
+    auto r = runProgram(kDemo, {"--headless", "--size", "64x64", "--frames", "3"});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("rtgi-demo: 3 frames 64x64, gl/egl"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("fps"), std::string::npos) << r.output;
+}
+
+TEST(DemoTest, BadCommandLineIsAUsageError) {
+    for (auto args : std::vector<std::vector<std::string>>{{"--frames"}, {"--frames", "x"}, {"--size", "0x5"},
+                                                            {"--context", "vulkan"}, {"--bogus"}}) {
+        auto r = runProgram(kDemo, args);
+        EXPECT_EQ(r.exitCode, 2) << args[0] << ": " << r.output;
+        EXPECT_NE(r.output.find("usage: rtgi-demo"), std::string::npos) << r.output;
+    }
+    auto help = runProgram(kDemo, {"--help"});
+    EXPECT_EQ(help.exitCode, 0);
+    for (const char* option : {"--headless", "--context", "--size", "--frames", "--screenshot"})
+        EXPECT_NE(help.output.find(option), std::string::npos) << option;
+}
+
+TEST(DemoTest, UnwritableScreenshotFailsCleanly) {
+    auto r = runProgram(kDemo, {"--headless", "--size", "32x32", "--frames", "1", "--screenshot",
+                                "/nonexistent-folder/shot.png"});
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("/nonexistent-folder/shot.png"), std::string::npos) << r.output;
+}
+
+TEST(DemoTest, GlfwWindowUnderXvfb) {
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display) GTEST_SKIP() << "no X display (run under xvfb-run: ./run.sh test does)";
+    const auto out = outputDir("DemoTest") / "window.png";
+    std::filesystem::remove(out);
+    auto r = runProgram(kDemo, {"--context", "glfw", "--size", "256x256", "--frames", "30", "--fixed-step",
+                                "0.0166666666666666667", "--screenshot", out.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("gl/glfw"), std::string::npos) << r.output;
+    Image window;
+    ASSERT_TRUE(loadPng(out, window));
+    // The window draws the same frame as the headless path.
+    Image headless = renderHeadless("egl", "window-reference");
+    auto cmp = compareImages(window, headless, kRenderTolerance);
+    EXPECT_TRUE(cmp.pass) << cmp.message;
+}
+
+TEST(DemoTest, WithoutDisplayGlfwSaysWhy) {
+    auto r = runProgram(kDemo, {"--context", "glfw", "--frames", "1"}, {"DISPLAY=", "WAYLAND_DISPLAY="});
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("display"), std::string::npos) << r.output;
+}
+
+} // namespace
+} // namespace rtgi::test
