@@ -27,8 +27,17 @@ c_md2=$(seed md2 $m/MD2/*.md2)
 status=0
 for fmt in obj 3ds md2; do
   eval corpus=\$c_$fmt
-  echo "fuzzing $fmt for ${seconds}s"
-  "$build/fuzz/rtgi_fuzz_$fmt" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
-    -max_len=262144 -print_final_stats=1 "$corpus" 2>&1 | tail -n 3 || status=1
+  # Crash artifacts and new corpus entries land in the build folder, never the source tree.
+  mkdir -p "$build/artifacts-$fmt"
+  echo "fuzzing $fmt for ${seconds}s (corpus $corpus, artifacts $build/artifacts-$fmt/)"
+  log="$build/fuzz-$fmt.log"
+  if (cd "$build" && "$build/fuzz/rtgi_fuzz_$fmt" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+    -max_len=262144 -print_final_stats=1 -artifact_prefix="$build/artifacts-$fmt/" "$corpus") >"$log" 2>&1; then
+    tail -n 3 "$log"
+  else
+    tail -n 40 "$log"
+    echo "fuzzing $fmt FAILED (log: $log)"
+    status=1
+  fi
 done
 exit $status
