@@ -1,5 +1,6 @@
 #include "model/C3dsModel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -7,7 +8,7 @@
 #include "core/Log.h"
 #include "model/Normals.h"
 #include "model/detail/ByteReader.h"
-#include "model/detail/FlatHash.h"
+#include "model/detail/Scratch.h"
 
 namespace rtgi {
 
@@ -321,8 +322,30 @@ private:
                 if (!rm.maps[k].empty()) rm.m.textures[k] = textureIndex(rm.maps[k]);
             out_.materials.push_back(rm.m);
         }
-        std::vector<glm::vec3> cornerNormals;
-        std::vector<int> faceMaterial;
+        struct BuildScratch {
+            std::vector<glm::vec3> cornerNormals;
+            std::vector<int> faceMaterial;
+            std::vector<std::uint32_t> index, head, next;
+            void trim() {
+                detail::releaseIfHuge(cornerNormals);
+                detail::releaseIfHuge(faceMaterial);
+                detail::releaseIfHuge(index);
+                detail::releaseIfHuge(head);
+                detail::releaseIfHuge(next);
+            }
+        };
+        detail::ScratchLease<BuildScratch> scratch;
+        std::vector<glm::vec3>& cornerNormals = scratch->cornerNormals;
+        std::vector<int>& faceMaterial = scratch->faceMaterial;
+        // Every vertex comes from a corner: reserving all corners' worth costs address
+        // space (untouched pages are never faulted in) and saves the regrowth copies.
+        std::size_t allCorners = 0;
+        for (const auto& m : meshes_) allCorners += m.faces.size();
+        out_.vertices.reserve(allCorners);
+        constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+        // Chains longer than this (a hostile star of distinct normals at one vertex) stop
+        // being searched: a corner then gets a vertex of its own, which is still correct.
+        constexpr int kChainLimit = 64;
         for (auto& m : meshes_) {
             const std::size_t nf = m.faces.size() / 3;
             if (nf == 0) continue;
@@ -343,26 +366,37 @@ private:
                     logWarning(r_.name() + ": object '" + m.name + "' uses undefined material '" + g.material + "'");
                 for (auto f : g.faces) faceMaterial[f] = id;
             }
-            // Vertices: one per (3DS vertex, normal); equal normals share a vertex.
-            detail::FlatHash96 map(m.faces.size());
-            std::vector<std::uint32_t> index(m.faces.size());
+            // Vertices: one per (3DS vertex, normal bits); equal normals share a vertex.
+            // Each 3DS vertex chains the output vertices made from it (newest first), so
+            // a corner compares its normal with the few already there: linear, and all
+            // arrays are per mesh and reused.
+            const std::uint32_t base = std::uint32_t(out_.vertices.size());
+            scratch->head.assign(m.positions.size(), kNone);
+            std::uint32_t* head = scratch->head.data();
+            std::uint32_t* next = detail::atLeast(scratch->next, m.faces.size());
+            std::uint32_t* index = detail::atLeast(scratch->index, m.faces.size());
+            std::uint32_t made = 0;
             for (std::size_t i = 0; i < m.faces.size(); ++i) {
                 const glm::vec3& n = cornerNormals[i];
-                std::uint32_t bx, by, bz;
-                std::memcpy(&bx, &n.x, 4);
-                std::memcpy(&by, &n.y, 4);
-                std::memcpy(&bz, &n.z, 4);
-                std::uint32_t id = std::uint32_t(out_.vertices.size());
-                std::uint32_t got = map.findOrInsert({m.faces[i], bx, by ^ (bz * 0x9E3779B1u)}, id);
-                if (got != id && out_.vertices[got].normal != n) got = id;  // hash key collision
-                if (got == id) {
-                    Vertex v;
-                    v.position = m.positions[m.faces[i]];
-                    v.normal = n;
-                    if (m.faces[i] < m.uvs.size()) v.uv = m.uvs[m.faces[i]];
-                    out_.vertices.push_back(v);
+                const std::uint32_t p = m.faces[i];
+                std::uint32_t v = head[p];
+                int depth = 0;
+                while (v != kNone && depth < kChainLimit &&
+                       std::memcmp(&out_.vertices[base + v].normal, &n, sizeof n) != 0) {
+                    v = next[v];
+                    ++depth;
                 }
-                index[i] = got;
+                if (v == kNone || depth == kChainLimit) {
+                    v = made++;
+                    next[v] = head[p];
+                    head[p] = v;
+                    Vertex vx;
+                    vx.position = m.positions[p];
+                    vx.normal = n;
+                    if (p < m.uvs.size()) vx.uv = m.uvs[p];
+                    out_.vertices.push_back(vx);
+                }
+                index[i] = base + v;
             }
             // One output mesh per material used, in order of first use.
             std::vector<int> used;
@@ -375,6 +409,7 @@ private:
                 Mesh out;
                 out.name = m.name;
                 out.material = u;
+                out.indices.reserve(3 * std::size_t(std::count(faceMaterial.begin(), faceMaterial.begin() + std::ptrdiff_t(nf), u)));
                 for (std::size_t f = 0; f < nf; ++f)
                     if (faceMaterial[f] == u) out.indices.insert(out.indices.end(), {index[3 * f], index[3 * f + 1], index[3 * f + 2]});
                 out_.meshes.push_back(std::move(out));

@@ -9,6 +9,7 @@
 #include "model/MtlParser.h"
 #include "model/Normals.h"
 #include "model/Polygon.h"
+#include "model/detail/Scratch.h"
 #include "model/detail/Text.h"
 
 namespace rtgi {
@@ -27,10 +28,33 @@ struct Slot {
     std::size_t triangles = 0;
 };
 
+// The parse arrays, reused by the next load on this thread (see detail/Scratch.h).
+struct ObjScratch {
+    std::vector<glm::vec3> pos, nrm;
+    std::vector<glm::vec2> uv;
+    std::vector<std::uint32_t> cv, ct, cn, triSlot, triGroup, head, next, vsrc, vindex, smoothTris, smoothTv,
+        smoothGroups;
+    std::vector<glm::vec3> corner;
+    void trim() {
+        detail::releaseIfHuge(pos); detail::releaseIfHuge(nrm); detail::releaseIfHuge(uv);
+        detail::releaseIfHuge(cv); detail::releaseIfHuge(ct); detail::releaseIfHuge(cn);
+        detail::releaseIfHuge(triSlot); detail::releaseIfHuge(triGroup); detail::releaseIfHuge(head);
+        detail::releaseIfHuge(next); detail::releaseIfHuge(vsrc); detail::releaseIfHuge(vindex);
+        detail::releaseIfHuge(smoothTris); detail::releaseIfHuge(smoothTv); detail::releaseIfHuge(smoothGroups);
+        detail::releaseIfHuge(corner);
+    }
+};
+
 class ObjParser {
 public:
     ObjParser(std::string_view text, const std::string& name, const LoadOptions& opt, C3DModel& out)
-        : text_(text), name_(name), opt_(opt), out_(out) {}
+        : text_(text), name_(name), opt_(opt), out_(out), pos_(s_->pos), nrm_(s_->nrm), uv_(s_->uv),
+          cv_(s_->cv), ct_(s_->ct), cn_(s_->cn), triSlot_(s_->triSlot), triGroup_(s_->triGroup) {
+        for (auto* v : {&cv_, &ct_, &cn_, &triSlot_, &triGroup_}) v->clear();
+        pos_.clear();
+        nrm_.clear();
+        uv_.clear();
+    }
 
     void run() {
         reserve();
@@ -48,11 +72,12 @@ private:
     C3DModel& out_;
     std::uint64_t line_ = 0;
 
-    std::vector<glm::vec3> pos_, nrm_;
-    std::vector<glm::vec2> uv_;
+    detail::ScratchLease<ObjScratch> s_;
+    std::vector<glm::vec3>&pos_, &nrm_;
+    std::vector<glm::vec2>& uv_;
     // Per triangle corner: position, uv, normal indices (kNone when absent).
-    std::vector<std::uint32_t> cv_, ct_, cn_;
-    std::vector<std::uint32_t> triSlot_, triGroup_;
+    std::vector<std::uint32_t>&cv_, &ct_, &cn_;
+    std::vector<std::uint32_t>&triSlot_, &triGroup_;
     std::vector<Slot> slots_;
     std::vector<std::string> mtllibs_;
     std::string group_ = "default", material_;
@@ -70,8 +95,8 @@ private:
         // Rough per-line sizes of typical exporters; over-reserving costs address space,
         // not memory, and avoids most regrowth copies.
         std::size_t est = text_.size() / 40 + 16;
-        pos_.reserve(est);
-        uv_.reserve(est);
+        pos_.reserve(est / 2);
+        uv_.reserve(est / 2);
         cv_.reserve(est * 3);
         ct_.reserve(est * 3);
         cn_.reserve(est * 3);
@@ -230,21 +255,44 @@ private:
     }
 
     void computeMissingNormals() {
-        // Only triangles with a corner lacking a normal take part; each such corner gets
-        // its computed normal appended. Equal normals at one position merge later, in
-        // buildModel, which compares values.
-        std::vector<std::uint32_t> tris, tv, groups;
+        // Only triangles with a corner lacking a normal take part; corners that have one
+        // keep it. A face in smoothing group 0 is flat: its missing corners get its face
+        // normal (+Z when it has no area), one new normal per face. Faces in groups
+        // smooth only with faces of the same group (never with group 0 or with faces
+        // whose corners all have normals), so they go to computeCornerNormals alone.
+        std::vector<std::uint32_t>& tris = s_->smoothTris;
+        std::vector<std::uint32_t>& tv = s_->smoothTv;
+        std::vector<std::uint32_t>& groups = s_->smoothGroups;
+        tris.clear();
+        tv.clear();
+        groups.clear();
         const std::size_t n = triSlot_.size();
-        tris.reserve(n);
-        tv.reserve(3 * n);
-        groups.reserve(n);
+        std::size_t flat = 0;
         for (std::size_t f = 0; f < n; ++f)
             if (cn_[3 * f] == kNone || cn_[3 * f + 1] == kNone || cn_[3 * f + 2] == kNone) {
-                tris.push_back(std::uint32_t(f));
-                tv.insert(tv.end(), {cv_[3 * f], cv_[3 * f + 1], cv_[3 * f + 2]});
-                groups.push_back(triGroup_[f]);
+                if (triGroup_[f] == 0) ++flat;
+                else tris.push_back(std::uint32_t(f));
             }
-        std::vector<glm::vec3> corner;
+        if (nrm_.size() + flat >= kMaxElements) fail("too many normals");
+        nrm_.reserve(nrm_.size() + flat);
+        for (std::size_t f = 0; f < n; ++f) {
+            std::uint32_t* c = &cn_[3 * f];
+            if (triGroup_[f] != 0 || (c[0] != kNone && c[1] != kNone && c[2] != kNone)) continue;
+            glm::vec3 fn = faceNormal(pos_[cv_[3 * f]], pos_[cv_[3 * f + 1]], pos_[cv_[3 * f + 2]]);
+            if (fn == glm::vec3(0.0f)) fn = glm::vec3(0.0f, 0.0f, 1.0f);
+            const std::uint32_t id = std::uint32_t(nrm_.size());
+            nrm_.push_back(fn);
+            for (int k = 0; k < 3; ++k)
+                if (c[k] == kNone) c[k] = id;
+        }
+        if (tris.empty()) return;
+        tv.reserve(3 * tris.size());
+        groups.reserve(tris.size());
+        for (std::uint32_t f : tris) {
+            tv.insert(tv.end(), {cv_[3 * f], cv_[3 * f + 1], cv_[3 * f + 2]});
+            groups.push_back(triGroup_[f]);
+        }
+        std::vector<glm::vec3>& corner = s_->corner;
         computeCornerNormals(pos_, tv, groups, SmoothingMode::GroupId, corner);
         if (nrm_.size() + corner.size() >= kMaxElements) fail("too many normals");
         nrm_.reserve(nrm_.size() + corner.size());
@@ -259,72 +307,71 @@ private:
 
     void buildModel() {
         if (anyMissingNormal_) computeMissingNormals();
-        // Vertices are unique (position, uv, normal value) triples. Corners are bucketed
-        // by position (a counting sort: linear, and its arrays stay cache-sized), then
-        // deduplicated within each bucket. Measured faster than one big hash table here,
-        // whose random probes miss the cache on every corner.
+        // Vertices are unique (position, uv index, normal value) triples. Each position
+        // chains the vertices made from it so far (newest first); a corner compares with
+        // those few. One linear pass; the chains' arrays are reused scratch. A hostile
+        // star (more than kChainLimit distinct vertices at one position) stops searching
+        // and gives the corner a vertex of its own, which is still a correct model.
+        constexpr int kChainLimit = 64;
         const std::size_t corners = cv_.size();
         const std::size_t np = pos_.size();
-        std::vector<std::uint32_t> start(np + 1, 0);
-        for (std::size_t i = 0; i < corners; ++i) ++start[cv_[i] + 1];
-        for (std::size_t p = 0; p < np; ++p) start[p + 1] += start[p];
-        std::vector<std::uint32_t> order(corners);
-        {
-            std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
-            for (std::size_t i = 0; i < corners; ++i) order[cursor[cv_[i]]++] = std::uint32_t(i);
-        }
-        auto same = [&](std::uint32_t a, std::uint32_t b) {
-            return ct_[a] == ct_[b] && (cn_[a] == cn_[b] || nrm_[cn_[a]] == nrm_[cn_[b]]);
-        };
-        auto less = [&](std::uint32_t a, std::uint32_t b) {
-            if (ct_[a] != ct_[b]) return ct_[a] < ct_[b];
-            const glm::vec3 &x = nrm_[cn_[a]], &y = nrm_[cn_[b]];
-            if (x.x != y.x) return x.x < y.x;
-            if (x.y != y.y) return x.y < y.y;
-            return x.z < y.z;
-        };
-        std::vector<std::uint32_t> vindex(corners);
-        out_.vertices.reserve(corners / 3 + 16);
-        auto newVertex = [&](std::uint32_t c) {
-            Vertex v;
-            v.position = pos_[cv_[c]];
-            if (ct_[c] != kNone) v.uv = uv_[ct_[c]];
-            glm::vec3 nn = nrm_[cn_[c]];
-            float len = glm::length(nn);
-            // Files store unnormalised or zero normals; the renderer wants unit ones.
-            v.normal = (len > 0.0f && std::isfinite(len)) ? nn / len : glm::vec3(0, 0, 1);
-            out_.vertices.push_back(v);
-            return std::uint32_t(out_.vertices.size() - 1);
-        };
-        for (std::size_t p = 0; p < np; ++p) {
-            std::uint32_t* b = order.data() + start[p];
-            std::uint32_t* e = order.data() + start[p + 1];
-            if (e - b <= 64) {
-                for (std::uint32_t* i = b; i != e; ++i) {
-                    std::uint32_t* k = b;
-                    while (k != i && !same(*k, *i)) ++k;
-                    vindex[*i] = k != i ? vindex[*k] : newVertex(*i);
-                }
-            } else {
-                // A hostile or huge star: sort instead of comparing all pairs.
-                std::sort(b, e, less);
-                for (std::uint32_t* i = b; i != e; ++i)
-                    vindex[*i] = (i != b && same(i[-1], *i)) ? vindex[i[-1]] : newVertex(*i);
+        s_->head.assign(np, kNone);
+        std::uint32_t* head = s_->head.data();
+        std::uint32_t* next = detail::atLeast(s_->next, corners);
+        std::uint32_t* vsrc = detail::atLeast(s_->vsrc, corners);     // vertex -> a corner
+        std::uint32_t* vindex = detail::atLeast(s_->vindex, corners); // corner -> vertex
+        const std::uint32_t* cv = cv_.data();
+        const std::uint32_t* ct = ct_.data();
+        const std::uint32_t* cn = cn_.data();
+        const glm::vec3* nrm = nrm_.data();
+        std::uint32_t made = 0;
+        for (std::size_t c = 0; c < corners; ++c) {
+            const std::uint32_t p = cv[c], t = ct[c], nn = cn[c];
+            std::uint32_t v = head[p];
+            int depth = 0;
+            while (v != kNone && depth < kChainLimit) {
+                const std::uint32_t o = vsrc[v];
+                if (ct[o] == t && (cn[o] == nn || nrm[cn[o]] == nrm[nn])) break;
+                v = next[v];
+                ++depth;
             }
+            if (v == kNone || depth == kChainLimit) {
+                v = made++;
+                vsrc[v] = std::uint32_t(c);
+                next[v] = head[p];
+                head[p] = v;
+            }
+            vindex[c] = v;
+        }
+        out_.vertices.resize(made);
+        Vertex* out = out_.vertices.data();
+        const glm::vec3* pos = pos_.data();
+        const glm::vec2* uv = uv_.data();
+        for (std::uint32_t v = 0; v < made; ++v) {
+            const std::uint32_t c = vsrc[v];
+            Vertex& o = out[v];
+            o.position = pos[cv[c]];
+            o.uv = ct[c] != kNone ? uv[ct[c]] : glm::vec2(0.0f);
+            glm::vec3 n = nrm[cn[c]];
+            float len = glm::length(n);
+            // Files store unnormalised or zero normals; the renderer wants unit ones.
+            o.normal = (len > 0.0f && std::isfinite(len)) ? n / len : glm::vec3(0, 0, 1);
         }
         out_.meshes.resize(slots_.size());
         for (std::size_t s = 0; s < slots_.size(); ++s) {
             out_.meshes[s].name = slots_[s].group;
-            out_.meshes[s].indices.reserve(slots_[s].triangles * 3);
+            out_.meshes[s].indices.resize(slots_[s].triangles * 3);
         }
+        std::vector<std::uint32_t*> fillAt(slots_.size());
+        for (std::size_t s = 0; s < slots_.size(); ++s) fillAt[s] = out_.meshes[s].indices.data();
+        const std::uint32_t* triSlot = triSlot_.data();
         for (std::size_t f = 0; f < triSlot_.size(); ++f) {
-            auto& idx = out_.meshes[triSlot_[f]].indices;
-            idx.insert(idx.end(), {vindex[3 * f], vindex[3 * f + 1], vindex[3 * f + 2]});
+            std::uint32_t*& d = fillAt[triSlot[f]];
+            d[0] = vindex[3 * f];
+            d[1] = vindex[3 * f + 1];
+            d[2] = vindex[3 * f + 2];
+            d += 3;
         }
-        // Free the parse arrays before materials: peak memory matters for big scenes.
-        std::vector<std::uint32_t>().swap(cv_);
-        std::vector<std::uint32_t>().swap(ct_);
-        std::vector<std::uint32_t>().swap(cn_);
     }
 
     void loadMaterials() {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/detail/Scratch.h"
+
 namespace rtgi {
 
 glm::vec3 faceNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
@@ -33,6 +35,19 @@ bool compatible(SmoothingMode mode, std::uint32_t a, std::uint32_t b) {
 // approximation for 3DS masks.
 constexpr std::size_t kPairwiseLimit = 64;
 
+struct NormalScratch {
+    std::vector<glm::vec3> fn;
+    std::vector<float> angle;
+    std::vector<std::uint32_t> start, corners, fill;
+    void trim() {
+        detail::releaseIfHuge(fn);
+        detail::releaseIfHuge(angle);
+        detail::releaseIfHuge(start);
+        detail::releaseIfHuge(corners);
+        detail::releaseIfHuge(fill);
+    }
+};
+
 } // namespace
 
 void computeCornerNormals(std::span<const glm::vec3> positions,
@@ -40,9 +55,11 @@ void computeCornerNormals(std::span<const glm::vec3> positions,
                           std::span<const std::uint32_t> groups, SmoothingMode mode,
                           std::vector<glm::vec3>& out) {
     const std::size_t faces = triangles.size() / 3;
-    out.assign(faces * 3, glm::vec3(0.0f));
-    std::vector<glm::vec3> fn(faces);
-    std::vector<float> angle(faces * 3);
+    // Every corner lies in exactly one position's star below, so every out[i] is written.
+    out.resize(faces * 3);
+    detail::ScratchLease<NormalScratch> scratch;
+    glm::vec3* fn = detail::atLeast(scratch->fn, faces);
+    float* angle = detail::atLeast(scratch->angle, faces * 3);
     for (std::size_t f = 0; f < faces; ++f) {
         const glm::vec3& a = positions[triangles[3 * f]];
         const glm::vec3& b = positions[triangles[3 * f + 1]];
@@ -53,18 +70,21 @@ void computeCornerNormals(std::span<const glm::vec3> positions,
         angle[3 * f + 2] = cornerAngle(c, a, b);
     }
     // Corners grouped by position (CSR), so each position's star is contiguous.
-    std::vector<std::uint32_t> start(positions.size() + 1, 0);
+    std::vector<std::uint32_t>& startv = scratch->start;
+    startv.assign(positions.size() + 1, 0);
+    std::uint32_t* start = startv.data();
     for (std::size_t i = 0; i < faces * 3; ++i) ++start[triangles[i] + 1];
     for (std::size_t p = 0; p < positions.size(); ++p) start[p + 1] += start[p];
-    std::vector<std::uint32_t> corners(faces * 3);
+    std::uint32_t* corners = detail::atLeast(scratch->corners, faces * 3);
     {
-        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        std::uint32_t* fill = detail::atLeast(scratch->fill, positions.size());
+        std::copy(start, start + positions.size(), fill);
         for (std::size_t i = 0; i < faces * 3; ++i) corners[fill[triangles[i]]++] = std::uint32_t(i);
     }
     auto group = [&](std::uint32_t corner) { return groups[corner / 3]; };
     for (std::size_t p = 0; p < positions.size(); ++p) {
-        std::uint32_t* b = corners.data() + start[p];
-        std::uint32_t* e = corners.data() + start[p + 1];
+        std::uint32_t* b = corners + start[p];
+        std::uint32_t* e = corners + start[p + 1];
         std::size_t n = std::size_t(e - b);
         if (n == 0) continue;
         if (n <= kPairwiseLimit) {
