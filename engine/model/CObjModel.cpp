@@ -110,8 +110,7 @@ private:
         std::uint64_t nextReport = 1 << 16;
         while (p < end) {
             ++line_;
-            const char* eol = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)));
-            if (!eol) eol = end;
+            const char* eol = findNewline(p, end);
             if (line_ >= nextReport) {
                 nextReport = line_ + (1 << 16);
                 opt_.checkCancel(name_);
