@@ -110,6 +110,10 @@ private:
         std::uint64_t nextReport = 1 << 16;
         while (p < end) {
             ++line_;
+            // The file's bytes come from the page cache untouched by the CPU; asking for
+            // them a few KiB ahead hides most of the miss latency (the hardware
+            // prefetcher stops at every 4 KiB page).
+            __builtin_prefetch(p + 4096);
             const char* eol = findNewline(p, end);
             if (line_ >= nextReport) {
                 nextReport = line_ + (1 << 16);
