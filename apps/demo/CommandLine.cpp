@@ -1,6 +1,7 @@
 #include "CommandLine.h"
 
 #include <charconv>
+#include <cmath>
 #include <string_view>
 
 #include "core/Error.h"
@@ -34,6 +35,25 @@ const char* usageText() {
            "  --fixed-step SECONDS   scene time per frame (headless default 1/60): frame N is reproducible\n"
            "  --screenshot FILE      save the last frame; format from the extension (png, jpg, bmp, tga, exr)\n"
            "  --backend NAME         rendering backend: gl (default) or null (draws nothing)\n"
+           "\n"
+           "scene and camera:\n"
+           "  --scene FILE           a 3DS, OBJ or MD2 model instead of the built-in scene\n"
+           "  --camera EX,EY,EZ,TX,TY,TZ   eye and target (default: the file's camera, or a view from its bounds)\n"
+           "\n"
+           "ambient occlusion (all also change at run time):\n"
+           "  --method M             none | ssao (default) | haao (combined) | haao-near | haao-far\n"
+           "  --samples N            samples (SSAO) or gathered pixels (HAAO), 1..256 (default 16)\n"
+           "  --radius R             AO radius in scene units (default 1, or 3% of a loaded scene's size)\n"
+           "  --falloff K            SSAO falloff k in 1/(1 + zd^2 k), zd in radii (default 1)\n"
+           "  --epsilon E            HAAO far: smallest occlusion that counts (default 0.05)\n"
+           "  --strength S           occlusion multiplier (default 1)\n"
+           "  --blur | --no-blur     two-pass depth-aware Gaussian blur of the AO (default on)\n"
+           "  --neighbourhood N      HAAO near: square (default) or random\n"
+           "  --precision P          G-buffer normals fp16 (default) or fp32\n"
+           "  --ao-resolution R      full (default) or half\n"
+           "  --ao-all-light         AO attenuates direct light too, not only ambient\n"
+           "  --view V               final (default) | ao | normals | depth | albedo\n"
+           "  --ao-out FILE          also write the occlusion buffer alone (EXR: float; PNG: 16-bit)\n"
            "  --quiet                no statistics line\n"
            "  --help                 this text\n"
            "\n"
@@ -43,6 +63,8 @@ const char* usageText() {
 DemoOptions parseCommandLine(int argc, char** argv) {
     DemoOptions o;
     o.app.title = "rtgi-demo";
+    o.app.ao.blur = true;
+    o.app.ao.blur = true;
     for (int i = 1; i < argc; ++i) {
         std::string_view a = argv[i];
         auto value = [&]() -> std::string_view {
@@ -72,6 +94,65 @@ DemoOptions parseCommandLine(int argc, char** argv) {
             o.app.fixedStep = number<double>("--fixed-step", value());
             if (!(o.app.fixedStep > 0 && o.app.fixedStep < 10)) throw Error("--fixed-step: must be in (0, 10) seconds");
         } else if (a == "--screenshot") o.app.screenshot = std::string(value());
+        else if (a == "--scene") o.scene = std::string(value());
+        else if (a == "--ao-out") o.aoOut = std::string(value());
+        else if (a == "--camera") {
+            std::string_view v = value();
+            float f[6];
+            for (int k = 0; k < 6; ++k) {
+                auto comma = v.find(',');
+                if ((comma == std::string_view::npos) != (k == 5)) throw Error("--camera: expected six numbers EX,EY,EZ,TX,TY,TZ");
+                f[k] = number<float>("--camera", v.substr(0, comma));
+                if (!std::isfinite(f[k])) throw Error("--camera: numbers must be finite");
+                v = comma == std::string_view::npos ? std::string_view{} : v.substr(comma + 1);
+            }
+            o.eye = glm::vec3(f[0], f[1], f[2]);
+            o.target = glm::vec3(f[3], f[4], f[5]);
+        } else if (a == "--method") {
+            auto m = ao::methodFromName(value());
+            if (!m) throw Error("--method: expected none, ssao, haao, haao-near or haao-far");
+            o.app.ao.method = *m;
+        } else if (a == "--samples") {
+            o.app.ao.samples = number<int>("--samples", value());
+            if (o.app.ao.samples < 1 || o.app.ao.samples > 256) throw Error("--samples: must be 1 to 256");
+        } else if (a == "--radius") {
+            o.app.ao.radius = number<float>("--radius", value());
+            if (!(o.app.ao.radius > 0) || !std::isfinite(o.app.ao.radius)) throw Error("--radius: must be positive");
+            o.radiusGiven = true;
+        } else if (a == "--falloff") {
+            o.app.ao.falloff = number<float>("--falloff", value());
+            if (!(o.app.ao.falloff >= 0) || !std::isfinite(o.app.ao.falloff)) throw Error("--falloff: must be >= 0");
+        } else if (a == "--epsilon") {
+            o.app.ao.epsilon = number<float>("--epsilon", value());
+            if (!(o.app.ao.epsilon > 0 && o.app.ao.epsilon <= 1)) throw Error("--epsilon: must be in (0, 1]");
+        } else if (a == "--strength") {
+            o.app.ao.strength = number<float>("--strength", value());
+            if (!(o.app.ao.strength >= 0) || !std::isfinite(o.app.ao.strength)) throw Error("--strength: must be >= 0");
+        } else if (a == "--blur") o.app.ao.blur = true;
+        else if (a == "--no-blur") o.app.ao.blur = false;
+        else if (a == "--ao-all-light") o.app.ao.aoOnAllLight = true;
+        else if (a == "--neighbourhood") {
+            std::string_view v = value();
+            if (v != "square" && v != "random") throw Error("--neighbourhood: expected square or random");
+            o.app.ao.neighbourhood = v == "square" ? ao::Neighbourhood::Square : ao::Neighbourhood::Random;
+        } else if (a == "--precision") {
+            std::string_view v = value();
+            if (v != "fp16" && v != "fp32") throw Error("--precision: expected fp16 or fp32");
+            o.app.ao.fp32 = v == "fp32";
+        } else if (a == "--ao-resolution") {
+            std::string_view v = value();
+            if (v != "full" && v != "half") throw Error("--ao-resolution: expected full or half");
+            o.app.ao.halfResolution = v == "half";
+        } else if (a == "--view") {
+            std::string_view v = value();
+            const std::pair<std::string_view, ao::DebugView> views[] = {{"final", ao::DebugView::Final},
+                {"ao", ao::DebugView::AOOnly}, {"normals", ao::DebugView::Normals}, {"depth", ao::DebugView::Depth},
+                {"albedo", ao::DebugView::Albedo}};
+            bool found = false;
+            for (auto& [name, view] : views)
+                if (v == name) o.app.ao.view = view, found = true;
+            if (!found) throw Error("--view: expected final, ao, normals, depth or albedo");
+        }
         else throw Error("unknown option '" + std::string(a) + "' (see --help)");
     }
     return o;

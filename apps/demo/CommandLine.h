@@ -4,12 +4,18 @@
 #include <optional>
 #include <string>
 
+#include <glm/glm.hpp>
+
 #include "app/CBasicApplication.h"
 
 namespace rtgi::demo {
 
 struct DemoOptions {
     ApplicationOptions app;
+    std::string scene;             // a model file (3DS, OBJ, MD2); empty: the built-in scene
+    std::string aoOut;             // write the occlusion buffer alone (EXR float, PNG 16-bit)
+    std::optional<glm::vec3> eye, target;   // --camera
+    bool radiusGiven = false;
     bool help = false;
 };
 

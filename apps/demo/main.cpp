@@ -19,6 +19,6 @@ int main(int argc, char** argv) {
         return 0;
     }
     rtgi::registerBuiltinBackends();
-    rtgi::demo::CApp app;
+    rtgi::demo::CApp app(options);
     return app.run(options.app);
 }

@@ -32,26 +32,26 @@ CBasicApplication::~CBasicApplication() {
 void CBasicApplication::createFrameTargets(std::uint32_t w, std::uint32_t h) {
     frameColor_ = device().createTexture({.width = w, .height = h, .format = Format::RGBA8,
                                           .bind = Bind::RenderTarget | Bind::ShaderResource, .label = "frame.color"});
-    frameDepth_ = device().createTexture({.width = w, .height = h, .format = Format::Depth32F,
-                                          .bind = Bind::DepthStencil | Bind::ShaderResource, .label = "frame.depth"});
     frameRtv_ = device().createRenderTargetView({.texture = frameColor_});
-    frameDsv_ = device().createDepthStencilView({.texture = frameDepth_});
-    if (!frameRtv_ || !frameDsv_) throw Error("cannot create the " + std::to_string(w) + "x" + std::to_string(h) + " frame targets");
+    if (!frameRtv_) throw Error("cannot create the " + std::to_string(w) + "x" + std::to_string(h) + " frame target");
 }
 
 void CBasicApplication::destroyFrameTargets() {
+    ao_.reset();
     if (frameRtv_) device().destroyRenderTargetView(frameRtv_);
-    if (frameDsv_) device().destroyDepthStencilView(frameDsv_);
     if (frameColor_) device().destroyTexture(frameColor_);
-    if (frameDepth_) device().destroyTexture(frameDepth_);
     frameRtv_ = {};
-    frameDsv_ = {};
-    frameColor_ = frameDepth_ = {};
+    frameColor_ = {};
 }
 
-void CBasicApplication::renderFrame(CRenderContext& ctx, const RenderTargets& frame) {
-    if (!forward_) forward_ = std::make_unique<CForwardRenderer>(device(), resources());
-    forward_->render(ctx, scene(), camera(), viewport(), frame, timer().timeSeconds());
+ao::CAORenderer& CBasicApplication::aoRenderer() {
+    if (!ao_) ao_ = std::make_unique<ao::CAORenderer>(device(), resources());
+    return *ao_;
+}
+
+void CBasicApplication::renderFrame(CRenderContext& ctx) {
+    aoRenderer().setSettings(aoSettings_);
+    aoRenderer().render(ctx, scene(), camera(), viewport(), {frameColor_, frameRtv_}, timer().timeSeconds());
 }
 
 void CBasicApplication::saveScreenshot(const std::string& path) {
@@ -115,6 +115,7 @@ int CBasicApplication::run(const ApplicationOptions& opts) {
         // Headless frames have the requested size; a window's framebuffer may differ (HiDPI).
         viewport_ = {0, 0, headless ? options_.width : window_->width(), headless ? options_.height : window_->height(), &camera_};
         camera_.setPerspective(1.0471976f, 0.1f, 500.0f);
+        aoSettings_ = options_.ao;
         createFrameTargets(viewport_.width, viewport_.height);
         createScene();
 
@@ -129,7 +130,7 @@ int CBasicApplication::run(const ApplicationOptions& opts) {
             input_.beginFrame();
             update(timer_.deltaSeconds());
             scene_->update(timer_.timeSeconds());
-            renderFrame(ctx, {frameRtv_, frameDsv_});
+            renderFrame(ctx);
             if (window_->windowed()) ctx.blitToDefault(frameColor_, window_->width(), window_->height());
             backend_.surface->present();
             // Closing each frame with finish() makes the measured time the frame's real cost.

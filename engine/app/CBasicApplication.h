@@ -31,7 +31,7 @@
 #include "render/BackendRegistry.h"
 #include "scene/CBasicSceneManager.h"
 #include "scene/CCamera.h"
-#include "scene/CForwardRenderer.h"
+#include "ao/CAORenderer.h"
 #include "scene/CViewport.h"
 
 namespace rtgi {
@@ -46,6 +46,7 @@ struct ApplicationOptions {
     double frameCap = 0;                 // fps limit for windowed runs; 0: none
     std::string screenshot;              // written after the last frame
     std::string title = "rtgi";
+    ao::AOSettings ao;                   // the AO frame's settings at start
     bool quiet = false;                  // no statistics line
 };
 
@@ -71,8 +72,9 @@ protected:
     virtual void createScene() = 0;
     // Per frame, before the scene's animators run: react to input, move things.
     virtual void update(double /*dt*/) {}
-    // Draws the frame into `frame`; the default is the forward Phong renderer.
-    virtual void renderFrame(render::CRenderContext& ctx, const RenderTargets& frame);
+    // Draws the frame into the frame target; the default is the AO frame (G-buffer, AO,
+    // blur, Phong composite) with aoSettings().
+    virtual void renderFrame(render::CRenderContext& ctx);
     // After the loop, before the screenshot (the device is still alive).
     virtual void shutdown() {}
     virtual std::string statisticsSuffix() const { return {}; }
@@ -85,6 +87,8 @@ protected:
     CTimer& timer() { return timer_; }
     CResourceManager& resources() { return resources_; }
     CRenderWindow& window() { return *window_; }
+    ao::AOSettings& aoSettings() { return aoSettings_; }
+    ao::CAORenderer& aoRenderer();
     const ApplicationOptions& options() const { return options_; }
     render::TextureHandle frameColor() const { return frameColor_; }
     void requestQuit() { quit_ = true; }
@@ -101,15 +105,15 @@ private:
     render::BackendInstance backend_;
     std::unique_ptr<CRenderWindow> window_;
     std::unique_ptr<CBasicSceneManager> scene_;
-    std::unique_ptr<CForwardRenderer> forward_;
+    std::unique_ptr<ao::CAORenderer> ao_;
+    ao::AOSettings aoSettings_;
     CCamera camera_;
     CViewport viewport_;
     CInputManager input_;
     CTimer timer_;
     CResourceManager resources_;
-    render::TextureHandle frameColor_, frameDepth_;
+    render::TextureHandle frameColor_;
     render::RenderTargetViewHandle frameRtv_;
-    render::DepthStencilViewHandle frameDsv_;
     FrameStatistics stats_;
     bool quit_ = false;
 };

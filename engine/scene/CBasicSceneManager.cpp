@@ -60,7 +60,7 @@ void CBasicSceneManager::ensureObjectCapacity(std::size_t objects) {
     objectCapacity_ = capacity;
 }
 
-void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawItem> items) {
+void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view) {
     // One constants record per submesh draw, written in one upload.
     std::size_t records = 0;
     for (const auto& it : items) records += it.entity->mesh ? it.entity->mesh->submeshes().size() : 0;
@@ -70,11 +70,12 @@ void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawI
     std::size_t r = 0;
     for (const auto& it : items) {
         if (!it.entity->mesh) continue;
-        const glm::mat4 normal = glm::mat4(glm::transpose(glm::inverse(glm::mat3(it.world))));
+        const glm::mat4 world = view ? glm::mat4(*view * glm::dmat4(it.world)) : it.world;
+        const glm::mat4 normal = glm::mat4(glm::transpose(glm::inverse(glm::mat3(world))));
         for (const auto& sub : it.entity->mesh->submeshes()) {
             const Material& m = it.entity->material ? *it.entity->material : sub.material;
             ObjectConstants c;
-            c.model = it.world;
+            c.model = world;
             c.normalMatrix = normal;
             c.diffuseOpacity = glm::vec4(m.diffuse, m.opacity);
             c.specularShininess = glm::vec4(m.specular, m.shininess);

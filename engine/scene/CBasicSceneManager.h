@@ -56,7 +56,9 @@ public:
 
     // Draws items with the bound pipeline: object constants in slot Slot::ObjectBlock,
     // diffuse texture in Slot::DiffuseMap. Constants for all items go up in one update.
-    void draw(render::CRenderContext& ctx, std::span<const DrawItem> items);
+    // With `view`, object constants carry model-view (multiplied in double precision) in
+    // place of model, for passes that work in eye space (the G-buffer).
+    void draw(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view = nullptr);
 
     std::size_t triangleCount() const;
     glm::vec3 ambient{1.0f};

@@ -62,6 +62,14 @@ void CCamera::moveLocal(const glm::vec3& d) {
 
 glm::mat4 CCamera::view() const { return glm::lookAt(position_, position_ + forward(), glm::vec3(0, 1, 0)); }
 
+glm::dmat4 CCamera::viewDouble() const {
+    const double cy = std::cos(double(yaw_)), sy = std::sin(double(yaw_));
+    const double cp = std::cos(double(pitch_)), sp = std::sin(double(pitch_));
+    const glm::dvec3 f{-sy * cp, sp, -cy * cp};
+    const glm::dvec3 p(position_);
+    return glm::lookAt(p, p + f, glm::dvec3(0, 1, 0));
+}
+
 glm::mat4 CCamera::projection(float aspect) const {
     if (!(aspect > 0.0f) || !std::isfinite(aspect)) aspect = 1.0f;
     if (mode_ == Mode::Ortho) {

@@ -32,6 +32,9 @@ public:
     void moveWorld(const glm::vec3& delta) { position_ += delta; }
 
     glm::mat4 view() const;
+    // The same view in double precision: multiplied with model matrices on the CPU it
+    // keeps eye-space positions exact for scenes far from the origin.
+    glm::dmat4 viewDouble() const;
     glm::mat4 projection(float aspect) const;
 
     const glm::vec3& position() const { return position_; }

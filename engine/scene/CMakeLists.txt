@@ -1,12 +1,10 @@
-# The scene side: camera, graph, entities, lights, GPU meshes, scene managers, and the
-# forward renderer. Written against the backend interface only.
+# The scene side: camera, graph, entities, lights, GPU meshes, and scene managers. Written against the backend interface only.
 add_library(rtgi_scene
   CCamera.cpp
   CSceneNode.cpp
   MeshData.cpp
   CMesh.cpp
   CBasicSceneManager.cpp
-  CForwardRenderer.cpp
 )
 target_link_libraries(rtgi_scene PUBLIC rtgi_render rtgi_model glm::glm)
 rtgi_warnings(rtgi_scene)

@@ -8,6 +8,15 @@
 
 namespace rtgi {
 
+render::VertexLayout staticMeshLayout() {
+    render::VertexLayout l;
+    l.attributes[0] = {render::VertexFormat::Float3, 0, offsetof(Vertex, position), 0};
+    l.attributes[1] = {render::VertexFormat::Float3, 1, offsetof(Vertex, normal), 0};
+    l.attributes[2] = {render::VertexFormat::Float2, 2, offsetof(Vertex, uv), 0};
+    l.buffers[0] = {sizeof(Vertex), false};
+    return l;
+}
+
 void CMesh::upload(const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices) {
     if (vertices.empty() || indices.empty()) throw Error(label_, "mesh has no triangles to upload");
     vertices_ = device_.createBuffer({.size = vertices.size() * sizeof(Vertex), .bind = render::Bind::Vertex,

@@ -18,6 +18,9 @@
 
 namespace rtgi {
 
+// The vertex layout of rtgi::Vertex (position, normal, uv at locations 0, 1, 2).
+render::VertexLayout staticMeshLayout();
+
 class CMesh {
 public:
     struct Submesh {

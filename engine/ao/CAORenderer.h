@@ -1,0 +1,103 @@
+#pragma once
+// The multipass ambient-occlusion frame (thesis 4.3): G-buffer → AO (SSAO or HAAO) →
+// optional depth-aware blur → Phong composite, built as a frame graph so each setting
+// allocates only what it needs:
+//
+//     CAORenderer ao(device, resources);
+//     ao.setSettings({.method = AOMethod::SSAO, .samples = 16, .radius = 0.5f, .blur = true});
+//     ao.render(ctx, scene, camera, viewport, {frameTexture, frameRtv}, sceneTime);
+//     ao.passTimesMs();          // GPU milliseconds per pass, from timer queries
+//     ao.occlusionTexture();     // the final AO buffer (R16F), for --ao-out and tests
+//
+// Settings change at run time: parameters take effect next frame; method, blur,
+// precision and resolution rebuild the graph (and its targets) first.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ao/AOConstants.h"
+#include "ao/AOSettings.h"
+#include "ao/CFrameGraph.h"
+#include "core/CResourceManager.h"
+#include "scene/CBasicSceneManager.h"
+#include "scene/CCamera.h"
+#include "scene/CViewport.h"
+
+namespace rtgi::ao {
+
+struct FrameTarget {
+    render::TextureHandle texture;
+    render::RenderTargetViewHandle rtv;
+};
+
+struct PassTime {
+    std::string pass;
+    double ms = 0;
+};
+
+class CAORenderer {
+public:
+    CAORenderer(render::CRenderDevice& device, const CResourceManager& resources);
+    ~CAORenderer();
+    CAORenderer(const CAORenderer&) = delete;
+    CAORenderer& operator=(const CAORenderer&) = delete;
+
+    void setSettings(const AOSettings& settings);
+    const AOSettings& settings() const { return settings_; }
+
+    void render(render::CRenderContext& ctx, CBasicSceneManager& scene, const CCamera& camera,
+                const CViewport& viewport, const FrameTarget& frame, double sceneTime);
+
+    // The last finished GPU times per executed pass (a frame or two behind).
+    const std::vector<PassTime>& passTimesMs() const { return times_; }
+    // The final AO buffer (after blur, if any); invalid with AOMethod::None.
+    render::TextureHandle occlusionTexture() const;
+    // What the compiled graph holds and runs (tests assert exact sets).
+    std::vector<FGAllocation> allocations() const { return graph_.allocations(); }
+    std::vector<std::string> executedPasses() const { return graph_.executedPasses(); }
+
+    render::ClearColor background{0.62f, 0.72f, 0.85f, 1.0f};
+
+private:
+    void build(std::uint32_t width, std::uint32_t height, const FrameTarget& frame);
+    void addTimedPass(const std::string& name, std::function<void(FGBuilder&)> setup,
+                      std::function<void(FGContext&)> execute);
+    void fullscreen(FGContext& c, render::PipelineHandle pipeline, render::BufferHandle constants,
+                    render::RenderTargetViewHandle target);
+    void collectTimes();
+
+    render::CRenderDevice& device_;
+    CFrameGraph graph_;
+    AOSettings settings_;
+    bool dirty_ = true;
+    std::uint32_t builtWidth_ = 0, builtHeight_ = 0;
+    FrameTarget builtFrame_;
+
+    // Per-frame inputs the pass lambdas read.
+    CBasicSceneManager* scene_ = nullptr;
+    glm::dmat4 view_{1.0};
+
+    render::ProgramHandle gbufferProgram_, ssaoProgram_, haaoProgram_, downsampleProgram_, blurProgram_, compositeProgram_;
+    render::PipelineHandle gbufferPipeline_, ssaoPipeline_, haaoPipeline_, downsamplePipeline_, blurPipeline_, compositePipeline_;
+    render::BufferHandle frameConstants_, aoConstants_, coarseConstants_, blurHConstants_, blurVConstants_, compositeConstants_;
+    render::TextureHandle noise_;
+    render::ShaderResourceViewHandle noiseView_;
+    render::SamplerHandle pointSampler_, linearSampler_;
+    // The graph's resources; pass lambdas read them when they run (after setup filled them).
+    struct Resources {
+        FGResource out, normal, depth, albedo, zbuffer, coarse, raw, blurH, blurV, occlusion;
+    } r_;
+
+    struct Timer {
+        std::string pass;
+        render::TimerQueryHandle query[3];
+        bool pending[3] = {false, false, false};
+    };
+    std::vector<Timer> timers_;
+    std::size_t frameIndex_ = 0;
+    std::vector<PassTime> times_;
+    AOConstants aoData_;
+};
+
+} // namespace rtgi::ao
