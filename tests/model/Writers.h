@@ -117,7 +117,8 @@ inline Bytes makeMd2(const Md2Spec& s = {}) {
 
 inline Bytes bytesOf(const std::string& s) {
     Bytes b(s.size());
-    std::memcpy(b.data(), s.data(), s.size());
+    // An empty vector's data() may be null, and memcpy's pointers must not be (UBSan).
+    if (!s.empty()) std::memcpy(b.data(), s.data(), s.size());
     return b;
 }
 
