@@ -134,6 +134,10 @@ void CAORenderer::setSettings(const AOSettings& in) {
 
 TextureHandle CAORenderer::occlusionTexture() const { return graph_.texture(r_.occlusion); }
 
+CAORenderer::GBufferTextures CAORenderer::gbufferTextures() const {
+    return {graph_.texture(r_.normal), graph_.texture(r_.depth), graph_.texture(r_.albedo), graph_.texture(r_.coarse)};
+}
+
 void CAORenderer::addTimedPass(const std::string& name, std::function<void(FGBuilder&)> setup,
                                std::function<void(FGContext&)> execute) {
     timers_.push_back({name, {device_.createTimerQuery(), device_.createTimerQuery(), device_.createTimerQuery()}, {}});

@@ -53,6 +53,14 @@ public:
     const std::vector<PassTime>& passTimesMs() const { return times_; }
     // The final AO buffer (after blur, if any); invalid with AOMethod::None.
     render::TextureHandle occlusionTexture() const;
+    // Read-only access to the ND-buffer targets of the last compiled graph, for tests and
+    // debug tools that check them (no NaN, no Inf); a handle is invalid where its resource
+    // was culled or the method does not make it (coarse: HAAO far/combined only). Valid
+    // until the next rebuild; read them after render(), before settings change.
+    struct GBufferTextures {
+        render::TextureHandle normal, depth, albedo, coarse;
+    };
+    GBufferTextures gbufferTextures() const;
     // What the compiled graph holds and runs (tests assert exact sets).
     std::vector<FGAllocation> allocations() const { return graph_.allocations(); }
     std::vector<std::string> executedPasses() const { return graph_.executedPasses(); }
