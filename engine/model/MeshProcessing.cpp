@@ -93,7 +93,12 @@ TopologyReport analyseTopology(const Mesh& mesh, const std::vector<Vertex>& vert
         if (!f.is_valid()) {
             // Non-manifold or degenerate: give the face its own vertices.
             TriMesh::VertexHandle c[3];
-            for (int k = 0; k < 3; ++k) c[k] = om.add_vertex(om.point(v[k]));
+            // Copy the point first: om.point() is a reference into the point array that
+            // add_vertex may reallocate (heap-use-after-free found by ASan).
+            for (int k = 0; k < 3; ++k) {
+                const TriMesh::Point p = om.point(v[k]);
+                c[k] = om.add_vertex(p);
+            }
             f = om.add_face(c[0], c[1], c[2]);
             ++rep.duplicatedFaces;
         }
