@@ -1,0 +1,6 @@
+# AO tests (issue 4): frame-graph allocations on the null backend; numerical stability,
+# invariants, golden images and GPU timing through the GL backend on EGL.
+rtgi_add_gtest(rtgi_ao_tests SOURCES
+    framegraph_test.cpp
+    stability_test.cpp
+  LIBS rtgi_ao rtgi_backends rtgi_image_compare LABELS render)
