@@ -5,6 +5,7 @@
 
 #include "core/Error.h"
 #include "render/CShaderSource.h"
+#include "scene/CAnimatedMesh.h"
 #include "scene/CMesh.h"
 
 namespace rtgi::ao {
@@ -70,6 +71,10 @@ CAORenderer::CAORenderer(CRenderDevice& device, const CResourceManager& res) : d
     compositeProgram_ = buildProgram(device, res, "fullscreen.vert", "composite.frag",
                                      {"albedoMap", "normalMap", "depthMap", "aoMap"});
     gbufferPipeline_ = device.createPipeline({.program = gbufferProgram_, .layout = staticMeshLayout(), .label = "gbuffer"});
+    // MD2 models: keyframes interpolated in the vertex shader, instanced (CAnimatedMesh.h).
+    gbufferMd2Program_ = buildProgram(device, res, "gbuffer_md2.vert", "gbuffer.frag",
+                                      {kMd2TextureNames[0], kMd2TextureNames[1], kMd2TextureNames[2], kMd2TextureNames[3]});
+    gbufferMd2Pipeline_ = device.createPipeline({.program = gbufferMd2Program_, .layout = animatedMeshLayout(), .label = "gbuffer.md2"});
     ssaoPipeline_ = device.createPipeline(fullscreenPipeline(ssaoProgram_, "ssao"));
     haaoPipeline_ = device.createPipeline(fullscreenPipeline(haaoProgram_, "haao"));
     downsamplePipeline_ = device.createPipeline(fullscreenPipeline(downsampleProgram_, "downsample"));
@@ -120,9 +125,9 @@ CAORenderer::~CAORenderer() {
     device_.destroyTexture(noise_);
     device_.destroySampler(pointSampler_);
     device_.destroySampler(linearSampler_);
-    for (auto p : {gbufferPipeline_, ssaoPipeline_, haaoPipeline_, downsamplePipeline_, blurPipeline_, compositePipeline_})
+    for (auto p : {gbufferPipeline_, gbufferMd2Pipeline_, ssaoPipeline_, haaoPipeline_, downsamplePipeline_, blurPipeline_, compositePipeline_})
         device_.destroyPipeline(p);
-    for (auto p : {gbufferProgram_, ssaoProgram_, haaoProgram_, downsampleProgram_, blurProgram_, compositeProgram_})
+    for (auto p : {gbufferProgram_, gbufferMd2Program_, ssaoProgram_, haaoProgram_, downsampleProgram_, blurProgram_, compositeProgram_})
         device_.destroyProgram(p);
 }
 
@@ -203,6 +208,8 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
             c.ctx.setUniformBuffer(Slot::FrameBlock, frameConstants_);
             auto items = scene_->collect(Pass::Geometry);
             scene_->draw(c.ctx, items, &view_);
+            auto animated = scene_->collectAnimated(Pass::Geometry);
+            scene_->drawAnimated(c.ctx, animated, &view_, gbufferMd2Pipeline_, gbufferPipeline_);
         });
 
     const bool haao = s.method == AOMethod::HAAONear || s.method == AOMethod::HAAOFar || s.method == AOMethod::HAAOCombined;

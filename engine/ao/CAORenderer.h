@@ -87,6 +87,8 @@ private:
     glm::dmat4 view_{1.0};
 
     render::ProgramHandle gbufferProgram_, ssaoProgram_, haaoProgram_, downsampleProgram_, blurProgram_, compositeProgram_;
+    render::ProgramHandle gbufferMd2Program_;
+    render::PipelineHandle gbufferMd2Pipeline_;
     render::PipelineHandle gbufferPipeline_, ssaoPipeline_, haaoPipeline_, downsamplePipeline_, blurPipeline_, compositePipeline_;
     render::BufferHandle frameConstants_, aoConstants_, coarseConstants_, blurHConstants_, blurVConstants_, compositeConstants_;
     render::TextureHandle noise_;

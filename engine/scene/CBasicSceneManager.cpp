@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/Error.h"
 #include "scene/CCamera.h"
 #include "scene/CMesh.h"
 #include "scene/CViewport.h"
@@ -23,9 +24,12 @@ CBasicSceneManager::CBasicSceneManager(render::CRenderDevice& device) : device_(
 CBasicSceneManager::~CBasicSceneManager() {
     if (objects_) device_.destroyBuffer(objects_);
     if (materialSampler_) device_.destroySampler(materialSampler_);
+    for (auto b : {animObjects_, instances_, cpuVertices_})
+        if (b) device_.destroyBuffer(b);
 }
 
 void CBasicSceneManager::update(double sceneTime) {
+    sceneTime_ = sceneTime;
     root_.update(sceneTime);
     for (auto& l : lights_)
         if (l.animator) l.animator(l, sceneTime);
@@ -104,10 +108,183 @@ void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawI
 std::size_t CBasicSceneManager::triangleCount() const {
     std::size_t n = 0;
     root_.visit([&](const CSceneNode& node) {
-        for (const auto& e : node.entities())
+        for (const auto& e : node.entities()) {
             if (e.mesh) n += e.mesh->triangleCount();
+            if (e.animated) n += e.animated->triangleCount();
+        }
     });
     return n;
+}
+
+std::vector<DrawItem> CBasicSceneManager::collectAnimated(std::uint32_t passMask) const {
+    std::vector<DrawItem> items;
+    root_.visit([&](const CSceneNode& node) {
+        for (const auto& e : node.entities())
+            if ((e.passes & passMask) && e.animated && !e.mesh) items.push_back({&e, node.worldTransform()});
+    });
+    return items;
+}
+
+namespace {
+// Grows a buffer to hold `bytes` (doubling), keeping the handle when it is big enough.
+void reserveBuffer(render::CRenderDevice& device, render::BufferHandle& buffer, std::size_t& capacity, std::size_t bytes,
+                   render::BufferUsage usage, std::uint32_t bind, const char* label) {
+    if (buffer && bytes <= capacity) return;
+    std::size_t c = std::max<std::size_t>(4096, capacity);
+    while (c < bytes) c *= 2;
+    if (buffer) device.destroyBuffer(buffer);
+    buffer = device.createBuffer({.size = c, .usage = usage, .bind = bind, .label = label});
+    capacity = buffer ? c : 0;
+    if (!buffer) throw Error(label, "the device could not create a buffer of " + std::to_string(c) + " bytes");
+}
+
+ObjectConstants objectConstants(const glm::mat4& modelView, const Material& m, bool textured, std::uint32_t sourceCount) {
+    ObjectConstants c;
+    c.model = modelView;
+    c.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(modelView))));
+    c.diffuseOpacity = glm::vec4(m.diffuse, m.opacity);
+    c.specularShininess = glm::vec4(m.specular, m.shininess);
+    c.flags = glm::ivec4(textured ? 1 : 0, int(sourceCount), 0, 0);
+    return c;
+}
+} // namespace
+
+void CBasicSceneManager::drawAnimated(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view,
+                                      render::PipelineHandle gpuPipeline, render::PipelineHandle cpuPipeline) {
+    if (items.empty()) return;
+    auto modelView = [&](const DrawItem& it) { return view ? glm::mat4(*view * glm::dmat4(it.world)) : it.world; };
+    auto textured = [](const DrawItem& it, const CAnimatedMesh::Submesh& sub) {
+        return sub.material.texture(TextureRole::Diffuse) >= 0 && it.entity->animated->skin().valid() && !it.entity->material;
+    };
+
+    if (animationPath == AnimationPath::Cpu) {
+        // The reference path: every item's vertices interpolated here and streamed up.
+        std::size_t records = 0, vertices = 0;
+        for (const auto& it : items) {
+            records += it.entity->animated->submeshes().size();
+            vertices += it.entity->animated->vertexCount();
+        }
+        reserveBuffer(device_, animObjects_, animObjectCapacity_, records * kObjectStride, render::BufferUsage::Dynamic,
+                      render::Bind::Uniform, "scene.md2.objects");
+        reserveBuffer(device_, cpuVertices_, cpuVertexCapacity_, vertices * sizeof(Vertex), render::BufferUsage::Stream,
+                      render::Bind::Vertex, "scene.md2.cpuVertices");
+        animStaging_.assign(records * kObjectStride, std::byte{0});
+        cpuStaging_.clear();
+        std::size_t r = 0;
+        for (const auto& it : items) {
+            const CAnimatedMesh& mesh = *it.entity->animated;
+            mesh.interpolate(it.entity->animation.sample(sceneTime_), cpuScratch_);
+            cpuStaging_.insert(cpuStaging_.end(), cpuScratch_.begin(), cpuScratch_.end());
+            const glm::mat4 mv = modelView(it);
+            for (const auto& sub : mesh.submeshes()) {
+                const ObjectConstants c = objectConstants(mv, it.entity->material ? *it.entity->material : sub.material,
+                                                          textured(it, sub), mesh.sourceVertexCount());
+                std::memcpy(animStaging_.data() + r++ * kObjectStride, &c, sizeof c);
+            }
+        }
+        ctx.updateBuffer(animObjects_, animStaging_.data(), animStaging_.size());
+        ctx.updateBuffer(cpuVertices_, cpuStaging_.data(), cpuStaging_.size() * sizeof(Vertex));
+        ctx.setPipeline(cpuPipeline);
+        r = 0;
+        std::size_t firstVertex = 0;
+        for (const auto& it : items) {
+            const CAnimatedMesh& mesh = *it.entity->animated;
+            ctx.setVertexBuffer(0, cpuVertices_, firstVertex * sizeof(Vertex));
+            ctx.setIndexBuffer(mesh.indexBuffer());
+            for (const auto& sub : mesh.submeshes()) {
+                ctx.setUniformBuffer(Slot::ObjectBlock, animObjects_, r++ * kObjectStride, sizeof(ObjectConstants));
+                ctx.setShaderResource(Slot::DiffuseMap, textured(it, sub) ? mesh.skin() : render::ShaderResourceViewHandle{},
+                                      materialSampler_);
+                ctx.drawIndexed(sub.indexCount, sub.firstIndex);
+            }
+            firstVertex += mesh.vertexCount();
+        }
+        return;
+    }
+
+    // GPU path: group by mesh (in first-seen order), one instance record per item.
+    std::vector<const CAnimatedMesh*> meshes;
+    std::vector<std::vector<const DrawItem*>> groups;
+    for (const auto& it : items) {
+        const CAnimatedMesh* m = it.entity->animated.get();
+        auto at = std::find(meshes.begin(), meshes.end(), m);
+        if (at == meshes.end()) {
+            meshes.push_back(m);
+            groups.emplace_back();
+            at = meshes.end() - 1;
+        }
+        groups[std::size_t(at - meshes.begin())].push_back(&it);
+    }
+    // An entity's material override applies to every instance of its group: items with
+    // different overrides of one mesh are drawn as separate groups.
+    std::vector<std::vector<const DrawItem*>> split;
+    std::vector<const CAnimatedMesh*> splitMeshes;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+        std::vector<std::vector<const DrawItem*>> sub;
+        for (const DrawItem* it : groups[g]) {
+            auto same = [&](const std::vector<const DrawItem*>& v) {
+                const auto& a = v.front()->entity->material;
+                const auto& b = it->entity->material;
+                return a.has_value() == b.has_value() &&
+                       (!a || std::memcmp(&a->diffuse, &b->diffuse, sizeof(glm::vec3)) == 0);
+            };
+            auto f = std::find_if(sub.begin(), sub.end(), same);
+            if (f == sub.end()) sub.push_back({it});
+            else f->push_back(it);
+        }
+        for (auto& v : sub) {
+            split.push_back(std::move(v));
+            splitMeshes.push_back(meshes[g]);
+        }
+    }
+    std::size_t records = 0;
+    for (std::size_t g = 0; g < split.size(); ++g) records += splitMeshes[g]->submeshes().size();
+    reserveBuffer(device_, animObjects_, animObjectCapacity_, records * kObjectStride, render::BufferUsage::Dynamic,
+                  render::Bind::Uniform, "scene.md2.objects");
+    reserveBuffer(device_, instances_, instanceCapacity_, items.size() * sizeof(Md2Instance), render::BufferUsage::Stream,
+                  render::Bind::Vertex, "scene.md2.instances");
+    animStaging_.assign(records * kObjectStride, std::byte{0});
+    instanceStaging_.clear();
+    std::size_t r = 0;
+    for (std::size_t g = 0; g < split.size(); ++g) {
+        const DrawItem& first = *split[g].front();
+        for (const auto& sub : splitMeshes[g]->submeshes()) {
+            const ObjectConstants c = objectConstants(glm::mat4(1.0f), first.entity->material ? *first.entity->material : sub.material,
+                                                      textured(first, sub), splitMeshes[g]->sourceVertexCount());
+            std::memcpy(animStaging_.data() + r++ * kObjectStride, &c, sizeof c);
+        }
+        for (const DrawItem* it : split[g]) {
+            const glm::mat4 mv = modelView(*it);
+            const glm::mat3 n = glm::transpose(glm::inverse(glm::mat3(mv)));
+            const AnimationSample s = it->entity->animation.sample(sceneTime_);
+            Md2Instance inst;
+            inst.modelView = mv;
+            for (int k = 0; k < 3; ++k) inst.normalMatrix[k] = glm::vec4(n[k], 0.0f);
+            inst.frames = glm::vec4(float(s.frameA), float(s.frameB), s.blend, 0.0f);
+            instanceStaging_.push_back(inst);
+        }
+    }
+    ctx.updateBuffer(animObjects_, animStaging_.data(), animStaging_.size());
+    ctx.updateBuffer(instances_, instanceStaging_.data(), instanceStaging_.size() * sizeof(Md2Instance));
+    ctx.setPipeline(gpuPipeline);
+    r = 0;
+    std::size_t firstInstance = 0;
+    for (std::size_t g = 0; g < split.size(); ++g) {
+        const CAnimatedMesh& mesh = *splitMeshes[g];
+        mesh.bind(ctx, materialSampler_);
+        ctx.setVertexBuffer(1, instances_, firstInstance * sizeof(Md2Instance));
+        const auto count = std::uint32_t(split[g].size());
+        for (const auto& sub : mesh.submeshes()) {
+            ctx.setUniformBuffer(Slot::ObjectBlock, animObjects_, r++ * kObjectStride, sizeof(ObjectConstants));
+            ctx.setShaderResource(Slot::DiffuseMap, textured(*split[g].front(), sub) ? mesh.skin() : render::ShaderResourceViewHandle{},
+                                  materialSampler_);
+            ctx.drawIndexed(sub.indexCount, sub.firstIndex, 0, count);
+        }
+        firstInstance += count;
+    }
+    // Empty the MD2 slots: a later pass must not find this mesh's views bound.
+    for (std::uint32_t slot : {Md2Slot::Frames, Md2Slot::FrameParams, Md2Slot::Normals})
+        ctx.setShaderResource(slot, {});
 }
 
 std::vector<DrawItem> CDefaultSceneManager::collect(std::uint32_t passMask) const {

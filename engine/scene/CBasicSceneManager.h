@@ -20,6 +20,7 @@
 
 #include "render/CRenderContext.h"
 #include "render/CRenderDevice.h"
+#include "scene/CAnimatedMesh.h"
 #include "scene/CLight.h"
 #include "scene/CSceneNode.h"
 #include "scene/SceneConstants.h"
@@ -60,6 +61,20 @@ public:
     // place of model, for passes that work in eye space (the G-buffer).
     void draw(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view = nullptr);
 
+    // Animated (MD2) entities of a pass; collect() returns static meshes only.
+    virtual std::vector<DrawItem> collectAnimated(std::uint32_t passMask) const;
+    // Draws animated items at the scene time of the last update(). AnimationPath::Gpu binds
+    // `gpuPipeline` (animatedMeshLayout, gbuffer_md2.vert) and draws each mesh's instances
+    // in one instanced draw per submesh: one instance record each (model-view, normal
+    // matrix, frameA, frameB, blend) in one upload. AnimationPath::Cpu interpolates on the
+    // CPU (interpolateMd2), re-uploads the vertices into a Stream buffer and draws each
+    // item with `cpuPipeline` (staticMeshLayout). `view` as for draw(). Leaves whichever
+    // pipeline it used bound and the MD2 texture slots empty.
+    void drawAnimated(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view,
+                      render::PipelineHandle gpuPipeline, render::PipelineHandle cpuPipeline);
+    AnimationPath animationPath = AnimationPath::Gpu;
+    double sceneTime() const { return sceneTime_; }
+
     std::size_t triangleCount() const;
     glm::vec3 ambient{1.0f};
     float ambientStrength = 0.35f;
@@ -75,6 +90,14 @@ private:
     std::size_t objectCapacity_ = 0;
     render::SamplerHandle materialSampler_;
     std::vector<std::byte> staging_;
+
+    // Animated entities: their object constants, instance records and (CPU path) vertices.
+    double sceneTime_ = 0.0;
+    render::BufferHandle animObjects_, instances_, cpuVertices_;
+    std::size_t animObjectCapacity_ = 0, instanceCapacity_ = 0, cpuVertexCapacity_ = 0;
+    std::vector<std::byte> animStaging_;
+    std::vector<Md2Instance> instanceStaging_;
+    std::vector<Vertex> cpuStaging_, cpuScratch_;
 };
 
 class CDefaultSceneManager final : public CBasicSceneManager {

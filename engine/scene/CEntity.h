@@ -8,10 +8,12 @@
 #include <optional>
 
 #include "model/C3DModel.h"   // rtgi::Material
+#include "scene/MD2Animation.h"
 
 namespace rtgi {
 
 class CMesh;
+class CAnimatedMesh;
 
 namespace Pass {
 // Bit flags of the passes an entity takes part in.
@@ -27,6 +29,11 @@ struct CEntity {
     enum class RenderMode { Perspective, Ortho };
 
     std::shared_ptr<CMesh> mesh;
+    // A keyframed (MD2) mesh instead of `mesh`, and what it plays. Entities sharing one
+    // CAnimatedMesh share its frame data and draw as one instanced draw, each with its own
+    // animation, phase and transform (CBasicSceneManager::collectAnimated/drawAnimated).
+    std::shared_ptr<CAnimatedMesh> animated;
+    AnimationState animation;
     // Replaces every submesh's own material (built-in shapes use it to colour a mesh).
     std::optional<Material> material;
     std::uint32_t passes = Pass::Default;

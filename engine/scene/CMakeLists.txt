@@ -5,6 +5,8 @@ add_library(rtgi_scene
   MeshData.cpp
   CMesh.cpp
   CBasicSceneManager.cpp
+  CAnimatedMesh.cpp
+  MD2Animation.cpp
 )
 target_link_libraries(rtgi_scene PUBLIC rtgi_render rtgi_model glm::glm)
 rtgi_warnings(rtgi_scene)
