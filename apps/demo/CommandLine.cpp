@@ -34,10 +34,21 @@ const char* usageText() {
            "  --frames N             render N frames, then exit (headless default 60)\n"
            "  --fixed-step SECONDS   scene time per frame (headless default 1/60): frame N is reproducible\n"
            "  --screenshot FILE      save the last frame; format from the extension (png, jpg, bmp, tga, exr)\n"
+           "  --screenshot-dir DIR   where F12 / P save rtgi-YYYYMMDD-HHMMSS-mmm.png (default: .)\n"
+           "  --verify-screenshot    re-read every saved frame and compare it with the framebuffer\n"
+           "  --script FILE          replay recorded input: '<frame> key <Name> down|up', '<frame> mouse DX DY',\n"
+           "                         '<frame> button left|right down|up', '<frame> screenshot FILE'\n"
+           "  --overlay | --no-overlay   text overlay (fps, pass times, settings); default on in a window\n"
+           "  --print-camera         print the final camera pose (eye, target)\n"
+           "  --print-overlay-box    print the overlay's pixel rectangle\n"
+           "  --print-paths          print where shaders, fonts and scenes were found\n"
            "  --backend NAME         rendering backend: gl (default) or null (draws nothing)\n"
            "\n"
            "scene and camera:\n"
-           "  --scene FILE           a 3DS, OBJ or MD2 model instead of the built-in scene\n"
+           "  --scene FILE           a scene file (.json, see scenes/) or a 3DS, OBJ or MD2 model instead of\n"
+           "                         the built-in scene; looked up as given, then along the data path\n"
+           "  --data DIR             data folder searched for scene and model files (repeatable); then\n"
+           "                         $RTGI_DATA (colon-separated), ../shared/scenes, <prefix>/share/rtgi/scenes\n"
            "  --camera EX,EY,EZ,TX,TY,TZ   eye and target (default: the file's camera, or a view from its bounds)\n"
            "\n"
            "ambient occlusion (all also change at run time):\n"
@@ -57,14 +68,21 @@ const char* usageText() {
            "  --quiet                no statistics line\n"
            "  --help                 this text\n"
            "\n"
-           "keys (window): Esc quits.\n";
+           "keys (window; F1 shows them too):\n"
+           "  W A S D move, E/Space up, Q/C down, Shift faster, Ctrl slower; right mouse button: look\n"
+           "  M mouse look always on/off; Home or R reset the view; Esc quit\n"
+           "  Tab select the next object or light; arrows or I J K L move it, PageUp/PageDown up/down\n"
+           "  F3 AO method, -/+ samples /2 x2, [ ] radius /1.25 x1.25, , . falloff, G H epsilon,\n"
+           "  V B strength, F4 blur, F5 fp16/fp32, F6 full/half resolution, F7 neighbourhood,\n"
+           "  F8 AO on all light, 1-5 view (final, ao, normals, depth, albedo)\n"
+           "  F1 help, F2 overlay, F12 or P save the frame\n";
 }
 
 DemoOptions parseCommandLine(int argc, char** argv) {
     DemoOptions o;
     o.app.title = "rtgi-demo";
     o.app.ao.blur = true;
-    o.app.ao.blur = true;
+    AOOverrides& g = o.aoGiven;
     for (int i = 1; i < argc; ++i) {
         std::string_view a = argv[i];
         auto value = [&]() -> std::string_view {
@@ -95,6 +113,15 @@ DemoOptions parseCommandLine(int argc, char** argv) {
             if (!(o.app.fixedStep > 0 && o.app.fixedStep < 10)) throw Error("--fixed-step: must be in (0, 10) seconds");
         } else if (a == "--screenshot") o.app.screenshot = std::string(value());
         else if (a == "--scene") o.scene = std::string(value());
+        else if (a == "--data") o.dataDirs.emplace_back(value());
+        else if (a == "--script") o.app.script = std::string(value());
+        else if (a == "--verify-screenshot") o.app.verifyScreenshot = true;
+        else if (a == "--screenshot-dir") o.screenshotDir = std::string(value());
+        else if (a == "--overlay") o.overlay = true;
+        else if (a == "--no-overlay") o.overlay = false;
+        else if (a == "--print-camera") o.printCamera = true;
+        else if (a == "--print-overlay-box") o.printOverlayBox = true;
+        else if (a == "--print-paths") o.printPaths = true;
         else if (a == "--ao-out") o.aoOut = std::string(value());
         else if (a == "--camera") {
             std::string_view v = value();
@@ -111,38 +138,37 @@ DemoOptions parseCommandLine(int argc, char** argv) {
         } else if (a == "--method") {
             auto m = ao::methodFromName(value());
             if (!m) throw Error("--method: expected none, ssao, haao, haao-near or haao-far");
-            o.app.ao.method = *m;
+            g.method = *m;
         } else if (a == "--samples") {
-            o.app.ao.samples = number<int>("--samples", value());
-            if (o.app.ao.samples < 1 || o.app.ao.samples > 256) throw Error("--samples: must be 1 to 256");
+            g.samples = number<int>("--samples", value());
+            if (*g.samples < 1 || *g.samples > 256) throw Error("--samples: must be 1 to 256");
         } else if (a == "--radius") {
-            o.app.ao.radius = number<float>("--radius", value());
-            if (!(o.app.ao.radius > 0) || !std::isfinite(o.app.ao.radius)) throw Error("--radius: must be positive");
-            o.radiusGiven = true;
+            g.radius = number<float>("--radius", value());
+            if (!(*g.radius > 0) || !std::isfinite(*g.radius)) throw Error("--radius: must be positive");
         } else if (a == "--falloff") {
-            o.app.ao.falloff = number<float>("--falloff", value());
-            if (!(o.app.ao.falloff >= 0) || !std::isfinite(o.app.ao.falloff)) throw Error("--falloff: must be >= 0");
+            g.falloff = number<float>("--falloff", value());
+            if (!(*g.falloff >= 0) || !std::isfinite(*g.falloff)) throw Error("--falloff: must be >= 0");
         } else if (a == "--epsilon") {
-            o.app.ao.epsilon = number<float>("--epsilon", value());
-            if (!(o.app.ao.epsilon > 0 && o.app.ao.epsilon <= 1)) throw Error("--epsilon: must be in (0, 1]");
+            g.epsilon = number<float>("--epsilon", value());
+            if (!(*g.epsilon > 0 && *g.epsilon <= 1)) throw Error("--epsilon: must be in (0, 1]");
         } else if (a == "--strength") {
-            o.app.ao.strength = number<float>("--strength", value());
-            if (!(o.app.ao.strength >= 0) || !std::isfinite(o.app.ao.strength)) throw Error("--strength: must be >= 0");
-        } else if (a == "--blur") o.app.ao.blur = true;
-        else if (a == "--no-blur") o.app.ao.blur = false;
-        else if (a == "--ao-all-light") o.app.ao.aoOnAllLight = true;
+            g.strength = number<float>("--strength", value());
+            if (!(*g.strength >= 0) || !std::isfinite(*g.strength)) throw Error("--strength: must be >= 0");
+        } else if (a == "--blur") g.blur = true;
+        else if (a == "--no-blur") g.blur = false;
+        else if (a == "--ao-all-light") g.aoOnAllLight = true;
         else if (a == "--neighbourhood") {
             std::string_view v = value();
             if (v != "square" && v != "random") throw Error("--neighbourhood: expected square or random");
-            o.app.ao.neighbourhood = v == "square" ? ao::Neighbourhood::Square : ao::Neighbourhood::Random;
+            g.neighbourhood = v == "square" ? ao::Neighbourhood::Square : ao::Neighbourhood::Random;
         } else if (a == "--precision") {
             std::string_view v = value();
             if (v != "fp16" && v != "fp32") throw Error("--precision: expected fp16 or fp32");
-            o.app.ao.fp32 = v == "fp32";
+            g.fp32 = v == "fp32";
         } else if (a == "--ao-resolution") {
             std::string_view v = value();
             if (v != "full" && v != "half") throw Error("--ao-resolution: expected full or half");
-            o.app.ao.halfResolution = v == "half";
+            g.halfResolution = v == "half";
         } else if (a == "--view") {
             std::string_view v = value();
             const std::pair<std::string_view, ao::DebugView> views[] = {{"final", ao::DebugView::Final},
@@ -150,11 +176,12 @@ DemoOptions parseCommandLine(int argc, char** argv) {
                 {"albedo", ao::DebugView::Albedo}};
             bool found = false;
             for (auto& [name, view] : views)
-                if (v == name) o.app.ao.view = view, found = true;
+                if (v == name) g.view = view, found = true;
             if (!found) throw Error("--view: expected final, ao, normals, depth or albedo");
         }
         else throw Error("unknown option '" + std::string(a) + "' (see --help)");
     }
+    g.applyTo(o.app.ao);
     return o;
 }
 

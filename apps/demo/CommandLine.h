@@ -3,19 +3,27 @@
 // message naming the option.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "app/CBasicApplication.h"
+#include "scene/SceneFile.h"
 
 namespace rtgi::demo {
 
 struct DemoOptions {
     ApplicationOptions app;
-    std::string scene;             // a model file (3DS, OBJ, MD2); empty: the built-in scene
+    std::string scene;             // a scene file (.json) or a model file (3DS, OBJ, MD2); empty: built-in
+    std::vector<std::string> dataDirs;   // --data, searched before RTGI_DATA and the defaults
     std::string aoOut;             // write the occlusion buffer alone (EXR float, PNG 16-bit)
     std::optional<glm::vec3> eye, target;   // --camera
-    bool radiusGiven = false;
+    AOOverrides aoGiven;           // the AO options given on the command line (win over a scene file's)
+    std::optional<bool> overlay;   // --overlay / --no-overlay; default: on in a window, off headless
+    std::string screenshotDir = ".";   // where F12 / P put rtgi-YYYYMMDD-HHMMSS-mmm.png
+    bool printCamera = false;      // print the final camera pose
+    bool printOverlayBox = false;  // print the overlay's pixel rectangle (tests)
+    bool printPaths = false;       // print where shaders, fonts and scenes were found
     bool help = false;
 };
 

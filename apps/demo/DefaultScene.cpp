@@ -29,7 +29,8 @@ void buildDefaultScene(render::CRenderDevice& device, CBasicSceneManager& scene,
     room.append(makeBox({0.3f, 6, 16}), glm::translate(glm::mat4(1), {-8, 3, 0}));
     room.append(makeBox({0.3f, 6, 16}), glm::translate(glm::mat4(1), {8, 3, 0}));
     auto roomMesh = CMesh::create(device, room, "room");
-    scene.root().addChild("room").addEntity({.mesh = roomMesh, .material = colored("plaster", {0.85f, 0.82f, 0.78f})});
+    scene.root().addChild("room").addEntity(
+        {.mesh = roomMesh, .material = colored("plaster", {0.85f, 0.82f, 0.78f}), .selectable = false});
 
     auto pillar = CMesh::create(device, makeCylinder(0.45f, 6, 32), "pillar");
     for (int i = 0; i < 4; ++i) {

@@ -69,6 +69,43 @@ void CBasicApplication::saveScreenshot(const std::string& path) {
     writeImage(path, w, h, 4, rows.data());
 }
 
+void CBasicApplication::saveAndVerify(const std::string& path) {
+    saveScreenshot(path);
+    if (!options_.verifyScreenshot) return;
+    // Read the file back and compare it with what is on screen: the window's back buffer
+    // (the frame was just blitted there), or headless the frame target itself.
+    int fw = 0, fh = 0;
+    std::vector<std::uint8_t> file;
+    readImageRGBA8(path, fw, fh, file);
+    std::vector<std::byte> px;
+    const bool windowed = window_->windowed();
+    const std::uint32_t w = windowed ? window_->width() : viewport_.width, h = windowed ? window_->height() : viewport_.height;
+    auto& ctx = device().context();
+    if (windowed ? !ctx.readDefault(w, h, px) : !ctx.readPixels(frameColor_, px, ReadFormat::RGBA8))
+        throw Error(path, "cannot read the framebuffer back to verify the screenshot");
+    if (std::uint32_t(fw) != w || std::uint32_t(fh) != h)
+        throw Error(path, "saved " + std::to_string(fw) + "x" + std::to_string(fh) + " but the framebuffer is " +
+                              std::to_string(w) + "x" + std::to_string(h));
+    std::size_t differing = 0, firstX = 0, firstY = 0;
+    for (std::uint32_t y = 0; y < h; ++y)
+        for (std::uint32_t x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const auto a = std::uint8_t(px[(std::size_t(h - 1 - y) * w + x) * 4 + std::size_t(c)]);
+                const auto b = file[(std::size_t(y) * w + x) * 4 + std::size_t(c)];
+                if (a != b) {
+                    if (!differing) firstX = x, firstY = y;
+                    ++differing;
+                    break;
+                }
+            }
+    if (differing)
+        throw Error(path, std::to_string(differing) + " pixels differ from the " + (windowed ? "window framebuffer" : "frame target") +
+                              " (first at " + std::to_string(firstX) + "," + std::to_string(firstY) + ")");
+    if (!options_.quiet)
+        std::printf("%s: screenshot verified: %s matches the %s (%ux%u)\n", options_.title.c_str(), path.c_str(),
+                    windowed ? "window framebuffer" : "frame target", w, h);
+}
+
 void CBasicApplication::printStatistics(const std::vector<double>& ms) {
     if (ms.empty()) return;
     std::vector<double> sorted = ms;
@@ -109,6 +146,7 @@ int CBasicApplication::run(const ApplicationOptions& opts) {
         const bool headless = !window_->windowed();
         if (headless && options_.fixedStep == 0) options_.fixedStep = 1.0 / 60.0;
         if (headless && options_.frames == 0) options_.frames = 60;
+        if (!options_.script.empty()) script_ = CInputScript::load(options_.script);
         timer_.setFixedStep(options_.fixedStep);
         if (!headless) timer_.setFrameCap(options_.frameCap);
 
@@ -121,24 +159,37 @@ int CBasicApplication::run(const ApplicationOptions& opts) {
 
         std::vector<double> frameMs;
         auto& ctx = device().context();
+        bool finalShotSaved = false;
         while (!quit_) {
             if (options_.frames && timer_.frame() >= options_.frames) break;
             if (window_->shouldClose()) break;
             const auto start = std::chrono::steady_clock::now();
             backend_.surface->pollEvents();
+            // A script's events for this frame (0-based) arrive as if from the window.
+            if (script_)
+                for (auto& shot : script_->apply(timer_.frame(), input_)) pendingShots_.push_back(shot);
             timer_.tick();
             input_.beginFrame();
             update(timer_.deltaSeconds());
             scene_->update(timer_.timeSeconds());
             renderFrame(ctx);
             if (window_->windowed()) ctx.blitToDefault(frameColor_, window_->width(), window_->height());
+            // Saved before present: the back buffer still holds this frame to verify against.
+            if (options_.frames && timer_.frame() == options_.frames && !options_.screenshot.empty()) {
+                pendingShots_.push_back(options_.screenshot);
+                finalShotSaved = true;
+            }
+            const auto shotStart = std::chrono::steady_clock::now();
+            for (const auto& shot : pendingShots_) saveAndVerify(shot);
+            const auto shotTime = std::chrono::steady_clock::now() - shotStart;   // not the frame's cost
+            pendingShots_.clear();
             backend_.surface->present();
             // Closing each frame with finish() makes the measured time the frame's real cost.
             ctx.finish();
-            frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start - shotTime).count());
         }
         shutdown();
-        if (!options_.screenshot.empty()) saveScreenshot(options_.screenshot);
+        if (!options_.screenshot.empty() && !finalShotSaved) saveAndVerify(options_.screenshot);
         printStatistics(frameMs);
         const std::size_t errors = device().validation().count();
         if (errors) {

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "app/CInputScript.h"
 #include "app/CRenderWindow.h"
 #include "core/CInputManager.h"
 #include "core/CResourceManager.h"
@@ -48,6 +49,8 @@ struct ApplicationOptions {
     std::string title = "rtgi";
     ao::AOSettings ao;                   // the AO frame's settings at start
     bool quiet = false;                  // no statistics line
+    std::string script;                  // recorded input to replay (CInputScript)
+    bool verifyScreenshot = false;       // re-read each saved frame; compare with the framebuffer
 };
 
 struct FrameStatistics {
@@ -91,15 +94,20 @@ protected:
     ao::CAORenderer& aoRenderer();
     const ApplicationOptions& options() const { return options_; }
     render::TextureHandle frameColor() const { return frameColor_; }
+    // The frame's render target: draw overlays into it after the AO frame (renderFrame).
+    render::RenderTargetViewHandle frameRenderTarget() const { return frameRtv_; }
     void requestQuit() { quit_ = true; }
 
     // Writes the last rendered frame (PNG, JPG, BMP, TGA, ... by extension).
     void saveScreenshot(const std::string& path);
+    // Saves this frame once it is drawn (after renderFrame, before it is presented).
+    void requestScreenshot(const std::string& path) { pendingShots_.push_back(path); }
 
 private:
     void createFrameTargets(std::uint32_t width, std::uint32_t height);
     void destroyFrameTargets();
     void printStatistics(const std::vector<double>& frameMs) ;
+    void saveAndVerify(const std::string& path);
 
     ApplicationOptions options_;
     render::BackendInstance backend_;
@@ -115,6 +123,8 @@ private:
     render::TextureHandle frameColor_;
     render::RenderTargetViewHandle frameRtv_;
     FrameStatistics stats_;
+    std::optional<CInputScript> script_;
+    std::vector<std::string> pendingShots_;
     bool quit_ = false;
 };
 

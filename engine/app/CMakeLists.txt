@@ -1,7 +1,11 @@
-# The application frame: CBasicApplication (main loop, backend, window) and image output.
+# The application frame: CBasicApplication (main loop, backend, window), CFont (FreeType
+# text), recorded input scripts and image files.
+find_package(Freetype REQUIRED)
 add_library(rtgi_app
   CBasicApplication.cpp
+  CFont.cpp
+  CInputScript.cpp
   ImageFile.cpp
 )
-target_link_libraries(rtgi_app PUBLIC rtgi_ao rtgi_scene rtgi_render PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(rtgi_app PUBLIC rtgi_ao rtgi_scene rtgi_render PRIVATE OpenImageIO::OpenImageIO Freetype::Freetype)
 rtgi_warnings(rtgi_app)

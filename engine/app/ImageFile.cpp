@@ -49,3 +49,25 @@ void writeImageFloat(const std::filesystem::path& path, int width, int height, i
 }
 
 } // namespace rtgi
+
+namespace rtgi {
+
+void readImageRGBA8(const std::filesystem::path& path, int& width, int& height, std::vector<std::uint8_t>& rgba) {
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) throw Error(path.string(), "cannot read image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    width = spec.width;
+    height = spec.height;
+    const int n = spec.nchannels;
+    std::vector<std::uint8_t> px(std::size_t(width) * std::size_t(height) * std::size_t(n));
+    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::UINT8, px.data())) throw Error(path.string(), "cannot read image: " + in->geterror());
+    in->close();
+    rgba.assign(std::size_t(width) * std::size_t(height) * 4, 255);
+    for (std::size_t i = 0; i < std::size_t(width) * std::size_t(height); ++i)
+        for (int c = 0; c < 4; ++c) {
+            if (c < n) rgba[i * 4 + std::size_t(c)] = px[i * std::size_t(n) + std::size_t(c)];
+            else if (c < 3) rgba[i * 4 + std::size_t(c)] = px[i * std::size_t(n)];   // grey: replicate
+        }
+}
+
+} // namespace rtgi

@@ -1,5 +1,6 @@
 #include "core/CResourceManager.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <system_error>
 
@@ -42,15 +43,25 @@ fs::path CResourceManager::installDataDir() {
     return exe.parent_path().parent_path() / "share" / "rtgi";
 }
 
+fs::path CResourceManager::sourceTree() {
+#ifdef RTGI_SOURCE_TREE
+    // RTGI_NO_SOURCE_TREE=1 hides it, so a test can prove an installed copy stands alone.
+    const char* off = std::getenv("RTGI_NO_SOURCE_TREE");
+    if (off && *off && std::string_view(off) != "0") return {};
+    return fs::path(RTGI_SOURCE_TREE);
+#else
+    return {};
+#endif
+}
+
 CResourceManager::CResourceManager() {
     const fs::path installed = installDataDir();
+    const fs::path source = sourceTree();
     for (int k = 0; k < int(ResourceKind::Count); ++k) {
         auto kind = ResourceKind(k);
         if (!installed.empty()) folders_[k].push_back(installed / toString(kind));
-#ifdef RTGI_SOURCE_TREE
         // Running from a build tree: the sources are the data.
-        folders_[k].push_back(fs::path(RTGI_SOURCE_TREE) / toString(kind));
-#endif
+        if (!source.empty()) folders_[k].push_back(source / toString(kind));
     }
     folders_[int(ResourceKind::Font)].push_back("/usr/share/fonts/truetype/dejavu");
 }

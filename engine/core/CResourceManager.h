@@ -11,7 +11,8 @@
 //     fonts    = /usr/share/fonts/truetype/dejavu
 //
 // A kind may be listed more than once; folders are searched in order, then the defaults:
-// the install prefix (<exe>/../share/rtgi/<kind>) and, for a build tree, the source tree.
+// the install prefix (<exe>/../share/rtgi/<kind>) and, for a build tree, the source tree
+// (unless RTGI_NO_SOURCE_TREE=1).
 //
 //     CResourceManager res;
 //     res.load("data/resources.txt");               // optional
@@ -44,6 +45,9 @@ public:
 
     // The folder holding this executable's data: <prefix>/share/rtgi when installed.
     static std::filesystem::path installDataDir();
+    // The source tree a build-tree executable falls back to; empty when there is none or
+    // the environment sets RTGI_NO_SOURCE_TREE=1 (tests of an installed copy do).
+    static std::filesystem::path sourceTree();
 
 private:
     std::vector<std::filesystem::path> folders_[std::size_t(ResourceKind::Count)];

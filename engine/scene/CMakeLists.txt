@@ -10,3 +10,8 @@ add_library(rtgi_scene
 )
 target_link_libraries(rtgi_scene PUBLIC rtgi_render rtgi_model glm::glm)
 rtgi_warnings(rtgi_scene)
+
+# Scene description files (JSON).
+find_package(nlohmann_json 3 REQUIRED)
+target_sources(rtgi_scene PRIVATE SceneFile.cpp)
+target_link_libraries(rtgi_scene PRIVATE nlohmann_json::nlohmann_json)

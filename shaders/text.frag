@@ -1,0 +1,11 @@
+#version 330 core
+// Coverage from the glyph atlas (R8) times the quad's colour; blended over the frame.
+// Panels point their texcoords at the atlas's solid texel.
+uniform sampler2D atlas;
+in vec2 uv;
+in vec4 tint;
+out vec4 fragColor;
+void main() {
+    float coverage = texture(atlas, uv).r;
+    fragColor = vec4(tint.rgb, tint.a * coverage);
+}
