@@ -1,0 +1,12 @@
+# rtgi_export: writing models (OBJ+MTL ourselves; PLY, OFF, STL, OM through OpenMesh IO),
+# reading OpenMesh's formats, the clean-up steps a converter offers, and all-or-nothing
+# output files. Used by rtgi-convert; built from apps/convert/CMakeLists.txt so that
+# engine/model/CMakeLists.txt stays untouched.
+add_library(rtgi_export
+  AtomicOutput.cpp
+  ObjWriter.cpp
+  OpenMeshIO.cpp
+  Processing.cpp
+)
+target_link_libraries(rtgi_export PUBLIC rtgi_model PRIVATE rtgi::openmesh)
+rtgi_warnings(rtgi_export)

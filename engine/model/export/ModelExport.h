@@ -1,0 +1,76 @@
+#pragma once
+// Writing a C3DModel to other formats, and reading OpenMesh's formats into one.
+//
+//     rtgi::C3DModel m = rtgi::loadAnyModel("in.ply");            // 3DS/OBJ/MD2 or OFF/PLY/STL/OM
+//     for (auto& what : rtgi::droppedBy(m, rtgi::OutputFormat::Stl)) warn(what);
+//     rtgi::AtomicOutput out;                                        // AtomicOutput.h
+//     rtgi::ObjTextures tex = rtgi::planObjTextures(m, "out/", false);
+//     rtgi::writeMtl(m, tex, out.add("out/a.mtl"));
+//     rtgi::writeObj(m, "a.mtl", out.add("out/a.obj"));
+//     out.commit();
+//
+// OBJ + MTL is our own writer: one v/vt/vn per model vertex (vt omitted when no vertex has
+// a texture coordinate), each mesh an `o NAME` + `usemtl MATERIAL` group, floats in the
+// shortest form that reads back bit-identical (std::to_chars). Materials keep Ka, Kd, Ks,
+// Ns, d, illum and their map_Kd, map_Ka, map_Ks, map_bump, map_d references.
+// PLY, OFF, STL and OM go through OpenMesh IO: one TriMesh of all meshes, vertex normals
+// and texture coordinates where the format holds them.
+#include <atomic>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/C3DModel.h"
+#include "model/LoadOptions.h"
+
+namespace rtgi {
+
+enum class OutputFormat { Obj, Ply, Off, Stl, Om };
+// By extension, case-insensitively; nothing for an extension we cannot write.
+std::optional<OutputFormat> outputFormatFor(const std::filesystem::path& path);
+const char* toString(OutputFormat f);
+
+// .off .ply .stl .om, case-insensitively: the formats read through OpenMesh IO.
+bool isOpenMeshFormat(const std::filesystem::path& path);
+
+// OFF, PLY, STL or OM through OpenMesh: one mesh, no material, vertex normals from the
+// file or computed (angle-weighted, smooth), texture coordinates when the file has them.
+// The header's counts are checked against the file size before OpenMesh sees the file
+// (OpenMesh reserves whatever a header asks for). rtgi::Error names the file and, where
+// OpenMesh said why, its reason. An empty mesh is an error.
+C3DModel loadOpenMeshModel(const std::filesystem::path& path);
+// loadModel (ModelFactory.h) for 3DS/OBJ/MD2, loadOpenMeshModel for the others.
+C3DModel loadAnyModel(const std::filesystem::path& path, const LoadOptions& options = {});
+
+// What `format` cannot hold of `m`, one human line each ("3 materials (brick, glass,
+// wood)", "texture coordinates", ...). Empty: nothing is lost.
+std::vector<std::string> droppedBy(const C3DModel& m, OutputFormat format);
+
+// How each texture of a model is named in the MTL, and which files to copy where.
+struct ObjTextures {
+    std::vector<std::string> reference;  // per C3DModel::textures entry, as the MTL names it
+    struct Copy { std::filesystem::path from, to; };
+    std::vector<Copy> copies;            // with copyTextures: files to place beside the output
+    std::vector<std::string> notFound;   // textures never found on disk: kept as named
+};
+// Found textures are referenced relative to outputDir (or, with copyTextures, by file name
+// after being copied into outputDir; two different files with one name get _2, _3...).
+ObjTextures planObjTextures(const C3DModel& m, const std::filesystem::path& outputDir, bool copyTextures);
+
+// The writers write `path` as given (callers pass AtomicOutput temporaries). Progress is
+// stored as 0..1 while writing. Throws rtgi::Error on an I/O error.
+void writeMtl(const C3DModel& m, const ObjTextures& textures, const std::filesystem::path& path);
+// `mtlName` is the mtllib line's file name; empty writes no mtllib.
+void writeObj(const C3DModel& m, const std::string& mtlName, const std::filesystem::path& path,
+              std::atomic<float>* progress = nullptr);
+// PLY, OFF, STL, OM. `binary`: PLY, STL and OM binary (OM is always binary), OFF ASCII
+// unless asked. The extension of `path` picks OpenMesh's writer, so it must be the
+// format's own.
+void writeOpenMesh(const C3DModel& m, OutputFormat format, bool binary, const std::filesystem::path& path);
+
+// Test hook: RTGI_CONVERT_SLOW_WRITE=1 makes writeObj write in small chunks with a pause
+// after each, so a test can kill the process mid-write.
+bool slowWriteRequested();
+
+} // namespace rtgi

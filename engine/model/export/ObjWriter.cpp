@@ -1,0 +1,318 @@
+// OBJ + MTL writer, output format table and what each format drops.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <thread>
+
+#include "core/Error.h"
+#include "model/export/ModelExport.h"
+
+namespace rtgi {
+namespace {
+
+std::string lower(std::string s) {
+    for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+// A write(2) loop into one file, in chunks. The buffer is flushed whenever it passes the
+// chunk size, so memory stays bounded for any model size.
+class ChunkWriter {
+public:
+    explicit ChunkWriter(const std::filesystem::path& path) : path_(path) {
+        fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+        if (fd_ < 0) throw Error(path.string(), std::string("cannot create: ") + std::strerror(errno));
+        slow_ = slowWriteRequested();
+        chunk_ = slow_ ? (16u << 10) : (1u << 20);
+        buf_.reserve(chunk_ + 4096);
+    }
+    ~ChunkWriter() { if (fd_ >= 0) ::close(fd_); }
+    std::string& buf() { return buf_; }
+    void maybeFlush() { if (buf_.size() >= chunk_) flush(); }
+    void flush() {
+        const char* p = buf_.data();
+        std::size_t left = buf_.size();
+        while (left > 0) {
+            ssize_t n = ::write(fd_, p, left);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) throw Error(path_.string(), std::string("write failed: ") + std::strerror(errno));
+            p += n;
+            left -= std::size_t(n);
+        }
+        buf_.clear();
+        if (slow_) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    void close() {
+        flush();
+        int fd = fd_;
+        fd_ = -1;
+        if (::close(fd) != 0) throw Error(path_.string(), std::string("close failed: ") + std::strerror(errno));
+    }
+
+private:
+    std::filesystem::path path_;
+    int fd_ = -1;
+    bool slow_ = false;
+    std::size_t chunk_;
+    std::string buf_;
+};
+
+// Shortest text that reads back to the same float; "-0" stays "-0".
+inline void putFloat(std::string& s, float f) {
+    char tmp[32];
+    auto r = std::to_chars(tmp, tmp + sizeof tmp, f);
+    s.append(tmp, r.ptr);
+}
+inline void putUint(std::string& s, std::uint64_t v) {
+    char tmp[24];
+    auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
+    s.append(tmp, r.ptr);
+}
+
+// Names go on one line: line breaks would start a new statement.
+std::string oneLine(const std::string& s) {
+    std::string o = s;
+    for (auto& c : o) if (c == '\n' || c == '\r') c = ' ';
+    return o;
+}
+
+} // namespace
+
+bool slowWriteRequested() {
+    const char* e = std::getenv("RTGI_CONVERT_SLOW_WRITE");
+    return e && *e && std::strcmp(e, "0") != 0;
+}
+
+std::optional<OutputFormat> outputFormatFor(const std::filesystem::path& path) {
+    const std::string e = lower(path.extension().string());
+    if (e == ".obj") return OutputFormat::Obj;
+    if (e == ".ply") return OutputFormat::Ply;
+    if (e == ".off") return OutputFormat::Off;
+    if (e == ".stl") return OutputFormat::Stl;
+    if (e == ".om") return OutputFormat::Om;
+    return std::nullopt;
+}
+
+const char* toString(OutputFormat f) {
+    switch (f) {
+    case OutputFormat::Obj: return "obj";
+    case OutputFormat::Ply: return "ply";
+    case OutputFormat::Off: return "off";
+    case OutputFormat::Stl: return "stl";
+    case OutputFormat::Om: return "om";
+    }
+    return "?";
+}
+
+bool isOpenMeshFormat(const std::filesystem::path& path) {
+    const std::string e = lower(path.extension().string());
+    return e == ".off" || e == ".ply" || e == ".stl" || e == ".om";
+}
+
+std::vector<std::string> droppedBy(const C3DModel& m, OutputFormat format) {
+    std::vector<std::string> out;
+    auto list = [](const std::vector<std::string>& names) {
+        std::string s;
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            if (i) s += ", ";
+            if (i == 8) { s += "... " + std::to_string(names.size() - 8) + " more"; break; }
+            s += names[i];
+        }
+        return s;
+    };
+    if (format != OutputFormat::Obj) {
+        std::vector<std::string> names;
+        for (const auto& mat : m.materials) names.push_back(mat.name.empty() ? "(unnamed)" : mat.name);
+        if (!names.empty())
+            out.push_back(std::to_string(names.size()) + " material" + (names.size() == 1 ? "" : "s") + " (" +
+                          list(names) + ")");
+        if (!m.textures.empty())
+            out.push_back(std::to_string(m.textures.size()) + " texture reference" + (m.textures.size() == 1 ? "" : "s"));
+        std::size_t nonEmpty = 0;
+        for (const auto& mesh : m.meshes) nonEmpty += mesh.indices.empty() ? 0 : 1;
+        if (nonEmpty > 1)
+            out.push_back("mesh grouping (" + std::to_string(nonEmpty) + " meshes merged into one)");
+    }
+    if (format == OutputFormat::Stl) {
+        bool uv = false;
+        for (const auto& v : m.vertices) if (v.uv != glm::vec2(0.0f)) { uv = true; break; }
+        if (uv) out.push_back("texture coordinates");
+        out.push_back("vertex normals (STL keeps one normal per face)");
+    }
+    if (!m.cameras.empty()) out.push_back(std::to_string(m.cameras.size()) + " camera" + (m.cameras.size() == 1 ? "" : "s"));
+    if (!m.lights.empty()) out.push_back(std::to_string(m.lights.size()) + " light" + (m.lights.size() == 1 ? "" : "s"));
+    if (m.keyframes && m.keyframes->frames.size() > 1)
+        out.push_back(std::to_string(m.keyframes->frames.size() - 1) +
+                      " animation frames after frame 0 (use --frame N or --all-frames)");
+    return out;
+}
+
+ObjTextures planObjTextures(const C3DModel& m, const std::filesystem::path& outputDir, bool copyTextures) {
+    namespace fs = std::filesystem;
+    ObjTextures t;
+    std::error_code ec;
+    const fs::path dir = fs::weakly_canonical(fs::absolute(outputDir.empty() ? fs::path(".") : outputDir), ec);
+    std::map<std::string, fs::path> taken;  // file name in outputDir -> source
+    for (const auto& ref : m.textures) {
+        if (!ref.found()) {
+            t.reference.push_back(ref.name);
+            t.notFound.push_back(ref.name);
+            continue;
+        }
+        const fs::path src = fs::weakly_canonical(fs::absolute(ref.path), ec);
+        if (copyTextures) {
+            const std::string stem = src.stem().string(), ext = src.extension().string();
+            std::string name = src.filename().string();
+            for (int k = 2;; ++k) {
+                auto it = taken.find(name);
+                if (it == taken.end() || it->second == src) break;
+                name = stem + "_" + std::to_string(k) + ext;
+            }
+            if (!taken.count(name)) t.copies.push_back({src, dir / name});
+            taken[name] = src;
+            t.reference.push_back(name);
+        } else {
+            fs::path rel = src.lexically_relative(dir);
+            t.reference.push_back(rel.empty() ? src.generic_string() : rel.generic_string());
+        }
+    }
+    return t;
+}
+
+void writeMtl(const C3DModel& m, const ObjTextures& textures, const std::filesystem::path& path) {
+    ChunkWriter w(path);
+    std::string& s = w.buf();
+    s += "# written by rtgi-convert from ";
+    s += oneLine(m.sourceName);
+    s += "\n";
+    static const char* kMapKey[kTextureRoleCount] = {"map_Kd", "map_Ka", "map_Ks", "map_bump", "map_d"};
+    auto colour = [&s](const char* key, const glm::vec3& c) {
+        s += key;
+        for (int i = 0; i < 3; ++i) { s += ' '; putFloat(s, c[i]); }
+        s += '\n';
+    };
+    for (std::size_t i = 0; i < m.materials.size(); ++i) {
+        const Material& mat = m.materials[i];
+        s += "\nnewmtl ";
+        s += mat.name.empty() ? "material_" + std::to_string(i) : oneLine(mat.name);
+        s += '\n';
+        colour("Ka", mat.ambient);
+        colour("Kd", mat.diffuse);
+        colour("Ks", mat.specular);
+        s += "Ns "; putFloat(s, mat.shininess); s += '\n';
+        s += "d "; putFloat(s, mat.opacity); s += '\n';
+        s += "illum "; putUint(s, std::uint64_t(mat.illum < 0 ? 0 : mat.illum)); s += '\n';
+        for (int r = 0; r < kTextureRoleCount; ++r) {
+            const int ti = mat.textures[r];
+            if (ti < 0 || std::size_t(ti) >= textures.reference.size()) continue;
+            s += kMapKey[r];
+            s += ' ';
+            s += oneLine(textures.reference[std::size_t(ti)]);
+            s += '\n';
+        }
+        w.maybeFlush();
+    }
+    w.close();
+}
+
+void writeObj(const C3DModel& m, const std::string& mtlName, const std::filesystem::path& path,
+              std::atomic<float>* progress) {
+    ChunkWriter w(path);
+    std::string& s = w.buf();
+    bool anyUv = false;
+    for (const auto& v : m.vertices) if (v.uv != glm::vec2(0.0f)) { anyUv = true; break; }
+    std::size_t triangles = 0;
+    for (const auto& mesh : m.meshes) triangles += mesh.triangleCount();
+    const double total = double(m.vertices.size()) + double(triangles) + 1.0;
+    double done = 0.0;
+    auto report = [&](double more) {
+        done += more;
+        if (progress) progress->store(float(done / total), std::memory_order_relaxed);
+    };
+    s += "# written by rtgi-convert from ";
+    s += oneLine(m.sourceName);
+    s += "\n# ";
+    putUint(s, m.vertices.size());
+    s += " vertices, ";
+    putUint(s, triangles);
+    s += " triangles\n";
+    if (!mtlName.empty()) { s += "mtllib "; s += mtlName; s += '\n'; }
+    // One pass per attribute: all v, then all vt, then all vn (readers expect them before
+    // the faces; the order of kinds among themselves is free).
+    const std::size_t nv = m.vertices.size();
+    const std::size_t step = 4096;
+    for (std::size_t i0 = 0; i0 < nv; i0 += step) {
+        const std::size_t i1 = std::min(nv, i0 + step);
+        for (std::size_t i = i0; i < i1; ++i) {
+            const glm::vec3& p = m.vertices[i].position;
+            s += "v "; putFloat(s, p.x); s += ' '; putFloat(s, p.y); s += ' '; putFloat(s, p.z); s += '\n';
+        }
+        w.maybeFlush();
+        report(double(i1 - i0) / 3.0);
+    }
+    if (anyUv)
+        for (std::size_t i0 = 0; i0 < nv; i0 += step) {
+            const std::size_t i1 = std::min(nv, i0 + step);
+            for (std::size_t i = i0; i < i1; ++i) {
+                const glm::vec2& t = m.vertices[i].uv;
+                s += "vt "; putFloat(s, t.x); s += ' '; putFloat(s, t.y); s += '\n';
+            }
+            w.maybeFlush();
+            report(double(i1 - i0) / 3.0);
+        }
+    for (std::size_t i0 = 0; i0 < nv; i0 += step) {
+        const std::size_t i1 = std::min(nv, i0 + step);
+        for (std::size_t i = i0; i < i1; ++i) {
+            const glm::vec3& n = m.vertices[i].normal;
+            s += "vn "; putFloat(s, n.x); s += ' '; putFloat(s, n.y); s += ' '; putFloat(s, n.z); s += '\n';
+        }
+        w.maybeFlush();
+        report(double(i1 - i0) / (anyUv ? 3.0 : 1.5));
+    }
+    // Meshes without a material first: OBJ has no statement that ends a usemtl.
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < m.meshes.size(); ++i) if (m.meshes[i].material < 0) order.push_back(i);
+    for (std::size_t i = 0; i < m.meshes.size(); ++i) if (m.meshes[i].material >= 0) order.push_back(i);
+    for (std::size_t mi : order) {
+        const Mesh& mesh = m.meshes[mi];
+        if (mesh.indices.empty()) continue;
+        s += "o ";
+        s += mesh.name.empty() ? "mesh_" + std::to_string(mi) : oneLine(mesh.name);
+        s += '\n';
+        if (mesh.material >= 0) {
+            const Material& mat = m.materials[std::size_t(mesh.material)];
+            s += "usemtl ";
+            s += mat.name.empty() ? "material_" + std::to_string(mesh.material) : oneLine(mat.name);
+            s += '\n';
+        }
+        const std::size_t nt = mesh.indices.size() / 3;
+        for (std::size_t t0 = 0; t0 < nt; t0 += step) {
+            const std::size_t t1 = std::min(nt, t0 + step);
+            for (std::size_t t = t0; t < t1; ++t) {
+                s += 'f';
+                for (int k = 0; k < 3; ++k) {
+                    const std::uint64_t i = std::uint64_t(mesh.indices[3 * t + std::size_t(k)]) + 1;
+                    s += ' ';
+                    putUint(s, i);
+                    s += '/';
+                    if (anyUv) putUint(s, i);
+                    s += '/';
+                    putUint(s, i);
+                }
+                s += '\n';
+            }
+            w.maybeFlush();
+            report(double(t1 - t0));
+        }
+    }
+    w.close();
+    if (progress) progress->store(1.0f, std::memory_order_relaxed);
+}
+
+} // namespace rtgi

@@ -1,0 +1,291 @@
+// OFF, PLY, STL and OM through OpenMesh IO, both ways.
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/Error.h"
+#include "model/ModelFactory.h"
+#include "model/Normals.h"
+#include "model/export/ModelExport.h"
+
+namespace rtgi {
+namespace {
+
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+namespace fs = std::filesystem;
+
+std::string lowerExt(const fs::path& p) {
+    std::string e = p.extension().string();
+    for (auto& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
+// OpenMesh reports on omerr(); while it works for us, its words go into `text`, so the
+// error we throw can say why.
+class CaptureOpenMeshErrors {
+public:
+    CaptureOpenMeshErrors() {
+        omerr().disconnect(std::cerr);
+        omerr().connect(text);
+        omlog().disable();
+        omout().disable();
+    }
+    ~CaptureOpenMeshErrors() {
+        omerr().flush();
+        omerr().disconnect(text);
+        omerr().connect(std::cerr);
+        omlog().enable();
+        omout().enable();
+    }
+    std::string said() {
+        omerr().flush();
+        std::string s = text.str();
+        while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+        for (auto& c : s) if (c == '\n') c = ';';
+        return s;
+    }
+    std::ostringstream text;
+};
+
+// The first bytes of the file, enough for any header we check.
+std::string head(const fs::path& path, std::size_t n) {
+    std::ifstream f(path, std::ios::binary);
+    std::string s(n, '\0');
+    f.read(s.data(), std::streamsize(n));
+    s.resize(std::size_t(f.gcount()));
+    return s;
+}
+
+// Whitespace-separated tokens of a text header, # comments skipped.
+std::vector<std::string> tokens(const std::string& text, std::size_t max) {
+    std::vector<std::string> out;
+    std::size_t i = 0;
+    while (i < text.size() && out.size() < max) {
+        char c = text[i];
+        if (c == '#') { while (i < text.size() && text[i] != '\n') ++i; continue; }
+        if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+        std::size_t j = i;
+        while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) && text[j] != '#') ++j;
+        out.push_back(text.substr(i, j - i));
+        i = j;
+    }
+    return out;
+}
+
+bool toCount(const std::string& s, std::uint64_t& v) {
+    if (s.empty() || s.size() > 19) return false;
+    v = 0;
+    for (char c : s) {
+        if (c < '0' || c > '9') return false;
+        v = v * 10 + std::uint64_t(c - '0');
+    }
+    return true;
+}
+
+std::uint32_t le32(const std::string& s, std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(s[at + std::size_t(i)]);
+    return v;
+}
+
+// OpenMesh's readers reserve what a header announces; a count the file cannot hold is an
+// allocation bomb (assimp's invalid/OutOfMemory.off announces 3.5e12 vertices).
+void checkHeader(const fs::path& path, std::uint64_t size) {
+    const std::string name = path.string();
+    if (size == 0) throw Error(where(name, 0), "empty file");
+    const std::string ext = lowerExt(path);
+    const std::string h = head(path, 1 << 16);
+    auto fits = [&](std::uint64_t count, std::uint64_t minBytes, const std::string& what, std::uint64_t at) {
+        if (count > size / minBytes)
+            throw Error(where(name, at), what + " count " + std::to_string(count) + " cannot fit in a file of " +
+                                             std::to_string(size) + " bytes");
+    };
+    if (ext == ".off") {
+        auto t = tokens(h, 5);
+        if (t.empty() || t[0].find("OFF") == std::string::npos)
+            throw Error(where(name, 0), "not an OFF file (no OFF keyword)");
+        std::size_t k = 1;
+        if (k < t.size() && t[k] == "BINARY") {
+            // Binary counts follow as int32s; OpenMesh checks those as it reads them.
+            return;
+        }
+        if (t[0].find('n') != std::string::npos || t[0].find('4') != std::string::npos) ++k;  // nOFF dimension
+        std::uint64_t nv = 0, nf = 0;
+        if (k + 1 >= t.size() || !toCount(t[k], nv) || !toCount(t[k + 1], nf))
+            throw Error(where(name, 0), "OFF header: expected vertex and face counts");
+        fits(nv, 6, "vertex", 0);  // "0 0 0\n" is the shortest vertex line
+        fits(nf, 4, "face", 0);
+    } else if (ext == ".ply") {
+        if (h.compare(0, 3, "ply") != 0) throw Error(where(name, 0), "not a PLY file (no ply magic)");
+        const std::size_t end = h.find("end_header");
+        if (end == std::string::npos) throw Error(where(name, 0), "PLY header without end_header in the first 64 KiB");
+        std::istringstream lines(h.substr(0, end));
+        std::string line;
+        std::uint64_t at = 0;
+        while (std::getline(lines, line)) {
+            auto t = tokens(line, 3);
+            if (t.size() == 3 && t[0] == "element") {
+                std::uint64_t n;
+                if (!toCount(t[2], n)) throw Error(where(name, at), "PLY element '" + t[1] + "' has a bad count");
+                fits(n, 1, "PLY element '" + t[1] + "'", at);
+            }
+            at += line.size() + 1;
+        }
+    } else if (ext == ".stl") {
+        const bool ascii = h.compare(0, 5, "solid") == 0 && h.find("facet") != std::string::npos;
+        if (!ascii) {
+            if (size < 84) throw Error(where(name, 0), "binary STL shorter than its 84-byte header");
+            const std::uint64_t n = le32(h, 80);
+            if (84 + 50 * n > size)
+                throw Error(where(name, 80), "binary STL announces " + std::to_string(n) +
+                                                 " triangles, more than its " + std::to_string(size) + " bytes hold");
+        }
+    } else if (ext == ".om") {
+        if (size < 16 || h.compare(0, 2, "OM") != 0) throw Error(where(name, 0), "not an OM file (no OM magic)");
+        fits(le32(h, 4), 12, "vertex", 4);
+        fits(le32(h, 8), 1, "face", 8);
+        fits(le32(h, 12), 1, "edge", 12);
+    }
+}
+
+glm::vec3 toGlm(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
+
+} // namespace
+
+C3DModel loadOpenMeshModel(const fs::path& path) {
+    const std::string name = path.string();
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw Error(name, fs::exists(path, ec) ? "not a regular file" : "cannot open file");
+    const std::uint64_t size = fs::file_size(path, ec);
+    if (ec) throw Error(name, "cannot tell size: " + ec.message());
+    checkHeader(path, size);
+
+    TriMesh mesh;
+    mesh.request_vertex_normals();
+    mesh.request_vertex_texcoords2D();
+    OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::VertexTexCoord;
+    {
+        CaptureOpenMeshErrors capture;
+        bool ok = false;
+        try {
+            ok = OpenMesh::IO::read_mesh(mesh, name, opt, true);
+        } catch (const std::bad_alloc&) {
+            throw Error(name, "out of memory while OpenMesh read the file");
+        } catch (const std::exception& e) {
+            throw Error(name, std::string("OpenMesh: ") + e.what());
+        }
+        if (!ok) {
+            std::string why = capture.said();
+            throw Error(name, "OpenMesh could not read the file" + (why.empty() ? std::string() : ": " + why));
+        }
+    }
+    if (mesh.n_faces() == 0) throw Error(name, "no faces: nothing to convert");
+
+    C3DModel m;
+    m.format = lowerExt(path).substr(1);
+    m.sourceName = name;
+    m.vertices.resize(mesh.n_vertices());
+    const bool hasN = opt.check(OpenMesh::IO::Options::VertexNormal);
+    const bool hasT = opt.check(OpenMesh::IO::Options::VertexTexCoord);
+    for (auto vh : mesh.vertices()) {
+        Vertex& v = m.vertices[std::size_t(vh.idx())];
+        v.position = toGlm(mesh.point(vh));
+        if (hasN) {
+            glm::vec3 n = toGlm(mesh.normal(vh));
+            float len = glm::length(n);
+            v.normal = (len > 0.0f && std::isfinite(len)) ? n / len : glm::vec3(0, 0, 1);
+        }
+        if (hasT) v.uv = {mesh.texcoord2D(vh)[0], mesh.texcoord2D(vh)[1]};
+    }
+    Mesh out;
+    out.name = path.stem().string();
+    out.indices.reserve(mesh.n_faces() * 3);
+    for (auto fh : mesh.faces())
+        for (auto vh : mesh.fv_range(fh)) out.indices.push_back(std::uint32_t(vh.idx()));
+    m.meshes.push_back(std::move(out));
+    if (!hasN) {
+        std::vector<glm::vec3> positions(m.vertices.size()), corner;
+        for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = m.vertices[i].position;
+        const auto& idx = m.meshes[0].indices;
+        std::vector<std::uint32_t> groups(idx.size() / 3, 1u);
+        computeCornerNormals(positions, idx, groups, SmoothingMode::GroupId, corner);
+        for (std::size_t c = 0; c < idx.size(); ++c) m.vertices[idx[c]].normal = corner[c];
+    }
+    m.validate();
+    return m;
+}
+
+C3DModel loadAnyModel(const fs::path& path, const LoadOptions& options) {
+    if (isOpenMeshFormat(path)) return loadOpenMeshModel(path);
+    return loadModel(path, options);
+}
+
+void writeOpenMesh(const C3DModel& m, OutputFormat format, bool binary, const fs::path& path) {
+    TriMesh mesh;
+    const bool keepAttributes = format != OutputFormat::Stl;
+    if (keepAttributes) {
+        mesh.request_vertex_normals();
+        mesh.request_vertex_texcoords2D();
+    }
+    bool anyUv = false;
+    for (const auto& v : m.vertices) if (v.uv != glm::vec2(0.0f)) { anyUv = true; break; }
+    std::size_t triangles = 0;
+    for (const auto& me : m.meshes) triangles += me.triangleCount();
+    mesh.reserve(m.vertices.size(), triangles * 3, triangles);
+    auto addVertex = [&](const Vertex& v) {
+        auto h = mesh.add_vertex(TriMesh::Point(v.position.x, v.position.y, v.position.z));
+        if (keepAttributes) {
+            mesh.set_normal(h, TriMesh::Normal(v.normal.x, v.normal.y, v.normal.z));
+            mesh.set_texcoord2D(h, TriMesh::TexCoord2D(v.uv.x, v.uv.y));
+        }
+        return h;
+    };
+    for (const auto& v : m.vertices) addVertex(v);
+    {
+        CaptureOpenMeshErrors quiet;  // "complex edge" complaints: handled below
+        for (const auto& me : m.meshes)
+            for (std::size_t t = 0; t + 2 < me.indices.size(); t += 3) {
+                const std::uint32_t* i = &me.indices[t];
+                TriMesh::FaceHandle f;
+                if (i[0] != i[1] && i[1] != i[2] && i[0] != i[2])
+                    f = mesh.add_face(mesh.vertex_handle(int(i[0])), mesh.vertex_handle(int(i[1])),
+                                      mesh.vertex_handle(int(i[2])));
+                if (!f.is_valid()) {
+                    // Non-manifold or repeated corner: the halfedge structure refuses it, so
+                    // the face goes on copies of its vertices and no triangle is lost.
+                    auto a = addVertex(m.vertices[i[0]]), b = addVertex(m.vertices[i[1]]), c = addVertex(m.vertices[i[2]]);
+                    mesh.add_face(a, b, c);
+                }
+            }
+    }
+    if (mesh.n_faces() != triangles)
+        throw Error(path.string(), "OpenMesh kept " + std::to_string(mesh.n_faces()) + " of " +
+                                       std::to_string(triangles) + " triangles");
+    OpenMesh::IO::Options opt;
+    if (binary || format == OutputFormat::Om) opt += OpenMesh::IO::Options::Binary;
+    if (keepAttributes) {
+        opt += OpenMesh::IO::Options::VertexNormal;
+        if (anyUv) opt += OpenMesh::IO::Options::VertexTexCoord;
+    } else {
+        mesh.request_face_normals();
+        mesh.update_face_normals();
+        opt += OpenMesh::IO::Options::FaceNormal;
+    }
+    CaptureOpenMeshErrors capture;
+    bool ok = false;
+    try {
+        ok = OpenMesh::IO::write_mesh(mesh, path.string(), opt);
+    } catch (const std::exception& e) {
+        throw Error(path.string(), std::string("OpenMesh: ") + e.what());
+    }
+    if (!ok) {
+        std::string why = capture.said();
+        throw Error(path.string(), "OpenMesh could not write the file" + (why.empty() ? std::string() : ": " + why));
+    }
+}
+
+} // namespace rtgi
