@@ -9,7 +9,8 @@
 //       "models": [
 //         {"path": "sponza/sponza.obj", "name": "sponza",
 //          "translate": [0, 0, 0], "rotate": [0, 90, 0],      // euler degrees (X, Y, Z), or
-//          "scale": 0.01,                                      //   {"quaternion": [w, x, y, z]}
+//          "scale": 0.01,                                      //   {"quaternion": [w, x, y, z]};
+//                                                              //   euler: X first, then Y, then Z (about fixed axes)
 //          "animation": {"name": "run", "speed": 1.0}}        // MD2 only; stored, not played here
 //       ],
 //       "lights": [
