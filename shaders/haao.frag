@@ -48,6 +48,14 @@ float sphereOcclusion(vec3 P, vec3 N, vec3 C, float r, bool insideIsFull) {
     return capArea(r, d) * max(cosine, 0.0) / PI;
 }
 
+// A gathered pixel off the screen is unknown and counts as unoccluded (as SSAO's samples
+// do). Clamping it to the border instead (as this shader first did) gathered the border
+// pixel, P's own neighbour on its own plane, in place of one `stride` pixels away, with
+// the weight of stride^2 pixels: its huge cap times the small cosine error of an fp16
+// normal summed to full occlusion along the edges of an unoccluded plane seen from
+// close (tests/ao/invariants_test.cpp, UnoccludedPlane...).
+bool offScreen(ivec2 q, ivec2 size) { return any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size)); }
+
 // Each ND-buffer pixel is the sphere whose cross-section has the pixel's area at its
 // depth: r = footprint / sqrt(pi). When only every stride-th pixel is gathered, each
 // gathered sphere stands for stride^2 of them (its A_psi is weighted so), which keeps the
@@ -66,7 +74,8 @@ float nearOcclusion(vec3 P, vec3 N, ivec2 g, float depth, vec3 rnd) {
         for (int j = 0; j < side; ++j)
             for (int i = 0; i < side; ++i) {
                 vec2 offset = (vec2(i, j) + 0.5) * stride - windowPx;
-                ivec2 q = clamp(g + ivec2(round(offset)), ivec2(0), gsize - 1);
+                ivec2 q = g + ivec2(round(offset));
+                if (offScreen(q, gsize)) continue;
                 float qd = texelFetch(depthMap, q, 0).r;
                 if (!(qd > 0.0)) continue;
                 vec3 C = reconstructPosition((vec2(q) + 0.5) * gbufferSize.zw, qd);
@@ -82,7 +91,8 @@ float nearOcclusion(vec3 P, vec3 N, ivec2 g, float depth, vec3 rnd) {
             float t = (float(i) + 0.5) / float(samples);
             float a = angle0 + float(i) * 2.39996323;
             vec2 offset = vec2(cos(a), sin(a)) * sqrt(t) * windowPx;
-            ivec2 q = clamp(g + ivec2(round(offset)), ivec2(0), gsize - 1);
+            ivec2 q = g + ivec2(round(offset));
+            if (offScreen(q, gsize)) continue;
             float qd = texelFetch(depthMap, q, 0).r;
             if (!(qd > 0.0)) continue;
             vec3 C = reconstructPosition((vec2(q) + 0.5) * gbufferSize.zw, qd);
@@ -113,8 +123,8 @@ float farOcclusion(vec3 P, vec3 N, vec2 puv, float depth) {
     for (int j = 0; j < side; ++j)
         for (int i = 0; i < side; ++i) {
             vec2 offset = (vec2(i, j) + 0.5) * stride - windowPx;
-            ivec2 q = clamp(c0 + ivec2(round(offset)), ivec2(0), csize - 1);
-            if (q == c0) continue;
+            ivec2 q = c0 + ivec2(round(offset));
+            if (q == c0 || offScreen(q, csize)) continue;   // off screen: unoccluded, as above
             vec4 pd = texelFetch(coarseMap, q, 0);
             if (!(pd.w > 0.0)) continue;
             vec3 C = pd.xyz;

@@ -11,6 +11,7 @@
 // Every log line at error level while the rig lives is a test failure (ErrorLogGuard).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>

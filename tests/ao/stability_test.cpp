@@ -162,6 +162,11 @@ TEST_P(AOStability, NoNaNInfOrUnboundedValuesAtTheExtremes) {
             const std::string what = std::string(m.name) + (blur ? " blur" : "") + (fp32 ? " fp32" : " fp16") +
                                      (half ? " half" : " full") + " " + e.name;
             checkBuffers(*rig_, what);
+            if (std::string(e.name) == "ordinary") {
+                // The sweep must not pass vacuously: the ordinary scene has contact shadows.
+                const std::vector<float> a = rig_->occlusion();
+                EXPECT_GT(*std::max_element(a.begin(), a.end()), 0.1f) << what << ": no occlusion at all";
+            }
         }
     }
 }

@@ -1,0 +1,189 @@
+// Invariants of ambient occlusion that hold whatever the picture: an unoccluded plane has
+// none, an inside corner has clearly more than an open face, and more samples converge.
+// Plus GPU timer queries per pass.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "AORig.h"
+
+namespace rtgi::test {
+namespace {
+using namespace rtgi::ao;
+
+struct MethodCase {
+    const char* name;
+    AOMethod method;
+    Neighbourhood neighbourhood;
+};
+const MethodCase kMethods[] = {
+    {"SSAO", AOMethod::SSAO, Neighbourhood::Square},
+    {"HAAONearSquare", AOMethod::HAAONear, Neighbourhood::Square},
+    {"HAAONearRandom", AOMethod::HAAONear, Neighbourhood::Random},
+    {"HAAOFar", AOMethod::HAAOFar, Neighbourhood::Square},
+    {"HAAOCombined", AOMethod::HAAOCombined, Neighbourhood::Square},
+};
+
+class AOInvariants : public ::testing::TestWithParam<MethodCase> {
+protected:
+    static void SetUpTestSuite() { rig_ = new AORig("gl", 96, 96); }
+    static void TearDownTestSuite() {
+        delete rig_;
+        rig_ = nullptr;
+    }
+    void TearDown() override {
+        if (rig_->ok) {
+            EXPECT_EQ(rig_->dev().validation().count(), 0u);
+        }
+    }
+    AOSettings settings(int samples = 16) const {
+        return {.method = GetParam().method, .samples = samples, .radius = 0.5f,
+                .neighbourhood = GetParam().neighbourhood};
+    }
+    static AORig* rig_;
+    ErrorLogGuard errors_;
+};
+AORig* AOInvariants::rig_ = nullptr;
+
+// A plane 20 km across, seen from heights 0.05 to 200 at pitches from straight down to
+// grazing (5 degrees below the horizon: the plane's pixels there are seen at 85 degrees
+// and more from its normal, out to 89.99 at the horizon). The invariant is on the maximum
+// over every covered pixel, as the issue states it (no percentile): a flat plane cannot
+// occlude itself anywhere, and a single pixel above 0.02 is the self-occlusion artefact
+// the shaders are written to avoid.
+TEST_P(AOInvariants, UnoccludedPlaneShowsNoOcclusionAtAnyDistanceOrAngle) {
+    RTGI_REQUIRE_RIG(*rig_);
+    rig_->resetScene();
+    rig_->add(makePlane(2e4f, 2e4f, 8));
+    float worstOfAll = 0.0f;
+    for (const bool fp32 : {false, true})
+        for (const float height : {0.05f, 2.0f, 20.0f, 200.0f})
+            for (const float pitch : {-89.0f, -60.0f, -30.0f, -10.0f, -5.0f}) {
+                rig_->camera.setPerspective(glm::radians(60.0f), height * 0.01f, 3e4f);
+                rig_->camera.setPosition({0.0f, height, 0.0f});
+                rig_->camera.setYawPitch(glm::radians(30.0f), glm::radians(pitch));
+                AOSettings s = settings();
+                s.fp32 = fp32;
+                rig_->render(s);
+                const std::vector<float> a = rig_->occlusion(), d = rig_->depth();
+                float worst = 0.0f;
+                std::size_t covered = 0, at = 0;
+                for (std::size_t i = 0; i < a.size(); ++i) {
+                    if (!(d[i] > 0.0f)) continue;
+                    ++covered;
+                    if (a[i] > worst) worst = a[i], at = i;
+                }
+                worstOfAll = std::max(worstOfAll, worst);
+                ASSERT_GT(covered, a.size() / 4) << "the plane should fill much of the view";
+                EXPECT_LE(worst, 0.02f) << GetParam().name << (fp32 ? " fp32" : " fp16") << " height " << height
+                                        << " pitch " << pitch << ": max occlusion " << worst << " at pixel ("
+                                        << at % rig_->width << ", " << at / rig_->width << "), depth " << d[at];
+            }
+    RecordProperty("max_occlusion", std::to_string(worstOfAll));
+    std::printf("[ info     ] %s: max occlusion over all views %.5f\n", GetParam().name, double(worstOfAll));
+}
+
+// A room's corner: floor y = 0, walls x = 0 and z = 0, all 10 x 10, seen from the room.
+void cornerScene(AORig& rig) {
+    rig.resetScene();
+    rig.add(makePlane(10, 10, 1), {5, 0, 5});
+    rig.add(makePlane(10, 10, 1), {0, 5, 5}, rotationZ(-90.0f));   // normal +x
+    rig.add(makePlane(10, 10, 1), {5, 5, 0}, rotationX(90.0f));    // normal +z
+    rig.camera.setPerspective(glm::radians(60.0f), 0.05f, 100.0f);
+    rig.camera.lookAt({3.2f, 2.4f, 3.2f}, {0.8f, 0.3f, 0.8f});
+}
+
+TEST_P(AOInvariants, InsideCornerIsClearlyDarkerThanAnOpenFace) {
+    RTGI_REQUIRE_RIG(*rig_);
+    cornerScene(*rig_);
+    rig_->render(settings(64));
+    const std::vector<float> a = rig_->occlusion();
+    const std::vector<glm::vec3> p = rig_->worldPositions();
+    double cornerSum = 0, openSum = 0;
+    std::size_t corner = 0, open = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const glm::vec3 q = p[i];
+        if (std::isnan(q.x)) continue;
+        // Within a quarter radius of the point where the three faces meet.
+        if (glm::length(q) < 0.25f) cornerSum += a[i], ++corner;
+        // The floor more than three radii from either wall.
+        if (std::abs(q.y) < 1e-3f && q.x > 1.5f && q.z > 1.5f) openSum += a[i], ++open;
+    }
+    ASSERT_GT(corner, 20u);
+    ASSERT_GT(open, 200u);
+    const double cornerMean = cornerSum / double(corner), openMean = openSum / double(open);
+    EXPECT_GT(cornerMean, 0.1) << GetParam().name << ": corner mean " << cornerMean << ", open " << openMean;
+    EXPECT_GT(cornerMean, 3.0 * openMean) << GetParam().name << ": corner mean " << cornerMean << ", open " << openMean;
+    EXPECT_LE(openMean, 0.02) << GetParam().name;
+    std::printf("[ info     ] %s: corner mean %.4f (%zu px), open floor mean %.5f (%zu px)\n", GetParam().name, cornerMean,
+                corner, openMean, open);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllMethods, AOInvariants, ::testing::ValuesIn(kMethods),
+                         [](const auto& i) { return std::string(i.param.name); });
+
+// Doubling the samples brings each estimate closer to the 256-sample one (mean absolute
+// difference over covered pixels, strictly decreasing for n = 8, 16, 32, 64). For the
+// methods that sample: SSAO (kernel prefixes of one Halton sequence) and HAAO near with
+// the random neighbourhood (a spiral of n pixels within r_far).
+class AOConvergence : public ::testing::TestWithParam<MethodCase> {};
+
+TEST_P(AOConvergence, DoublingSamplesApproachesTheHighSampleResult) {
+    ErrorLogGuard errors;
+    AORig rig("gl", 96, 96);
+    RTGI_REQUIRE_RIG(rig);
+    cornerScene(rig);
+    rig.add(makeSphere(0.5f, 24, 12), {1.4f, 0.5f, 1.0f});
+    rig.add(makeBox({0.6f, 0.6f, 0.6f}), {0.9f, 0.3f, 2.0f});
+    auto run = [&](int n) {
+        rig.render({.method = GetParam().method, .samples = n, .radius = 0.5f, .neighbourhood = GetParam().neighbourhood});
+        return rig.occlusion();
+    };
+    const std::vector<float> ref = run(256), d = rig.depth();
+    double previous = 1e9;
+    std::string trail;
+    for (int n : {8, 16, 32, 64}) {
+        const std::vector<float> a = run(n);
+        double sum = 0;
+        std::size_t count = 0;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if (d[i] > 0.0f) sum += std::abs(double(a[i]) - double(ref[i])), ++count;
+        const double err = sum / double(count);
+        trail += " n=" + std::to_string(n) + ": " + std::to_string(err);
+        EXPECT_LT(err, previous) << GetParam().name << trail;
+        previous = err;
+    }
+    RecordProperty("errors", trail);
+    std::printf("[ info     ] %s: mean |AO_n - AO_256|%s\n", GetParam().name, trail.c_str());
+    EXPECT_EQ(rig.dev().validation().count(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(SamplingMethods, AOConvergence,
+                         ::testing::Values(MethodCase{"SSAO", AOMethod::SSAO, Neighbourhood::Square},
+                                           MethodCase{"HAAONearRandom", AOMethod::HAAONear, Neighbourhood::Random}),
+                         [](const auto& i) { return std::string(i.param.name); });
+
+// GL timer queries: after a few frames every executed pass has a time, named, >= 0.
+TEST(AOTiming, TimerQueriesGivePerPassTimes) {
+    ErrorLogGuard errors;
+    AORig rig("gl", 64, 64);
+    RTGI_REQUIRE_RIG(rig);
+    cornerScene(rig);
+    for (const AOSettings& s : {AOSettings{.method = AOMethod::SSAO, .blur = true},
+                                AOSettings{.method = AOMethod::HAAOCombined}, AOSettings{.method = AOMethod::None}}) {
+        rig.render(s, 5);
+        const auto& times = rig.ao->passTimesMs();
+        ASSERT_FALSE(times.empty()) << toString(s.method);
+        std::vector<std::string> names;
+        for (const auto& t : times) {
+            EXPECT_FALSE(t.pass.empty());
+            EXPECT_TRUE(std::isfinite(t.ms) && t.ms >= 0.0) << t.pass << ": " << t.ms;
+            names.push_back(t.pass);
+        }
+        EXPECT_EQ(names, rig.ao->executedPasses()) << toString(s.method);
+    }
+    EXPECT_EQ(rig.dev().validation().count(), 0u);
+}
+
+} // namespace
+} // namespace rtgi::test
