@@ -44,3 +44,21 @@ if(RTGI_BUILD_FUZZERS)
 endif()
 
 install(DIRECTORY shaders/ DESTINATION ${RTGI_DATA_INSTALL_DIR}/shaders)
+install(DIRECTORY scenes/ DESTINATION ${RTGI_DATA_INSTALL_DIR}/scenes)
+
+# The installer (thesis 4.1.2): `cpack` in a build folder makes rtgi_<version>_<arch>.deb
+# and a .tar.gz of the same tree. Installed programs find their shaders and scenes in
+# <prefix>/share/rtgi (CResourceManager::installDataDir), fonts in fonts-dejavu-core.
+set(CPACK_GENERATOR "DEB;TGZ")
+set(CPACK_PACKAGE_NAME "rtgi")
+set(CPACK_PACKAGE_VENDOR "rtgi project")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Real-time ambient occlusion demo after Zigo (2008): SSAO and HAAO")
+set(CPACK_PACKAGE_CONTACT "rtgi maintainers <rtgi@localhost>")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "rtgi maintainers <rtgi@localhost>")
+set(CPACK_DEBIAN_PACKAGE_SECTION "graphics")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "assimp-testmodels")
+set(CPACK_STRIP_FILES ON)
+include(CPack)

@@ -1,0 +1,4 @@
+# Scene description files (engine/scene/SceneFile): the shipped scenes and every kind of bad file.
+rtgi_add_gtest(rtgi_scene_tests
+  SOURCES scene_file_test.cpp
+  LIBS rtgi_scene)
