@@ -1,0 +1,7 @@
+# Frame-rate benchmarks (bench_frames.cpp) and the --thesis-table report: the AO renderer
+# on the GL backend (EGL), scenes from rtgi_model, helpers in benchmarks/frames/.
+target_sources(rtgi-bench PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/frames/FrameRig.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/frames/ThesisTable.cpp)
+target_include_directories(rtgi-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rtgi-bench PRIVATE rtgi_ao rtgi_scene rtgi_backends rtgi_model)

@@ -1,0 +1,139 @@
+#pragma once
+// The frame-rate benchmarks' shared rig (bench_frames.cpp, the --thesis-table report):
+// one GL device per process (EGL: surfaceless on Mesa, the device platform on NVIDIA),
+// one CAORenderer, the benchmark scenes loaded once and cached, and a frame runner that
+// walks a scene's fixed camera path and reports median wall-clock frame time and median
+// GPU time per pass.
+//
+//     FrameRig& rig = FrameRig::get();                 // throws rtgi::Error without EGL
+//     BenchScene* s = rig.scene("sponza");             // nullptr: data absent (why: rig.whyAbsent)
+//     FrameStats st = rig.run(*s, {.method = AOMethod::SSAO, .samples = 16}, 512, 512,
+//                             {.warmup = 5, .frames = 120, .fetchBound = true});
+//     st.medianMs; st.pass("ssao"); st.fetchBoundMs;
+//
+// Scene time advances a fixed 1/60 s a frame; frame i of a run puts the camera, the
+// animated node and the moving light where frame i of every other run puts them, so two
+// configurations are compared on the same pictures.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "ao/CAORenderer.h"
+#include "render/BackendRegistry.h"
+#include "scene/CBasicSceneManager.h"
+#include "scene/CCamera.h"
+
+namespace rtgi::bench {
+
+inline constexpr double kFrameStep = 1.0 / 60.0;   // fixed scene-time step per frame
+inline constexpr int kPathFrames = 120;            // one loop of every camera path
+
+struct CameraKey {
+    glm::vec3 eye, target;
+};
+
+struct BenchScene {
+    std::string name;          // "Sponza", "Sibenik", "Park", "Tess-<n>"
+    std::string source;        // file it came from, or how it was built
+    std::unique_ptr<CDefaultSceneManager> manager;
+    std::vector<CameraKey> path;   // closed loop, kPathFrames frames long
+    float aoRadius = 1.0f;
+    float nearPlane = 0.1f, farPlane = 1000.0f;
+    std::size_t triangles = 0;     // everything drawn, the moving object included
+    bool animated = true;          // false: a static view (scaling scenes)
+
+    // Camera and animation at frame index i (scene time i * kFrameStep).
+    void place(CCamera& camera, std::uint64_t frame);
+};
+
+struct RunOptions {
+    int warmup = 5;
+    int frames = kPathFrames;
+    bool fetchBound = false;       // also time the fetch-bound reference pass each frame
+    std::uint64_t firstFrame = 0;
+    bool staticFrame = false;      // every frame at firstFrame (scaling: one fixed view)
+};
+
+struct FrameStats {
+    double medianMs = 0, meanMs = 0, minMs = 0, maxMs = 0;
+    std::map<std::string, double> passMs;   // median GPU ms per pass (timer queries)
+    double gpuSumMs = 0;                    // sum of the pass medians
+    double fetchBoundMs = 0;                // median, when asked for
+    double coverage = 0;                    // fraction of pixels with a surface (frame 0)
+    int frames = 0;
+    double pass(const std::string& name) const {
+        auto it = passMs.find(name);
+        return it == passMs.end() ? 0.0 : it->second;
+    }
+};
+
+class FrameRig {
+public:
+    static FrameRig& get();
+    ~FrameRig();
+
+    // Scenes: "sponza", "sibenik" (3DS), "park" (built in code), "tess:<segments>" (the
+    // triangle-scaling scene). nullptr when the data is absent; whyAbsent says why.
+    BenchScene* scene(const std::string& key);
+    std::string whyAbsent(const std::string& key) const;
+
+    // Runs warmup + frames frames at w x h and returns their statistics. One frame is
+    // render() + finish(); wall-clock time around exactly that. `onFrame` (optional) gets
+    // each measured frame's wall ms (the Google Benchmark mode feeds SetIterationTime).
+    FrameStats run(BenchScene& s, const ao::AOSettings& settings, std::uint32_t w, std::uint32_t h,
+                   const RunOptions& options, const std::function<void(double)>& onFrame = {});
+
+    // One frame (for the Google Benchmark loop): renders frame `frame`, waits, returns
+    // wall ms; pass times of the last finished frame in `passes`, fetch-bound ms in *fb.
+    double frame(BenchScene& s, const ao::AOSettings& settings, std::uint32_t w, std::uint32_t h,
+                 std::uint64_t frame, std::vector<ao::PassTime>* passes, double* fetchBoundMs);
+
+    render::CRenderDevice& device() { return *backend_.device; }
+    std::string renderer() const;
+    std::string rendererVersion() const;
+    std::string eglProvider() const;
+
+private:
+    FrameRig();
+    struct Target {
+        render::TextureHandle texture;
+        render::RenderTargetViewHandle rtv;
+        render::TextureHandle fetchOut;
+        render::RenderTargetViewHandle fetchRtv;
+    };
+    Target& target(std::uint32_t w, std::uint32_t h);
+    double fetchBoundPass(std::uint32_t w, std::uint32_t h);
+    double coverage();
+
+    render::BackendInstance backend_;
+    CResourceManager resources_;
+    std::unique_ptr<ao::CAORenderer> ao_;
+    CCamera camera_;
+    std::map<std::string, std::unique_ptr<BenchScene>> scenes_;
+    std::map<std::string, std::string> absent_;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, Target> targets_;
+    // The fetch-bound reference pass (shaders/fetchbound.frag).
+    render::ProgramHandle fetchProgram_;
+    render::PipelineHandle fetchPipeline_;
+    render::BufferHandle fetchConstants_;
+    render::TextureHandle noise_;
+    render::ShaderResourceViewHandle noiseView_;
+    render::SamplerHandle point_;
+    render::TimerQueryHandle fetchTimer_;
+    ao::AOSettings current_;
+    std::uint32_t curW_ = 0, curH_ = 0;
+};
+
+// Where the shared scenes are: $RTGI_SCENES, else the build's RTGI_DEFAULT_SCENES_DIR.
+std::string scenesDir();
+double median(std::vector<double> v);
+// Least-squares slope of log(y) on log(x).
+double logLogSlope(const std::vector<double>& x, const std::vector<double>& y);
+
+} // namespace rtgi::bench
