@@ -1,7 +1,12 @@
 # Tests of the programs as a user runs them (separate processes).
 rtgi_add_gtest(rtgi_app_tests
-  SOURCES demo_test.cpp RunProgram.cpp
+  SOURCES demo_test.cpp interactive_test.cpp RunProgram.cpp
   LIBS rtgi_image_compare
   LABELS app)
 target_compile_definitions(rtgi_app_tests PRIVATE RTGI_DEMO_PATH="$<TARGET_FILE:rtgi-demo>")
 add_dependencies(rtgi_app_tests rtgi-demo)
+
+# The installer: `cmake --install` into a staging prefix, then the installed demo alone.
+add_test(NAME InstalledDemoRunsHeadless
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-output/install-staging)
+set_tests_properties(InstalledDemoRunsHeadless PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The installed package stands alone: install the build into a staging prefix, hide the
+# source tree (RTGI_NO_SOURCE_TREE=1), and run the installed rtgi-demo headless with its
+# overlay (shaders from <prefix>/share/rtgi/shaders, the font from fonts-dejavu-core) and a
+# shipped scene file found in <prefix>/share/rtgi/scenes.
+#   install_test.sh <build-dir> <staging-dir>
+set -euo pipefail
+build="$1"
+prefix="$2"
+for exe in apps/demo/rtgi-demo apps/convert/rtgi-convert benchmarks/rtgi-bench; do
+  if [[ ! -x "$build/$exe" ]]; then
+    echo "SKIP: $build/$exe not built (cmake --install needs every installed program)"
+    exit 77
+  fi
+done
+rm -rf "$prefix"
+cmake --install "$build" --prefix "$prefix" > "$prefix.install.log"
+for f in bin/rtgi-demo bin/rtgi-convert bin/rtgi-bench share/rtgi/shaders/gbuffer.vert share/rtgi/shaders/text.frag \
+         share/rtgi/scenes/default.json share/rtgi/scenes/sponza.json; do
+  [[ -e "$prefix/$f" ]] || { echo "FAIL: $prefix/$f not installed"; exit 1; }
+done
+out="$(cd / && RTGI_NO_SOURCE_TREE=1 "$prefix/bin/rtgi-demo" --headless --frames 2 --size 64x48 --overlay \
+        --scene default.json --print-paths --screenshot "$prefix/shot.png" 2>&1)" || { echo "FAIL: installed rtgi-demo: $out"; exit 1; }
+echo "$out"
+grep -q "shaders $prefix/share/rtgi/shaders" <<<"$out" || { echo "FAIL: shaders not from the install prefix"; exit 1; }
+grep -q "rtgi-demo: 2 frames 64x48" <<<"$out" || { echo "FAIL: no statistics line"; exit 1; }
+[[ -s "$prefix/shot.png" ]] || { echo "FAIL: no screenshot"; exit 1; }
+echo "PASS: installed rtgi-demo ran from $prefix"
