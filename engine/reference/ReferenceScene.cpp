@@ -149,4 +149,29 @@ bool ReferenceScene::occluded(glm::vec3 origin, glm::vec3 dir, float tnear, floa
     return ray.tfar == -INFINITY;
 }
 
+std::optional<ReferenceScene::Hit> ReferenceScene::intersect(glm::vec3 origin, glm::vec3 dir, float tnear,
+                                                             float tfar) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh{};
+    rh.ray.org_x = origin.x;
+    rh.ray.org_y = origin.y;
+    rh.ray.org_z = origin.z;
+    rh.ray.dir_x = dir.x;
+    rh.ray.dir_y = dir.y;
+    rh.ray.dir_z = dir.z;
+    rh.ray.tnear = tnear;
+    rh.ray.tfar = tfar;
+    rh.ray.mask = 0xffffffffu;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(impl_->scene, &context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    // Embree's unnormalised Ng is (v1-v0) x (v2-v0) (tests/reference pins the sign).
+    const glm::vec3 ng(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+    const float len = glm::length(ng);
+    if (!(len > 0.0f) || !std::isfinite(len)) return std::nullopt;
+    return Hit{rh.ray.tfar, rh.hit.primID, ng / len};
+}
+
 } // namespace rtgi::reference

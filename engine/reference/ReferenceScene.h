@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 
 #include <glm/glm.hpp>
@@ -44,6 +45,19 @@ public:
     // not be unit length; t is in units of |dir|. For tests and one-off queries; the
     // integrator uses packets.
     bool occluded(glm::vec3 origin, glm::vec3 dir, float tnear, float tfar) const;
+
+    // The nearest hit of origin + t*dir, t in [tnear, tfar] (t in units of |dir|), or
+    // nullopt. `normal` is the hit triangle's geometric normal, unit length, in the
+    // triangle's winding (right-handed: (v1-v0) x (v2-v0)); flip it against dir for the
+    // side the ray came from. `triangle` indexes the triangles in the order given. A
+    // degenerate triangle is never hit. Used to get exact geometric normals of the
+    // pixels a camera sees (tools/tradeoff) and by tests.
+    struct Hit {
+        float t = 0.0f;
+        std::uint32_t triangle = 0;
+        glm::vec3 normal{0.0f};
+    };
+    std::optional<Hit> intersect(glm::vec3 origin, glm::vec3 dir, float tnear, float tfar) const;
 
     struct Impl; // Embree handles; defined in EmbreeScene.h (private to the library)
     const Impl& impl() const { return *impl_; }

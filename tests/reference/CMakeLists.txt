@@ -6,5 +6,6 @@ rtgi_add_gtest(rtgi_reference_tests
     reference_ao_test.cpp
     reference_image_test.cpp
     metrics_test.cpp
+    intersect_test.cpp
   LIBS rtgi_reference
   LABELS reference)
