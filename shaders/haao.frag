@@ -71,9 +71,15 @@ float nearOcclusion(vec3 P, vec3 N, ivec2 g, float depth, vec3 rnd) {
         int side = max(1, int(sqrt(float(samples))));
         float stride = max(1.0, 2.0 * windowPx / float(side));
         float weight = stride * stride;
+        // Each grid point is jittered within its cell by the pixel's noise vector: a grid
+        // at the same offsets for every pixel put a crease at the same grid distance from
+        // a whole row of pixels, which showed as bright and dark bands parallel to every
+        // crease (Cornell box golden); jittered, they become the same 4x4 noise as SSAO's,
+        // which the blur removes. Still the square of the thesis, one pixel per cell.
+        vec2 jitter = clamp(rnd.xy * 0.5, vec2(-0.5), vec2(0.5));
         for (int j = 0; j < side; ++j)
             for (int i = 0; i < side; ++i) {
-                vec2 offset = (vec2(i, j) + 0.5) * stride - windowPx;
+                vec2 offset = (vec2(i, j) + 0.5 + (stride > 1.0 ? jitter : vec2(0.0))) * stride - windowPx;
                 ivec2 q = g + ivec2(round(offset));
                 if (offScreen(q, gsize)) continue;
                 float qd = texelFetch(depthMap, q, 0).r;

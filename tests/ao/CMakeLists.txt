@@ -4,4 +4,5 @@ rtgi_add_gtest(rtgi_ao_tests SOURCES
     framegraph_test.cpp
     stability_test.cpp
     invariants_test.cpp
+    golden_test.cpp
   LIBS rtgi_ao rtgi_backends rtgi_image_compare LABELS render)

@@ -104,8 +104,8 @@ TEST_P(AOInvariants, InsideCornerIsClearlyDarkerThanAnOpenFace) {
     for (std::size_t i = 0; i < a.size(); ++i) {
         const glm::vec3 q = p[i];
         if (std::isnan(q.x)) continue;
-        // Within a quarter radius of the point where the three faces meet.
-        if (glm::length(q) < 0.25f) cornerSum += a[i], ++corner;
+        // Within 0.7 radii of the point where the three faces meet.
+        if (glm::length(q) < 0.35f) cornerSum += a[i], ++corner;
         // The floor more than three radii from either wall.
         if (std::abs(q.y) < 1e-3f && q.x > 1.5f && q.z > 1.5f) openSum += a[i], ++open;
     }

@@ -1,0 +1,100 @@
+// Golden images of every AO method on the Cornell box and Sponza, 256x256 through EGL
+// (Mesa llvmpipe): the AO-only picture (visibility 1 - occlusion as 8-bit grey) and the
+// final Phong frame, compared with tests/golden/ao/<scene>-<method>-{ao,frame}.png.
+//
+// Tolerances (see tests/golden/README.md):
+//  - AO only: a channel may differ by 24 on at most 1 % of pixels. Each occlusion value is
+//    a sum of per-sample threshold decisions (SSAO: behind the surface? above P's tangent
+//    plane? HAAO: inside r_far?); another llvmpipe build or CPU (FMA contraction, AVX
+//    width) can flip a decision that lies on its threshold, and one flipped sample of 16
+//    moves a pixel by 255/16 = 16 levels. 24 allows one flip (and blur spreading it),
+//    1 % allows such pixels along creases; a real change (a missing term, a NaN, a
+//    shifted camera) moves far more pixels than that.
+//  - Frame: 16 levels on 1 %: the AO scales only the ambient term (0.35 to 0.5 of the
+//    light), so the same flips move the frame by less; mipmapped texture filtering is the
+//    other source of driver-dependent rounding.
+//  - Method none: 4 levels on 0.5 %, texture filtering only.
+#include <gtest/gtest.h>
+
+#include "AORig.h"
+#include "model/ModelFactory.h"
+
+namespace rtgi::test {
+namespace {
+using namespace rtgi::ao;
+
+struct GoldenMethod {
+    const char* name;
+    AOSettings settings;
+};
+
+std::vector<GoldenMethod> methods(float radius) {
+    return {
+        {"none", {.method = AOMethod::None, .radius = radius}},
+        {"ssao", {.method = AOMethod::SSAO, .samples = 16, .radius = radius}},
+        {"ssao-blur", {.method = AOMethod::SSAO, .samples = 16, .radius = radius, .blur = true}},
+        {"haao-near", {.method = AOMethod::HAAONear, .samples = 64, .radius = radius}},
+        {"haao-far", {.method = AOMethod::HAAOFar, .samples = 64, .radius = radius}},
+        {"haao", {.method = AOMethod::HAAOCombined, .samples = 64, .radius = radius}},
+    };
+}
+
+void renderAndCompare(AORig& rig, const std::string& scene, float radius) {
+    for (const GoldenMethod& m : methods(radius)) {
+        SCOPED_TRACE(scene + " " + m.name);
+        rig.render(m.settings, 2);
+        const std::string base = scene + "-" + m.name;
+        const auto dir = outputDir("AOGolden." + scene);
+        const bool none = m.settings.method == AOMethod::None;
+        const Tolerance frameTol = none ? Tolerance{4, 0.005} : Tolerance{16, 0.01};
+        auto frame = compareToGolden(rig.frameImage(), goldenPath("ao/" + base + "-frame.png"), dir, frameTol);
+        EXPECT_TRUE(frame.pass) << frame.message;
+        if (!none) {
+            auto ao = compareToGolden(rig.aoImage(), goldenPath("ao/" + base + "-ao.png"), dir, Tolerance{24, 0.01});
+            EXPECT_TRUE(ao.pass) << ao.message;
+        }
+        EXPECT_EQ(rig.dev().validation().count(), 0u);
+    }
+}
+
+TEST(AOGolden, CornellBox) {
+    RTGI_REQUIRE_SCENE(path, "cornell-box/CornellBox-Original.obj");
+    ErrorLogGuard errors;
+    AORig rig("gl", 256, 256);
+    RTGI_REQUIRE_RIG(rig);
+    const C3DModel model = loadModel(path);
+    rig.scene->root().addChild("cornell").addEntity({.mesh = CMesh::create(rig.dev(), model, "cornell")});
+    // Looking in through the open front, a little above the boxes' tops.
+    rig.camera.setPerspective(glm::radians(60.0f), 0.01f, 20.0f);
+    rig.camera.lookAt({0.0f, 1.0f, 3.0f}, {0.0f, 0.9f, 0.0f});
+    rig.scene->lights().push_back({.name = "ceiling", .position = {0.0f, 1.85f, 0.0f}, .color = {1.0f, 0.95f, 0.85f},
+                                   .intensity = 1.0f, .range = 5.0f});
+    rig.scene->ambientStrength = 0.5f;
+    renderAndCompare(rig, "cornell", 0.3f);
+}
+
+TEST(AOGolden, Sponza) {
+    RTGI_REQUIRE_SCENE(path, "sponza/sponza.obj");
+    ErrorLogGuard errors;
+    AORig rig("gl", 256, 256);
+    RTGI_REQUIRE_RIG(rig);
+    const C3DModel model = loadModel(path);
+    rig.scene->root().addChild("sponza").addEntity({.mesh = CMesh::create(rig.dev(), model, "sponza")});
+    // Inside the atrium, along its length, looking at the far arcades (as rtgi-demo does).
+    const Bounds b = model.bounds();
+    const glm::vec3 size = b.max - b.min, centre = (b.min + b.max) * 0.5f;
+    const float extent = std::max({size.x, size.y, size.z});
+    const bool alongX = size.x >= size.z;
+    const glm::vec3 axis = alongX ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
+    const float half = (alongX ? size.x : size.z) * 0.4f;
+    rig.camera.setPerspective(glm::radians(60.0f), extent * 1e-3f, extent * 2.0f);
+    rig.camera.lookAt(centre - axis * half + glm::vec3(0, -size.y * 0.25f, 0),
+                      centre + axis * half + glm::vec3(0, -size.y * 0.2f, 0));
+    rig.scene->lights().push_back({.name = "key", .position = centre + glm::vec3(0, size.y * 0.3f, 0),
+                                   .color = {1.0f, 0.95f, 0.85f}, .intensity = 1.0f, .range = extent * 1.5f});
+    rig.scene->ambientStrength = 0.5f;
+    renderAndCompare(rig, "sponza", 0.03f * glm::length(size));
+}
+
+} // namespace
+} // namespace rtgi::test
