@@ -75,6 +75,18 @@ inline void putUint(std::string& s, std::uint64_t v) {
     s.append(tmp, r.ptr);
 }
 
+// The hot loops write through a raw cursor into space reserved at the buffer's end
+// (std::string appends check capacity per character).
+inline char* floatAt(char* d, float f) { return std::to_chars(d, d + 32, f).ptr; }
+inline char* uintAt(char* d, std::uint64_t v) { return std::to_chars(d, d + 24, v).ptr; }
+struct Tail {
+    std::string& s;
+    std::size_t base;
+    Tail(std::string& str, std::size_t most) : s(str), base(str.size()) { s.resize(base + most); }
+    char* begin() { return s.data() + base; }
+    void end(char* d) { s.resize(std::size_t(d - s.data())); }
+};
+
 // Names go on one line: line breaks would start a new statement.
 std::string oneLine(const std::string& s) {
     std::string o = s;
@@ -249,29 +261,38 @@ void writeObj(const C3DModel& m, const std::string& mtlName, const std::filesyst
     const std::size_t step = 4096;
     for (std::size_t i0 = 0; i0 < nv; i0 += step) {
         const std::size_t i1 = std::min(nv, i0 + step);
+        Tail tail(s, (i1 - i0) * 112);
+        char* d = tail.begin();
         for (std::size_t i = i0; i < i1; ++i) {
             const glm::vec3& p = m.vertices[i].position;
-            s += "v "; putFloat(s, p.x); s += ' '; putFloat(s, p.y); s += ' '; putFloat(s, p.z); s += '\n';
+            *d++ = 'v'; *d++ = ' '; d = floatAt(d, p.x); *d++ = ' '; d = floatAt(d, p.y); *d++ = ' '; d = floatAt(d, p.z); *d++ = '\n';
         }
+        tail.end(d);
         w.maybeFlush();
         report(double(i1 - i0) / 3.0);
     }
     if (anyUv)
         for (std::size_t i0 = 0; i0 < nv; i0 += step) {
             const std::size_t i1 = std::min(nv, i0 + step);
+            Tail tail(s, (i1 - i0) * 80);
+            char* d = tail.begin();
             for (std::size_t i = i0; i < i1; ++i) {
                 const glm::vec2& t = m.vertices[i].uv;
-                s += "vt "; putFloat(s, t.x); s += ' '; putFloat(s, t.y); s += '\n';
+                *d++ = 'v'; *d++ = 't'; *d++ = ' '; d = floatAt(d, t.x); *d++ = ' '; d = floatAt(d, t.y); *d++ = '\n';
             }
+            tail.end(d);
             w.maybeFlush();
             report(double(i1 - i0) / 3.0);
         }
     for (std::size_t i0 = 0; i0 < nv; i0 += step) {
         const std::size_t i1 = std::min(nv, i0 + step);
+        Tail tail(s, (i1 - i0) * 112);
+        char* d = tail.begin();
         for (std::size_t i = i0; i < i1; ++i) {
             const glm::vec3& n = m.vertices[i].normal;
-            s += "vn "; putFloat(s, n.x); s += ' '; putFloat(s, n.y); s += ' '; putFloat(s, n.z); s += '\n';
+            *d++ = 'v'; *d++ = 'n'; *d++ = ' '; d = floatAt(d, n.x); *d++ = ' '; d = floatAt(d, n.y); *d++ = ' '; d = floatAt(d, n.z); *d++ = '\n';
         }
+        tail.end(d);
         w.maybeFlush();
         report(double(i1 - i0) / (anyUv ? 3.0 : 1.5));
     }
@@ -294,19 +315,26 @@ void writeObj(const C3DModel& m, const std::string& mtlName, const std::filesyst
         const std::size_t nt = mesh.indices.size() / 3;
         for (std::size_t t0 = 0; t0 < nt; t0 += step) {
             const std::size_t t1 = std::min(nt, t0 + step);
+            Tail tail(s, (t1 - t0) * 112);
+            char* d = tail.begin();
             for (std::size_t t = t0; t < t1; ++t) {
-                s += 'f';
+                *d++ = 'f';
                 for (int k = 0; k < 3; ++k) {
+                    // index + 1 is at most 2^32: 10 digits, three times, plus 4 separators.
                     const std::uint64_t i = std::uint64_t(mesh.indices[3 * t + std::size_t(k)]) + 1;
-                    s += ' ';
-                    putUint(s, i);
-                    s += '/';
-                    if (anyUv) putUint(s, i);
-                    s += '/';
-                    putUint(s, i);
+                    *d++ = ' ';
+                    char* first = d;
+                    d = uintAt(d, i);
+                    const std::size_t len = std::size_t(d - first);
+                    *d++ = '/';
+                    if (anyUv) { std::memcpy(d, first, len); d += len; }
+                    *d++ = '/';
+                    std::memcpy(d, first, len);
+                    d += len;
                 }
-                s += '\n';
+                *d++ = '\n';
             }
+            tail.end(d);
             w.maybeFlush();
             report(double(t1 - t0));
         }
