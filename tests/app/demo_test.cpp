@@ -92,8 +92,9 @@ TEST(DemoTest, GlfwWindowUnderXvfb) {
     if (!display || !*display) GTEST_SKIP() << "no X display (run under xvfb-run: ./run.sh test does)";
     const auto out = outputDir("DemoTest") / "window.png";
     std::filesystem::remove(out);
+    // --no-overlay: a window shows the text overlay by default; headless frames have none.
     auto r = runProgram(kDemo, {"--context", "glfw", "--size", "256x256", "--frames", "30", "--fixed-step",
-                                "0.0166666666666666667", "--screenshot", out.string()});
+                                "0.0166666666666666667", "--no-overlay", "--screenshot", out.string()});
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("gl/glfw"), std::string::npos) << r.output;
     Image window;
