@@ -189,8 +189,12 @@ TEST(AOStabilityLarge, Viewport4096x4096) {
     std::size_t bytes = 0;
     for (const auto& a : rig.ao->allocations()) bytes += a.bytes;
     EXPECT_EQ(bytes, std::size_t(4096) * 4096 * (8 + 4 + 4 + 4 + 2 + 2));
+    const auto t1 = std::chrono::steady_clock::now();
     checkBuffers(rig, "SSAO 4096x4096");
+    const double check = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     RecordProperty("render_seconds", std::to_string(seconds));
+    std::printf("[ info     ] 4096x4096 SSAO+blur: first frame (build + render) %.2f s, readbacks and checks %.2f s, graph %.0f MiB\n",
+                seconds, check, double(bytes) / 1048576.0);
     EXPECT_LT(seconds, 60.0) << "one 4096^2 frame took " << seconds << " s";
 }
 
