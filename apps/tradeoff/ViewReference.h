@@ -1,0 +1,89 @@
+#pragma once
+// What a CAORenderer frame saw, turned into inputs of the ray-traced reference, and the
+// reference AO of that frame (library rtgi_tradeoff; rtgi-tradeoff and the demo use it).
+//
+// The reference must see exactly what the GPU rendered:
+//  - geometry: every entity the G-buffer draws (scene.collect(Pass::Geometry)), each
+//    vertex transformed by camera.viewDouble() * world in double precision, then rounded
+//    to float: the same eye space as the G-buffer pass;
+//  - pixels: eye-space positions reconstructed from the G-buffer's linear depth exactly
+//    as shaders/include/aoparams.glsl reconstructPosition does (pixel centres);
+//  - normals: the *geometric* normal of the triangle seen through the pixel centre (a ray
+//    cast into the reference scene), turned towards the camera. The G-buffer normal is
+//    the interpolated shading normal; it is used only where the ray finds nothing (a
+//    silhouette pixel the rasteriser covered and the ray just missed).
+//
+//     renderer.render(ctx, scene, camera, viewport, frame, t);   // any AO method
+//     ViewReference v = computeViewReference(device, renderer, scene, camera, w, h,
+//                                            {.radius = renderer.settings().radius});
+//     // v.result.ao: reference occlusion, rows bottom first (GL order), 0 on background
+//     std::vector<float> gpu = readOcclusion(device, renderer, w, h);   // same layout
+//     AoMetrics m = compareAO(gpu, v.result.ao, v.samples.covered, w, h);
+//
+// Costs: gathering and the BVH build take well under a second for Sponza; the reference
+// itself takes seconds to minutes (ReferenceAO.h). Pass options.progress to cancel.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "ao/CAORenderer.h"
+#include "reference/ReferenceAO.h"
+#include "render/CRenderDevice.h"
+#include "scene/CBasicSceneManager.h"
+#include "scene/CCamera.h"
+
+namespace rtgi::tradeoff {
+
+struct EyeGeometry {
+    std::vector<float> xyz;            // 3 floats a vertex, eye space
+    std::vector<std::uint32_t> indices;
+};
+
+// The triangles of every Pass::Geometry entity in eye space (call scene.update first).
+EyeGeometry gatherEyeGeometry(const CBasicSceneManager& scene, const glm::dmat4& view);
+
+struct SampleStats {
+    std::size_t covered = 0;        // pixels with a surface in the G-buffer
+    std::size_t rayNormals = 0;     // of those, normal from the ray-cast triangle
+    std::size_t fallbackNormals = 0; // ray missed: G-buffer (shading) normal used
+    std::size_t depthMismatch = 0;  // ray hit further than 1% from the G-buffer depth
+};
+
+// G-buffer samples of the last frame `renderer` drew at width x height (rows bottom first).
+// Reads the linear-depth and normal targets back (CAORenderer::gbufferTextures()).
+reference::GBufferSamples gbufferSamples(render::CRenderDevice& device, const ao::CAORenderer& renderer,
+                                         const CCamera& camera, int width, int height,
+                                         const reference::ReferenceScene& scene, SampleStats* stats = nullptr);
+
+// The final occlusion buffer at width x height (rows bottom first); a half-resolution
+// buffer is upsampled bilinearly at pixel centres, clamped at the border, as the
+// composite pass's linear sampler reads it.
+std::vector<float> readOcclusion(render::CRenderDevice& device, const ao::CAORenderer& renderer, int width,
+                                 int height);
+
+struct ViewReference {
+    EyeGeometry geometry;
+    reference::GBufferSamples samples;
+    reference::ReferenceResult result;
+    SampleStats stats;
+};
+
+// All of the above for the last frame: geometry, samples, and computeReferenceAO with
+// `options` (set radius to the renderer's; set cacheDir to reuse results).
+ViewReference computeViewReference(render::CRenderDevice& device, const ao::CAORenderer& renderer,
+                                   const CBasicSceneManager& scene, const CCamera& camera, int width, int height,
+                                   const reference::ReferenceOptions& options);
+
+// Rows top first (for image files) from bottom-first rows, any channel count.
+template <class T>
+std::vector<T> flipRows(const std::vector<T>& v, int width, int height, int channels = 1) {
+    std::vector<T> out(v.size());
+    const std::size_t row = std::size_t(width) * std::size_t(channels);
+    for (int y = 0; y < height; ++y)
+        std::copy_n(v.begin() + std::ptrdiff_t(std::size_t(height - 1 - y) * row), row,
+                    out.begin() + std::ptrdiff_t(std::size_t(y) * row));
+    return out;
+}
+
+} // namespace rtgi::tradeoff
