@@ -15,7 +15,9 @@
 //  - |PC| -> 0 (the pixel itself, or a coincident one) is skipped, not divided by;
 //  - the sum is normalised by 1/pi, the cosine-weighted visibility integral's own
 //    factor, so A is an occluded fraction, then clamped to [0, 1] (over-occlusion from
-//    overlapping spheres, which the thesis notes, saturates instead of overflowing).
+//    overlapping spheres, which the thesis notes, saturates instead of overflowing);
+//  - a gathered pixel off the screen counts as unoccluded, not as the border pixel
+//    (offScreen below), and the near square's grid is jittered per pixel (no bands).
 #include "include/aoparams.glsl"
 
 uniform sampler2D normalMap;
