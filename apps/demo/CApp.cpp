@@ -14,6 +14,7 @@
 #include "core/Error.h"
 #include "model/ModelFactory.h"
 #include "render/CRenderContext.h"
+#include "scene/CAnimatedMesh.h"
 #include "scene/CMesh.h"
 
 namespace fs = std::filesystem;
@@ -145,11 +146,48 @@ void CApp::addDefaultLights(const glm::vec3& centre, const glm::vec3& size) {
     scene().lights().push_back(moving);
 }
 
+// An MD2 model file: animated on the GPU (CAnimatedMesh), --instances N of it in a grid,
+// each with its own phase (and, with no --animation, its own animation after the first).
+// MD2 is Z-up, facing +X; the nodes turn it Y-up. Returns the bounds of all instances.
+Bounds CApp::addAnimatedInstances(const C3DModel& model, const fs::path& file) {
+    auto mesh = CAnimatedMesh::create(device(), model, file.filename().string());
+    if (demo_.cpuAnimation) scene().animationPath = AnimationPath::Cpu;
+    const Bounds mb = mesh->bounds();
+    const glm::vec3 ms = mb.max - mb.min;
+    const float spacing = std::max(ms.x, ms.y) * 1.5f;
+    const int n = demo_.instances, side = int(std::ceil(std::sqrt(double(n))));
+    const glm::quat zUp = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    const auto& anims = mesh->animations();
+    Bounds all;
+    for (int i = 0; i < n; ++i) {
+        AnimationOptions o{.startTime = 0.37 * i};
+        AnimationState a = !demo_.animation.empty() ? mesh->play(demo_.animation, o)
+                           : i == 0             ? mesh->playDefault(o)
+                                                : mesh->play(anims[std::size_t(i) % anims.size()].name, o);
+        CSceneNode& node = scene().root().addChild("md2." + std::to_string(i));
+        node.setTranslation({-float(i / side) * spacing, 0.0f, (float(i % side) - float(side - 1) * 0.5f) * spacing});
+        node.setRotation(zUp);
+        node.addEntity({.animated = mesh, .animation = std::move(a)});
+        const glm::mat4 t = node.localTransform();
+        for (int c = 0; c < 8; ++c)
+            all.add(glm::vec3(t * glm::vec4(c & 1 ? mb.max.x : mb.min.x, c & 2 ? mb.max.y : mb.min.y, c & 4 ? mb.max.z : mb.min.z, 1)));
+    }
+    return all;
+}
+
 void CApp::loadModelFile(const fs::path& file) {
     C3DModel model = loadModel(file);
-    auto mesh = CMesh::create(device(), model, file.filename().string());
-    scene().root().addChild("model").addEntity({.mesh = mesh});
-    const Bounds b = model.bounds();
+    const bool animated = model.format == "md2" && model.keyframes;
+    if (!animated && (demo_.instances != 1 || !demo_.animation.empty()))
+        throw Error(file.string(), "--instances and --animation need an MD2 model");
+    Bounds b;
+    if (animated) {
+        b = addAnimatedInstances(model, file);
+    } else {
+        auto mesh = CMesh::create(device(), model, file.filename().string());
+        scene().root().addChild("model").addEntity({.mesh = mesh});
+        b = model.bounds();
+    }
     const glm::vec3 size = b.max - b.min, centre = (b.min + b.max) * 0.5f;
     const float extent = std::max({size.x, size.y, size.z, 1e-6f});
     if (!demo_.aoGiven.radius) aoSettings().radius = 0.03f * glm::length(size);

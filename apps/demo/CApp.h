@@ -46,6 +46,7 @@ private:
     std::vector<std::filesystem::path> dataPath() const;
     std::filesystem::path findSceneFile(const std::string& name) const;
     void loadModelFile(const std::filesystem::path& file);
+    Bounds addAnimatedInstances(const C3DModel& model, const std::filesystem::path& file);
     void loadJsonScene(const std::filesystem::path& file);
     void placeCamera(const glm::vec3& centre, const glm::vec3& size, bool character);
     void addDefaultLights(const glm::vec3& centre, const glm::vec3& size);

@@ -65,6 +65,9 @@ const char* usageText() {
            "  --ao-all-light         AO attenuates direct light too, not only ambient\n"
            "  --view V               final (default) | ao | normals | depth | albedo\n"
            "  --ao-out FILE          also write the occlusion buffer alone (EXR: float; PNG: 16-bit)\n"
+           "  --instances N          MD2 model file: a grid of N animated instances, phases and animations varied\n"
+           "  --animation NAME       MD2 model file: the animation to play (default stand, or the first)\n"
+           "  --cpu-animation        MD2: interpolate keyframes on the CPU (reference path) instead of the GPU\n"
            "  --quiet                no statistics line\n"
            "  --help                 this text\n"
            "\n"
@@ -123,6 +126,11 @@ DemoOptions parseCommandLine(int argc, char** argv) {
         else if (a == "--print-overlay-box") o.printOverlayBox = true;
         else if (a == "--print-paths") o.printPaths = true;
         else if (a == "--ao-out") o.aoOut = std::string(value());
+        else if (a == "--instances") {
+            o.instances = number<int>("--instances", value());
+            if (o.instances < 1 || o.instances > 4096) throw Error("--instances: must be 1 to 4096");
+        } else if (a == "--animation") o.animation = std::string(value());
+        else if (a == "--cpu-animation") o.cpuAnimation = true;
         else if (a == "--camera") {
             std::string_view v = value();
             float f[6];

@@ -24,6 +24,9 @@ struct DemoOptions {
     bool printCamera = false;      // print the final camera pose
     bool printOverlayBox = false;  // print the overlay's pixel rectangle (tests)
     bool printPaths = false;       // print where shaders, fonts and scenes were found
+    int instances = 1;             // MD2 model file: a grid of this many animated instances
+    std::string animation;         // MD2 model file: what they play (empty: stand, or the first)
+    bool cpuAnimation = false;     // MD2: AnimationPath::Cpu
     bool help = false;
 };
 
