@@ -5,6 +5,7 @@
 //     rtgi-convert sponza.obj sponza.ply
 //     rtgi-convert sydney.md2 sydney.obj --frame 10
 //     rtgi-convert sydney.md2 run.obj --animation run        # run_000.obj ... one run.mtl
+//     rtgi-convert sibenik.3DS out/sibenik.json              # sibenik.obj + .mtl + scene
 //
 // Exit codes: 0 ok, 1 bad input or refused (the message names the file and the place),
 // 2 usage. Output is all-or-nothing (AtomicOutput.h): temporaries beside the outputs,
@@ -31,6 +32,8 @@
 #include "model/export/AtomicOutput.h"
 #include "model/export/ModelExport.h"
 #include "model/export/Processing.h"
+#include "model/export/RawWriter.h"
+#include "model/export/SceneWriter.h"
 
 namespace {
 
@@ -42,7 +45,10 @@ const char* kHelp =
     "       rtgi-convert IN OUT [options]\n"
     "\n"
     "Reads 3DS, OBJ (+MTL), MD2, and OFF, PLY, STL, OM (through OpenMesh).\n"
-    "Writes OBJ (+MTL, same name), PLY, OFF, STL, OM, chosen by OUT's extension.\n"
+    "Writes OBJ (+MTL, same name), PLY, OFF, STL, OM, chosen by OUT's extension, or\n"
+    "JSON: an rtgi-demo scene file with the geometry beside it as OUT.obj + OUT.mtl, the\n"
+    "first camera as the start pose (vertical fov from the lens on a 36x24 mm frame) and\n"
+    "the lights as point lights; the model is made Y-up (the demo's up) unless --up z.\n"
     "\n"
     "  --info FILE         print format, meshes, triangles, vertices, materials, frames,\n"
     "                      animations and bounds of a model\n"
@@ -57,7 +63,8 @@ const char* kHelp =
     "                      --frame); an unknown name lists the model's animations\n"
     "  --scale S           multiply positions by S (S > 0)\n"
     "  --up y|z            make Y or Z the up axis (a rotation about X, never a mirror)\n"
-    "  --from-up y|z       the input's up axis (default: z for 3DS, MD2 and STL, y else)\n"
+    "  --from-up y|z       the input's up axis (default: z for 3DS, MD2 and STL, y else);\n"
+    "                      with --up, or with a JSON target\n"
     "  --recompute-normals smooth angle-weighted normals over faces sharing a position\n"
     "  --weld EPS          merge vertices equal within EPS (position, normal, UV);\n"
     "                      0 merges exact duplicates\n"
@@ -166,7 +173,7 @@ void refuseInputOverwrite(const fs::path& in, const fs::path& out) {
 }
 
 fs::path sequencePath(const fs::path& out, std::size_t i) {
-    char num[16];
+    char num[32];
     std::snprintf(num, sizeof num, "_%03zu", i);
     fs::path p = out;
     p.replace_filename(out.stem().string() + num + out.extension().string());
@@ -204,7 +211,12 @@ bool sameBytes(const fs::path& a, const fs::path& b) {
 
 int runConvert(const Args& a) {
     const fs::path in = a.input, out = a.output;
-    const auto format = rtgi::outputFormatFor(out);
+    const auto target = rtgi::outputFormatFor(out);
+    // A scene JSON writes its geometry as OBJ + MTL beside it, under the JSON's name.
+    const bool scene = *target == rtgi::OutputFormat::Json;
+    const auto format = scene ? std::optional(rtgi::OutputFormat::Obj) : target;
+    fs::path geometry = out;
+    if (scene) geometry.replace_extension(".obj");
     std::error_code ec;
     if (!fs::exists(in, ec)) throw rtgi::Error(in.string(), "cannot open file");
     refuseInputOverwrite(in, out);
@@ -250,23 +262,26 @@ int runConvert(const Args& a) {
 
     // Output names: sequences put the frame number before the extension.
     std::vector<fs::path> finals;
-    for (std::size_t i = 0; i < frames.size(); ++i) finals.push_back(sequence ? sequencePath(out, i) : out);
+    for (std::size_t i = 0; i < frames.size(); ++i) finals.push_back(sequence ? sequencePath(geometry, i) : geometry);
     fs::path mtl;
-    if (*format == rtgi::OutputFormat::Obj) { mtl = out; mtl.replace_extension(".mtl"); }
+    if (*format == rtgi::OutputFormat::Obj) { mtl = geometry; mtl.replace_extension(".mtl"); }
     std::vector<fs::path> all = finals;
     if (!mtl.empty()) all.push_back(mtl);
+    if (scene) all.push_back(out);
     for (const auto& f : all) {
         refuseInputOverwrite(in, f);
         if (!a.force && fs::exists(f, ec)) throw Refused(f.string(), "exists; use --force to replace it");
     }
 
     // A static model is converted in place (no copy); keyframed ones decode each frame.
+    // A scene is Y-up (the demo's world) unless told otherwise.
+    const char up = a.up ? a.up : scene ? 'y' : 0;
     auto process = [&](std::size_t frame) {
         rtgi::C3DModel f = m.keyframes ? rtgi::md2Frame(m, frame) : std::move(m);
         if (a.scale != 1.0f) rtgi::scaleModel(f, a.scale);
-        if (a.up) {
+        if (up) {
             rtgi::Axis from = a.fromUp ? (a.fromUp == 'y' ? rtgi::Axis::Y : rtgi::Axis::Z) : rtgi::conventionalUp(f.format);
-            rtgi::changeUpAxis(f, from, a.up == 'y' ? rtgi::Axis::Y : rtgi::Axis::Z);
+            rtgi::changeUpAxis(f, from, up == 'y' ? rtgi::Axis::Y : rtgi::Axis::Z);
         }
         if (a.weld >= 0.0f) rtgi::weldVerticesWithin(f, a.weld);
         if (a.dropDegenerate) rtgi::dropDegenerateTriangles(f);
@@ -277,16 +292,16 @@ int runConvert(const Args& a) {
 
     // What the target cannot hold, decided on the first frame (all frames share it).
     rtgi::C3DModel firstModel = process(frames[0]);
-    auto dropped = rtgi::droppedBy(firstModel, *format);
+    auto dropped = rtgi::droppedBy(firstModel, *target);
     if (droppedFrames)
         dropped.push_back(std::to_string(frameCount - 1) + " animation frames after frame 0 (use --frame N or --all-frames)");
     if (!dropped.empty()) {
         std::string list;
         for (const auto& d : dropped) list += "\n  - " + d;
         if (a.strict)
-            throw Refused(out.string(), std::string(rtgi::toString(*format)) +
+            throw Refused(out.string(), std::string(rtgi::toString(*target)) +
                                             " cannot hold these (--strict, nothing written):" + list);
-        warn(a, out.string() + ": " + rtgi::toString(*format) + " cannot hold these, dropped:" + list);
+        warn(a, out.string() + ": " + rtgi::toString(*target) + " cannot hold these, dropped:" + list);
     }
     if (a.dropDegenerate && firstModel.triangleCount() == 0)
         throw rtgi::Error(in.string(), "no triangles left after --drop-degenerate");
@@ -294,7 +309,7 @@ int runConvert(const Args& a) {
     rtgi::AtomicOutput output;
     rtgi::ObjTextures tex;
     if (*format == rtgi::OutputFormat::Obj) {
-        tex = rtgi::planObjTextures(firstModel, out.parent_path(), a.copyTextures);
+        tex = rtgi::planObjTextures(firstModel, geometry.parent_path(), a.copyTextures);
         for (const auto& n : tex.notFound) warn(a, in.string() + ": texture '" + n + "' not found; referenced as named");
         rtgi::writeMtl(firstModel, tex, output.add(mtl));
         for (const auto& c : tex.copies) {
@@ -305,6 +320,15 @@ int runConvert(const Args& a) {
             copyFile(c.from, output.add(c.to));
         }
     }
+    // What the scene file needs of the model, taken before the last frame is moved out.
+    std::optional<std::string> sceneText;
+    if (scene) {
+        rtgi::SceneJsonOptions so;
+        so.modelPath = geometry.filename().string();
+        so.modelName = in.stem().string();
+        so.modelZUp = up == 'z';
+        sceneText = rtgi::sceneJson(firstModel, so);
+    }
     for (std::size_t i = 0; i < frames.size(); ++i) {
         progress.phase("writing " + finals[i].filename().string() +
                        (frames.size() > 1 ? " (" + std::to_string(i + 1) + "/" + std::to_string(frames.size()) + ")" : ""));
@@ -313,7 +337,13 @@ int runConvert(const Args& a) {
         if (*format == rtgi::OutputFormat::Obj)
             rtgi::writeObj(f, mtl.filename().string(), tmp, &progress.fraction);
         else
-            rtgi::writeOpenMesh(f, *format, !a.ascii, tmp);
+            rtgi::writeMeshFile(f, *format, !a.ascii, tmp, &progress.fraction);
+    }
+    // Added last, so the scene is never in place without the OBJ it names.
+    if (sceneText) {
+        rtgi::RawWriter w(output.add(out));
+        w.buf() = *sceneText;
+        w.close();
     }
     output.commit(a.fsync);
     progress.finish();
@@ -396,10 +426,13 @@ int main(int argc, char** argv) {
         a.input = positional[0];
         a.output = positional[1];
         if (!rtgi::outputFormatFor(a.output))
-            return usage("cannot write '" + a.output + "': output extension must be .obj, .ply, .off, .stl or .om");
+            return usage("cannot write '" + a.output + "': output extension must be .obj, .ply, .off, .stl, .om or .json");
         if (a.json) return usage("--json goes with --info");
         if (a.allFrames && a.frame >= 0) return usage("--frame and --all-frames exclude each other");
-        if (a.fromUp && !a.up) return usage("--from-up needs --up");
+        const bool scene = *rtgi::outputFormatFor(a.output) == rtgi::OutputFormat::Json;
+        if (a.fromUp && !a.up && !scene) return usage("--from-up needs --up");
+        if (scene && (a.allFrames || (!a.animation.empty() && a.frame < 0)))
+            return usage("a scene JSON holds one frame: give --frame N (with --animation, its N-th frame)");
     } else if (positional.empty()) {
         return usage("nothing to do");
     } else {

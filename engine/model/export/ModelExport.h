@@ -13,8 +13,11 @@
 // a texture coordinate), each mesh an `o NAME` + `usemtl MATERIAL` group, floats in the
 // shortest form that reads back bit-identical (std::to_chars). Materials keep Ka, Kd, Ks,
 // Ns, d, illum and their map_Kd, map_Ka, map_Ks, map_bump, map_d references.
-// PLY, OFF, STL and OM go through OpenMesh IO: one TriMesh of all meshes, vertex normals
-// and texture coordinates where the format holds them.
+// PLY, OFF and STL are our own writers too (MeshWriters.cpp), straight from the arrays:
+// all meshes as one, vertex normals and texture coordinates where the format holds them.
+// OM goes through OpenMesh IO (one TriMesh), as does reading OFF/PLY/STL/OM.
+// JSON is a scene for rtgi-demo (SceneWriter.h): the geometry as OBJ + MTL beside it,
+// the first camera as the start pose and the lights as point lights.
 #include <atomic>
 #include <filesystem>
 #include <optional>
@@ -26,7 +29,7 @@
 
 namespace rtgi {
 
-enum class OutputFormat { Obj, Ply, Off, Stl, Om };
+enum class OutputFormat { Obj, Ply, Off, Stl, Om, Json };
 // By extension, case-insensitively; nothing for an extension we cannot write.
 std::optional<OutputFormat> outputFormatFor(const std::filesystem::path& path);
 const char* toString(OutputFormat f);
@@ -64,9 +67,20 @@ void writeMtl(const C3DModel& m, const ObjTextures& textures, const std::filesys
 // `mtlName` is the mtllib line's file name; empty writes no mtllib.
 void writeObj(const C3DModel& m, const std::string& mtlName, const std::filesystem::path& path,
               std::atomic<float>* progress = nullptr);
-// PLY, OFF, STL, OM. `binary`: PLY, STL and OM binary (OM is always binary), OFF ASCII
-// unless asked. The extension of `path` picks OpenMesh's writer, so it must be the
-// format's own.
+// PLY, OFF, STL ourselves, OM through writeOpenMesh. `binary`: PLY and STL binary (PLY
+// binary_little_endian; STL with facet normals); OFF is always text, OM always binary.
+//   PLY  vertex x y z nx ny nz [s t] (float; s t when any vertex has a texture
+//        coordinate), face list uchar int vertex_indices
+//   OFF  NOFF or STNOFF: "x y z nx ny nz [s t]" lines, then "3 a b c"
+//   STL  one facet a triangle, unit normal from its corners (0 0 0 when degenerate)
+// Floats in text are the shortest form that reads back bit-identical. A triangle with a
+// repeated corner is written on copies of its vertices (PLY, OFF), as OpenMesh's readers
+// drop a face with a repeated vertex.
+void writeMeshFile(const C3DModel& m, OutputFormat format, bool binary, const std::filesystem::path& path,
+                   std::atomic<float>* progress = nullptr);
+// Through OpenMesh IO (one TriMesh): used for OM, and by tests as the reference for the
+// others. `binary`: PLY, STL and OFF binary (OM always). The extension of `path` picks
+// OpenMesh's writer, so it must be the format's own.
 void writeOpenMesh(const C3DModel& m, OutputFormat format, bool binary, const std::filesystem::path& path);
 
 // Test hook: RTGI_CONVERT_SLOW_WRITE=1 makes writeObj write in small chunks with a pause

@@ -12,6 +12,7 @@
 
 #include "core/Error.h"
 #include "model/export/ModelExport.h"
+#include "model/export/RawWriter.h"
 
 namespace rtgi {
 namespace {
@@ -20,72 +21,6 @@ std::string lower(std::string s) {
     for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
     return s;
 }
-
-// A write(2) loop into one file, in chunks. The buffer is flushed whenever it passes the
-// chunk size, so memory stays bounded for any model size.
-class ChunkWriter {
-public:
-    explicit ChunkWriter(const std::filesystem::path& path) : path_(path) {
-        fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-        if (fd_ < 0) throw Error(path.string(), std::string("cannot create: ") + std::strerror(errno));
-        slow_ = slowWriteRequested();
-        chunk_ = slow_ ? (16u << 10) : (1u << 20);
-        buf_.reserve(chunk_ + 4096);
-    }
-    ~ChunkWriter() { if (fd_ >= 0) ::close(fd_); }
-    std::string& buf() { return buf_; }
-    void maybeFlush() { if (buf_.size() >= chunk_) flush(); }
-    void flush() {
-        const char* p = buf_.data();
-        std::size_t left = buf_.size();
-        while (left > 0) {
-            ssize_t n = ::write(fd_, p, left);
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) throw Error(path_.string(), std::string("write failed: ") + std::strerror(errno));
-            p += n;
-            left -= std::size_t(n);
-        }
-        buf_.clear();
-        if (slow_) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    void close() {
-        flush();
-        int fd = fd_;
-        fd_ = -1;
-        if (::close(fd) != 0) throw Error(path_.string(), std::string("close failed: ") + std::strerror(errno));
-    }
-
-private:
-    std::filesystem::path path_;
-    int fd_ = -1;
-    bool slow_ = false;
-    std::size_t chunk_;
-    std::string buf_;
-};
-
-// Shortest text that reads back to the same float; "-0" stays "-0".
-inline void putFloat(std::string& s, float f) {
-    char tmp[32];
-    auto r = std::to_chars(tmp, tmp + sizeof tmp, f);
-    s.append(tmp, r.ptr);
-}
-inline void putUint(std::string& s, std::uint64_t v) {
-    char tmp[24];
-    auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
-    s.append(tmp, r.ptr);
-}
-
-// The hot loops write through a raw cursor into space reserved at the buffer's end
-// (std::string appends check capacity per character).
-inline char* floatAt(char* d, float f) { return std::to_chars(d, d + 32, f).ptr; }
-inline char* uintAt(char* d, std::uint64_t v) { return std::to_chars(d, d + 24, v).ptr; }
-struct Tail {
-    std::string& s;
-    std::size_t base;
-    Tail(std::string& str, std::size_t most) : s(str), base(str.size()) { s.resize(base + most); }
-    char* begin() { return s.data() + base; }
-    void end(char* d) { s.resize(std::size_t(d - s.data())); }
-};
 
 // Names go on one line: line breaks would start a new statement.
 std::string oneLine(const std::string& s) {
@@ -108,6 +43,7 @@ std::optional<OutputFormat> outputFormatFor(const std::filesystem::path& path) {
     if (e == ".off") return OutputFormat::Off;
     if (e == ".stl") return OutputFormat::Stl;
     if (e == ".om") return OutputFormat::Om;
+    if (e == ".json") return OutputFormat::Json;
     return std::nullopt;
 }
 
@@ -118,6 +54,7 @@ const char* toString(OutputFormat f) {
     case OutputFormat::Off: return "off";
     case OutputFormat::Stl: return "stl";
     case OutputFormat::Om: return "om";
+    case OutputFormat::Json: return "json";
     }
     return "?";
 }
@@ -138,7 +75,8 @@ std::vector<std::string> droppedBy(const C3DModel& m, OutputFormat format) {
         }
         return s;
     };
-    if (format != OutputFormat::Obj) {
+    const bool objLike = format == OutputFormat::Obj || format == OutputFormat::Json;
+    if (!objLike) {
         std::vector<std::string> names;
         for (const auto& mat : m.materials) names.push_back(mat.name.empty() ? "(unnamed)" : mat.name);
         if (!names.empty())
@@ -157,8 +95,22 @@ std::vector<std::string> droppedBy(const C3DModel& m, OutputFormat format) {
         if (uv) out.push_back("texture coordinates");
         out.push_back("vertex normals (STL keeps one normal per face)");
     }
-    if (!m.cameras.empty()) out.push_back(std::to_string(m.cameras.size()) + " camera" + (m.cameras.size() == 1 ? "" : "s"));
-    if (!m.lights.empty()) out.push_back(std::to_string(m.lights.size()) + " light" + (m.lights.size() == 1 ? "" : "s"));
+    if (format == OutputFormat::Json) {
+        // The scene holds one start pose (the first camera that has one) and every light.
+        std::vector<std::string> names;
+        bool taken = false, roll = false;
+        for (const auto& c : m.cameras) {
+            if (!taken && c.position != c.target) { taken = true; roll = c.roll != 0.0f; continue; }
+            names.push_back(c.name.empty() ? "(unnamed)" : c.name);
+        }
+        if (!names.empty())
+            out.push_back(std::to_string(names.size()) + " camera" + (names.size() == 1 ? "" : "s") + " (" + list(names) +
+                          "; the scene holds one start pose)");
+        if (roll) out.push_back("camera roll (the demo's camera stays upright)");
+    } else {
+        if (!m.cameras.empty()) out.push_back(std::to_string(m.cameras.size()) + " camera" + (m.cameras.size() == 1 ? "" : "s"));
+        if (!m.lights.empty()) out.push_back(std::to_string(m.lights.size()) + " light" + (m.lights.size() == 1 ? "" : "s"));
+    }
     if (m.keyframes && m.keyframes->frames.size() > 1)
         out.push_back(std::to_string(m.keyframes->frames.size() - 1) +
                       " animation frames after frame 0 (use --frame N or --all-frames)");
@@ -198,7 +150,7 @@ ObjTextures planObjTextures(const C3DModel& m, const std::filesystem::path& outp
 }
 
 void writeMtl(const C3DModel& m, const ObjTextures& textures, const std::filesystem::path& path) {
-    ChunkWriter w(path);
+    RawWriter w(path);
     std::string& s = w.buf();
     s += "# written by rtgi-convert from ";
     s += oneLine(m.sourceName);
@@ -235,7 +187,7 @@ void writeMtl(const C3DModel& m, const ObjTextures& textures, const std::filesys
 
 void writeObj(const C3DModel& m, const std::string& mtlName, const std::filesystem::path& path,
               std::atomic<float>* progress) {
-    ChunkWriter w(path);
+    RawWriter w(path);
     std::string& s = w.buf();
     bool anyUv = false;
     for (const auto& v : m.vertices) if (v.uv != glm::vec2(0.0f)) { anyUv = true; break; }
