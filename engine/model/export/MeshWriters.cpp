@@ -152,9 +152,18 @@ void writePly(const C3DModel& m, bool binary, const std::filesystem::path& path,
     putUint(s, l.triangles);
     s += "\nproperty list uchar int vertex_indices\nend_header\n";
     Progress pr(progress, double(nv + l.triangles));
+    if (binary && l.anyUv && std::endian::native == std::endian::little) {
+        // x y z nx ny nz s t float: Vertex's own layout, so the array goes out as it is.
+        w.writeDirect(m.vertices.data(), m.vertices.size() * sizeof(Vertex));
+        pr.add(double(m.vertices.size()));
+        for (std::uint32_t src : l.extra) {
+            w.buf().append(reinterpret_cast<const char*>(&m.vertices[src]), sizeof(Vertex));
+            pr.add(1.0);
+        }
+    }
     if (binary) {
         const std::size_t floats = l.anyUv ? 8 : 6;
-        writeVertices(w, m, l, 4 * floats, pr, [&](char* d, const Vertex& v) {
+        if (!(l.anyUv && std::endian::native == std::endian::little)) writeVertices(w, m, l, 4 * floats, pr, [&](char* d, const Vertex& v) {
             if constexpr (std::endian::native == std::endian::little) {
                 std::memcpy(d, &v, 4 * floats);  // x y z nx ny nz [s t]: Vertex's own layout
                 return d + 4 * floats;

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <thread>
@@ -24,18 +25,35 @@ RawWriter::~RawWriter() {
     if (fd_ >= 0) ::close(fd_);
 }
 
-void RawWriter::flush() {
-    const char* p = buf_.data();
-    std::size_t left = buf_.size();
+namespace {
+void writeAll(int fd, const std::filesystem::path& path, const char* p, std::size_t left) {
     while (left > 0) {
-        ssize_t n = ::write(fd_, p, left);
+        ssize_t n = ::write(fd, p, left);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) throw Error(path_.string(), std::string("write failed: ") + std::strerror(errno));
+        if (n <= 0) throw Error(path.string(), std::string("write failed: ") + std::strerror(errno));
         p += n;
         left -= std::size_t(n);
     }
+}
+} // namespace
+
+void RawWriter::flush() {
+    writeAll(fd_, path_, buf_.data(), buf_.size());
     buf_.clear();
     if (slow_) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+}
+
+void RawWriter::writeDirect(const void* data, std::size_t n) {
+    if (slow_) {  // keep the test hook's small chunks and pauses
+        const char* p = static_cast<const char*>(data);
+        for (std::size_t at = 0; at < n; at += chunk_) {
+            buf_.append(p + at, std::min(chunk_, n - at));
+            flush();
+        }
+        return;
+    }
+    flush();
+    writeAll(fd_, path_, static_cast<const char*>(data), n);
 }
 
 void RawWriter::close() {

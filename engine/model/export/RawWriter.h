@@ -36,6 +36,9 @@ public:
     std::string& buf() { return buf_; }
     void maybeFlush() { if (buf_.size() >= chunk_) flush(); }
     void flush();
+    // Writes `n` bytes from `data` straight to the file after what is buffered (a large
+    // block already in its final layout needs no copy into the buffer).
+    void writeDirect(const void* data, std::size_t n);
     void close();
 
 private:
