@@ -57,6 +57,7 @@ void runFrameBenchmark(benchmark::State& state, std::string sceneKey, ao::AOSett
         return;
     }
     const bool ssao = settings.method == ao::AOMethod::SSAO;
+    const std::size_t errorsBefore = rig->device().validation().count();
     for (int i = 0; i < 5; ++i) rig->frame(*s, settings, w, h, std::uint64_t(i), nullptr, nullptr);   // warm-up
     std::vector<double> wall, fetch;
     std::map<std::string, std::vector<double>> passes;
@@ -80,6 +81,8 @@ void runFrameBenchmark(benchmark::State& state, std::string sceneKey, ao::AOSett
         state.counters["fetch_ms"] = f;
         if (f > 0) state.counters["ao_vs_fetch"] = a / f;
     }
+    if (rig->device().validation().count() > errorsBefore)
+        state.SkipWithError(("validation errors: " + std::string(render::id(rig->device().validation().errors().back()))).c_str());
     state.SetLabel(s->name + ", " + std::to_string(s->triangles) + " triangles, " + rig->renderer());
 }
 

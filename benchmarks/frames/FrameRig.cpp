@@ -160,8 +160,18 @@ void buildInterior(BenchScene& s, render::CRenderDevice& device, const std::file
     C3DModel model = loadModel(file);
     auto mesh = CMesh::create(device, model, s.name);
     s.triangles += mesh->triangleCount();
-    s.manager->root().addChild("model").addEntity({.mesh = mesh});
-    const Bounds b = model.bounds();
+    auto& node = s.manager->root().addChild("model");
+    node.addEntity({.mesh = mesh});
+    Bounds b = model.bounds();
+    if (model.format == "3ds") {
+        // 3DS scenes are Z-up (Sibenik: z is its height); the camera's up is +Y. Turn the
+        // model -90 degrees about X (y' = z, z' = -y) and take the turned bounds.
+        node.setRotation(glm::angleAxis(-1.5707963f, glm::vec3(1, 0, 0)));
+        const Bounds z = b;
+        b = {};
+        b.add({z.min.x, z.min.z, -z.max.y});
+        b.add({z.max.x, z.max.z, -z.min.y});
+    }
     const glm::vec3 size = b.max - b.min;
     const bool alongX = size.x >= size.z;
     auto at = [&](float along, float up, float across) {
@@ -287,6 +297,9 @@ BenchScene* FrameRig::scene(const std::string& key) {
         absent_[key] = e.what();
         return nullptr;
     }
+    // Material textures without anisotropic filtering: on llvmpipe 4x (the scene
+    // manager's default) costs 5-8x in the G-buffer; the report measures both.
+    s->manager->setMaterialAnisotropy(1);
     return (scenes_[key] = std::move(s)).get();
 }
 
@@ -388,10 +401,10 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
     for (int i = 0; i < o.warmup; ++i)
         frame(s, settings, w, h, o.staticFrame ? o.firstFrame : o.firstFrame + std::uint64_t(i), nullptr, nullptr);
     for (int i = 0; i < o.frames; ++i) {
-        const std::uint64_t index = o.staticFrame ? o.firstFrame : o.firstFrame + std::uint64_t(i);
+        const std::uint64_t index = o.staticFrame ? o.firstFrame : o.firstFrame + std::uint64_t(i) * std::uint64_t(std::max(1, o.stride));
         double fb = 0;
         const double ms = frame(s, settings, w, h, index, &pt, o.fetchBound ? &fb : nullptr);
-        if (i == 0) st.coverage = coverage();
+        if (i % 24 == 0) st.coverage = i == 0 ? coverage() : std::min(st.coverage, coverage());
         wall.push_back(ms);
         if (onFrame) onFrame(ms);
         if (o.fetchBound) fetch.push_back(fb);

@@ -58,6 +58,7 @@ struct RunOptions {
     bool fetchBound = false;       // also time the fetch-bound reference pass each frame
     std::uint64_t firstFrame = 0;
     bool staticFrame = false;      // every frame at firstFrame (scaling: one fixed view)
+    int stride = 1;                // frame i measured is path frame firstFrame + i * stride
 };
 
 struct FrameStats {
@@ -65,7 +66,7 @@ struct FrameStats {
     std::map<std::string, double> passMs;   // median GPU ms per pass (timer queries)
     double gpuSumMs = 0;                    // sum of the pass medians
     double fetchBoundMs = 0;                // median, when asked for
-    double coverage = 0;                    // fraction of pixels with a surface (frame 0)
+    double coverage = 0;                    // least fraction of pixels with a surface (every 24th frame)
     int frames = 0;
     double pass(const std::string& name) const {
         auto it = passMs.find(name);

@@ -126,7 +126,9 @@ int runTable(int argc, char** argv) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     const std::string loadStart = loadAvg();
-    const RunOptions run{.warmup = 5, .frames = o.frames, .fetchBound = true};
+    // Fewer frames than a path loop: spread them over the whole loop (fixed step, strided).
+    const int stride = std::max(1, kPathFrames / o.frames);
+    const RunOptions run{.warmup = 5, .frames = o.frames, .fetchBound = true, .stride = stride};
     std::ostringstream md;
     auto progress = [](const std::string& what) { std::fprintf(stderr, "[thesis-table] %s\n", what.c_str()); };
 
@@ -146,7 +148,7 @@ int runTable(int argc, char** argv) {
         }
     }
     const std::string size = std::to_string(o.w) + "×" + std::to_string(o.h);
-    md << "### Figure 11, reproduced (" << size << ", SSAO, median of " << o.frames << " frames along the camera path)\n\n"
+    md << "### Figure 11, reproduced (" << size << ", SSAO, median of " << o.frames << " frames spread along the camera path)\n\n"
        << "Each cell: **our fps** (our median frame ms) — thesis fps (GeForce 8800GT, 2008) — our / thesis.\n\n"
        << "| scene (our triangles; thesis polygons) | 8 samples | 16 | 32 | blurred 32 |\n| --- | --- | --- | --- | --- |\n";
     double worstRatio[3] = {1e9, 1e9, 1e9};
@@ -167,7 +169,7 @@ int runTable(int argc, char** argv) {
     for (int r = 0; r < 3; ++r)
         if (!absent[r].empty()) md << "- " << kThesis[r].name << ": not measured, " << absent[r] << "\n";
     for (int r = 0; r < 3; ++r)
-        if (cells[r][0].have) md << "- " << kThesis[r].name << ": " << sources[r] << "; surface coverage of frame 0: "
+        if (cells[r][0].have) md << "- " << kThesis[r].name << ": " << sources[r] << "; least surface coverage along the path (every 24th frame): "
                                  << fmt("%.0f %%", 100.0 * cells[r][0].st.coverage) << "\n";
     md << "\n";
 
@@ -194,6 +196,19 @@ int runTable(int argc, char** argv) {
         }
     md << "\n";
 
+    // ---- Anisotropic filtering: the scene manager's default (4x) against ours (off) ------
+    if (BenchScene* s = rig->scene("sponza"); s && cells[1][0].have) {
+        progress("Sponza SSAO 8 with 4x anisotropic material filtering");
+        s->manager->setMaterialAnisotropy(4);
+        const FrameStats a4 = rig->run(*s, column(0), o.w, o.h, {.warmup = 5, .frames = o.frames, .stride = stride});
+        s->manager->setMaterialAnisotropy(1);
+        const FrameStats& a1 = cells[1][0].st;
+        md << "Material textures are sampled trilinear without anisotropic filtering here. With the scene manager's "
+              "default 4x anisotropic filtering, Sponza SSAO 8 at " << size << " costs "
+           << fmt("%.1f ms", a4.medianMs) << " a frame (G-buffer " << fmt("%.1f ms", a4.pass("gbuffer")) << ") against "
+           << fmt("%.1f ms", a1.medianMs) << " (G-buffer " << fmt("%.1f ms", a1.pass("gbuffer")) << ").\n\n";
+    }
+
     // ---- HAAO and 1280x720 --------------------------------------------------------------
     if (o.extra) {
         struct M { const char* name; ao::AOSettings s; };
@@ -218,7 +233,7 @@ int runTable(int argc, char** argv) {
                     if (w == o.w && h == o.h && i < 4) st = cells[r][i].st;
                     else {
                         progress(s->name + " " + ms[i].name + " " + std::to_string(w) + "x" + std::to_string(h));
-                        st = rig->run(*s, ms[i].s, w, h, {.warmup = 5, .frames = o.frames});
+                        st = rig->run(*s, ms[i].s, w, h, {.warmup = 5, .frames = o.frames, .stride = stride});
                     }
                     const double aoMs = st.pass("ssao") + st.pass("haao") + st.pass("haao.coarse");
                     md << " " << fmt("%.0f", 1000.0 / std::max(st.medianMs, 1e-9)) << " / " << fmt("%.1f ms", st.medianMs)
@@ -238,8 +253,9 @@ int runTable(int argc, char** argv) {
         const ao::AOSettings s16{.method = ao::AOMethod::SSAO, .samples = 16};
         // (b, c) triangles: one view, tessellation raised.
         md << "### Scaling with triangles (same view: 16 spheres on a plane, tessellation raised; SSAO 16, 512×512)\n\n"
-           << "`G-buffer wall` = frame wall time with AO off minus the composite pass: on llvmpipe the timer queries "
-              "see only rasterisation, while vertex shading and binning run on the calling thread before it.\n\n"
+           << "`G-buffer wall` = frame wall time with AO off minus the composite pass, a check on the timer query "
+              "(on llvmpipe vertex shading and binning run on the calling thread; the two agree when the query "
+              "covers them).\n\n"
            << "| triangles | ssao ms | gbuffer GPU ms | G-buffer wall ms | frame (AO off) ms |\n| --- | --- | --- | --- | --- |\n";
         std::vector<double> tx, ay, gy, gwy;
         for (int seg : {10, 20, 40, 80, 138}) {
@@ -302,7 +318,7 @@ int runTable(int argc, char** argv) {
            << verdict(smpAO.exponent >= 0.9 && smpAO.exponent <= 1.1) << " |\n"
            << "| fetch-bound pass | pixels | " << fmt("%.3f", pixFetch.exponent) << " | (reference) |\n"
            << "| fetch-bound pass | samples | " << fmt("%.3f", smpFetch.exponent) << " | (reference) |\n"
-           << "| G-buffer, GPU timer (rasterisation) | triangles | " << fmt("%.3f", triGB.exponent) << " | (measured) |\n"
+           << "| G-buffer, GPU timer | triangles | " << fmt("%.3f", triGB.exponent) << " | (measured) |\n"
            << "| G-buffer, wall clock | triangles | " << fmt("%.3f", triGBWall.exponent) << " | (measured) |\n\n";
     }
 
@@ -330,7 +346,7 @@ int runTable(int argc, char** argv) {
          << "- Renderer: " << rig->renderer() << " — OpenGL " << rig->rendererVersion() << " (EGL, headless)\n"
          << "- Load average (1/5/15 min) at start: " << loadStart << "; at end: " << loadAvg() << "\n"
          << "- Run: `" << cmd << "`, " << date << ", " << fmt("%.0f s", secs) << "; warm-up 5 frames, then "
-         << o.frames << " frames (scene time 1/60 s a frame, camera path " << kPathFrames << " frames a loop, one "
+         << o.frames << " frames, every " << stride << (stride == 1 ? "st" : "th") << " frame of the camera path (scene time 1/60 s a frame, path " << kPathFrames << " frames a loop, one "
          << "animated node, one moving light); each frame ends with finish()\n\n";
     const std::string body = head.str() + md.str();
     std::fputs(body.c_str(), stdout);
@@ -362,6 +378,12 @@ int runTable(int argc, char** argv) {
             return 1;
         }
         std::fprintf(stderr, "[thesis-table] wrote %s\n", o.write.c_str());
+    }
+    // The run doubles as a smoke test (tests/bench): any validation error fails it.
+    if (const std::size_t errors = rig->device().validation().count()) {
+        std::fprintf(stderr, "rtgi-bench --thesis-table: %zu validation errors (first: %s)\n", errors,
+                     std::string(render::id(rig->device().validation().errors().front())).c_str());
+        return 1;
     }
     return 0;
 }

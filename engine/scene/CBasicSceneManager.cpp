@@ -21,6 +21,12 @@ CBasicSceneManager::CBasicSceneManager(render::CRenderDevice& device) : device_(
                                               .label = "material"});
 }
 
+void CBasicSceneManager::setMaterialAnisotropy(std::uint32_t maxAnisotropy) {
+    if (materialSampler_) device_.destroySampler(materialSampler_);
+    materialSampler_ = device_.createSampler({.mipFilter = render::MipFilter::Linear, .maxAnisotropy = maxAnisotropy,
+                                              .label = "material"});
+}
+
 CBasicSceneManager::~CBasicSceneManager() {
     if (objects_) device_.destroyBuffer(objects_);
     if (materialSampler_) device_.destroySampler(materialSampler_);

@@ -76,6 +76,9 @@ public:
     double sceneTime() const { return sceneTime_; }
 
     std::size_t triangleCount() const;
+    // Anisotropic filtering of material textures (0 or 1: off; default 4). Free on GPUs;
+    // on llvmpipe 4x made Sponza's G-buffer pass 5-8x slower (docs/benchmarks.md).
+    void setMaterialAnisotropy(std::uint32_t maxAnisotropy);
     glm::vec3 ambient{1.0f};
     float ambientStrength = 0.35f;
 
