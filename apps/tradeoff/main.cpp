@@ -163,11 +163,12 @@ struct Family {
 
 std::vector<Family> families(bool quick) {
     const std::vector<float> strength = quick ? std::vector<float>{0.5f, 1.0f, 2.0f}
-                                              : std::vector<float>{0.25f, 0.35f, 0.5f, 0.7f, 1.0f, 1.4f, 2.0f, 2.8f, 4.0f};
+                                              : std::vector<float>{0.0625f, 0.09f, 0.125f, 0.18f, 0.25f, 0.35f, 0.5f, 0.7f,
+                                                                   1.0f, 1.4f, 2.0f, 2.8f, 4.0f};
     const std::vector<float> falloff = quick ? std::vector<float>{0.5f, 2.0f}
                                              : std::vector<float>{0.25f, 0.5f, 1.0f, 2.0f, 4.0f, 8.0f};
     const std::vector<float> epsilon = quick ? std::vector<float>{0.05f}
-                                             : std::vector<float>{0.01f, 0.02f, 0.05f, 0.1f, 0.2f};
+                                             : std::vector<float>{0.0025f, 0.005f, 0.01f, 0.02f, 0.05f, 0.1f};
     return {
         {"ssao", AOMethod::SSAO, ao::Neighbourhood::Square, {8, 16, 32}, falloff, strength, {}},
         {"haao-near-square", AOMethod::HAAONear, ao::Neighbourhood::Square, {36}, {}, strength, {}},
@@ -659,12 +660,16 @@ int runAll(const Options& o) {
         const Family& f = fams[fi];
         auto grid = [](const std::vector<float>& g) {
             std::string s = "{";
-            for (std::size_t i = 0; i < g.size(); ++i) s += (i ? ", " : "") + fmt(g[i], g[i] < 0.1f ? 3 : 2);
+            for (std::size_t i = 0; i < g.size(); ++i) {
+                char buf[32];
+                std::snprintf(buf, sizeof buf, "%g", double(g[i]));
+                s += (i ? ", " : "") + std::string(buf);
+            }
             return s + "}";
         };
-        std::string searched = "strength " + grid(f.strengthGrid), got = "strength " + fmt(fitted[fi].strength);
+        std::string searched = "strength " + grid(f.strengthGrid), got = "strength " + fmt(fitted[fi].strength, 4);
         if (!f.falloffGrid.empty()) searched += " x falloff k " + grid(f.falloffGrid), got += ", k " + fmt(fitted[fi].falloff);
-        if (!f.epsilonGrid.empty()) searched += " x epsilon " + grid(f.epsilonGrid), got += ", epsilon " + fmt(fitted[fi].epsilon, 3);
+        if (!f.epsilonGrid.empty()) searched += " x epsilon " + grid(f.epsilonGrid), got += ", epsilon " + fmt(fitted[fi].epsilon, 4);
         md << "| " << f.key << " | " << f.samples[f.samples.size() / 2] << " | " << searched << " | " << got << " | "
            << fmt(fitted[fi].psnr) << " |\n";
     }
