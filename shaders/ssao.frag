@@ -37,20 +37,27 @@ void main() {
     // A bias proportional to the radius and to float resolution at this depth.
     float bias = max(params0.w * radius, 4e-7 * depth);
     int samples = clamp(iparams.x, 1, 256);
+    // Loop invariants hoisted for speed (the loop is the whole cost of the pass):
+    // CCamera's projections are symmetric, so a view point Q lands on pixel
+    //   px = Q.xy * (P00, P11) / w * size / 2 + size / 2,  w = -Q.z (perspective) or 1 (ortho),
+    // which is projection * Q without the 16-term product.
+    bool ortho = projectionScale.z > 0.5;
+    vec2 halfSize = 0.5 * gbufferSize.xy;
+    vec2 pixelScale = projectionScale.xy * halfSize;
+    vec3 base = P + N * bias;
     float sum = 0.0;
     for (int i = 0; i < samples; ++i) {
         vec3 s = reflect(kernel[i].xyz, rnd) * radius;
         if (dot(s, N) < 0.0) s = -s;
-        vec3 Q = P + N * bias + s;
-        vec4 clip = projection * vec4(Q, 1.0);
-        if (!(clip.w > 0.0)) continue;
-        vec2 suv = clip.xy / clip.w * 0.5 + 0.5;
-        if (any(lessThan(suv, vec2(0.0))) || any(greaterThanEqual(suv, vec2(1.0)))) continue;
-        ivec2 sg = clamp(ivec2(suv * gbufferSize.xy), ivec2(0), gsize - 1);
+        vec3 Q = base + s;
+        float w = ortho ? 1.0 : -Q.z;
+        if (!(w > 0.0)) continue;
+        vec2 px = Q.xy * pixelScale / w + halfSize;
+        if (any(lessThan(px, vec2(0.0))) || any(greaterThanEqual(px, gbufferSize.xy))) continue;
+        ivec2 sg = min(ivec2(px), gsize - 1);
         float sceneDepth = texelFetch(depthMap, sg, 0).r;
-        if (!(sceneDepth > 0.0)) continue;
         float zd = -Q.z - sceneDepth;
-        if (zd <= 0.0) continue;
+        if (!(sceneDepth > 0.0) || zd <= 0.0) continue;
         vec3 S = reconstructPosition((vec2(sg) + 0.5) * gbufferSize.zw, sceneDepth);
         if (dot(S - P, N) <= bias) continue;
         float z = zd / radius;

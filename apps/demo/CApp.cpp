@@ -206,6 +206,8 @@ void CApp::loadJsonScene(const fs::path& file) {
 
     // Models: one GPU mesh per file, shared by its instances (a crowd of one MD2).
     std::map<fs::path, std::pair<std::shared_ptr<CMesh>, C3DModel>> loaded;
+    // MD2 models animate on the GPU: one CAnimatedMesh (frames uploaded once) per file.
+    std::map<fs::path, std::shared_ptr<CAnimatedMesh>> animatedMeshes;
     Bounds all;
     bool allCharacters = !d.models.empty();
     for (std::size_t i = 0; i < d.models.size(); ++i) {
@@ -218,7 +220,9 @@ void CApp::loadJsonScene(const fs::path& file) {
             } catch (const std::exception& e) {
                 throw Error(file.string() + ": /models/" + std::to_string(i) + "/path", e.what());
             }
-            auto mesh = CMesh::create(device(), model, m.path.filename().string());
+            const bool keyframed = model.format == "md2" && model.keyframes;
+            auto mesh = keyframed ? nullptr : CMesh::create(device(), model, m.path.filename().string());
+            if (keyframed) animatedMeshes[m.path] = CAnimatedMesh::create(device(), model, m.path.filename().string());
             it = loaded.emplace(m.path, std::pair{mesh, std::move(model)}).first;
         }
         const C3DModel& model = it->second.second;
@@ -227,7 +231,20 @@ void CApp::loadJsonScene(const fs::path& file) {
         node.setTranslation(m.transform.translate);
         node.setRotation(m.transform.rotate);
         node.setScale(m.transform.scale);
-        node.addEntity({.mesh = it->second.first, .selectable = m.selectable});
+        if (auto am = animatedMeshes.find(m.path); am != animatedMeshes.end()) {
+            // Each instance its own phase, so a crowd of one model does not move in step.
+            const AnimationOptions options{.fps = 10.0f * (m.animation ? m.animation->speed : 1.0f),
+                                           .startTime = 0.37 * double(i)};
+            AnimationState state;
+            try {
+                state = m.animation ? am->second->play(m.animation->name, options) : am->second->playDefault(options);
+            } catch (const std::exception& e) {
+                throw Error(file.string() + ": /models/" + std::to_string(i) + "/animation", e.what());
+            }
+            node.addEntity({.animated = am->second, .animation = std::move(state), .selectable = m.selectable});
+        } else {
+            node.addEntity({.mesh = it->second.first, .selectable = m.selectable});
+        }
         if (m.animation) animations_.push_back({&node, *m.animation});
         const Bounds b = model.bounds();
         if (b.empty()) continue;

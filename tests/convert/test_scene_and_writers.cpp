@@ -3,6 +3,8 @@
 // OpenMesh's own writers produce from the same model).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
@@ -58,8 +60,11 @@ struct Run {
 };
 // rtgi-convert with `args`, stdout and stderr captured.
 Run run(const std::vector<std::string>& args) {
+    // ctest runs each test in its own process, several at once: the pid keeps their
+    // capture files apart (a per-process counter alone collided).
     static int n = 0;
-    const fs::path errFile = rtgi::test::outputDir("convert-scene") / ("stderr-" + std::to_string(n++) + ".txt");
+    const fs::path errFile = rtgi::test::outputDir("convert-scene") /
+                             ("stderr-" + std::to_string(::getpid()) + "-" + std::to_string(n++) + ".txt");
     std::string cmd = shellQuote(RTGI_CONVERT_EXE);
     for (const auto& a : args) cmd += " " + shellQuote(a);
     cmd += " > " + shellQuote(errFile.string()) + " 2>&1";
