@@ -63,6 +63,7 @@ const char* const kHelp[] = {
     "F4  blur           F5  fp16 / fp32    F6  full / half resolution",
     "F7  neighbourhood  F8  AO on all light",
     "1-5  view: final, AO only, normals, depth, albedo",
+    "F9  reference AO of this view (again: cancel)   6 / 7  view: reference, error",
     "F1  this help      F2  overlay        F12 / P  save the frame      Esc  quit",
 };
 
@@ -424,7 +425,16 @@ void CApp::hotKeys() {
     if (in.pressed(Key::F8)) s.aoOnAllLight = !s.aoOnAllLight;
     const Key views[] = {Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5};
     for (int v = 0; v < 5; ++v)
-        if (in.pressed(views[v])) s.view = ao::DebugView(v);
+        if (in.pressed(views[v])) s.view = ao::DebugView(v), referencePicture_ = -1, referenceNote_.clear();
+    if (in.pressed(Key::F9)) {
+        if (reference_ && reference_->running()) reference_->cancel();
+        else startReference_ = true;
+    }
+    for (int p = 0; p < 2; ++p)
+        if (in.pressed(p ? Key::Num7 : Key::Num6)) {
+            referencePicture_ = p;
+            referenceNote_.clear();
+        }
     if (in.pressed(Key::F12) || in.pressed(Key::P)) saveKeyScreenshot();
 }
 
@@ -453,6 +463,14 @@ void CApp::update(double dt) {
     navigate(float(dt));
     moveSelection(float(dt));
     hotKeys();
+    if (reference_) {
+        if (demo_.waitReference) reference_->wait();
+        reference_->poll(camera(), int(viewport().width), int(viewport().height));
+    }
+    if (referencePicture_ >= 0 && !(reference_ && reference_->available())) {
+        referenceNote_ = "no reference AO for this view: F9 computes it";
+        referencePicture_ = -1;
+    }
 }
 
 // ---- overlay ----------------------------------------------------------------------------
@@ -470,6 +488,18 @@ std::string CApp::selectionText() const {
 
 void CApp::renderFrame(render::CRenderContext& ctx) {
     CBasicApplication::renderFrame(ctx);
+    if (startReference_) {
+        startReference_ = false;
+        if (!reference_) reference_ = std::make_unique<ReferenceView>(device(), resources());
+        try {
+            reference_->start(aoRenderer(), scene(), camera(), int(viewport().width), int(viewport().height));
+        } catch (const std::exception& e) {
+            referenceNote_ = std::string("reference AO: ") + e.what();
+            std::fprintf(stderr, "rtgi-demo: reference AO: %s\n", e.what());
+        }
+    }
+    if (referencePicture_ >= 0 && reference_)
+        reference_->draw(ctx, frameRenderTarget(), ReferenceView::Picture(referencePicture_));
     if (overlay_) drawOverlay(ctx);
 }
 
@@ -498,9 +528,11 @@ void CApp::drawOverlay(render::CRenderContext& ctx) {
     lines.push_back(std::string("blur ") + (s.blur ? "on" : "off") + (s.fp32 ? "  fp32" : "  fp16") +
                     (s.halfResolution ? "  half res" : "  full res") +
                     (s.neighbourhood == ao::Neighbourhood::Square ? "  square" : "  random") +
-                    (s.aoOnAllLight ? "  AO on all light" : "  AO on ambient") + "  view " + viewName(s.view));
+                    (s.aoOnAllLight ? "  AO on all light" : "  AO on ambient") + "  view " + currentViewName());
     lines.push_back(selectionText());
     lines.push_back(help_ ? "" : "F1 help  F2 overlay");
+    if (!referenceNote_.empty()) lines.push_back(referenceNote_);
+    else if (reference_ && !reference_->status().empty()) lines.push_back(reference_->status());
     if (help_)
         for (const char* h : kHelp) lines.emplace_back(h);
 
@@ -518,7 +550,20 @@ void CApp::drawOverlay(render::CRenderContext& ctx) {
 
 // ---- end --------------------------------------------------------------------------------
 
+std::string CApp::currentViewName() const {
+    if (referencePicture_ == int(ReferenceView::Picture::Reference)) return "reference";
+    if (referencePicture_ == int(ReferenceView::Picture::Error)) return "error";
+    return viewName(const_cast<CApp*>(this)->aoSettings().view);
+}
+
 void CApp::shutdown() {
+    if (reference_) {
+        // A run still going is cancelled (and says so); the GPU pictures go before the device.
+        reference_->cancel();
+        reference_->wait();
+        reference_->poll(camera(), int(viewport().width), int(viewport().height));
+        reference_->release();
+    }
     if (demo_.printCamera)
         std::printf("rtgi-demo: camera eye %s target %s yaw %.4f pitch %.4f\n", vec(camera().position()).c_str(),
                     vec(camera().position() + camera().forward()).c_str(), double(camera().yaw()), double(camera().pitch()));
@@ -549,7 +594,7 @@ std::string CApp::statisticsSuffix() const {
     const auto& s = const_cast<CApp*>(this)->aoSettings();
     std::string out = ", ao " + std::string(ao::toString(s.method));
     if (s.method != ao::AOMethod::None) out += " " + std::to_string(s.samples) + " samples" + (s.blur ? " blurred" : "");
-    out += fmt(", radius %.4g", s.radius) + ", view " + viewName(s.view);
+    out += fmt(", radius %.4g", s.radius) + ", view " + currentViewName();
     return out;
 }
 

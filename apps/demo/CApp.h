@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "CommandLine.h"
+#include "ReferenceView.h"
 #include "app/CBasicApplication.h"
 #include "app/CFont.h"
 #include "scene/SceneFile.h"
@@ -57,6 +58,7 @@ private:
     void saveKeyScreenshot();
     void drawOverlay(render::CRenderContext& ctx);
     std::string selectionText() const;
+    std::string currentViewName() const;
 
     DemoOptions demo_;
     std::vector<NodeAnimation> animations_;
@@ -68,6 +70,11 @@ private:
     float moveSpeed_ = 3.0f;                  // scene units per second
     bool mouseLook_ = false, overlay_ = false, help_ = false;
     std::unique_ptr<CFont> font_;
+    // F9: the reference AO of this view (ReferenceView.h); 6 / 7 show it, or its error.
+    std::unique_ptr<ReferenceView> reference_;
+    bool startReference_ = false;             // F9 pressed: read the frame back once it is drawn
+    int referencePicture_ = -1;               // -1: the renderer's view; else ReferenceView::Picture
+    std::string referenceNote_;               // why 6 / 7 showed nothing
     TextRect overlayBox_;
     bool overlayDrawn_ = false;
 };

@@ -42,6 +42,7 @@ const char* usageText() {
            "  --print-camera         print the final camera pose (eye, target)\n"
            "  --print-overlay-box    print the overlay's pixel rectangle\n"
            "  --print-paths          print where shaders, fonts and scenes were found\n"
+           "  --wait-reference       the frame after F9 waits until the reference AO is done (scripts, tests)\n"
            "  --backend NAME         rendering backend: gl (default) or null (draws nothing)\n"
            "\n"
            "scene and camera:\n"
@@ -78,6 +79,7 @@ const char* usageText() {
            "  F3 AO method, -/+ samples /2 x2, [ ] radius /1.25 x1.25, , . falloff, G H epsilon,\n"
            "  V B strength, F4 blur, F5 fp16/fp32, F6 full/half resolution, F7 neighbourhood,\n"
            "  F8 AO on all light, 1-5 view (final, ao, normals, depth, albedo)\n"
+           "  F9 reference AO of this view in the background (again: cancel), 6 7 view (reference, error)\n"
            "  F1 help, F2 overlay, F12 or P save the frame\n";
 }
 
@@ -125,6 +127,7 @@ DemoOptions parseCommandLine(int argc, char** argv) {
         else if (a == "--print-camera") o.printCamera = true;
         else if (a == "--print-overlay-box") o.printOverlayBox = true;
         else if (a == "--print-paths") o.printPaths = true;
+        else if (a == "--wait-reference") o.waitReference = true;
         else if (a == "--ao-out") o.aoOut = std::string(value());
         else if (a == "--instances") {
             o.instances = number<int>("--instances", value());

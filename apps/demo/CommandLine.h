@@ -27,6 +27,7 @@ struct DemoOptions {
     int instances = 1;             // MD2 model file: a grid of this many animated instances
     std::string animation;         // MD2 model file: what they play (empty: stand, or the first)
     bool cpuAnimation = false;     // MD2: AnimationPath::Cpu
+    bool waitReference = false;    // --wait-reference: the frame after F9 waits for the reference AO
     bool help = false;
 };
 

@@ -41,18 +41,33 @@ std::vector<float> readChannels(render::CRenderDevice& device, render::TextureHa
 
 } // namespace
 
-reference::GBufferSamples gbufferSamples(render::CRenderDevice& device, const ao::CAORenderer& renderer,
-                                         const CCamera& camera, int width, int height,
-                                         const reference::ReferenceScene& scene, SampleStats* stats) {
+GBufferReadback readGBuffer(render::CRenderDevice& device, const ao::CAORenderer& renderer, const CCamera& camera,
+                            int width, int height) {
     const auto tex = renderer.gbufferTextures();
-    const std::vector<float> depth = readChannels(device, tex.depth, render::ReadFormat::R32F, "the G-buffer depth");
-    const std::vector<float> normal = readChannels(device, tex.normal, render::ReadFormat::RGBA32F, "the G-buffer normals");
+    GBufferReadback r;
+    r.width = width;
+    r.height = height;
+    r.depth = readChannels(device, tex.depth, render::ReadFormat::R32F, "the G-buffer depth");
+    r.normal = readChannels(device, tex.normal, render::ReadFormat::RGBA32F, "the G-buffer normals");
     const std::size_t n = std::size_t(width) * std::size_t(height);
-    if (depth.size() != n || normal.size() != 4 * n)
+    if (r.depth.size() != n || r.normal.size() != 4 * n)
         throw Error("tradeoff", "G-buffer readback is not " + std::to_string(width) + "x" + std::to_string(height));
     const glm::mat4 proj = camera.projection(float(width) / float(height));
-    const bool ortho = camera.mode() == CCamera::Mode::Ortho;
-    const glm::vec2 scale(proj[0][0], proj[1][1]);
+    r.ortho = camera.mode() == CCamera::Mode::Ortho;
+    r.scale = glm::vec2(proj[0][0], proj[1][1]);
+    return r;
+}
+
+reference::GBufferSamples gbufferSamples(const GBufferReadback& readback, const reference::ReferenceScene& scene,
+                                         SampleStats* stats) {
+    const int width = readback.width, height = readback.height;
+    const std::size_t n = std::size_t(width) * std::size_t(height);
+    if (readback.depth.size() != n || readback.normal.size() != 4 * n)
+        throw Error("tradeoff", "G-buffer readback is not " + std::to_string(width) + "x" + std::to_string(height));
+    const std::vector<float>& depth = readback.depth;
+    const std::vector<float>& normal = readback.normal;
+    const bool ortho = readback.ortho;
+    const glm::vec2 scale = readback.scale;
 
     reference::GBufferSamples g;
     g.width = width;
@@ -121,15 +136,34 @@ std::vector<float> readOcclusion(render::CRenderDevice& device, const ao::CAORen
     return out;
 }
 
+reference::GBufferSamples gbufferSamples(render::CRenderDevice& device, const ao::CAORenderer& renderer,
+                                         const CCamera& camera, int width, int height,
+                                         const reference::ReferenceScene& scene, SampleStats* stats) {
+    return gbufferSamples(readGBuffer(device, renderer, camera, width, height), scene, stats);
+}
+
+ViewReferenceInputs gatherViewReference(render::CRenderDevice& device, const ao::CAORenderer& renderer,
+                                        const CBasicSceneManager& scene, const CCamera& camera, int width,
+                                        int height) {
+    ViewReferenceInputs in;
+    in.geometry = gatherEyeGeometry(scene, camera.viewDouble());
+    in.gbuffer = readGBuffer(device, renderer, camera, width, height);
+    return in;
+}
+
+ViewReference computeViewReference(ViewReferenceInputs inputs, const reference::ReferenceOptions& options) {
+    ViewReference v;
+    v.geometry = std::move(inputs.geometry);
+    const reference::ReferenceScene rs(v.geometry.xyz, v.geometry.indices);
+    v.samples = gbufferSamples(inputs.gbuffer, rs, &v.stats);
+    v.result = reference::computeReferenceAO(rs, v.samples, options);
+    return v;
+}
+
 ViewReference computeViewReference(render::CRenderDevice& device, const ao::CAORenderer& renderer,
                                    const CBasicSceneManager& scene, const CCamera& camera, int width, int height,
                                    const reference::ReferenceOptions& options) {
-    ViewReference v;
-    v.geometry = gatherEyeGeometry(scene, camera.viewDouble());
-    const reference::ReferenceScene rs(v.geometry.xyz, v.geometry.indices);
-    v.samples = gbufferSamples(device, renderer, camera, width, height, rs, &v.stats);
-    v.result = reference::computeReferenceAO(rs, v.samples, options);
-    return v;
+    return computeViewReference(gatherViewReference(device, renderer, scene, camera, width, height), options);
 }
 
 } // namespace rtgi::tradeoff

@@ -50,6 +50,22 @@ struct SampleStats {
     std::size_t depthMismatch = 0;  // ray hit further than 1% from the G-buffer depth
 };
 
+// The GL half of gbufferSamples: the linear-depth and normal targets of the last frame
+// `renderer` drew (CAORenderer::gbufferTextures()) and the camera's projection scales.
+// Call it on the thread that owns the GL context; the rest runs on any thread.
+struct GBufferReadback {
+    int width = 0, height = 0;
+    std::vector<float> depth;    // width*height linear depths, rows bottom first
+    std::vector<float> normal;   // 4 floats a pixel
+    glm::vec2 scale{1.0f};       // projection [0][0], [1][1]
+    bool ortho = false;
+};
+GBufferReadback readGBuffer(render::CRenderDevice& device, const ao::CAORenderer& renderer, const CCamera& camera,
+                            int width, int height);
+// The CPU half: samples from a readback (no GL; any thread).
+reference::GBufferSamples gbufferSamples(const GBufferReadback& readback, const reference::ReferenceScene& scene,
+                                         SampleStats* stats = nullptr);
+
 // G-buffer samples of the last frame `renderer` drew at width x height (rows bottom first).
 // Reads the linear-depth and normal targets back (CAORenderer::gbufferTextures()).
 reference::GBufferSamples gbufferSamples(render::CRenderDevice& device, const ao::CAORenderer& renderer,
@@ -74,6 +90,19 @@ struct ViewReference {
 ViewReference computeViewReference(render::CRenderDevice& device, const ao::CAORenderer& renderer,
                                    const CBasicSceneManager& scene, const CCamera& camera, int width, int height,
                                    const reference::ReferenceOptions& options);
+
+// The same in two halves, for a caller that keeps rendering while the reference runs
+// (the demo's F9): gatherViewReference reads back on the GL thread (call scene.update
+// first); computeViewReference(inputs, ...) builds the BVH and integrates, no GL, on any
+// thread (options.progress runs on that thread).
+struct ViewReferenceInputs {
+    EyeGeometry geometry;
+    GBufferReadback gbuffer;
+};
+ViewReferenceInputs gatherViewReference(render::CRenderDevice& device, const ao::CAORenderer& renderer,
+                                        const CBasicSceneManager& scene, const CCamera& camera, int width,
+                                        int height);
+ViewReference computeViewReference(ViewReferenceInputs inputs, const reference::ReferenceOptions& options);
 
 // Rows top first (for image files) from bottom-first rows, any channel count.
 template <class T>

@@ -1,6 +1,6 @@
 # Tests of the programs as a user runs them (separate processes).
 rtgi_add_gtest(rtgi_app_tests
-  SOURCES demo_test.cpp interactive_test.cpp RunProgram.cpp
+  SOURCES demo_test.cpp interactive_test.cpp reference_key_test.cpp RunProgram.cpp
   LIBS rtgi_image_compare
   LABELS app)
 target_compile_definitions(rtgi_app_tests PRIVATE RTGI_DEMO_PATH="$<TARGET_FILE:rtgi-demo>")
