@@ -2,19 +2,11 @@
 
 #include <cstdio>
 
+#include "model/export/JsonText.h"
+
 namespace rtgi::convert {
 
 namespace {
-
-std::string jsonString(const std::string& s) {
-    std::string o = "\"";
-    for (unsigned char c : s) {
-        if (c == '"' || c == '\\') { o += '\\'; o += char(c); }
-        else if (c < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); o += b; }
-        else o += char(c);
-    }
-    return o + "\"";
-}
 
 std::string vec(const glm::vec3& v) {
     char b[96];

@@ -21,6 +21,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "Readback.h"
 #include "BuiltinBackends.h"
 #include "ImageCompare.h"
 #include "TestData.h"
@@ -114,20 +115,8 @@ struct AORig {
     }
 
     // R32F readback of any colour texture (first channel), rows bottom first.
-    std::vector<float> readR(render::TextureHandle t) {
-        std::vector<std::byte> px;
-        EXPECT_TRUE(ctx().readPixels(t, px, render::ReadFormat::R32F));
-        std::vector<float> out(px.size() / 4);
-        if (!out.empty()) std::memcpy(out.data(), px.data(), px.size());
-        return out;
-    }
-    std::vector<float> readRGBA(render::TextureHandle t) {
-        std::vector<std::byte> px;
-        EXPECT_TRUE(ctx().readPixels(t, px, render::ReadFormat::RGBA32F));
-        std::vector<float> out(px.size() / 4);
-        if (!out.empty()) std::memcpy(out.data(), px.data(), px.size());
-        return out;
-    }
+    std::vector<float> readR(render::TextureHandle t) { return readFloats(ctx(), t, render::ReadFormat::R32F); }
+    std::vector<float> readRGBA(render::TextureHandle t) { return readFloats(ctx(), t, render::ReadFormat::RGBA32F); }
     std::vector<float> occlusion() { return readR(ao->occlusionTexture()); }
     std::vector<float> depth() { return readR(ao->gbufferTextures().depth); }
 

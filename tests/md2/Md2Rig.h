@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "Readback.h"
 #include "BuiltinBackends.h"
 #include "ImageCompare.h"
 #include "TestData.h"
@@ -65,20 +66,8 @@ struct Md2Rig {
         CViewport vp{0, 0, width, height, &camera};
         ao->render(ctx(), *scene, camera, vp, {frame, frameRtv}, time);
     }
-    std::vector<float> readRGBA(render::TextureHandle t) {
-        std::vector<std::byte> px;
-        EXPECT_TRUE(ctx().readPixels(t, px, render::ReadFormat::RGBA32F));
-        std::vector<float> out(px.size() / 4);
-        if (!out.empty()) std::memcpy(out.data(), px.data(), px.size());
-        return out;
-    }
-    std::vector<float> readR(render::TextureHandle t) {
-        std::vector<std::byte> px;
-        EXPECT_TRUE(ctx().readPixels(t, px, render::ReadFormat::R32F));
-        std::vector<float> out(px.size() / 4);
-        if (!out.empty()) std::memcpy(out.data(), px.data(), px.size());
-        return out;
-    }
+    std::vector<float> readRGBA(render::TextureHandle t) { return readFloats(ctx(), t, render::ReadFormat::RGBA32F); }
+    std::vector<float> readR(render::TextureHandle t) { return readFloats(ctx(), t, render::ReadFormat::R32F); }
     // RGBA8, rows top first (as files are).
     Image frameImage() {
         std::vector<std::byte> px;

@@ -4,6 +4,7 @@
 # engine/model/CMakeLists.txt stays untouched.
 add_library(rtgi_export
   AtomicOutput.cpp
+  JsonText.cpp
   MeshWriters.cpp
   ObjWriter.cpp
   OpenMeshIO.cpp

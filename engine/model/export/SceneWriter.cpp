@@ -4,20 +4,12 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "model/export/JsonText.h"
 #include "model/export/RawWriter.h"
 
 namespace rtgi {
 namespace {
 
-std::string jsonString(const std::string& s) {
-    std::string o = "\"";
-    for (unsigned char c : s) {
-        if (c == '"' || c == '\\') { o += '\\'; o += char(c); }
-        else if (c < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); o += b; }
-        else o += char(c);
-    }
-    return o + "\"";
-}
 
 // JSON readers (nlohmann) parse a number as a double and the scene parser narrows it to
 // float: the float's shortest text could in principle round differently that way, so it
