@@ -106,7 +106,7 @@ protected:
 private:
     void createFrameTargets(std::uint32_t width, std::uint32_t height);
     void destroyFrameTargets();
-    void printStatistics(const std::vector<double>& frameMs) ;
+    void printStatistics(const std::vector<double>& frameMs);
     void saveAndVerify(const std::string& path);
 
     ApplicationOptions options_;
