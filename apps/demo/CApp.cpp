@@ -12,6 +12,7 @@
 #include "DefaultScene.h"
 #include "app/ImageFile.h"
 #include "core/Error.h"
+#include "core/ImageRows.h"
 #include "model/ModelFactory.h"
 #include "render/CRenderContext.h"
 #include "scene/CAnimatedMesh.h"
@@ -583,10 +584,7 @@ void CApp::shutdown() {
     if (!device().context().readPixels(tex, px, render::ReadFormat::R32F))
         throw Error(demo_.aoOut, "cannot read the occlusion buffer back");
     const int w = int(rec->width), h = int(rec->height);
-    std::vector<float> rows(std::size_t(w) * std::size_t(h));
-    for (int y = 0; y < h; ++y)   // GL rows start at the bottom; files at the top
-        std::memcpy(rows.data() + std::size_t(y) * std::size_t(w), px.data() + std::size_t(h - 1 - y) * std::size_t(w) * 4,
-                    std::size_t(w) * 4);
+    const std::vector<float> rows = flipRowsAs<float>(px, w, h);
     writeImageFloat(demo_.aoOut, w, h, 1, rows.data());
 }
 

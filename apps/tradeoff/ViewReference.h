@@ -27,6 +27,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/ImageRows.h"
 #include "ao/CAORenderer.h"
 #include "reference/ReferenceAO.h"
 #include "render/CRenderDevice.h"
@@ -104,15 +105,7 @@ ViewReferenceInputs gatherViewReference(render::CRenderDevice& device, const ao:
                                         int height);
 ViewReference computeViewReference(ViewReferenceInputs inputs, const reference::ReferenceOptions& options);
 
-// Rows top first (for image files) from bottom-first rows, any channel count.
-template <class T>
-std::vector<T> flipRows(const std::vector<T>& v, int width, int height, int channels = 1) {
-    std::vector<T> out(v.size());
-    const std::size_t row = std::size_t(width) * std::size_t(channels);
-    for (int y = 0; y < height; ++y)
-        std::copy_n(v.begin() + std::ptrdiff_t(std::size_t(height - 1 - y) * row), row,
-                    out.begin() + std::ptrdiff_t(std::size_t(y) * row));
-    return out;
-}
+// Rows top first (for image files) from bottom-first rows: core/ImageRows.h.
+using rtgi::flipRows;
 
 } // namespace rtgi::tradeoff

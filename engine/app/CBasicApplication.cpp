@@ -9,6 +9,7 @@
 
 #include "app/ImageFile.h"
 #include "core/Error.h"
+#include "core/ImageRows.h"
 #include "core/Log.h"
 #include "render/CRenderContext.h"
 
@@ -59,11 +60,7 @@ void CBasicApplication::saveScreenshot(const std::string& path) {
     if (!device().context().readPixels(frameColor_, px, ReadFormat::RGBA8))
         throw Error(path, "cannot read the frame back for the screenshot");
     const auto w = int(viewport_.width), h = int(viewport_.height);
-    // GL rows start at the bottom; image files start at the top.
-    std::vector<std::uint8_t> rows(px.size());
-    const std::size_t stride = std::size_t(w) * 4;
-    for (int y = 0; y < h; ++y)
-        std::memcpy(rows.data() + std::size_t(y) * stride, px.data() + std::size_t(h - 1 - y) * stride, stride);
+    std::vector<std::uint8_t> rows = flipRowsAs<std::uint8_t>(px, w, h, 4);
     // Opaque: the frame's alpha is whatever the last pass wrote, not coverage.
     for (std::size_t i = 3; i < rows.size(); i += 4) rows[i] = 255;
     writeImage(path, w, h, 4, rows.data());

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "core/Error.h"
+#include "core/ImageRows.h"
 #include "model/Image.h"
 #include "render/CRenderContext.h"
 
@@ -53,10 +54,7 @@ std::shared_ptr<CMesh> CMesh::create(render::CRenderDevice& device, const C3DMod
         CImage img = ref.found() ? loadImage(ref.path) : fallbackImage();
         // Image rows are top to bottom; GL's texture origin is the bottom row. Flip so
         // the model's texture coordinates (OBJ/3DS: v up) address the right texel.
-        std::vector<std::uint8_t> flipped(img.pixels.size());
-        const std::size_t row = std::size_t(img.width) * 4;
-        for (int y = 0; y < img.height; ++y)
-            std::copy_n(img.pixels.data() + std::size_t(img.height - 1 - y) * row, row, flipped.data() + std::size_t(y) * row);
+        const std::vector<std::uint8_t> flipped = flipRows(img.pixels, img.width, img.height, 4);
         auto tex = device.createTexture({.width = std::uint32_t(img.width), .height = std::uint32_t(img.height),
                                          .mipLevels = render::kFullMipChain, .format = render::Format::RGBA8,
                                          .initialData = flipped.data(), .label = ref.name});

@@ -198,4 +198,18 @@ inline glm::quat rotationX(float degrees) { return glm::angleAxis(glm::radians(d
 inline glm::quat rotationY(float degrees) { return glm::angleAxis(glm::radians(degrees), glm::vec3(0, 1, 0)); }
 inline glm::quat rotationZ(float degrees) { return glm::angleAxis(glm::radians(degrees), glm::vec3(0, 0, 1)); }
 
+// Every AO method variant the tests sweep.
+struct MethodCase {
+    const char* name;
+    ao::AOMethod method;
+    ao::Neighbourhood neighbourhood;
+};
+inline const MethodCase kMethods[] = {
+    {"SSAO", ao::AOMethod::SSAO, ao::Neighbourhood::Square},
+    {"HAAONearSquare", ao::AOMethod::HAAONear, ao::Neighbourhood::Square},
+    {"HAAONearRandom", ao::AOMethod::HAAONear, ao::Neighbourhood::Random},
+    {"HAAOFar", ao::AOMethod::HAAOFar, ao::Neighbourhood::Square},
+    {"HAAOCombined", ao::AOMethod::HAAOCombined, ao::Neighbourhood::Square},
+};
+
 } // namespace rtgi::test

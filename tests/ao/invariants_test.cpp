@@ -11,18 +11,6 @@ namespace rtgi::test {
 namespace {
 using namespace rtgi::ao;
 
-struct MethodCase {
-    const char* name;
-    AOMethod method;
-    Neighbourhood neighbourhood;
-};
-const MethodCase kMethods[] = {
-    {"SSAO", AOMethod::SSAO, Neighbourhood::Square},
-    {"HAAONearSquare", AOMethod::HAAONear, Neighbourhood::Square},
-    {"HAAONearRandom", AOMethod::HAAONear, Neighbourhood::Random},
-    {"HAAOFar", AOMethod::HAAOFar, Neighbourhood::Square},
-    {"HAAOCombined", AOMethod::HAAOCombined, Neighbourhood::Square},
-};
 
 class AOInvariants : public ::testing::TestWithParam<MethodCase> {
 protected:

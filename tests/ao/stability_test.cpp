@@ -15,18 +15,6 @@ namespace rtgi::test {
 namespace {
 using namespace rtgi::ao;
 
-struct MethodCase {
-    const char* name;
-    AOMethod method;
-    Neighbourhood neighbourhood;
-};
-const MethodCase kMethods[] = {
-    {"SSAO", AOMethod::SSAO, Neighbourhood::Square},
-    {"HAAONearSquare", AOMethod::HAAONear, Neighbourhood::Square},
-    {"HAAONearRandom", AOMethod::HAAONear, Neighbourhood::Random},
-    {"HAAOFar", AOMethod::HAAOFar, Neighbourhood::Square},
-    {"HAAOCombined", AOMethod::HAAOCombined, Neighbourhood::Square},
-};
 
 // Checks every buffer the last render left; returns how many values were bad.
 std::size_t checkBuffers(AORig& rig, const std::string& what) {

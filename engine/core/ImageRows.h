@@ -1,0 +1,30 @@
+#pragma once
+// GL stores images bottom row first; image files and CPU images store the top row first.
+// One function turns either into the other, for any pixel type and channel count.
+//
+//     std::vector<std::uint8_t> top = flipRows(glReadback, width, height, 4);
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace rtgi {
+
+template <class T>
+std::vector<T> flipRows(const std::vector<T>& rows, int width, int height, int channels = 1) {
+    std::vector<T> out(rows.size());
+    const std::size_t row = std::size_t(width) * std::size_t(channels);
+    for (int y = 0; y < height; ++y)
+        std::copy_n(rows.begin() + std::ptrdiff_t(std::size_t(height - 1 - y) * row), row,
+                    out.begin() + std::ptrdiff_t(std::size_t(y) * row));
+    return out;
+}
+
+// From a readback's bytes, reinterpreted as T (RGBA8 bytes, R32F floats).
+template <class T>
+std::vector<T> flipRowsAs(const std::vector<std::byte>& bytes, int width, int height, int channels = 1) {
+    std::vector<T> typed(bytes.size() / sizeof(T));
+    std::copy_n(bytes.data(), typed.size() * sizeof(T), reinterpret_cast<std::byte*>(typed.data()));
+    return flipRows(typed, width, height, channels);
+}
+
+} // namespace rtgi
