@@ -3,6 +3,8 @@
 //
 // Scenes come from ../shared/scenes beside the checkout, or from $RTGI_SCENES. A test
 // that needs a scene that is absent calls GTEST_SKIP() with the reason, never passes.
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -30,9 +32,14 @@ inline std::optional<std::filesystem::path> systemFile(const std::string& absolu
     return std::nullopt;
 }
 
-// A fresh folder for a test's output (failed-image diffs and such).
-inline std::filesystem::path outputDir(const std::string& testName) {
-    auto p = std::filesystem::path(RTGI_TEST_OUTPUT_DIR) / testName;
+// A folder for a test's output (inputs it writes, failed-image diffs and such):
+// <output>/<name>/<Suite.Test>. ctest runs every test as its own process, in parallel, so
+// two tests that wrote into one folder would race (one read a file the other was still
+// writing); the running test's own subfolder makes that impossible whatever `name` is.
+inline std::filesystem::path outputDir(const std::string& name) {
+    auto p = std::filesystem::path(RTGI_TEST_OUTPUT_DIR) / name;
+    if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info())
+        p /= std::string(info->test_suite_name()) + "." + info->name();
     std::filesystem::create_directories(p);
     return p;
 }
