@@ -1,0 +1,79 @@
+#pragma once
+// Runs independent pieces of work on the machine's cores and waits for all of them.
+//
+//     rtgi::parallelFor(meshes.size(), [&](std::size_t i) { build(meshes[i]); });
+//
+// Pieces are handed out in index order from a shared counter, so uneven pieces balance;
+// the calling thread works too, and at most parallelThreads() threads run (the machine's
+// cores, or $RTGI_THREADS when set: RTGI_THREADS=1 makes every loop serial, which is how
+// the tests compare the parallel result with the serial one).
+//
+// Errors are deterministic: when pieces throw, no new piece starts, the ones running
+// finish, and the exception of the lowest-numbered failing piece is rethrown. Pieces are
+// handed out in order, so that piece always ran: the caller sees the same error a serial
+// loop would have thrown first.
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <cstdlib>
+#include <exception>
+#include <mutex>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+namespace rtgi {
+
+// How many threads a parallelFor may use: $RTGI_THREADS (1..256) or the core count.
+inline unsigned parallelThreads() {
+    if (const char* e = std::getenv("RTGI_THREADS"); e && *e) {
+        const long n = std::strtol(e, nullptr, 10);
+        if (n >= 1 && n <= 256) return unsigned(n);
+    }
+    return std::max(1u, std::thread::hardware_concurrency());
+}
+
+template <class Piece>
+void parallelFor(std::size_t count, Piece&& piece, unsigned maxThreads = 0) {
+    const unsigned limit = maxThreads ? std::min(maxThreads, parallelThreads()) : parallelThreads();
+    const std::size_t threads = std::min<std::size_t>(limit, count);
+    if (threads <= 1) {
+        for (std::size_t i = 0; i < count; ++i) piece(i);
+        return;
+    }
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::mutex errorMutex;
+    std::size_t errorIndex = count;
+    std::exception_ptr error;
+    auto work = [&] {
+        for (;;) {
+            if (failed.load(std::memory_order_relaxed)) return;
+            const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
+            if (i >= count) return;
+            try {
+                piece(i);
+            } catch (...) {
+                std::lock_guard lock(errorMutex);
+                if (i < errorIndex) {
+                    errorIndex = i;
+                    error = std::current_exception();
+                }
+                failed.store(true, std::memory_order_relaxed);
+            }
+        }
+    };
+    std::vector<std::jthread> helpers;
+    helpers.reserve(threads - 1);
+    try {
+        for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
+    } catch (const std::system_error&) {
+        // No more threads to be had (a process limit): the ones started and this one
+        // share the work.
+    }
+    work();
+    helpers.clear();  // joins
+    if (error) std::rethrow_exception(error);
+}
+
+} // namespace rtgi
