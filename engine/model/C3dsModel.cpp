@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "core/Log.h"
+#include "core/ParallelFor.h"
 #include "model/Normals.h"
 #include "model/detail/ByteReader.h"
 #include "model/detail/Scratch.h"
@@ -53,6 +54,113 @@ struct Frame {
     std::uint16_t id;
     std::uint64_t end;  // children end here
 };
+
+// One 3DS mesh's share of the model before it is placed: its vertices, and one mesh a
+// material it uses (in order of first use) with indices into those vertices.
+struct MeshPart {
+    std::vector<Vertex> vertices;
+    std::vector<Mesh> meshes;
+};
+
+// The calling thread's parts, reused from one load to the next like other scratch. Each
+// part is below the keep limit (a mesh has at most 3 * 65535 corners), so the limit is
+// applied to all of them together: a file of many meshes must not pin its vertices.
+struct PartScratch {
+    std::vector<MeshPart> parts;
+    void trim() {
+        std::size_t bytes = 0;
+        for (const MeshPart& p : parts) bytes += p.vertices.capacity() * sizeof(Vertex);
+        if (bytes > detail::kKeepBytes) std::vector<MeshPart>().swap(parts);
+    }
+};
+
+// A worker's temporaries for one mesh.
+struct BuildScratch {
+    std::vector<glm::vec3> cornerNormals;
+    std::vector<int> faceMaterial;
+    std::vector<std::uint32_t> index, head, next;
+    void trim() {
+        detail::releaseIfHuge(cornerNormals);
+        detail::releaseIfHuge(faceMaterial);
+        detail::releaseIfHuge(index);
+        detail::releaseIfHuge(head);
+        detail::releaseIfHuge(next);
+    }
+};
+
+// Vertices: one per (3DS vertex, normal bits); equal normals share a vertex. Each 3DS
+// vertex chains the output vertices made from it (newest first), so a corner compares its
+// normal with the few already there: linear, and all arrays are per mesh and reused.
+// Writes index[i], the part's vertex of corner i.
+void dedupe(const RawMesh& m, const glm::vec3* normals, BuildScratch& s, std::vector<Vertex>& vertices,
+            std::uint32_t* index) {
+    constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+    // Chains longer than this (a hostile star of distinct normals at one vertex) stop
+    // being searched: a corner then gets a vertex of its own, which is still correct.
+    constexpr int kChainLimit = 64;
+    s.head.assign(m.positions.size(), kNone);
+    std::uint32_t* head = s.head.data();
+    std::uint32_t* next = detail::atLeast(s.next, m.faces.size());
+    vertices.clear();
+    // Every vertex comes from a corner: reserving all corners' worth costs address space
+    // (untouched pages are never faulted in) and saves the regrowth copies.
+    vertices.reserve(m.faces.size());
+    for (std::size_t i = 0; i < m.faces.size(); ++i) {
+        const glm::vec3& n = normals[i];
+        const std::uint32_t p = m.faces[i];
+        std::uint32_t v = head[p];
+        int depth = 0;
+        while (v != kNone && depth < kChainLimit && std::memcmp(&vertices[v].normal, &n, sizeof n) != 0) {
+            v = next[v];
+            ++depth;
+        }
+        if (v == kNone || depth == kChainLimit) {
+            v = std::uint32_t(vertices.size());
+            next[v] = head[p];
+            head[p] = v;
+            // Filled in place: a Vertex built on the stack and copied in was read back
+            // with one wide load after narrow stores, which stalls (store forwarding).
+            Vertex& vx = vertices.emplace_back();
+            vx.position = m.positions[p];
+            vx.normal = n;
+            if (p < m.uvs.size()) vx.uv = m.uvs[p];
+        }
+        index[i] = v;
+    }
+}
+
+// Normals, vertices and per-material index lists of one mesh whose faces were checked;
+// groupMaterial holds the material of each of its face groups. Faces in no group take the
+// default material. Safe on any thread: it reads only m and writes only part.
+void buildMesh(const RawMesh& m, const std::vector<int>& groupMaterial, MeshPart& part) {
+    part.vertices.clear();
+    part.meshes.clear();
+    const std::size_t nf = m.faces.size() / 3;
+    if (nf == 0) return;
+    detail::ScratchLease<BuildScratch> s;
+    computeCornerNormals(m.positions, m.faces, m.smoothing, SmoothingMode::Bitmask, s->cornerNormals);
+    std::vector<int>& faceMaterial = s->faceMaterial;
+    faceMaterial.assign(nf, -1);
+    for (std::size_t g = 0; g < m.groups.size(); ++g)
+        for (auto f : m.groups[g].faces) faceMaterial[f] = groupMaterial[g];
+    std::uint32_t* index = detail::atLeast(s->index, m.faces.size());
+    dedupe(m, s->cornerNormals.data(), *s, part.vertices, index);
+    std::vector<int> used;
+    for (int fm : faceMaterial) {
+        bool seen = false;
+        for (int u : used) seen |= u == fm;
+        if (!seen) used.push_back(fm);
+    }
+    for (int u : used) {
+        Mesh out;
+        out.name = m.name;
+        out.material = u;
+        out.indices.reserve(3 * std::size_t(std::count(faceMaterial.begin(), faceMaterial.end(), u)));
+        for (std::size_t f = 0; f < nf; ++f)
+            if (faceMaterial[f] == u) out.indices.insert(out.indices.end(), {index[3 * f], index[3 * f + 1], index[3 * f + 2]});
+        part.meshes.push_back(std::move(out));
+    }
+}
 
 class Parser {
 public:
@@ -163,7 +271,8 @@ private:
             if (2 + n * 12 > end - at) r_.fail(at, "vertex count " + std::to_string(n) + " exceeds its chunk");
             if (!m.positions.empty()) r_.fail(at, "second vertex list in one mesh");
             m.positions.resize(n);
-            for (std::uint64_t i = 0; i < n; ++i) m.positions[i] = vec3(at + 2 + 12 * i, "vertex coordinate");
+            r_.finiteRecords<3>(at + 2, n, "vertex coordinate",
+                                [&](std::uint64_t i, const float* v) { m.positions[i] = {v[0], v[1], v[2]}; });
             return kLeaf;
         }
         case kUVs: {
@@ -172,8 +281,8 @@ private:
             std::uint64_t n = r_.u16(at);
             if (2 + n * 8 > end - at) r_.fail(at, "texture coordinate count " + std::to_string(n) + " exceeds its chunk");
             m.uvs.resize(n);
-            for (std::uint64_t i = 0; i < n; ++i)
-                m.uvs[i] = {r_.finite(at + 2 + 8 * i, "texture coordinate"), r_.finite(at + 6 + 8 * i, "texture coordinate")};
+            r_.finiteRecords<2>(at + 2, n, "texture coordinate",
+                                [&](std::uint64_t i, const float* v) { m.uvs[i] = {v[0], v[1]}; });
             return kLeaf;
         }
         case kLocalMatrix:
@@ -316,104 +425,75 @@ private:
         return int(out_.textures.size() - 1);
     }
 
+    // Face indices inside the mesh's vertex list; the first bad one fails with its offset.
+    void checkFaces(const RawMesh& m) const {
+        std::uint32_t highest = 0;
+        for (std::uint32_t f : m.faces) highest = std::max(highest, f);
+        if (highest < m.positions.size()) return;
+        for (std::size_t i = 0; i < m.faces.size(); ++i)
+            if (m.faces[i] >= m.positions.size())
+                r_.fail(m.facesAt + 2 + 8 * (i / 3) + 2 * (i % 3),
+                        "face index " + std::to_string(m.faces[i]) + " out of range (" +
+                            std::to_string(m.positions.size()) + " vertices)");
+    }
+
+    // The material index of each of the mesh's face groups (-1: the default material).
+    std::vector<int> groupMaterials(const RawMesh& m) const {
+        std::vector<int> ids;
+        for (const auto& g : m.groups) {
+            int id = -1;
+            for (std::size_t i = 0; i < out_.materials.size() && id < 0; ++i)
+                if (out_.materials[i].name == g.material) id = int(i);
+            if (id < 0 && !g.material.empty())
+                logWarning(r_.name() + ": object '" + m.name + "' uses undefined material '" + g.material + "'");
+            ids.push_back(id);
+        }
+        return ids;
+    }
+
     void build() {
         for (auto& rm : materials_) {
             for (int k = 0; k < kTextureRoleCount; ++k)
                 if (!rm.maps[k].empty()) rm.m.textures[k] = textureIndex(rm.maps[k]);
             out_.materials.push_back(rm.m);
         }
-        struct BuildScratch {
-            std::vector<glm::vec3> cornerNormals;
-            std::vector<int> faceMaterial;
-            std::vector<std::uint32_t> index, head, next;
-            void trim() {
-                detail::releaseIfHuge(cornerNormals);
-                detail::releaseIfHuge(faceMaterial);
-                detail::releaseIfHuge(index);
-                detail::releaseIfHuge(head);
-                detail::releaseIfHuge(next);
-            }
-        };
-        detail::ScratchLease<BuildScratch> scratch;
-        std::vector<glm::vec3>& cornerNormals = scratch->cornerNormals;
-        std::vector<int>& faceMaterial = scratch->faceMaterial;
-        // Every vertex comes from a corner: reserving all corners' worth costs address
-        // space (untouched pages are never faulted in) and saves the regrowth copies.
-        std::size_t allCorners = 0;
-        for (const auto& m : meshes_) allCorners += m.faces.size();
-        out_.vertices.reserve(allCorners);
-        constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-        // Chains longer than this (a hostile star of distinct normals at one vertex) stop
-        // being searched: a corner then gets a vertex of its own, which is still correct.
-        constexpr int kChainLimit = 64;
-        for (auto& m : meshes_) {
+        // Everything that can fail or log happens here, serially and in mesh order, so
+        // errors and warnings are those of a serial build whatever the threads do below.
+        std::vector<std::vector<int>> materialOf(meshes_.size());
+        for (std::size_t k = 0; k < meshes_.size(); ++k) {
+            RawMesh& m = meshes_[k];
             const std::size_t nf = m.faces.size() / 3;
             if (nf == 0) continue;
-            for (std::size_t i = 0; i < m.faces.size(); ++i)
-                if (m.faces[i] >= m.positions.size())
-                    r_.fail(m.facesAt + 2 + 8 * (i / 3) + 2 * (i % 3),
-                            "face index " + std::to_string(m.faces[i]) + " out of range (" +
-                                std::to_string(m.positions.size()) + " vertices)");
+            checkFaces(m);
             if (m.smoothing.size() != nf) m.smoothing.assign(nf, 0);
-            computeCornerNormals(m.positions, m.faces, m.smoothing, SmoothingMode::Bitmask, cornerNormals);
-            // Material per face; faces in no group take the default material.
-            faceMaterial.assign(nf, -1);
-            for (const auto& g : m.groups) {
-                int id = -1;
-                for (std::size_t i = 0; i < out_.materials.size() && id < 0; ++i)
-                    if (out_.materials[i].name == g.material) id = int(i);
-                if (id < 0 && !g.material.empty())
-                    logWarning(r_.name() + ": object '" + m.name + "' uses undefined material '" + g.material + "'");
-                for (auto f : g.faces) faceMaterial[f] = id;
-            }
-            // Vertices: one per (3DS vertex, normal bits); equal normals share a vertex.
-            // Each 3DS vertex chains the output vertices made from it (newest first), so
-            // a corner compares its normal with the few already there: linear, and all
-            // arrays are per mesh and reused.
+            materialOf[k] = groupMaterials(m);
+        }
+        // Meshes are independent: each builds its own vertices and index lists on any
+        // thread, biggest first so that the last to finish is a small one.
+        detail::ScratchLease<PartScratch> parts;
+        if (parts->parts.size() < meshes_.size()) parts->parts.resize(meshes_.size());
+        std::vector<std::size_t> order(meshes_.size());
+        for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+            return meshes_[x].faces.size() > meshes_[y].faces.size();
+        });
+        parallelFor(order.size(), [&](std::size_t i) {
+            const std::size_t k = order[i];
+            buildMesh(meshes_[k], materialOf[k], parts->parts[k]);
+        });
+        // Then placed in mesh order: the model is the one a serial build makes.
+        std::size_t total = 0;
+        for (std::size_t k = 0; k < meshes_.size(); ++k) total += parts->parts[k].vertices.size();
+        out_.vertices.reserve(total);
+        for (std::size_t k = 0; k < meshes_.size(); ++k) {
+            MeshPart& part = parts->parts[k];
             const std::uint32_t base = std::uint32_t(out_.vertices.size());
-            scratch->head.assign(m.positions.size(), kNone);
-            std::uint32_t* head = scratch->head.data();
-            std::uint32_t* next = detail::atLeast(scratch->next, m.faces.size());
-            std::uint32_t* index = detail::atLeast(scratch->index, m.faces.size());
-            std::uint32_t made = 0;
-            for (std::size_t i = 0; i < m.faces.size(); ++i) {
-                const glm::vec3& n = cornerNormals[i];
-                const std::uint32_t p = m.faces[i];
-                std::uint32_t v = head[p];
-                int depth = 0;
-                while (v != kNone && depth < kChainLimit &&
-                       std::memcmp(&out_.vertices[base + v].normal, &n, sizeof n) != 0) {
-                    v = next[v];
-                    ++depth;
-                }
-                if (v == kNone || depth == kChainLimit) {
-                    v = made++;
-                    next[v] = head[p];
-                    head[p] = v;
-                    Vertex vx;
-                    vx.position = m.positions[p];
-                    vx.normal = n;
-                    if (p < m.uvs.size()) vx.uv = m.uvs[p];
-                    out_.vertices.push_back(vx);
-                }
-                index[i] = base + v;
+            out_.vertices.insert(out_.vertices.end(), part.vertices.begin(), part.vertices.end());
+            for (Mesh& mesh : part.meshes) {
+                for (std::uint32_t& i : mesh.indices) i += base;
+                out_.meshes.push_back(std::move(mesh));
             }
-            // One output mesh per material used, in order of first use.
-            std::vector<int> used;
-            for (int fm : faceMaterial) {
-                bool seen = false;
-                for (int u : used) seen |= u == fm;
-                if (!seen) used.push_back(fm);
-            }
-            for (int u : used) {
-                Mesh out;
-                out.name = m.name;
-                out.material = u;
-                out.indices.reserve(3 * std::size_t(std::count(faceMaterial.begin(), faceMaterial.begin() + std::ptrdiff_t(nf), u)));
-                for (std::size_t f = 0; f < nf; ++f)
-                    if (faceMaterial[f] == u) out.indices.insert(out.indices.end(), {index[3 * f], index[3 * f + 1], index[3 * f + 2]});
-                out_.meshes.push_back(std::move(out));
-            }
+            part.meshes.clear();
         }
     }
 };

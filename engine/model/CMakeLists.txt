@@ -14,6 +14,7 @@ add_library(rtgi_model
   ModelFactory.cpp
   CLoader.cpp
   detail/Text.cpp
+  detail/ObjChunks.cpp
 )
 target_link_libraries(rtgi_model PUBLIC rtgi_core PRIVATE OpenImageIO::OpenImageIO rtgi::openmesh)
 rtgi_warnings(rtgi_model)

@@ -9,6 +9,8 @@
 #include "model/MtlParser.h"
 #include "model/Normals.h"
 #include "model/Polygon.h"
+#include "model/detail/ObjChunks.h"
+#include "model/detail/ObjLine.h"
 #include "model/detail/Scratch.h"
 #include "model/detail/Text.h"
 
@@ -18,15 +20,9 @@ namespace {
 
 using namespace detail;
 
-constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-// Element counts stay below 2^31 so an index always fits the 32-bit index buffer.
-constexpr std::size_t kMaxElements = std::size_t(1) << 31;
-
-struct Slot {
-    std::string group;
-    std::string material;  // empty: no usemtl
-    std::size_t triangles = 0;
-};
+constexpr std::uint32_t kNone = kObjNone;
+constexpr std::size_t kMaxElements = kObjMaxElements;
+using Slot = ObjSlot;
 
 // The parse arrays, reused by the next load on this thread (see detail/Scratch.h).
 struct ObjScratch {
@@ -49,20 +45,68 @@ class ObjParser {
 public:
     ObjParser(std::string_view text, const std::string& name, const LoadOptions& opt, C3DModel& out)
         : text_(text), name_(name), opt_(opt), out_(out), pos_(s_->pos), nrm_(s_->nrm), uv_(s_->uv),
-          cv_(s_->cv), ct_(s_->ct), cn_(s_->cn), triSlot_(s_->triSlot), triGroup_(s_->triGroup) {
-        for (auto* v : {&cv_, &ct_, &cn_, &triSlot_, &triGroup_}) v->clear();
-        pos_.clear();
-        nrm_.clear();
-        uv_.clear();
-    }
+          cv_(s_->cv), ct_(s_->ct), cn_(s_->cn), triSlot_(s_->triSlot), triGroup_(s_->triGroup) {}
 
     void run() {
-        reserve();
-        parseLines();
+        if (!parseChunked()) {
+            clearParse();
+            reserve();
+            parseLines();
+        }
         opt_.report(0.75f);
         buildModel();
         loadMaterials();
         opt_.report(1.0f);
+    }
+
+    // The sink of detail::parseObjLine (detail/ObjLine.h).
+    [[noreturn]] void fail(const std::string& what) const { throw Error(whereLine(name_, line_), what); }
+    void position(glm::vec3 v) {
+        if (pos_.size() >= kMaxElements) fail("too many vertices");
+        pos_.push_back(v);
+    }
+    void texcoord(glm::vec2 v) {
+        if (uv_.size() >= kMaxElements) fail("too many texture coordinates");
+        uv_.push_back(v);
+    }
+    void normal(glm::vec3 v) {
+        if (nrm_.size() >= kMaxElements) fail("too many normals");
+        nrm_.push_back(v);
+    }
+    void group(std::string_view name) {
+        group_ = name;
+        slot_ = kNone;
+    }
+    void material(std::string_view name) {
+        material_ = name;
+        slot_ = kNone;
+    }
+    void smooth(std::uint32_t g) { smooth_ = g; }
+    void mtllib(std::string_view names) { mtllibs_.emplace_back(names); }
+    std::uint32_t resolve(std::int64_t i, ObjAttr a) {
+        switch (a) {
+        case ObjAttr::Position: return resolve(i, pos_.size(), "vertex");
+        case ObjAttr::Texcoord: return resolve(i, uv_.size(), "texture coordinate");
+        case ObjAttr::Normal: break;
+        }
+        return resolve(i, nrm_.size(), "normal");
+    }
+    void beginFace() { face_.clear(); }
+    void corner(std::uint32_t v, std::uint32_t t, std::uint32_t n) { face_.add(v, t, n); }
+    void endFace() {
+        const std::size_t k = face_.v.size();
+        if (k < 3) return;  // a point or a line
+        if (slot_ == kNone) slot_ = findSlot();
+        anyMissingNormal_ |= face_.missingNormal;
+        if (k == 3) {
+            emit(0, 1, 2);
+            return;
+        }
+        poly_.resize(k);
+        for (std::size_t i = 0; i < k; ++i) poly_[i] = pos_[face_.v[i]];
+        local_.clear();
+        triangulatePolygon(poly_, local_);
+        for (std::size_t i = 0; i + 2 < local_.size(); i += 3) emit(local_[i], local_[i + 1], local_[i + 2]);
     }
 
 private:
@@ -86,10 +130,32 @@ private:
     bool anyMissingNormal_ = false;
 
     // Reused per face, so faces allocate nothing.
-    std::vector<std::uint32_t> fv_, ft_, fn_, local_;
+    ObjFace face_;
+    std::vector<std::uint32_t> local_;
     std::vector<glm::vec3> poly_;
 
-    [[noreturn]] void fail(const std::string& what) const { throw Error(whereLine(name_, line_), what); }
+    void clearParse() {
+        for (auto* v : {&cv_, &ct_, &cn_, &triSlot_, &triGroup_}) v->clear();
+        pos_.clear();
+        nrm_.clear();
+        uv_.clear();
+        slots_.clear();
+        mtllibs_.clear();
+        anyMissingNormal_ = false;
+    }
+
+    // The chunked parse on several threads (detail/ObjChunks.h), where it applies and
+    // the file is one it takes on; false: parse serially. It sizes the arrays as they
+    // come from the last load (not cleared: it writes every element, and growing a
+    // cleared array would zero it first) to what this file holds.
+    bool parseChunked() {
+        const std::size_t bytes = objChunkBytes(text_.size(), opt_);
+        if (!bytes) return false;
+        ObjArrays a{pos_, nrm_, uv_, cv_, ct_, cn_, triSlot_, triGroup_, slots_, mtllibs_, anyMissingNormal_};
+        if (parseObjChunked(text_, name_, opt_, bytes, a)) return true;
+        // It gave up (an error, most likely): the serial parse says what and where.
+        return false;
+    }
 
     void reserve() {
         // Rough per-line sizes of typical exporters; over-reserving costs address space,
@@ -120,69 +186,9 @@ private:
                 opt_.checkCancel(name_);
                 opt_.report(0.7f * float(double(p - text_.data()) / double(text_.size())));
             }
-            parseLine(skipSpace(p, eol), eol);
+            parseObjLine(skipSpace(p, eol), eol, *this);
             p = eol + (eol < end ? 1 : 0);
         }
-    }
-
-    float number(const char*& p, const char* e) {
-        float f;
-        if (!parseFloat(p, e, f)) fail("expected a number");
-        if (!std::isfinite(f)) fail("coordinate is not a finite number");
-        return f;
-    }
-
-    bool more(const char* p, const char* e) const { return skipSpace(p, e) < e; }
-
-    void parseLine(const char* p, const char* e) {
-        if (p == e) return;
-        const char c = p[0];
-        const char c1 = p + 1 < e ? p[1] : ' ';
-        if (c == 'v') {
-            if (isSpace(c1)) {
-                p += 1;
-                float x = number(p, e), y = number(p, e), z = number(p, e);
-                if (pos_.size() >= kMaxElements) fail("too many vertices");
-                pos_.push_back({x, y, z});
-            } else if (c1 == 't' && (p + 2 == e || isSpace(p[2]))) {
-                p += 2;
-                float u = number(p, e);
-                float v = more(p, e) ? number(p, e) : 0.0f;
-                if (uv_.size() >= kMaxElements) fail("too many texture coordinates");
-                uv_.push_back({u, v});
-            } else if (c1 == 'n' && (p + 2 == e || isSpace(p[2]))) {
-                p += 2;
-                float x = number(p, e), y = number(p, e), z = number(p, e);
-                if (nrm_.size() >= kMaxElements) fail("too many normals");
-                nrm_.push_back({x, y, z});
-            }
-            return;  // vp and other v* statements: ignored
-        }
-        if (c == 'f' && isSpace(c1)) return face(p + 1, e);
-        const char* t = skipToken(p, e);
-        std::string_view key(p, std::size_t(t - p));
-        if (key == "o" || key == "g") {
-            auto n = restOfLine(t, e);
-            group_ = n.empty() ? std::string("default") : std::string(n);
-            slot_ = kNone;
-        } else if (key == "usemtl") {
-            material_ = std::string(restOfLine(t, e));
-            slot_ = kNone;
-        } else if (key == "s") {
-            auto v = restOfLine(t, e);
-            if (v == "off" || v.empty()) smooth_ = 0;
-            else {
-                const char* q = v.data();
-                std::int64_t n;
-                if (!parseInt(q, v.data() + v.size(), n)) fail("expected a smoothing group number or off");
-                smooth_ = std::uint32_t(n);
-                if (n < 0 || n > 0xFFFFFFFEll) smooth_ = 1;
-            }
-        } else if (key == "mtllib") {
-            auto v = restOfLine(t, e);
-            if (!v.empty()) mtllibs_.emplace_back(v);
-        }
-        // l, p, #, and statements we do not render (curves, cstype, ...) are skipped.
     }
 
     std::uint32_t resolve(std::int64_t i, std::size_t count, const char* what) {
@@ -192,58 +198,12 @@ private:
              std::to_string(count) + " defined so far)");
     }
 
-    void face(const char* p, const char* e) {
-        fv_.clear();
-        ft_.clear();
-        fn_.clear();
-        bool missingN = false;
-        for (;;) {
-            p = skipSpace(p, e);
-            if (p == e) break;
-            std::int64_t iv, it = 0, in = 0;
-            if (!parseInt(p, e, iv)) fail("malformed face corner");
-            std::uint32_t v = resolve(iv, pos_.size(), "vertex"), t = kNone, n = kNone;
-            if (p < e && *p == '/') {
-                ++p;
-                if (p < e && *p != '/' && !isSpace(*p)) {
-                    if (!parseInt(p, e, it)) fail("malformed texture index");
-                    t = resolve(it, uv_.size(), "texture coordinate");
-                }
-                if (p < e && *p == '/') {
-                    ++p;
-                    if (p < e && !isSpace(*p)) {
-                        if (!parseInt(p, e, in)) fail("malformed normal index");
-                        n = resolve(in, nrm_.size(), "normal");
-                    }
-                }
-            }
-            if (p < e && !isSpace(*p)) fail("malformed face corner");
-            missingN |= n == kNone;
-            fv_.push_back(v);
-            ft_.push_back(t);
-            fn_.push_back(n);
-        }
-        const std::size_t k = fv_.size();
-        if (k < 3) return;  // a point or a line
-        if (slot_ == kNone) slot_ = findSlot();
-        anyMissingNormal_ |= missingN;
-        if (k == 3) {
-            emit(0, 1, 2);
-            return;
-        }
-        poly_.resize(k);
-        for (std::size_t i = 0; i < k; ++i) poly_[i] = pos_[fv_[i]];
-        local_.clear();
-        triangulatePolygon(poly_, local_);
-        for (std::size_t i = 0; i + 2 < local_.size(); i += 3) emit(local_[i], local_[i + 1], local_[i + 2]);
-    }
-
     void emit(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         if (triSlot_.size() >= kMaxElements / 3) fail("too many triangles");
         for (std::uint32_t i : {a, b, c}) {
-            cv_.push_back(fv_[i]);
-            ct_.push_back(ft_[i]);
-            cn_.push_back(fn_[i]);
+            cv_.push_back(face_.v[i]);
+            ct_.push_back(face_.t[i]);
+            cn_.push_back(face_.n[i]);
         }
         triSlot_.push_back(slot_);
         triGroup_.push_back(smooth_);

@@ -12,7 +12,8 @@
 // Faces are grouped into one mesh per (group or object name, material). Corners without
 // a normal get one from Normals.h using the `s` groups (no `s`, or `s off`: flat).
 // Text may be UTF-8 (with or without BOM) or UTF-16 with BOM, with LF or CRLF ends and
-// no final newline.
+// no final newline. Files above 1 MiB are parsed on several threads (detail/ObjChunks.h;
+// RTGI_THREADS=1 for one), with the serial parse's result, bit for bit, and its errors.
 //
 // Errors (rtgi::Error, "file: line N: what"): an empty file, a malformed number, an index of 0 or out of
 // range (indices must refer to vertices defined above, as the format says), NaN or Inf

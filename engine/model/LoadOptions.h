@@ -31,6 +31,11 @@ struct LoadOptions {
     std::atomic<float>* progress = nullptr;
     const std::atomic<bool>* cancel = nullptr;
     CompanionReader readFile;  // empty: companions are reported missing
+    // For tests of the OBJ loader's parallel parse (detail/ObjChunks.h): cut the text into
+    // chunks of about this many bytes and take the chunked path whatever the file's size
+    // and the thread count. 0: the loader decides (chunks for files above 1 MiB when
+    // parallelThreads() > 1, else the serial parse). The result is the same either way.
+    std::size_t objChunkBytes = 0;
 
     void report(float fraction) const {
         if (progress) progress->store(fraction, std::memory_order_relaxed);

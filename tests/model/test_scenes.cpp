@@ -44,8 +44,10 @@ TEST(Scenes, Sibenik3ds) {
     EXPECT_EQ(m.cameras.size(), 1u);
     // Stable summary, for tools and regression. (117143 with the old hash-table dedupe;
     // the per-3DS-vertex chains compare normal bits exactly and share one more vertex:
-    // after a hash-key collision the old table could not find a vertex it had made.)
-    EXPECT_EQ(m.summary().substr(0, 80), "3ds: 18 meshes, 80479 triangles, 117142 vertices, 18 materials, 3 textures, 1 fr");
+    // after a hash-key collision the old table could not find a vertex it had made.
+    // 117142 while each corner summed its star in its own order: corners with equal
+    // smoothing sets got normals a rounding apart, so the exact compare kept both.)
+    EXPECT_EQ(m.summary().substr(0, 80), "3ds: 18 meshes, 80479 triangles, 102912 vertices, 18 materials, 3 textures, 1 fr");
 }
 
 TEST(Scenes, CornellBoxes) {

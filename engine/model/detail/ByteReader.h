@@ -25,9 +25,7 @@ public:
         throw Error(where(name_, at), what);
     }
     void need(std::uint64_t at, std::uint64_t bytes, const char* what) const {
-        if (at > data_.size() || bytes > data_.size() - at)
-            fail(at, std::string("truncated: ") + what + " needs " + std::to_string(bytes) +
-                         " bytes, " + std::to_string(remaining(at)) + " left");
+        if (at > data_.size() || bytes > data_.size() - at) truncated(at, bytes, what);
     }
     std::uint8_t u8(std::uint64_t at) const { need(at, 1, "byte"); return std::uint8_t(data_[at]); }
     std::uint16_t u16(std::uint64_t at) const {
@@ -51,8 +49,27 @@ public:
     // file that has them is broken and a silent zero would hide that.
     float finite(std::uint64_t at, const char* what) const {
         float f = f32(at);
-        if (!std::isfinite(f)) fail(at, std::string(what) + " is not a finite number");
+        if (!std::isfinite(f)) notFinite(at, what);
         return f;
+    }
+    // `count` records of N finite floats from `at` on, each handed to put(i, values): one
+    // bounds check for the run instead of one a value (vertex arrays are most of a 3DS
+    // file). The first bad value fails as finite() would.
+    template <int N, class Put>
+    void finiteRecords(std::uint64_t at, std::uint64_t count, const char* what, Put&& put) const {
+        // Callers' counts are 16- or 32-bit fields, so 4 * N * count does not wrap.
+        if (count > remaining(at) / (4 * N)) truncated(at, 4 * N * count, what);
+        const std::byte* p = data_.data() + at;
+        for (std::uint64_t i = 0; i < count; ++i) {
+            float v[N];
+            for (int k = 0; k < N; ++k, p += 4) {
+                const std::uint32_t u = std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 |
+                                        std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+                std::memcpy(&v[k], &u, 4);
+                if (!std::isfinite(v[k])) notFinite(at + 4 * (N * i + std::uint64_t(k)), what);
+            }
+            put(i, v);
+        }
     }
     // A NUL-terminated string that must end before `limit`; a fixed-size field is read
     // with strnlen semantics via fixedString.
@@ -73,6 +90,15 @@ public:
     const std::byte* ptr(std::uint64_t at) const { return data_.data() + at; }
 
 private:
+    // Out of line and cold, so that the checks above inline into the parsers' loops.
+    [[noreturn, gnu::cold, gnu::noinline]] void truncated(std::uint64_t at, std::uint64_t bytes, const char* what) const {
+        fail(at, std::string("truncated: ") + what + " needs " + std::to_string(bytes) +
+                     " bytes, " + std::to_string(remaining(at)) + " left");
+    }
+    [[noreturn, gnu::cold, gnu::noinline]] void notFinite(std::uint64_t at, const char* what) const {
+        fail(at, std::string(what) + " is not a finite number");
+    }
+
     std::span<const std::byte> data_;
     const std::string& name_;
 };
