@@ -8,6 +8,7 @@
 
 #include "ViewReference.h"
 #include "core/Error.h"
+#include "core/ParallelFor.h"
 #include "reference/HeatMap.h"
 #include "reference/ReferenceAO.h"
 #include "render/CRenderContext.h"
@@ -62,7 +63,7 @@ void ReferenceView::start(ao::CAORenderer& renderer, const CBasicSceneManager& s
     o.radius = renderer.settings().radius;
     o.minRays = 64;
     o.maxRays = 256;
-    o.threads = int(std::max(1u, std::thread::hardware_concurrency() - 1));   // leave one core to the frame
+    o.threads = int(std::max(1u, parallelThreads() - 1));   // leave one core to the frame
     o.progress = [this](float f) {
         progress_ = f;
         return !cancel_.load();

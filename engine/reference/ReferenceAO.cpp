@@ -13,6 +13,7 @@
 
 #include "core/Error.h"
 #include "core/Log.h"
+#include "core/ParallelFor.h"
 #include "reference/EmbreeScene.h"
 #include "reference/ReferenceCache.h"
 #include "reference/Sampler.h"
@@ -191,7 +192,7 @@ ReferenceResult computeReferenceAO(const ReferenceScene& scene, const GBufferSam
         finished.notify_all();
     };
 
-    int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    int threads = o.threads > 0 ? o.threads : int(parallelThreads());
     threads = int(std::min<std::size_t>(std::size_t(threads), std::max<std::size_t>(1, (n + kChunk - 1) / kChunk)));
     std::vector<std::thread> pool;
     running = threads;

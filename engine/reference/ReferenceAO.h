@@ -35,8 +35,9 @@
 // A covered pixel with a zero or non-finite normal or position is skipped (rays = 0) and
 // counted in ReferenceResult::invalidPixels.
 //
-// Threads. Pixels are shared among `threads` workers (0 = all hardware threads); the
-// progress callback runs on the calling thread, about every 50 ms and once at the end.
+// Threads. Pixels are shared among `threads` workers (0 = parallelThreads(): the cores,
+// or $RTGI_THREADS); the progress callback runs on the calling thread, about every 50 ms
+// and once at the end.
 // Results do not depend on the thread count: each pixel's seed is a hash of
 // options.seed and the pixel index.
 #include <cstdint>
@@ -74,7 +75,7 @@ struct ReferenceOptions {
     float targetStdError = 0.005f;
     float originOffset = 1e-4f;   // relative: eps = originOffset * max(1, |P|_inf)
     std::uint64_t seed = 1;
-    int threads = 0;              // 0 = std::thread::hardware_concurrency()
+    int threads = 0;              // 0 = parallelThreads(): the cores, or $RTGI_THREADS
     // Called with the fraction of covered pixels done; return false to cancel.
     std::function<bool(float)> progress;
     // Empty = no cache. Otherwise results are read from / written to this directory,
