@@ -245,22 +245,19 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
                 c.ctx.setShaderResource(3, {});
             });
         if (s.blur) {
-            addTimedPass("blur.h",
-                [&](FGBuilder& b) { b.read(r_.raw); b.read(r_.depth); r_.blurH = b.create({"ao.blurH", aw, ah, Format::R16F}); },
-                [this](FGContext& c) {
-                const Resources& r = r_;
-                    c.ctx.setShaderResource(0, c.srv(r.raw), pointSampler_);
-                    c.ctx.setShaderResource(1, c.srv(r.depth), pointSampler_);
-                    fullscreen(c, blurPipeline_, blurHConstants_, c.rtv(r.blurH));
-                });
-            addTimedPass("blur.v",
-                [&](FGBuilder& b) { b.read(r_.blurH); b.read(r_.depth); r_.blurV = b.create({"ao.blurred", aw, ah, Format::R16F}); },
-                [this](FGContext& c) {
-                const Resources& r = r_;
-                    c.ctx.setShaderResource(0, c.srv(r.blurH), pointSampler_);
-                    c.ctx.setShaderResource(1, c.srv(r.depth), pointSampler_);
-                    fullscreen(c, blurPipeline_, blurVConstants_, c.rtv(r.blurV));
-                });
+            // The separable blur: horizontal into blurH, then vertical into blurV.
+            auto blurPass = [&](const char* pass, const char* label, FGResource Resources::*in,
+                                FGResource Resources::*out, BufferHandle constants) {
+                addTimedPass(pass,
+                    [&, label, in, out](FGBuilder& b) { b.read(r_.*in); b.read(r_.depth); r_.*out = b.create({label, aw, ah, Format::R16F}); },
+                    [this, in, out, constants](FGContext& c) {
+                        c.ctx.setShaderResource(0, c.srv(r_.*in), pointSampler_);
+                        c.ctx.setShaderResource(1, c.srv(r_.depth), pointSampler_);
+                        fullscreen(c, blurPipeline_, constants, c.rtv(r_.*out));
+                    });
+            };
+            blurPass("blur.h", "ao.blurH", &Resources::raw, &Resources::blurH, blurHConstants_);
+            blurPass("blur.v", "ao.blurred", &Resources::blurH, &Resources::blurV, blurVConstants_);
             r_.occlusion = r_.blurV;
         }
     }

@@ -132,6 +132,23 @@ void writeFaces(RawWriter& w, const C3DModel& m, std::size_t most, Progress& pr,
     }
 }
 
+// The text vertex line PLY and OFF share: "x y z nx ny nz[ s t]\n".
+char* textVertexLine(char* d, const Vertex& v, bool uv) {
+    d = floatAt(d, v.position.x); *d++ = ' '; d = floatAt(d, v.position.y); *d++ = ' '; d = floatAt(d, v.position.z);
+    *d++ = ' '; d = floatAt(d, v.normal.x); *d++ = ' '; d = floatAt(d, v.normal.y); *d++ = ' '; d = floatAt(d, v.normal.z);
+    if (uv) { *d++ = ' '; d = floatAt(d, v.uv.x); *d++ = ' '; d = floatAt(d, v.uv.y); }
+    *d++ = '\n';
+    return d;
+}
+
+// The text face line of a triangle, PLY's and OFF's: "3 a b c\n".
+char* textTriangleLine(char* d, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+    *d++ = '3';
+    *d++ = ' '; d = uintAt(d, a); *d++ = ' '; d = uintAt(d, b); *d++ = ' '; d = uintAt(d, c);
+    *d++ = '\n';
+    return d;
+}
+
 void writePly(const C3DModel& m, bool binary, const std::filesystem::path& path, std::atomic<float>* progress) {
     const Layout l = layoutOf(m, true);
     const std::uint64_t nv = m.vertices.size() + l.extra.size();
@@ -180,19 +197,8 @@ void writePly(const C3DModel& m, bool binary, const std::filesystem::path& path,
             return putLE(d, std::int32_t(c));
         });
     } else {
-        writeVertices(w, m, l, 8 * 17, pr, [&](char* d, const Vertex& v) {
-            d = floatAt(d, v.position.x); *d++ = ' '; d = floatAt(d, v.position.y); *d++ = ' '; d = floatAt(d, v.position.z);
-            *d++ = ' '; d = floatAt(d, v.normal.x); *d++ = ' '; d = floatAt(d, v.normal.y); *d++ = ' '; d = floatAt(d, v.normal.z);
-            if (l.anyUv) { *d++ = ' '; d = floatAt(d, v.uv.x); *d++ = ' '; d = floatAt(d, v.uv.y); }
-            *d++ = '\n';
-            return d;
-        });
-        writeFaces(w, m, 2 + 3 * 11 + 1, pr, [](char* d, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-            *d++ = '3';
-            *d++ = ' '; d = uintAt(d, a); *d++ = ' '; d = uintAt(d, b); *d++ = ' '; d = uintAt(d, c);
-            *d++ = '\n';
-            return d;
-        });
+        writeVertices(w, m, l, 8 * 17, pr, [&](char* d, const Vertex& v) { return textVertexLine(d, v, l.anyUv); });
+        writeFaces(w, m, 2 + 3 * 11 + 1, pr, textTriangleLine);
     }
     w.close();
 }
@@ -209,19 +215,8 @@ void writeOff(const C3DModel& m, const std::filesystem::path& path, std::atomic<
     putUint(s, l.triangles);
     s += " 0\n";
     Progress pr(progress, double(nv + l.triangles));
-    writeVertices(w, m, l, 8 * 17, pr, [&](char* d, const Vertex& v) {
-        d = floatAt(d, v.position.x); *d++ = ' '; d = floatAt(d, v.position.y); *d++ = ' '; d = floatAt(d, v.position.z);
-        *d++ = ' '; d = floatAt(d, v.normal.x); *d++ = ' '; d = floatAt(d, v.normal.y); *d++ = ' '; d = floatAt(d, v.normal.z);
-        if (l.anyUv) { *d++ = ' '; d = floatAt(d, v.uv.x); *d++ = ' '; d = floatAt(d, v.uv.y); }
-        *d++ = '\n';
-        return d;
-    });
-    writeFaces(w, m, 2 + 3 * 21 + 1, pr, [](char* d, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-        *d++ = '3';
-        *d++ = ' '; d = uintAt(d, a); *d++ = ' '; d = uintAt(d, b); *d++ = ' '; d = uintAt(d, c);
-        *d++ = '\n';
-        return d;
-    });
+    writeVertices(w, m, l, 8 * 17, pr, [&](char* d, const Vertex& v) { return textVertexLine(d, v, l.anyUv); });
+    writeFaces(w, m, 2 + 3 * 21 + 1, pr, textTriangleLine);
     w.close();
 }
 

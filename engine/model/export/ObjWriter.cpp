@@ -207,47 +207,39 @@ void writeObj(const C3DModel& m, const std::string& mtlName, const std::filesyst
     putUint(s, triangles);
     s += " triangles\n";
     if (!mtlName.empty()) { s += "mtllib "; s += mtlName; s += '\n'; }
+    // Lines go out in blocks: each block reserves its worst case (maxLine bytes a line),
+    // is written in place, flushed, and reported as `weight` of the work a line.
+    constexpr std::size_t kBlock = 4096;
+    auto writeLines = [&](std::size_t count, std::size_t maxLine, double weight, auto line) {
+        for (std::size_t i0 = 0; i0 < count; i0 += kBlock) {
+            const std::size_t i1 = std::min(count, i0 + kBlock);
+            Tail tail(s, (i1 - i0) * maxLine);
+            char* d = tail.begin();
+            for (std::size_t i = i0; i < i1; ++i) d = line(d, i);
+            tail.end(d);
+            w.maybeFlush();
+            report(double(i1 - i0) * weight);
+        }
+    };
     // One pass per attribute: all v, then all vt, then all vn (readers expect them before
     // the faces; the order of kinds among themselves is free).
     const std::size_t nv = m.vertices.size();
-    const std::size_t step = 4096;
-    for (std::size_t i0 = 0; i0 < nv; i0 += step) {
-        const std::size_t i1 = std::min(nv, i0 + step);
-        Tail tail(s, (i1 - i0) * 112);
-        char* d = tail.begin();
-        for (std::size_t i = i0; i < i1; ++i) {
-            const glm::vec3& p = m.vertices[i].position;
-            *d++ = 'v'; *d++ = ' '; d = floatAt(d, p.x); *d++ = ' '; d = floatAt(d, p.y); *d++ = ' '; d = floatAt(d, p.z); *d++ = '\n';
-        }
-        tail.end(d);
-        w.maybeFlush();
-        report(double(i1 - i0) / 3.0);
-    }
+    writeLines(nv, 112, 1.0 / 3.0, [&](char* d, std::size_t i) {
+        const glm::vec3& p = m.vertices[i].position;
+        *d++ = 'v'; *d++ = ' '; d = floatAt(d, p.x); *d++ = ' '; d = floatAt(d, p.y); *d++ = ' '; d = floatAt(d, p.z); *d++ = '\n';
+        return d;
+    });
     if (anyUv)
-        for (std::size_t i0 = 0; i0 < nv; i0 += step) {
-            const std::size_t i1 = std::min(nv, i0 + step);
-            Tail tail(s, (i1 - i0) * 80);
-            char* d = tail.begin();
-            for (std::size_t i = i0; i < i1; ++i) {
-                const glm::vec2& t = m.vertices[i].uv;
-                *d++ = 'v'; *d++ = 't'; *d++ = ' '; d = floatAt(d, t.x); *d++ = ' '; d = floatAt(d, t.y); *d++ = '\n';
-            }
-            tail.end(d);
-            w.maybeFlush();
-            report(double(i1 - i0) / 3.0);
-        }
-    for (std::size_t i0 = 0; i0 < nv; i0 += step) {
-        const std::size_t i1 = std::min(nv, i0 + step);
-        Tail tail(s, (i1 - i0) * 112);
-        char* d = tail.begin();
-        for (std::size_t i = i0; i < i1; ++i) {
-            const glm::vec3& n = m.vertices[i].normal;
-            *d++ = 'v'; *d++ = 'n'; *d++ = ' '; d = floatAt(d, n.x); *d++ = ' '; d = floatAt(d, n.y); *d++ = ' '; d = floatAt(d, n.z); *d++ = '\n';
-        }
-        tail.end(d);
-        w.maybeFlush();
-        report(double(i1 - i0) / (anyUv ? 3.0 : 1.5));
-    }
+        writeLines(nv, 80, 1.0 / 3.0, [&](char* d, std::size_t i) {
+            const glm::vec2& t = m.vertices[i].uv;
+            *d++ = 'v'; *d++ = 't'; *d++ = ' '; d = floatAt(d, t.x); *d++ = ' '; d = floatAt(d, t.y); *d++ = '\n';
+            return d;
+        });
+    writeLines(nv, 112, anyUv ? 1.0 / 3.0 : 1.0 / 1.5, [&](char* d, std::size_t i) {
+        const glm::vec3& n = m.vertices[i].normal;
+        *d++ = 'v'; *d++ = 'n'; *d++ = ' '; d = floatAt(d, n.x); *d++ = ' '; d = floatAt(d, n.y); *d++ = ' '; d = floatAt(d, n.z); *d++ = '\n';
+        return d;
+    });
     // Meshes without a material first: OBJ has no statement that ends a usemtl.
     std::vector<std::size_t> order;
     for (std::size_t i = 0; i < m.meshes.size(); ++i) if (m.meshes[i].material < 0) order.push_back(i);
@@ -264,32 +256,24 @@ void writeObj(const C3DModel& m, const std::string& mtlName, const std::filesyst
             s += mat.name.empty() ? "material_" + std::to_string(mesh.material) : oneLine(mat.name);
             s += '\n';
         }
-        const std::size_t nt = mesh.indices.size() / 3;
-        for (std::size_t t0 = 0; t0 < nt; t0 += step) {
-            const std::size_t t1 = std::min(nt, t0 + step);
-            Tail tail(s, (t1 - t0) * 112);
-            char* d = tail.begin();
-            for (std::size_t t = t0; t < t1; ++t) {
-                *d++ = 'f';
-                for (int k = 0; k < 3; ++k) {
-                    // index + 1 is at most 2^32: 10 digits, three times, plus 4 separators.
-                    const std::uint64_t i = std::uint64_t(mesh.indices[3 * t + std::size_t(k)]) + 1;
-                    *d++ = ' ';
-                    char* first = d;
-                    d = uintAt(d, i);
-                    const std::size_t len = std::size_t(d - first);
-                    *d++ = '/';
-                    if (anyUv) { std::memcpy(d, first, len); d += len; }
-                    *d++ = '/';
-                    std::memcpy(d, first, len);
-                    d += len;
-                }
-                *d++ = '\n';
+        writeLines(mesh.indices.size() / 3, 112, 1.0, [&](char* d, std::size_t t) {
+            *d++ = 'f';
+            for (int k = 0; k < 3; ++k) {
+                // index + 1 is at most 2^32: 10 digits, three times, plus 4 separators.
+                const std::uint64_t i = std::uint64_t(mesh.indices[3 * t + std::size_t(k)]) + 1;
+                *d++ = ' ';
+                char* first = d;
+                d = uintAt(d, i);
+                const std::size_t len = std::size_t(d - first);
+                *d++ = '/';
+                if (anyUv) { std::memcpy(d, first, len); d += len; }
+                *d++ = '/';
+                std::memcpy(d, first, len);
+                d += len;
             }
-            tail.end(d);
-            w.maybeFlush();
-            report(double(t1 - t0));
-        }
+            *d++ = '\n';
+            return d;
+        });
     }
     w.close();
     if (progress) progress->store(1.0f, std::memory_order_relaxed);
