@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "BuiltinBackends.h"
+#include "OffscreenFrame.h"
 #include "Plot.h"
 #include "ViewReference.h"
 #include "ao/CAORenderer.h"
@@ -219,37 +220,10 @@ struct SceneDef {
     std::vector<View> views;
 };
 
-struct Bench {
-    render::BackendInstance backend;
-    CResourceManager resources;
-    std::unique_ptr<ao::CAORenderer> renderer;
-    std::unique_ptr<CDefaultSceneManager> scene;
-    CCamera camera;
-    render::TextureHandle frame;
-    render::RenderTargetViewHandle rtv;
-    int width = 0, height = 0;
+// The tool's renderer, plus the timing of a setting on the current view.
+struct Bench : tradeoff::OffscreenFrame {
+    using OffscreenFrame::OffscreenFrame;
 
-    render::CRenderDevice& dev() { return *backend.device; }
-
-    Bench(int w, int h) : width(w), height(h) {
-        registerBuiltinBackends();
-        backend = render::createBackend("gl", {.context = "egl", .width = 64, .height = 64, .debug = false});
-        renderer = std::make_unique<ao::CAORenderer>(dev(), resources);
-        scene = std::make_unique<CDefaultSceneManager>(dev());
-        frame = dev().createTexture({.width = std::uint32_t(w), .height = std::uint32_t(h), .format = render::Format::RGBA8,
-                                     .bind = render::Bind::RenderTarget | render::Bind::ShaderResource, .label = "tradeoff.frame"});
-        rtv = dev().createRenderTargetView({.texture = frame});
-    }
-    ~Bench() {
-        scene.reset();
-        renderer.reset();
-        if (rtv) dev().destroyRenderTargetView(rtv);
-        if (frame) dev().destroyTexture(frame);
-    }
-    void renderFrame() {
-        CViewport vp{0, 0, std::uint32_t(width), std::uint32_t(height), &camera};
-        renderer->render(dev().context(), *scene, camera, vp, {frame, rtv}, 0.0);
-    }
     struct Timing {
         double ms = 0, aoMs = 0, wallMs = 0;
     };
