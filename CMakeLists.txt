@@ -17,6 +17,14 @@ option(RTGI_BUILD_FUZZERS "Build libFuzzer harnesses (needs clang)" OFF)
 option(RTGI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 include(GNUInstallDirs)
+
+# ccache, when installed (packages.txt lists it), lets the test, sanitizer and fuzz builds
+# share the objects they have in common and makes a rebuild on the same machine cheap.
+find_program(RTGI_CCACHE ccache)
+if(RTGI_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${RTGI_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${RTGI_CCACHE})
+endif()
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
