@@ -7,6 +7,7 @@
 
 #include "core/Log.h"
 #include "core/ParallelFor.h"
+#include "model/LoadLimits.h"
 #include "model/Normals.h"
 #include "model/detail/ByteReader.h"
 #include "model/detail/Scratch.h"
@@ -16,8 +17,6 @@ namespace rtgi {
 namespace {
 
 using detail::ByteReader;
-
-constexpr int kMaxDepth = 16;
 
 enum : std::uint16_t {
     kMain = 0x4D4D, kEditor = 0x3D3D, kObject = 0x4000, kTriMesh = 0x4100,
@@ -227,7 +226,8 @@ private:
             }
             std::uint64_t children = chunk(top.id, id, data, end);
             if (children != kLeaf) {
-                if (stack.size() >= kMaxDepth) r_.fail(pos, "chunks nested deeper than 16");
+                if (stack.size() >= limits::k3dsMaxChunkDepth)
+                    r_.fail(pos, "chunks nested deeper than " + std::to_string(limits::k3dsMaxChunkDepth));
                 stack.push_back({id, end});
                 pos = children;
             } else {

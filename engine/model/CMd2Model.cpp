@@ -1,5 +1,6 @@
 #include "model/CMd2Model.h"
 
+#include "model/LoadLimits.h"
 #include "model/Md2Normals.h"
 #include "model/detail/ByteReader.h"
 #include "model/detail/FlatHash.h"
@@ -15,7 +16,6 @@ struct Header {
         numTris, numGlCmds, numFrames, ofsSkins, ofsSt, ofsTris, ofsFrames, ofsGlCmds, ofsEnd;
 };
 
-constexpr std::int32_t kMaxTris = 4096, kMaxVerts = 2048, kMaxFrames = 1024, kMaxSkins = 32;
 
 void checkCount(const ByteReader& r, std::uint64_t at, std::int32_t v, std::int32_t max, const char* what) {
     if (v < 0 || v > max)
@@ -52,12 +52,12 @@ CMd2Model::CMd2Model(std::span<const std::byte> data, const std::string& name, c
     for (int i = 0; i < 17; ++i) f[i] = r.i32(4 * std::uint64_t(i));
     if (h.ident != 0x32504449) r.fail(0, "not an MD2 file (ident is not IDP2)");
     if (h.version != 8) r.fail(4, "MD2 version " + std::to_string(h.version) + ", expected 8");
-    checkCount(r, 20, h.numSkins, kMaxSkins, "skin count");
-    checkCount(r, 24, h.numXyz, kMaxVerts, "vertex count");
-    checkCount(r, 28, h.numSt, kMaxVerts * 8, "texture coordinate count");
-    checkCount(r, 32, h.numTris, kMaxTris, "triangle count");
-    checkCount(r, 36, h.numGlCmds, 1 << 24, "GL command count");
-    checkCount(r, 40, h.numFrames, kMaxFrames, "frame count");
+    checkCount(r, 20, h.numSkins, limits::kMd2MaxSkins, "skin count");
+    checkCount(r, 24, h.numXyz, limits::kMd2MaxVertices, "vertex count");
+    checkCount(r, 28, h.numSt, limits::kMd2MaxTexcoords, "texture coordinate count");
+    checkCount(r, 32, h.numTris, limits::kMd2MaxTriangles, "triangle count");
+    checkCount(r, 36, h.numGlCmds, limits::kMd2MaxGlCommands, "GL command count");
+    checkCount(r, 40, h.numFrames, limits::kMd2MaxFrames, "frame count");
     if (h.numFrames < 1) r.fail(40, "an MD2 model needs at least one frame");
     if (h.numXyz < 1) r.fail(24, "an MD2 model needs at least one vertex");
     if (h.numTris > 0 && h.numSt < 1) r.fail(28, "triangles without texture coordinates");

@@ -2,7 +2,10 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+
 #include "core/Log.h"
+#include "model/LoadLimits.h"
 
 namespace rtgi {
 
@@ -37,11 +40,16 @@ CImage loadImage(const std::filesystem::path& path) {
     auto in = OIIO::ImageInput::open(path.string());
     if (!in) return fail(path, OIIO::geterror().empty() ? "cannot open" : OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
-    // 16k x 16k is the largest texture any GL we target takes; a bigger header is broken.
-    if (spec.width <= 0 || spec.height <= 0 || spec.width > 16384 || spec.height > 16384 ||
-        spec.nchannels <= 0 || spec.nchannels > 64)
-        return fail(path, "unusable size " + std::to_string(spec.width) + "x" + std::to_string(spec.height));
-    const int w = spec.width, h = spec.height, c = spec.nchannels;
+    // Checked before a pixel is decoded: the header alone may declare any size.
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > limits::kMaxTextureSide ||
+        spec.height > limits::kMaxTextureSide)
+        return fail(path, "size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                              " is outside 1.." + std::to_string(limits::kMaxTextureSide) + " a side");
+    if (spec.nchannels <= 0 || spec.nchannels > limits::kMaxTextureChannels)
+        return fail(path, "channel count " + std::to_string(spec.nchannels) + " is outside 1.." +
+                              std::to_string(limits::kMaxTextureChannels));
+    // RGBA at most: channels beyond the fourth are never read, so they cost nothing.
+    const int w = spec.width, h = spec.height, c = std::min(spec.nchannels, 4);
     std::vector<std::uint8_t> raw(std::size_t(w) * std::size_t(h) * std::size_t(c));
     if (!in->read_image(0, 0, 0, c, OIIO::TypeDesc::UINT8, raw.data())) {
         std::string e = in->geterror();

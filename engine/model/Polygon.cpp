@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "model/LoadLimits.h"
+
 namespace rtgi {
 
 namespace {
@@ -47,10 +49,9 @@ void triangulatePolygon(std::span<const glm::vec3> points, std::vector<std::uint
         else out.insert(out.end(), {1u, 2u, 3u, 1u, 3u, 0u});
         return;
     }
-    // Ear clipping is quadratic to cubic in the corner count; a hostile 100k-corner face
-    // must not stall a load, so huge polygons (no real exporter writes them) are fanned.
-    constexpr std::size_t kEarClipLimit = 4096;
-    if (n > kEarClipLimit) {
+    // Ear clipping is quadratic to cubic in the corner count; a hostile million-corner
+    // face must not stall a load, so huge polygons (no real exporter writes them) are fanned.
+    if (n > limits::kEarClipMaxCorners) {
         for (std::uint32_t i = 1; i + 1 < n; ++i) out.insert(out.end(), {0u, i, i + 1});
         return;
     }

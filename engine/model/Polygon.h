@@ -7,7 +7,8 @@
 // Ear clipping in the polygon's best-fit plane (Newell's normal), so concave faces come
 // out right. It always emits n - 2 triangles: when no ear is found (self-intersecting or
 // degenerate input) it clips the flattest remaining corner anyway, because a loader must
-// never drop a triangle the file asked for. Above 4096 corners it fans (bounded time).
+// never drop a triangle the file asked for. Above limits::kEarClipMaxCorners corners
+// (LoadLimits.h) it fans from the first corner, in linear time.
 #include <cstdint>
 #include <span>
 #include <vector>

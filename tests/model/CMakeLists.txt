@@ -3,7 +3,7 @@
 rtgi_add_gtest(rtgi_model_tests
   SOURCES test_obj.cpp test_3ds.cpp test_md2.cpp test_scenes.cpp test_robustness.cpp
           test_loader.cpp test_image.cpp test_meshprocessing.cpp test_convert.cpp test_text.cpp
-          test_obj_parallel.cpp test_3ds_parallel.cpp test_normals.cpp
+          test_obj_parallel.cpp test_3ds_parallel.cpp test_normals.cpp test_limits.cpp
   LIBS rtgi_model)
 target_compile_definitions(rtgi_model_tests PRIVATE RTGI_CONVERT_EXE="$<TARGET_FILE:rtgi-convert>")
 add_dependencies(rtgi_model_tests rtgi-convert)

@@ -22,13 +22,13 @@
 
 #include <glm/glm.hpp>
 
+#include "model/LoadLimits.h"
 #include "model/detail/Text.h"
 
 namespace rtgi::detail {
 
 constexpr std::uint32_t kObjNone = 0xFFFFFFFFu;
-// Element counts stay below 2^31 so an index always fits the 32-bit index buffer.
-constexpr std::size_t kObjMaxElements = std::size_t(1) << 31;
+constexpr std::size_t kObjMaxElements = limits::kObjMaxElements;
 
 enum class ObjAttr { Position, Texcoord, Normal };
 

@@ -3,6 +3,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -86,6 +87,16 @@ bool toCount(const std::string& s, std::uint64_t& v) {
     return true;
 }
 
+// The size of a PLY scalar type in a binary file; 1 for a name we do not know, so an
+// unknown type never makes a file look too short.
+std::uint64_t plyTypeBytes(const std::string& type) {
+    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+    if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32")
+        return 4;
+    if (type == "double" || type == "float64") return 8;
+    return 1;
+}
+
 std::uint32_t le32(const std::string& s, std::size_t at) {
     std::uint32_t v = 0;
     for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(s[at + std::size_t(i)]);
@@ -110,7 +121,18 @@ void checkHeader(const fs::path& path, std::uint64_t size) {
             throw Error(where(name, 0), "not an OFF file (no OFF keyword)");
         std::size_t k = 1;
         if (k < t.size() && t[k] == "BINARY") {
-            // Binary counts follow as int32s; OpenMesh checks those as it reads them.
+            // The counts follow the header line as int32s in the machine's byte order (as
+            // OpenMesh reads them); it reserves them before reading a vertex.
+            const std::size_t eol = h.find('\n', h.find("BINARY"));
+            if (eol == std::string::npos || eol + 1 + 12 > h.size())
+                throw Error(where(name, 0), "binary OFF header without its three counts");
+            const std::uint64_t at = eol + 1;
+            const auto nv = std::int32_t(le32(h, at)), nf = std::int32_t(le32(h, at + 4));
+            if (nv < 0 || nf < 0)
+                throw Error(where(name, at), "binary OFF counts " + std::to_string(nv) + " and " +
+                                                 std::to_string(nf) + " are not both zero or more");
+            fits(std::uint64_t(nv), 12, "vertex", at);     // three float32s a vertex
+            fits(std::uint64_t(nf), 4, "face", at + 4);    // a corner count at least
             return;
         }
         if (t[0].find('n') != std::string::npos || t[0].find('4') != std::string::npos) ++k;  // nOFF dimension
@@ -123,18 +145,40 @@ void checkHeader(const fs::path& path, std::uint64_t size) {
         if (h.compare(0, 3, "ply") != 0) throw Error(where(name, 0), "not a PLY file (no ply magic)");
         const std::size_t end = h.find("end_header");
         if (end == std::string::npos) throw Error(where(name, 0), "PLY header without end_header in the first 64 KiB");
+        // Each element's count times the fewest bytes one element can take (its properties'
+        // binary sizes, or a digit and a blank each in ASCII) must fit the file, one by one
+        // and all together, so what OpenMesh reserves stays a small multiple of the file.
         std::istringstream lines(h.substr(0, end));
         std::string line;
-        std::uint64_t at = 0;
+        std::uint64_t at = 0, elementAt = 0, count = 0, perElement = 0, needed = 0;
+        std::string element;
+        bool ascii = false;
+        auto endElement = [&] {
+            if (element.empty()) return;
+            const std::uint64_t per = std::max<std::uint64_t>(perElement, 1);
+            fits(count, per, "PLY element '" + element + "'", elementAt);
+            needed += count * per;
+            if (needed > size)
+                throw Error(where(name, elementAt), "PLY elements up to '" + element + "' need at least " +
+                                                        std::to_string(needed) + " bytes, more than the file's " +
+                                                        std::to_string(size));
+        };
         while (std::getline(lines, line)) {
-            auto t = tokens(line, 3);
+            auto t = tokens(line, 5);
+            if (t.size() >= 2 && t[0] == "format") ascii = t[1] == "ascii";
             if (t.size() == 3 && t[0] == "element") {
-                std::uint64_t n;
-                if (!toCount(t[2], n)) throw Error(where(name, at), "PLY element '" + t[1] + "' has a bad count");
-                fits(n, 1, "PLY element '" + t[1] + "'", at);
+                endElement();
+                if (!toCount(t[2], count)) throw Error(where(name, at), "PLY element '" + t[1] + "' has a bad count");
+                element = t[1];
+                elementAt = at;
+                perElement = 0;
+            } else if (t.size() >= 3 && t[0] == "property") {
+                // A list's least is its count alone (an empty list).
+                perElement += ascii ? 2 : plyTypeBytes(t[1] == "list" ? t[2] : t[1]);
             }
             at += line.size() + 1;
         }
+        endElement();
     } else if (ext == ".stl") {
         const bool ascii = h.compare(0, 5, "solid") == 0 && h.find("facet") != std::string::npos;
         if (!ascii) {
