@@ -4,12 +4,15 @@
 
 namespace rtgi {
 
-CLoader::CLoader(std::filesystem::path path) {
-    result_ = std::async(std::launch::async, [this, p = std::move(path)] {
+CLoader::CLoader(std::filesystem::path path)
+    : CLoader(Job([p = std::move(path)](const LoadOptions& opt) { return loadModel(p, opt); })) {}
+
+CLoader::CLoader(Job job) {
+    result_ = std::async(std::launch::async, [this, job = std::move(job)] {
         LoadOptions opt;
         opt.progress = &progress_;
         opt.cancel = &cancel_;
-        C3DModel m = loadModel(p, opt);
+        C3DModel m = job(opt);
         progress_.store(1.0f);
         return m;
     });

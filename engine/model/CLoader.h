@@ -9,17 +9,30 @@
 // cancel() asks the parser to stop at its next check (every 64k lines or 1k chunks);
 // get() then throws rtgi::LoadCancelled. The destructor cancels and joins, so a
 // CLoader never outlives its thread.
+//
+// Any other load runs the same way when it takes the options it is handed (their
+// progress and cancel are this loader's):
+//
+//     rtgi::CLoader loader([](const rtgi::LoadOptions& o) { return rtgi::loadAnyModel(path, o); });
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <future>
 
 #include "model/C3DModel.h"
+#include "model/LoadOptions.h"
 
 namespace rtgi {
 
 class CLoader {
 public:
+    // The load to run on the thread; it reports progress and honours cancel through
+    // `options`, as loadModel (ModelFactory.h) does.
+    using Job = std::function<C3DModel(const LoadOptions& options)>;
+
+    // loadModel(path) on the thread.
     explicit CLoader(std::filesystem::path path);
+    explicit CLoader(Job job);
     ~CLoader();
     CLoader(const CLoader&) = delete;
     CLoader& operator=(const CLoader&) = delete;

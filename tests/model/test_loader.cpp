@@ -1,13 +1,18 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <thread>
 
 #include "TestData.h"
 #include "core/Error.h"
 #include "model/CLoader.h"
 #include "model/LoadOptions.h"
+#include "model/ModelFactory.h"
 
 using namespace rtgi;
 
@@ -52,15 +57,65 @@ TEST(Loader, ProgressAdvancesAndResultArrives) {
     EXPECT_TRUE(sawMiddle || polls < 3) << "progress never reported between 0 and 1";
 }
 
+namespace {
+// Opens when the test says so; waiting gives up after 10 s so that a broken loader fails
+// the test instead of hanging it.
+class Gate {
+public:
+    void open() {
+        { std::lock_guard lock(m_); open_ = true; }
+        cv_.notify_all();
+    }
+    bool wait() {
+        std::unique_lock lock(m_);
+        return cv_.wait_for(lock, std::chrono::seconds(10), [&] { return open_; });
+    }
+
+private:
+    std::mutex m_;
+    std::condition_variable cv_;
+    bool open_ = false;
+};
+
+// Waits for `pred` (10 s at most); true when it came.
+template <class Pred>
+bool waitFor(Pred pred) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!pred()) {
+        if (std::chrono::steady_clock::now() > until) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return true;
+}
+} // namespace
+
+// The load starts only after cancel() was called, so the parser must see the cancel: a
+// loader whose cancel() did nothing would hand back the grid instead.
 TEST(Loader, Cancel) {
     auto p = bigObj();
-    CLoader loader(p);
+    auto gate = std::make_shared<Gate>();
+    CLoader loader([p, gate](const LoadOptions& opt) {
+        if (!gate->wait()) throw Error("test gate never opened");
+        return loadModel(p, opt);
+    });
     loader.cancel();
+    gate->open();
     try {
         C3DModel m = loader.get();
-        SUCCEED() << "finished before the cancel was seen";
-    } catch (const LoadCancelled&) {
+        ADD_FAILURE() << "the load finished with " << m.triangleCount() << " triangles after cancel()";
+    } catch (const LoadCancelled& e) {
+        EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
     }
+    // It stopped in the parse: the loader reports 1 only when a load completes.
+    EXPECT_LT(loader.progress(), 1.0f);
+}
+
+// A load that is not cancelled is not cut short by the same path.
+TEST(Loader, JobRunsToTheEndWithoutCancel) {
+    auto p = bigObj();
+    CLoader loader([p](const LoadOptions& opt) { return loadModel(p, opt); });
+    EXPECT_EQ(loader.get().triangleCount(), 400u * 400u * 2u);
+    EXPECT_FLOAT_EQ(loader.progress(), 1.0f);
 }
 
 TEST(Loader, ErrorArrivesThroughGet) {
@@ -68,8 +123,24 @@ TEST(Loader, ErrorArrivesThroughGet) {
     EXPECT_THROW(loader.get(), Error);
 }
 
+// The destructor cancels a running load and returns only after the thread has ended:
+// the job below runs on for a while after it sees the cancel, and says when it is done.
 TEST(Loader, DestructorJoins) {
-    auto p = bigObj();
-    { CLoader loader(p); }
-    SUCCEED();
+    struct Seen {
+        std::atomic<bool> started{false}, cancelled{false}, ended{false};
+    };
+    auto seen = std::make_shared<Seen>();  // shared: a thread left running must not outlive it
+    {
+        CLoader loader([seen](const LoadOptions& opt) -> C3DModel {
+            seen->started = true;
+            seen->cancelled = waitFor([&] { return opt.cancel->load(); });
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            seen->ended = true;
+            opt.checkCancel("job");
+            return {};
+        });
+        ASSERT_TRUE(waitFor([&] { return seen->started.load(); })) << "the job never started";
+    }
+    EXPECT_TRUE(seen->cancelled) << "the destructor did not cancel the load";
+    EXPECT_TRUE(seen->ended) << "the destructor returned before the load's thread ended";
 }
