@@ -1,5 +1,5 @@
-// Every model assimp ships for our formats loads or fails with a clear error, as does
-// every file in invalid/; random and mutated bytes never crash.
+// Every model assimp and glmark2 ship in our formats loads; every file in assimp's
+// invalid/ loads or fails with a clear error; random and mutated bytes never crash.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -53,12 +53,37 @@ TEST(Robustness, AssimpInvalidFolder) {
     EXPECT_THROW(loadModel(dir + "/empty.3ds"), Error);
 }
 
+// Packaged models of our formats that load without a triangle, and why; every other one
+// must load with triangles. None of them is invalid: a model that starts failing to load
+// fails this test.
+const std::pair<const char*, const char*> kNoTriangles[] = {
+    {"point_cloud.obj", "only p statements: points, which the renderer does not draw"},
+    {"testpoints.obj", "only p statements"},
+    {"testline.obj", "only l statements: lines, which the renderer does not draw"},
+};
+
 TEST(Robustness, AssimpModelsOfOurFormats) {
     ScopedLogSink quiet([](LogLevel, std::string_view) {});
     int n = 0;
     for (const char* d : {"/usr/share/assimp/models/3DS", "/usr/share/assimp/models/OBJ", "/usr/share/assimp/models/MD2",
                           "/usr/share/glmark2/models"})
-        for (auto& p : filesIn(d, {".3ds", ".obj", ".md2"})) { loadOrClearError(p); ++n; }
+        for (auto& p : filesIn(d, {".3ds", ".obj", ".md2"})) {
+            SCOPED_TRACE(p.string());
+            ++n;
+            bool noTriangles = false;
+            for (const auto& [name, why] : kNoTriangles) noTriangles |= p.filename() == name;
+            try {
+                C3DModel m = loadModel(p);  // validates what it returns
+                if (noTriangles) {
+                    EXPECT_EQ(m.triangleCount(), 0u);
+                } else {
+                    EXPECT_GT(m.triangleCount(), 0u);
+                    EXPECT_GT(m.vertices.size(), 0u);
+                }
+            } catch (const Error& e) {
+                ADD_FAILURE() << "a valid model failed to load: " << e.what();
+            }
+        }
     if (n == 0) GTEST_SKIP() << "assimp-testmodels and glmark2-data not installed";
 }
 
