@@ -4,12 +4,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <vector>
 
 namespace rtgi {
 namespace {
 
 std::mutex& sinkMutex() { static std::mutex m; return m; }
 LogSink& currentSink() { static LogSink s; return s; }
+std::vector<const LogSink*>& observers() { static std::vector<const LogSink*> o; return o; }
 
 LogLevel thresholdFromEnvironment() {
     const char* v = std::getenv("RTGI_LOG");
@@ -34,6 +36,7 @@ std::string_view toString(LogLevel level) {
 
 void log(LogLevel level, std::string_view message) {
     std::lock_guard lock(sinkMutex());
+    for (const LogSink* observer : observers()) (*observer)(level, message);
     if (currentSink()) {
         currentSink()(level, message);
         return;
@@ -53,6 +56,16 @@ ScopedLogSink::ScopedLogSink(LogSink sink) {
 ScopedLogSink::~ScopedLogSink() {
     std::lock_guard lock(sinkMutex());
     currentSink() = std::move(previous_);
+}
+
+ScopedLogObserver::ScopedLogObserver(LogSink observer) : observer_(std::move(observer)) {
+    std::lock_guard lock(sinkMutex());
+    observers().push_back(&observer_);
+}
+
+ScopedLogObserver::~ScopedLogObserver() {
+    std::lock_guard lock(sinkMutex());
+    std::erase(observers(), &observer_);
 }
 
 } // namespace rtgi

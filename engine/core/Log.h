@@ -9,6 +9,11 @@
 //
 // Without a sink, warnings and errors go to stderr and info is dropped unless
 // RTGI_LOG=info (or debug) is set in the environment.
+//
+// An observer sees every message whatever sink is installed, so a test harness can fail
+// a test on any error line even when the test captures the log with a sink of its own:
+//
+//     rtgi::ScopedLogObserver watch([&](rtgi::LogLevel l, std::string_view m) { ... });
 #include <functional>
 #include <string>
 #include <string_view>
@@ -36,6 +41,19 @@ public:
 
 private:
     LogSink previous_;
+};
+
+// Adds an observer for its lifetime. Observers run before the sink, in the order they
+// were made, under the log's lock: they must not log themselves.
+class ScopedLogObserver {
+public:
+    explicit ScopedLogObserver(LogSink observer);
+    ~ScopedLogObserver();
+    ScopedLogObserver(const ScopedLogObserver&) = delete;
+    ScopedLogObserver& operator=(const ScopedLogObserver&) = delete;
+
+private:
+    LogSink observer_;
 };
 
 } // namespace rtgi
