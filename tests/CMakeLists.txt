@@ -10,12 +10,19 @@ target_compile_definitions(rtgi_test_common INTERFACE
   RTGI_DEFAULT_SCENES_DIR="${RTGI_DEFAULT_SCENES_DIR}"
   RTGI_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 
-# rtgi_add_gtest(NAME SOURCES a.cpp b.cpp LIBS rtgi_model [LABELS render])
-# One executable per area; every TEST becomes its own ctest entry.
+# rtgi_add_gtest(NAME SOURCES a.cpp b.cpp LIBS rtgi_model [LABELS render] [CHECK_LOGGED_ERRORS])
+# One executable per area; every TEST becomes its own ctest entry. CHECK_LOGGED_ERRORS:
+# every test fails on an error line in the engine log (tests/common/LoggedErrorCheck.h);
+# binaries that render use it, so GL and validation errors fail whichever test made them.
 function(rtgi_add_gtest name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "CHECK_LOGGED_ERRORS" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main rtgi_test_common ${T_LIBS})
+  if(T_CHECK_LOGGED_ERRORS)
+    set(main rtgi_logged_error_main)
+  else()
+    set(main GTest::gtest_main)
+  endif()
+  target_link_libraries(${name} PRIVATE GTest::gtest ${main} rtgi_test_common ${T_LIBS})
   rtgi_warnings(${name})
   if(NOT T_LABELS)
     set(T_LABELS unit)

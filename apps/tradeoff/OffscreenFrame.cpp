@@ -5,10 +5,11 @@
 
 namespace rtgi::tradeoff {
 
-OffscreenFrame::OffscreenFrame(int w, int h) : width(w), height(h) {
+OffscreenFrame::OffscreenFrame(int w, int h, GLChecks checks) : width(w), height(h) {
     registerBuiltinBackends();
     // The default framebuffer is never drawn to; the frame target is this object's own.
-    backend = render::createBackend("gl", {.context = "egl", .width = 64, .height = 64, .debug = false});
+    backend = render::createBackend("gl", {.context = "egl", .width = 64, .height = 64,
+                                           .debug = checks == GLChecks::On});
     renderer = std::make_unique<ao::CAORenderer>(dev(), resources);
     scene = std::make_unique<CDefaultSceneManager>(dev());
     frame = dev().createTexture({.width = std::uint32_t(w), .height = std::uint32_t(h), .format = render::Format::RGBA8,

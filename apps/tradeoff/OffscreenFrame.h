@@ -20,8 +20,11 @@
 
 namespace rtgi::tradeoff {
 
+// Off for timing (the tool); tests turn on glGetError after every call and KHR_debug.
+enum class GLChecks { Off, On };
+
 struct OffscreenFrame {
-    OffscreenFrame(int width, int height);
+    OffscreenFrame(int width, int height, GLChecks checks = GLChecks::Off);
     ~OffscreenFrame();
     OffscreenFrame(const OffscreenFrame&) = delete;
     OffscreenFrame& operator=(const OffscreenFrame&) = delete;

@@ -8,14 +8,14 @@
 //     rig.render({.method = AOMethod::SSAO});
 //     std::vector<float> ao = rig.occlusion();  // rows bottom first, R32F
 //
-// Every log line at error level while the rig lives is a test failure (ErrorLogGuard).
+// Every error line the engine logs fails the test: the AO test binary runs under the
+// logged-error check (tests/common/LoggedErrorCheck.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -36,24 +36,6 @@
 #include "scene/MeshData.h"
 
 namespace rtgi::test {
-
-// Turns every error-level log line into a test failure (warnings pass through to stderr).
-class ErrorLogGuard {
-public:
-    ErrorLogGuard()
-        : sink_([this](LogLevel l, std::string_view m) {
-              if (l != LogLevel::Error) return;
-              std::lock_guard lock(mutex_);
-              ADD_FAILURE() << "error logged: " << m;
-              ++errors_;
-          }) {}
-    int errors() const { return errors_; }
-
-private:
-    std::mutex mutex_;
-    int errors_ = 0;
-    ScopedLogSink sink_;
-};
 
 struct AORig {
     // Leaves `ok` false (and records why in `skipReason`) when the backend cannot be made.

@@ -5,4 +5,4 @@ rtgi_add_gtest(rtgi_ao_tests SOURCES
     stability_test.cpp
     invariants_test.cpp
     golden_test.cpp
-  LIBS rtgi_ao rtgi_backends rtgi_image_compare LABELS render)
+  LIBS rtgi_ao rtgi_backends rtgi_image_compare LABELS render CHECK_LOGGED_ERRORS)

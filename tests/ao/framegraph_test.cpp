@@ -78,7 +78,6 @@ protected:
             << "the device holds more (or less) than the graph's allocations: an old set was not freed";
     }
 
-    ErrorLogGuard errors_;
     std::unique_ptr<AORig> rig_;
     std::size_t baseBytes_ = 0;
 };
@@ -194,7 +193,6 @@ protected:
         return n;
     }
 
-    ErrorLogGuard errors_;
     render::BackendInstance backend_;
     render::TextureHandle frame_;
     render::RenderTargetViewHandle frameRtv_;

@@ -59,7 +59,6 @@ void renderAndCompare(AORig& rig, const std::string& scene, float radius) {
 
 TEST(AOGolden, CornellBox) {
     RTGI_REQUIRE_SCENE(path, "cornell-box/CornellBox-Original.obj");
-    ErrorLogGuard errors;
     AORig rig("gl", 256, 256);
     RTGI_REQUIRE_RIG(rig);
     const C3DModel model = loadModel(path);
@@ -75,7 +74,6 @@ TEST(AOGolden, CornellBox) {
 
 TEST(AOGolden, Sponza) {
     RTGI_REQUIRE_SCENE(path, "sponza/sponza.obj");
-    ErrorLogGuard errors;
     AORig rig("gl", 256, 256);
     RTGI_REQUIRE_RIG(rig);
     const C3DModel model = loadModel(path);

@@ -29,7 +29,6 @@ protected:
                 .neighbourhood = GetParam().neighbourhood};
     }
     static AORig* rig_;
-    ErrorLogGuard errors_;
 };
 AORig* AOInvariants::rig_ = nullptr;
 
@@ -117,7 +116,6 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, AOInvariants, ::testing::ValuesIn(kMethods)
 class AOConvergence : public ::testing::TestWithParam<MethodCase> {};
 
 TEST_P(AOConvergence, DoublingSamplesApproachesTheHighSampleResult) {
-    ErrorLogGuard errors;
     AORig rig("gl", 96, 96);
     RTGI_REQUIRE_RIG(rig);
     cornerScene(rig);
@@ -153,7 +151,6 @@ INSTANTIATE_TEST_SUITE_P(SamplingMethods, AOConvergence,
 
 // GL timer queries: after a few frames every executed pass has a time, named, >= 0.
 TEST(AOTiming, TimerQueriesGivePerPassTimes) {
-    ErrorLogGuard errors;
     AORig rig("gl", 64, 64);
     RTGI_REQUIRE_RIG(rig);
     cornerScene(rig);

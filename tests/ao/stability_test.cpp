@@ -132,7 +132,6 @@ protected:
         rig_ = nullptr;
     }
     static AORig* rig_;
-    ErrorLogGuard errors_;
 };
 AORig* AOStability::rig_ = nullptr;
 
@@ -165,7 +164,6 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, AOStability, ::testing::ValuesIn(kMethods),
 // The largest viewport, for one method (SSAO, fp16, blurred): finite, bounded, and within
 // llvmpipe's time and memory (the graph holds w*h*(8+4+4+4+2+2) bytes: 384 MiB here).
 TEST(AOStabilityLarge, Viewport4096x4096) {
-    ErrorLogGuard errors;
     AORig rig("gl", 4096, 4096);
     RTGI_REQUIRE_RIG(rig);
     AOSettings s{.method = AOMethod::SSAO, .samples = 8, .radius = 0.5f, .blur = true};

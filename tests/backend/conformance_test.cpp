@@ -1,8 +1,10 @@
 // Interface conformance: every registered backend gives the same validation error ids
-// for the same mistakes, and the same results for the same correct calls.
+// for the same mistakes, and the same results for the same correct calls. Each test
+// names the errors it provokes (ExpectLoggedErrors); any other error line fails it.
 #include <cstring>
 
 #include "BackendFixture.h"
+#include "LoggedErrorCheck.h"
 #include "core/Log.h"
 
 namespace rtgi::test {
@@ -37,6 +39,7 @@ PipelineDesc simplePipeline(ProgramHandle p) {
 using Conformance = BackendTest;
 
 TEST_P(Conformance, NullHandleIsReportedNotCrashed) {
+    ExpectLoggedErrors expected{"RTGI-V-HANDLE-NULL"};
     dev().destroyTexture({});
     EXPECT_EQ(last(), ValidationError::HandleNull);
     ctx().setRenderTargets({RenderTargetViewHandle{}});
@@ -44,6 +47,7 @@ TEST_P(Conformance, NullHandleIsReportedNotCrashed) {
 }
 
 TEST_P(Conformance, StaleHandleAfterDestroy) {
+    ExpectLoggedErrors expected{"RTGI-V-HANDLE-STALE"};
     auto t = dev().createTexture({.width = 4, .height = 4});
     ASSERT_TRUE(t);
     dev().destroyTexture(t);
@@ -60,6 +64,7 @@ TEST_P(Conformance, StaleHandleAfterDestroy) {
 }
 
 TEST_P(Conformance, ForgedHandleIsStale) {
+    ExpectLoggedErrors expected{"RTGI-V-HANDLE-STALE"};
     dev().destroyBuffer(BufferHandle::make(4000, 77));
     EXPECT_EQ(last(), ValidationError::HandleStale);
     dev().destroyBuffer(BufferHandle{0xFFFFFFFFu});
@@ -67,6 +72,7 @@ TEST_P(Conformance, ForgedHandleIsStale) {
 }
 
 TEST_P(Conformance, WrongViewTypeForFormat) {
+    ExpectLoggedErrors expected{"RTGI-V-VIEW-FORMAT-MISMATCH"};
     auto depth = dev().createTexture({.width = 8, .height = 8, .format = Format::Depth32F,
                                       .bind = Bind::DepthStencil | Bind::ShaderResource});
     ASSERT_TRUE(depth);
@@ -81,6 +87,7 @@ TEST_P(Conformance, WrongViewTypeForFormat) {
 }
 
 TEST_P(Conformance, ViewNeedsBindFlag) {
+    ExpectLoggedErrors expected{"RTGI-V-TEXTURE-BIND-MISSING"};
     auto t = dev().createTexture({.width = 8, .height = 8});   // ShaderResource only
     EXPECT_FALSE(dev().createRenderTargetView({.texture = t}));
     EXPECT_EQ(last(), ValidationError::TextureBindMissing);
@@ -88,6 +95,7 @@ TEST_P(Conformance, ViewNeedsBindFlag) {
 }
 
 TEST_P(Conformance, TextureWithLiveViewsIsNotDestroyed) {
+    ExpectLoggedErrors expected{"RTGI-V-TEXTURE-HAS-VIEWS"};
     auto t = dev().createTexture({.width = 8, .height = 8, .bind = Bind::RenderTarget});
     auto v = dev().createRenderTargetView({.texture = t});
     ASSERT_TRUE(v);
@@ -100,6 +108,7 @@ TEST_P(Conformance, TextureWithLiveViewsIsNotDestroyed) {
 }
 
 TEST_P(Conformance, BadTextureDescriptions) {
+    ExpectLoggedErrors expected{"RTGI-V-TEXTURE-SIZE", "RTGI-V-TEXTURE-MIP-LEVELS", "RTGI-V-BUFFER-SIZE-ZERO"};
     EXPECT_FALSE(dev().createTexture({.width = 0, .height = 4}));
     EXPECT_EQ(last(), ValidationError::TextureSize);
     EXPECT_FALSE(dev().createTexture({.width = 1u << 20, .height = 4}));
@@ -111,6 +120,7 @@ TEST_P(Conformance, BadTextureDescriptions) {
 }
 
 TEST_P(Conformance, DrawWithoutPipelineOrTarget) {
+    ExpectLoggedErrors expected{"RTGI-V-DRAW-NO-PIPELINE", "RTGI-V-DRAW-NO-TARGET"};
     ctx().draw(3);
     EXPECT_EQ(last(), ValidationError::DrawNoPipeline);
     auto program = dev().createProgram(simpleProgram());
@@ -125,6 +135,11 @@ TEST_P(Conformance, DrawWithoutPipelineOrTarget) {
 }
 
 TEST_P(Conformance, DrawChecksVertexBuffersAndRanges) {
+    ExpectLoggedErrors expected{"RTGI-V-DRAW-VERTEX-BUFFER-MISSING",
+                                "RTGI-V-DRAW-RANGE",
+                                "RTGI-V-DRAW-INDEX-BUFFER-MISSING",
+                                "RTGI-V-BUFFER-BIND-MISSING",
+                                "RTGI-V-HANDLE-STALE"};
     auto color = dev().createTexture({.width = 8, .height = 8, .bind = Bind::RenderTarget});
     auto rtv = dev().createRenderTargetView({.texture = color});
     auto program = dev().createProgram(simpleProgram());
@@ -155,6 +170,7 @@ TEST_P(Conformance, DrawChecksVertexBuffersAndRanges) {
 }
 
 TEST_P(Conformance, TargetsMustMatchInSize) {
+    ExpectLoggedErrors expected{"RTGI-V-TARGET-SIZE-MISMATCH", "RTGI-V-TARGET-SAME-TWICE"};
     auto a = dev().createTexture({.width = 8, .height = 8, .bind = Bind::RenderTarget});
     auto b = dev().createTexture({.width = 16, .height = 8, .bind = Bind::RenderTarget});
     auto va = dev().createRenderTargetView({.texture = a});
@@ -166,6 +182,7 @@ TEST_P(Conformance, TargetsMustMatchInSize) {
 }
 
 TEST_P(Conformance, SlotsOutOfRange) {
+    ExpectLoggedErrors expected{"RTGI-V-SLOT-RANGE"};
     ctx().setShaderResource(kMaxTextureSlots, {});
     EXPECT_EQ(last(), ValidationError::SlotRange);
     ctx().setUniformBuffer(kMaxUniformSlots, {});
@@ -175,6 +192,7 @@ TEST_P(Conformance, SlotsOutOfRange) {
 }
 
 TEST_P(Conformance, PipelineLayoutIsChecked) {
+    ExpectLoggedErrors expected{"RTGI-V-PIPELINE-LAYOUT", "RTGI-V-PIPELINE-PROGRAM-MISSING"};
     auto program = dev().createProgram(simpleProgram());
     PipelineDesc d = simplePipeline(program);
     d.layout.buffers[0].stride = 4;   // a Float2 does not fit
@@ -185,6 +203,7 @@ TEST_P(Conformance, PipelineLayoutIsChecked) {
 }
 
 TEST_P(Conformance, ClearAndReadBack) {
+    ExpectLoggedErrors expected{"RTGI-V-READBACK-RANGE"};
     auto t = dev().createTexture({.width = 4, .height = 2, .format = Format::RGBA32F,
                                   .bind = Bind::RenderTarget | Bind::ShaderResource});
     auto v = dev().createRenderTargetView({.texture = t});
@@ -203,6 +222,7 @@ TEST_P(Conformance, ClearAndReadBack) {
 }
 
 TEST_P(Conformance, CopyNeedsMatchingTextures) {
+    ExpectLoggedErrors expected{"RTGI-V-COPY-MISMATCH"};
     auto a = dev().createTexture({.width = 8, .height = 8});
     auto b = dev().createTexture({.width = 8, .height = 8, .format = Format::R8});
     ctx().copyTexture(a, b);
@@ -210,6 +230,7 @@ TEST_P(Conformance, CopyNeedsMatchingTextures) {
 }
 
 TEST_P(Conformance, TimerQueryStates) {
+    ExpectLoggedErrors expected{"RTGI-V-TIMER-STATE"};
     auto q = dev().createTimerQuery();
     ASSERT_TRUE(q);
     ctx().endTimer(q);
@@ -243,6 +264,7 @@ TEST_P(Conformance, CountsWhatItHolds) {
 }
 
 TEST_P(Conformance, FullPoolGivesInvalidHandle) {
+    ExpectLoggedErrors expected{"RTGI-V-POOL-EXHAUSTED"};
     std::vector<SamplerHandle> samplers;
     ScopedLogSink quiet([](LogLevel, std::string_view) {});
     for (int i = 0; i < 5000; ++i) {

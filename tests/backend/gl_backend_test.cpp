@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "BackendFixture.h"
+#include "LoggedErrorCheck.h"
 #include "core/Log.h"
 
 namespace rtgi::test {
@@ -78,6 +79,8 @@ PipelineDesc pipeline(ProgramHandle p) {
 }
 
 TEST_P(GLBackend, CompileErrorNamesFileAndLine) {
+    // The validation error, and the compiler's own message through KHR_debug.
+    ExpectLoggedErrors expected{"RTGI-V-PROGRAM-COMPILE", "undefinedThing"};
     std::string log;
     ScopedLogSink capture([&](LogLevel, std::string_view m) { log += m; });
     ProgramDesc d = program();
@@ -150,6 +153,7 @@ TEST_P(GLBackend, TimerMeasuresDraw) {
 }
 
 TEST_P(GLBackend, DepthReadsBackAsFloat) {
+    ExpectLoggedErrors expected{"RTGI-V-READBACK-FORMAT"};
     auto t = makeTarget(8, 8);
     ctx().setRenderTargets({t.rtv}, t.dsv);
     ctx().clearDepthStencil(t.dsv, 0.375f);

@@ -1,6 +1,7 @@
 // Proof that every context provider really draws: create a context, load the GL functions
 // through its own loader, render a triangle into an FBO, read it back.
 #include "gl/GLApi.h"
+#include "gl/GLDebug.h"
 #include "gl/context/GLContextProvider.h"
 
 #include "ImageCompare.h"
@@ -134,6 +135,8 @@ Image createAndDraw(const ContextOptions& options, std::unique_ptr<IGLContext>& 
     t0 = std::chrono::steady_clock::now();
     const int loaded = rtgi::gl::loadFunctions(*ctx);
     const double loadMs = msSince(t0);
+    // KHR_debug errors into the engine log, where the test main's check fails the test.
+    if (options.debug) rtgi::gl::installDebugMessages();
     const auto info = rtgi::gl::contextInfo();
     t0 = std::chrono::steady_clock::now();
     Image img = drawTriangle();

@@ -21,7 +21,7 @@
 namespace rtgi::tradeoff {
 namespace {
 
-// The tool's OffscreenFrame at 96 x 96, or why there is none.
+// The tool's OffscreenFrame at 96 x 96 with GL error checks on, or why there is none.
 struct Rig {
     std::unique_ptr<OffscreenFrame> f;
     bool ok = false;
@@ -29,7 +29,7 @@ struct Rig {
 
     Rig() {
         try {
-            f = std::make_unique<OffscreenFrame>(96, 96);
+            f = std::make_unique<OffscreenFrame>(96, 96, GLChecks::On);
         } catch (const Error& e) {
             why = e.what();
             return;
