@@ -174,7 +174,7 @@ private:
 };
 
 #define RTGI_REQUIRE_RIG(rig)                          \
-    if (!(rig).ok) GTEST_SKIP() << (rig).skipReason
+    if (!(rig).ok) RTGI_SKIP_MISSING() << (rig).skipReason
 
 inline glm::quat rotationX(float degrees) { return glm::angleAxis(glm::radians(degrees), glm::vec3(1, 0, 0)); }
 inline glm::quat rotationY(float degrees) { return glm::angleAxis(glm::radians(degrees), glm::vec3(0, 1, 0)); }

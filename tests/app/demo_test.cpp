@@ -89,7 +89,7 @@ TEST(DemoTest, UnwritableScreenshotFailsCleanly) {
 
 TEST(DemoTest, GlfwWindowUnderXvfb) {
     const char* display = std::getenv("DISPLAY");
-    if (!display || !*display) GTEST_SKIP() << "no X display (run under xvfb-run: ./run.sh test does)";
+    if (!display || !*display) RTGI_SKIP_MISSING() << "no X display (run under xvfb-run: ./run.sh test does)";
     const auto out = outputDir("DemoTest") / "window.png";
     std::filesystem::remove(out);
     // --no-overlay: a window shows the text overlay by default; headless frames have none.

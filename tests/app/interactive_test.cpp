@@ -24,7 +24,7 @@ bool haveDisplay() {
     return d && *d;
 }
 #define REQUIRE_DISPLAY() \
-    if (!haveDisplay()) GTEST_SKIP() << "no X display (run under xvfb-run: ./run.sh test does)"
+    if (!haveDisplay()) RTGI_SKIP_MISSING() << "no X display (run under xvfb-run: ./run.sh test does)"
 
 fs::path writeScript(const std::string& name, const std::string& text) {
     const fs::path p = outputDir("InteractiveTest") / name;
@@ -189,11 +189,12 @@ TEST(InteractiveTest, BadSceneFileExitsOneWithItsMessage) {
 
 TEST(InteractiveTest, ShippedSceneFilesRun) {
     // The small ones; the big interiors are parsed by rtgi_scene_tests.
+    std::string absent;
     for (const char* name : {"default.json", "cornell-box.json", "md2-crowd.json"}) {
         auto r = runProgram(kDemo, {"--headless", "--size", "64x48", "--frames", "2", "--scene",
                                     (sourceDir() / "scenes" / name).string()});
         if (r.exitCode == 1 && r.output.find("not found") != std::string::npos) {
-            std::cout << "[  SKIPPED ] " << name << ": data absent\n";
+            absent += std::string("\n  ") + name + ": " + r.output;
             continue;
         }
         EXPECT_EQ(r.exitCode, 0) << name << ": " << r.output;
@@ -209,6 +210,8 @@ TEST(InteractiveTest, ShippedSceneFilesRun) {
     ASSERT_TRUE(loadPng(dir / "builtin.png", x));
     ASSERT_TRUE(loadPng(dir / "default-json.png", y));
     EXPECT_TRUE(compareImages(x, y, {.maxChannelDiff = 0, .maxFailingFraction = 0}).pass);
+    // Last, so that everything that could run has been checked first.
+    if (!absent.empty()) RTGI_SKIP_MISSING() << "scene data absent for:" << absent;
 }
 
 } // namespace

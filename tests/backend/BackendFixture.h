@@ -4,6 +4,8 @@
 // case skips with the provider's own reason.
 #include <gtest/gtest.h>
 
+#include "TestData.h"
+
 #include <memory>
 #include <string>
 
@@ -21,7 +23,7 @@ protected:
         try {
             backend_ = render::createBackend(GetParam(), {.context = "egl", .width = 64, .height = 64});
         } catch (const Error& e) {
-            GTEST_SKIP() << "backend " << GetParam() << " unavailable here: " << e.what();
+            RTGI_SKIP_MISSING() << "backend " << GetParam() << " unavailable here: " << e.what();
         }
     }
     render::CRenderDevice& dev() { return *backend_.device; }

@@ -17,7 +17,7 @@ protected:
         try {
             backend_ = createBackend("gl", {.context = GetParam(), .width = 32, .height = 32});
         } catch (const Error& e) {
-            GTEST_SKIP() << "GL on " << GetParam() << " unavailable here: " << e.what();
+            RTGI_SKIP_MISSING() << "GL on " << GetParam() << " unavailable here: " << e.what();
         }
         sink_ = std::make_unique<ScopedLogSink>([this](LogLevel l, std::string_view m) {
             if (l == LogLevel::Error) errors_ += std::string(m) + "\n";

@@ -1,8 +1,13 @@
 #pragma once
 // Where tests find their data and put their output.
 //
-// Scenes come from ../shared/scenes beside the checkout, or from $RTGI_SCENES. A test
-// that needs a scene that is absent calls GTEST_SKIP() with the reason, never passes.
+// Scenes come from ../shared/scenes beside the checkout, or from $RTGI_SCENES. A test that
+// needs something this machine lacks (a scene, a packaged model, a GL context, a display)
+// stops with RTGI_SKIP_MISSING() << "what is missing": a skip on a developer's machine, a
+// failure under RTGI_STRICT=1, which CI sets, so that missing data never reads as a pass.
+// Only what CI lacks by design (a GPU: EGL's device platform) skips with a bare
+// GTEST_SKIP() even then. A test never prints gtest's skip marker itself: ctest would mark
+// it skipped whatever it asserted.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -13,6 +18,12 @@
 namespace rtgi::test {
 
 inline std::filesystem::path sourceDir() { return RTGI_SOURCE_DIR; }
+
+// RTGI_STRICT=1 (set by .ci/run): everything a test needs must be there.
+inline bool strict() {
+    const char* env = std::getenv("RTGI_STRICT");
+    return env && *env && std::string(env) != "0";
+}
 
 inline std::filesystem::path scenesDir() {
     if (const char* env = std::getenv("RTGI_SCENES"); env && *env) return env;
@@ -46,8 +57,21 @@ inline std::filesystem::path outputDir(const std::string& name) {
 
 } // namespace rtgi::test
 
+// Ends the test for want of something this machine lacks; stream what it is:
+//     if (!haveFonts) RTGI_SKIP_MISSING() << "fonts-dejavu-core not installed";
+// Without RTGI_STRICT it is GTEST_SKIP(); with RTGI_STRICT=1 it is a fatal failure that
+// names what is missing. (gtest's own GTEST_SKIP and GTEST_FAIL are this same statement
+// with a fixed result type; here the type is chosen at run time.)
+#define RTGI_SKIP_MISSING()                                                                 \
+    return ::testing::internal::AssertHelper(                                               \
+               ::rtgi::test::strict() ? ::testing::TestPartResult::kFatalFailure            \
+                                      : ::testing::TestPartResult::kSkip,                   \
+               __FILE__, __LINE__,                                                          \
+               ::rtgi::test::strict() ? "RTGI_STRICT=1 and this test's requirement is missing" \
+                                      : "skipped: requirement missing") = ::testing::Message()
+
 #define RTGI_REQUIRE_SCENE(var, relative)                                                   \
     auto var##_opt = ::rtgi::test::sceneFile(relative);                                     \
-    if (!var##_opt) GTEST_SKIP() << "scene data absent: " << (::rtgi::test::scenesDir() / relative) \
-                                 << " (set RTGI_SCENES)";                                   \
+    if (!var##_opt) RTGI_SKIP_MISSING() << "scene data absent: " << (::rtgi::test::scenesDir() / relative) \
+                                        << " (set RTGI_SCENES)";                            \
     const std::filesystem::path var = *var##_opt

@@ -176,7 +176,7 @@ TEST(ConvertTool, SponzaObjToPlyKeepsTrianglesAndBounds) {
 
 TEST(ConvertTool, Md2FrameTenEqualsCpuInterpolation) {
     auto in = rtgi::test::systemFile("/usr/share/assimp/models/MD2/sydney.md2");
-    if (!in) GTEST_SKIP() << "assimp-testmodels not installed";
+    if (!in) RTGI_SKIP_MISSING() << "assimp-testmodels not installed";
     auto dir = freshDir("md2frame");
     auto r = run({in->string(), (dir / "f10.obj").string(), "--frame", "10", "--quiet"});
     ASSERT_EQ(r.rc, 0) << r.err;
@@ -342,6 +342,8 @@ TEST(ConvertTool, BadInputExitsOneAndWritesNothing) {
     if (fs::exists(invalid + "/OutOfMemory.off")) {
         auto r = run({invalid + "/OutOfMemory.off", (outDir / "o.obj").string()});
         EXPECT_NE(r.err.find("cannot fit"), std::string::npos) << r.err;
+    } else {
+        RTGI_SKIP_MISSING() << "assimp-testmodels not installed (" << invalid << "): only the generated inputs ran";
     }
     auto r = run({(dir / "garbage.obj").string(), (outDir / "o.obj").string()});
     EXPECT_NE(r.err.find("garbage.obj: line 2"), std::string::npos) << r.err;

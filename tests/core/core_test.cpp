@@ -129,7 +129,7 @@ TEST(CResourceManager, FindsTheProjectShadersAndAFont) {
     CResourceManager res;
     EXPECT_TRUE(res.find(ResourceKind::Shader, "gbuffer.vert"));
     if (!std::filesystem::exists("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"))
-        GTEST_SKIP() << "fonts-dejavu-core not installed";
+        RTGI_SKIP_MISSING() << "fonts-dejavu-core not installed";
     EXPECT_TRUE(res.find(ResourceKind::Font, "DejaVuSans.ttf"));
 }
 

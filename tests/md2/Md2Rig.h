@@ -94,10 +94,10 @@ struct Md2Rig {
 // The assimp test models (package assimp-testmodels); the test skips without them.
 #define RTGI_REQUIRE_MD2_FILE(var, name)                                                   \
     auto var##_opt = ::rtgi::test::md2Model(name);                                         \
-    if (!var##_opt) GTEST_SKIP() << "assimp-testmodels absent: " << (name);                \
+    if (!var##_opt) RTGI_SKIP_MISSING() << "assimp-testmodels absent: " << (name);          \
     const std::filesystem::path var = *var##_opt
 
 #define RTGI_REQUIRE_MD2_RIG(rig) \
-    if (!(rig).ok) GTEST_SKIP() << (rig).skipReason
+    if (!(rig).ok) RTGI_SKIP_MISSING() << (rig).skipReason
 
 } // namespace rtgi::test

@@ -180,7 +180,7 @@ TEST(ThreeDsParallel, PackagedModelsMatchSerial) {
         }
     }
     if (files.empty())
-        GTEST_SKIP() << "no packaged 3DS models (assimp-testmodels, glmark2-data) in "
+        RTGI_SKIP_MISSING() << "no packaged 3DS models (assimp-testmodels, glmark2-data) in "
                         "/usr/share/assimp/models/3DS or /usr/share/glmark2/models";
     for (const auto& f : files) {
         SCOPED_TRACE(f.string());

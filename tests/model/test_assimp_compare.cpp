@@ -80,16 +80,18 @@ std::vector<fs::path> modelFiles() {
 TEST(AssimpCompare, SystemModels) {
     ScopedLogSink quiet([](LogLevel, std::string_view) {});
     auto files = modelFiles();
-    if (files.empty()) GTEST_SKIP() << "assimp-testmodels and glmark2-data not installed";
+    if (files.empty()) RTGI_SKIP_MISSING() << "assimp-testmodels and glmark2-data not installed";
     for (auto& f : files) compare(f);
 }
 
 TEST(AssimpCompare, Scenes) {
     ScopedLogSink quiet([](LogLevel, std::string_view) {});
-    int n = 0;
+    std::string absent;
     for (const char* s : {"sponza/sponza.obj", "sibenik/sibenik.obj", "sibenik-3ds/sibenik.3DS",
                           "cornell-box/CornellBox-Original.obj", "cornell-box/CornellBox-Sphere.obj",
-                          "cornell-box/water.obj"})
-        if (auto p = test::sceneFile(s)) { compare(*p); ++n; }
-    if (n == 0) GTEST_SKIP() << "scene data absent: " << test::scenesDir();
+                          "cornell-box/water.obj"}) {
+        if (auto p = test::sceneFile(s)) compare(*p);
+        else absent += std::string(" ") + s;
+    }
+    if (!absent.empty()) RTGI_SKIP_MISSING() << "scene data absent under " << test::scenesDir() << ":" << absent;
 }

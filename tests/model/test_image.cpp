@@ -29,14 +29,19 @@ TEST(Image, BrokenIsFallback) {
 }
 
 TEST(Image, RealFormats) {
+    std::string absent;
     for (const char* f : {"/usr/share/assimp/models/MD2/faerie2.bmp", "/usr/share/assimp/models/3DS/test.png",
                           "/usr/share/assimp/models/3DS/IMAGE1.jpg"}) {
         auto p = test::systemFile(f);
-        if (!p) continue;
+        if (!p) {
+            absent += std::string(" ") + f;
+            continue;
+        }
         CImage img = loadImage(*p);
         EXPECT_FALSE(img.fallback) << f;
         EXPECT_EQ(img.pixels.size(), std::size_t(img.width) * std::size_t(img.height) * 4u) << f;
     }
+    if (!absent.empty()) RTGI_SKIP_MISSING() << "assimp-testmodels not installed:" << absent;
 }
 
 TEST(TexturePaths, CaseInsensitiveAndBackslashes) {

@@ -126,7 +126,7 @@ TEST(Md2, HeaderChecks) {
 
 TEST(Md2, FaerieNormalsMatchGeometry) {
     auto path = systemFile("/usr/share/assimp/models/MD2/faerie.md2");
-    if (!path) GTEST_SKIP() << "assimp-testmodels not installed (faerie.md2)";
+    if (!path) RTGI_SKIP_MISSING() << "assimp-testmodels not installed (faerie.md2)";
     C3DModel m = loadModel(*path);
     EXPECT_EQ(m.frameCount(), 198u);
     EXPECT_EQ(m.animations.front().name, "stand");

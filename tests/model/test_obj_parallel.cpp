@@ -324,6 +324,6 @@ TEST(ObjParallel, SibenikMatchesSerial) {
 
 TEST(ObjParallel, BunnyMatchesSerial) {
     auto p = test::systemFile("/usr/share/glmark2/models/bunny.obj");
-    if (!p) GTEST_SKIP() << "glmark2-data absent: /usr/share/glmark2/models/bunny.obj";
+    if (!p) RTGI_SKIP_MISSING() << "glmark2-data absent: /usr/share/glmark2/models/bunny.obj";
     sceneMatchesSerial(*p);
 }

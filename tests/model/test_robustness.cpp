@@ -38,7 +38,7 @@ std::vector<fs::path> filesIn(const std::string& dir, std::initializer_list<cons
 
 TEST(Robustness, AssimpInvalidFolder) {
     const std::string dir = "/usr/share/assimp/models/invalid";
-    if (!fs::exists(dir)) GTEST_SKIP() << "assimp-testmodels not installed (" << dir << ")";
+    if (!fs::exists(dir)) RTGI_SKIP_MISSING() << "assimp-testmodels not installed (" << dir << ")";
     ScopedLogSink quiet([](LogLevel, std::string_view) {});
     int n = 0;
     for (auto& e : fs::directory_iterator(dir)) { loadOrClearError(e.path()); ++n; }
@@ -84,7 +84,7 @@ TEST(Robustness, AssimpModelsOfOurFormats) {
                 ADD_FAILURE() << "a valid model failed to load: " << e.what();
             }
         }
-    if (n == 0) GTEST_SKIP() << "assimp-testmodels and glmark2-data not installed";
+    if (n == 0) RTGI_SKIP_MISSING() << "assimp-testmodels and glmark2-data not installed";
 }
 
 TEST(Robustness, RandomAndMutatedBytes) {

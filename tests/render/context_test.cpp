@@ -185,7 +185,7 @@ TEST(GLContext, OsmesaDrawsTriangle) {
 
 TEST(GLContext, GlfwDrawsTriangle) {
     const char* display = std::getenv("DISPLAY");
-    if (!display || !*display) GTEST_SKIP() << "DISPLAY is unset: no X server to open a window on (run under xvfb-run -a)";
+    if (!display || !*display) RTGI_SKIP_MISSING() << "DISPLAY is unset: no X server to open a window on (run under xvfb-run -a)";
     std::unique_ptr<IGLContext> ctx;
     Image img = createAndDraw({.provider = "glfw", .width = kSize, .height = kSize, .title = "rtgi context test",
                                .visible = false}, ctx);
@@ -198,11 +198,27 @@ TEST(GLContext, GlfwDrawsTriangle) {
     saveForInspection(img, "glfw");
 }
 
+// Takes the display away for one test (GLFW reads DISPLAY when it initialises) and gives it back.
+class NoDisplay {
+public:
+    NoDisplay() {
+        for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY"})
+            if (const char* v = std::getenv(name)) saved_.emplace_back(name, v);
+        ::unsetenv("DISPLAY");
+        ::unsetenv("WAYLAND_DISPLAY");
+    }
+    ~NoDisplay() {
+        for (const auto& [name, value] : saved_) ::setenv(name.c_str(), value.c_str(), 1);
+    }
+    NoDisplay(const NoDisplay&) = delete;
+    NoDisplay& operator=(const NoDisplay&) = delete;
+
+private:
+    std::vector<std::pair<std::string, std::string>> saved_;
+};
+
 TEST(GLContext, GlfwWithoutDisplayFailsClearly) {
-    const char* display = std::getenv("DISPLAY");
-    if (display && *display) GTEST_SKIP() << "DISPLAY is set; this checks the message without one";
-    const char* wayland = std::getenv("WAYLAND_DISPLAY");
-    if (wayland && *wayland) GTEST_SKIP() << "WAYLAND_DISPLAY is set";
+    NoDisplay noDisplay;
     try {
         auto ctx = rtgi::gl::createContext({.provider = "glfw"});
         FAIL() << "a window opened without a display";

@@ -176,27 +176,26 @@ TEST(SceneFileTest, MissingFileSaysSo) {
     }
 }
 
-// Every scene file shipped in scenes/ parses against the shared data (skipped where absent).
+// Every scene file shipped in scenes/ parses against the shared data. Absent data may stop
+// a shipped scene only with a "not found" message naming the file; those scenes are listed
+// and the test ends through RTGI_SKIP_MISSING (a failure under RTGI_STRICT=1).
 TEST(SceneFileTest, ShippedScenesParse) {
     const fs::path dir = sourceDir() / "scenes";
     ASSERT_TRUE(fs::is_directory(dir));
-    int parsed = 0;
+    std::string absent;
     for (const char* name : {"default.json", "sponza.json", "sibenik.json", "cornell-box.json", "md2-crowd.json"}) {
         const fs::path file = dir / name;
         ASSERT_TRUE(fs::exists(file)) << file;
         try {
             const SceneDescription d = parseSceneFile(file, {.dataPath = {scenesDir()}});
             EXPECT_TRUE(!d.models.empty() || d.builtin == "default") << name;
-            ++parsed;
         } catch (const Error& e) {
             const std::string what = e.what();
-            // Only absent data may stop a shipped scene, and then the message says which file.
             EXPECT_NE(what.find("not found"), std::string::npos) << what;
-            std::cout << "[  SKIPPED ] " << name << ": " << what << "\n";
+            absent += std::string("\n  ") + name + ": " + what;
         }
     }
-    EXPECT_GE(parsed, 1);
-    if (parsed < 5) GTEST_SKIP() << "scene data absent for some shipped scenes (set RTGI_SCENES)";
+    if (!absent.empty()) RTGI_SKIP_MISSING() << "scene data absent (set RTGI_SCENES) for:" << absent;
 }
 
 } // namespace

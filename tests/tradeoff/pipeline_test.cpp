@@ -9,6 +9,7 @@
 
 #include "BuiltinBackends.h"
 #include "OffscreenFrame.h"
+#include "TestData.h"
 #include "ViewReference.h"
 #include "core/CResourceManager.h"
 #include "core/Error.h"
@@ -62,7 +63,7 @@ reference::ReferenceOptions refOptions(float radius) {
 
 TEST(TradeoffPipeline, OpenPlaneHasNoReferenceOcclusionAndSsaoAgrees) {
     Rig rig;
-    if (!rig.ok) GTEST_SKIP() << "GL unavailable: " << rig.why;
+    if (!rig.ok) RTGI_SKIP_MISSING() << "GL unavailable: " << rig.why;
     rig.add(makePlane(40, 40, 1), {0, 0, 0});
     rig.f->camera.lookAt({0.5f, 3.0f, 4.0f}, {0, 0, 0});
     const float radius = 0.5f;
@@ -98,7 +99,7 @@ TEST(TradeoffPipeline, OpenPlaneHasNoReferenceOcclusionAndSsaoAgrees) {
 
 TEST(TradeoffPipeline, BoxCornerIsOccludedInBothTheReferenceAndSsao) {
     Rig rig;
-    if (!rig.ok) GTEST_SKIP() << "GL unavailable: " << rig.why;
+    if (!rig.ok) RTGI_SKIP_MISSING() << "GL unavailable: " << rig.why;
     // Three faces meeting at the origin: floor y = 0, walls x = 0 and z = 0, each 2 x 2.
     rig.add(makePlane(2, 2, 1), {1, 0, 1});
     rig.add(makePlane(2, 2, 1), {0, 1, 1}, glm::angleAxis(glm::radians(-90.0f), glm::vec3(0, 0, 1)));

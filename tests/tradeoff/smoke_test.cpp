@@ -14,7 +14,7 @@
 namespace {
 
 TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
-    if (!rtgi::test::sceneFile("cornell-box/CornellBox-Original.obj")) GTEST_SKIP() << "no Cornell box in the scenes folder";
+    if (!rtgi::test::sceneFile("cornell-box/CornellBox-Original.obj")) RTGI_SKIP_MISSING() << "no Cornell box in the scenes folder";
     const std::filesystem::path out = rtgi::test::outputDir("tradeoff-smoke");
     std::filesystem::remove_all(out);
     const std::string cmd = std::string("\"") + RTGI_TRADEOFF_EXE + "\" --quick --scenes cornell --views 1 --size 64x64 --max-rays 256 --scenes-dir \"" +
@@ -23,7 +23,7 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
     if (rc != 0) {
         std::ifstream log(out.string() + ".log");
         const std::string text((std::istreambuf_iterator<char>(log)), {});
-        if (text.find("EGL") != std::string::npos && text.find("backend") != std::string::npos) GTEST_SKIP() << text;
+        if (text.find("EGL") != std::string::npos && text.find("backend") != std::string::npos) RTGI_SKIP_MISSING() << text;
         FAIL() << "rtgi-tradeoff failed (" << rc << "):\n" << text;
     }
 
