@@ -1,22 +1,13 @@
 // Golden images of every AO method on the Cornell box and Sponza, 256x256 through EGL
 // (Mesa llvmpipe): the AO-only picture (visibility 1 - occlusion as 8-bit grey) and the
-// final Phong frame, compared with tests/golden/ao/<scene>-<method>-{ao,frame}.png.
-//
-// Tolerances (see tests/golden/README.md):
-//  - AO only: a channel may differ by 24 on at most 1 % of pixels. Each occlusion value is
-//    a sum of per-sample threshold decisions (SSAO: behind the surface? above P's tangent
-//    plane? HAAO: inside r_far?); another llvmpipe build or CPU (FMA contraction, AVX
-//    width) can flip a decision that lies on its threshold, and one flipped sample of 16
-//    moves a pixel by 255/16 = 16 levels. 24 allows one flip (and blur spreading it),
-//    1 % allows such pixels along creases; a real change (a missing term, a NaN, a
-//    shifted camera) moves far more pixels than that.
-//  - Frame: 16 levels on 1 %: the AO scales only the ambient term (0.35 to 0.5 of the
-//    light), so the same flips move the frame by less; mipmapped texture filtering is the
-//    other source of driver-dependent rounding.
-//  - Method none: 4 levels on 0.5 %, texture filtering only.
+// final Phong frame, compared with tests/golden/ao/<scene>-<method>-{ao,frame}.png within
+// the tolerances of GoldenTolerances.h (which says why each is what it is).
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "AORig.h"
+#include "GoldenTolerances.h"
 #include "model/ModelFactory.h"
 
 namespace rtgi::test {
@@ -46,12 +37,14 @@ void renderAndCompare(AORig& rig, const std::string& scene, float radius) {
         const std::string base = scene + "-" + m.name;
         const auto dir = outputDir("AOGolden." + scene);
         const bool none = m.settings.method == AOMethod::None;
-        const Tolerance frameTol = none ? Tolerance{4, 0.005} : Tolerance{16, 0.01};
-        auto frame = compareToGolden(rig.frameImage(), goldenPath("ao/" + base + "-frame.png"), dir, frameTol);
+        auto frame = compareToGolden(rig.frameImage(), goldenPath("ao/" + base + "-frame.png"), dir,
+                                     none ? golden::kFrameNoAo : golden::kFrame);
         EXPECT_TRUE(frame.pass) << frame.message;
+        std::cout << "[golden] " << frame.message << "\n";
         if (!none) {
-            auto ao = compareToGolden(rig.aoImage(), goldenPath("ao/" + base + "-ao.png"), dir, Tolerance{24, 0.01});
+            auto ao = compareOcclusionToGolden(rig.aoImage(), goldenPath("ao/" + base + "-ao.png"), dir, golden::kAoOnly);
             EXPECT_TRUE(ao.pass) << ao.message;
+            std::cout << "[golden] " << ao.message << "\n";
         }
         EXPECT_EQ(rig.dev().validation().count(), 0u);
     }

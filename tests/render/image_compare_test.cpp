@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 namespace {
 
@@ -29,6 +33,26 @@ Image gradient(int w, int h) {
 // comparer's own tests see.
 struct NoUpdate {
     NoUpdate() { unsetenv("RTGI_UPDATE_GOLDEN"); }
+};
+
+// Sets (or, with nullptr, clears) one environment variable for a scope, then restores it.
+class ScopedEnv {
+public:
+    ScopedEnv(const char* name, const char* value) : name_(name) {
+        if (const char* old = std::getenv(name)) old_ = old;
+        if (value) setenv(name, value, 1);
+        else unsetenv(name);
+    }
+    ~ScopedEnv() {
+        if (old_) setenv(name_.c_str(), old_->c_str(), 1);
+        else unsetenv(name_.c_str());
+    }
+    ScopedEnv(const ScopedEnv&) = delete;
+    ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+private:
+    std::string name_;
+    std::optional<std::string> old_;
 };
 
 TEST(ImageCompare, IdenticalPasses) {
@@ -109,10 +133,26 @@ TEST(ImageCompare, MissingGoldenSaysHowToCreateIt) {
     EXPECT_TRUE(fs::exists(dir / "failures" / "new-actual.png"));
 }
 
+TEST(ImageCompare, UpdateGoldenIsRefusedUnderCi) {
+    const fs::path dir = rtgi::test::outputDir("ImageCompare.UpdateGoldenUnderCi");
+    const fs::path golden = dir / "golden" / "approved.png";
+    fs::remove_all(dir / "golden");
+    ScopedEnv ci("CI", "true");
+    ScopedEnv update("RTGI_UPDATE_GOLDEN", "1");
+    auto r = rtgi::test::compareToGolden(gradient(8, 8), golden, dir / "failures");
+    EXPECT_FALSE(r.pass);
+    EXPECT_NE(r.message.find("refused while CI is set"), std::string::npos) << r.message;
+    EXPECT_FALSE(fs::exists(golden)) << "nothing is approved under CI";
+    auto o = rtgi::test::compareOcclusionToGolden(gradient(8, 8), golden, dir / "failures", {});
+    EXPECT_FALSE(o.pass);
+    EXPECT_FALSE(fs::exists(golden));
+}
+
 TEST(ImageCompare, UpdateGoldenWritesAndPasses) {
     const fs::path dir = rtgi::test::outputDir("ImageCompare.UpdateGolden");
     const fs::path golden = dir / "golden" / "approved.png";
     fs::remove_all(dir / "golden");
+    ScopedEnv notCi("CI", nullptr);
     setenv("RTGI_UPDATE_GOLDEN", "1", 1);
     Image img = gradient(8, 8);
     auto r = rtgi::test::compareToGolden(img, golden, dir / "failures");
@@ -123,6 +163,42 @@ TEST(ImageCompare, UpdateGoldenWritesAndPasses) {
     ASSERT_TRUE(rtgi::test::loadPng(golden, back));
     EXPECT_EQ(back.pixels, img.pixels);
     EXPECT_TRUE(rtgi::test::compareToGolden(img, golden, dir / "failures").pass);
+}
+
+// A change spread thinly over every pixel passes the per-pixel bound; the whole-image
+// bounds catch it.
+TEST(ImageCompare, WholeImageBoundsCatchAThinShift) {
+    NoUpdate guard;
+    Image a = gradient(32, 32), darker = a;
+    for (std::size_t p = 0; p < darker.pixels.size(); ++p)
+        if (p % 4 != 3) darker.pixels[p] = std::uint8_t(std::max(0, darker.pixels[p] - 2));
+    EXPECT_TRUE(rtgi::test::compareImages(darker, a, {.maxChannelDiff = 2, .maxFailingFraction = 0}).pass);
+    auto r = rtgi::test::compareImages(darker, a, {.maxChannelDiff = 2, .maxFailingFraction = 0, .maxMeanBias = 1.0});
+    EXPECT_FALSE(r.pass) << r.message;
+    EXPECT_LT(r.meanBias, -1.0);
+    EXPECT_NE(r.message.find("mean bias"), std::string::npos) << r.message;
+    auto psnr = rtgi::test::compareImages(darker, a, {.maxChannelDiff = 2, .maxFailingFraction = 0, .minPsnr = 50});
+    EXPECT_FALSE(psnr.pass) << psnr.message;
+    EXPECT_NEAR(psnr.psnr, 10 * std::log10(255.0 * 255.0 / 4.0), 0.2);   // all but the darkest pixels moved by 2
+}
+
+// Occlusion is 255 - grey, and its bounds are relative to the reference's mean occlusion.
+TEST(ImageCompare, OcclusionBoundsAreRelative) {
+    Image golden(16, 16), weaker(16, 16);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            const std::uint8_t g = x < 8 ? 255 : 155;       // half open, half occluded by 100
+            const std::uint8_t w = x < 8 ? 255 : 165;       // the occluded half 10 % weaker
+            for (int c = 0; c < 3; ++c) { golden.at(x, y)[c] = g; weaker.at(x, y)[c] = w; }
+            golden.at(x, y)[3] = weaker.at(x, y)[3] = 255;
+        }
+    const rtgi::test::OcclusionTolerance tol{.pixels = {.maxChannelDiff = 24, .maxFailingFraction = 0.01},
+                                             .maxRelativeBias = 0.05};
+    auto r = rtgi::test::compareOcclusion(weaker, golden, tol);
+    EXPECT_FALSE(r.pass) << r.message;
+    EXPECT_NEAR(r.meanBias, -0.1, 1e-9);                    // 10 levels less of a mean 50
+    EXPECT_NEAR(r.meanDiff, 0.1, 1e-9);
+    EXPECT_TRUE(rtgi::test::compareOcclusion(golden, golden, tol).pass);
 }
 
 } // namespace
