@@ -357,6 +357,9 @@ int runAll(const Options& o) {
     });
 
     Bench bench(o.width, o.height);
+    // The renderer as GL reports it, so the report names the device that produced it.
+    const render::DeviceInfo gl = bench.dev().info();
+    const std::string renderer = gl.renderer + ", OpenGL " + gl.version + " on EGL";
     for (const SceneDef& def : chosen) {
         const fs::path file = o.scenesDir / def.file;
         progress("[" + def.name + "] loading " + file.string());
@@ -596,7 +599,7 @@ int runAll(const Options& o) {
                       {"psnrSrgbVisibility", a.psnr}, {"psnrLinear", a.psnrLin}, {"mae", a.mae}, {"rmse", a.rmse},
                       {"bias", a.bias}, {"ssim", a.ssim}, {"pareto", a.pareto}});
     json root = {{"tool", "rtgi-tradeoff"}, {"command", o.command},
-                 {"machine", {{"cpu", cpuModel()}, {"hardwareThreads", std::thread::hardware_concurrency()}, {"renderer", "GL on EGL (Mesa llvmpipe here)"}}},
+                 {"machine", {{"cpu", cpuModel()}, {"hardwareThreads", std::thread::hardware_concurrency()}, {"renderer", renderer}}},
                  {"options", {{"width", o.width}, {"height", o.height}, {"quick", o.quick}, {"minRays", o.minRays}, {"maxRays", o.maxRays},
                               {"targetStdError", o.targetError}, {"warmupFrames", o.warmup}, {"timedFrames", o.frames},
                               {"radiusFractions", fractions}}},
@@ -617,7 +620,7 @@ int runAll(const Options& o) {
     std::ostringstream md;
     md << "# AO speed and accuracy\n\n";
     md << "Produced by `" << o.command << "` in " << fmt(seconds / 60.0, 1) << " minutes on " << cpuModel() << " ("
-       << std::thread::hardware_concurrency() << " hardware threads), GL on EGL (Mesa llvmpipe), " << o.width << "x"
+       << std::thread::hardware_concurrency() << " hardware threads), " << renderer << ", " << o.width << "x"
        << o.height << ". Reference: ray-traced AO of the same eye-space triangles, pixels and geometric normals as the GPU frame "
        << "(cosine-weighted rays of length = AO radius, " << o.minRays << " to " << o.maxRays << " rays a pixel, target "
        << "standard error " << o.targetError << "). GPU time: median over " << o.frames << " frames (after " << o.warmup

@@ -185,7 +185,8 @@ void buildInterior(BenchScene& s, render::CRenderDevice& device, const std::file
     s.nearPlane = extent * 1e-3f;
     s.farPlane = extent * 10.0f;
     addDynamics(s, device, b, b.min.y + 0.02f * size.y);
-    s.source = file.string();
+    // Named inside the scenes folder: the report is committed, so no machine's path goes in it.
+    s.source = (file.parent_path().filename() / file.filename()).string() + " (scenes folder)";
 }
 
 // Triangle scaling: 16 spheres on a floor seen from one fixed spot; `segments` raises
