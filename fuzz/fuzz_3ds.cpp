@@ -1,20 +1,18 @@
-// libFuzzer harness for the 3ds parser: any bytes must give a model that validates or
-// an rtgi::Error, never a crash, hang or sanitizer report.
-#include <cstddef>
-#include <cstdint>
-#include <span>
+// libFuzzer harness for the 3DS parser (C3dsModel): any bytes give a model that passes
+// validate() or an rtgi::Error, never a crash, hang or sanitizer report.
+#include <optional>
 
-#include "core/Error.h"
-#include "core/Log.h"
+#include "FuzzSupport.h"
 #include "model/C3dsModel.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static rtgi::ScopedLogSink quiet([](rtgi::LogLevel, std::string_view) {});
-    std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(data), size);
+    rtgi::fuzz::quietLog();
+    std::optional<rtgi::C3dsModel> m;
     try {
-        rtgi::C3dsModel m(bytes, "fuzz.3ds");
-        m.validate();
+        m.emplace(rtgi::fuzz::bytes(data, size), "fuzz.3ds");
     } catch (const rtgi::Error&) {
+        return 0;
     }
+    rtgi::fuzz::validated(*m);
     return 0;
 }

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
+#include <optional>
 #include <system_error>
 
 #include <unistd.h>
@@ -22,7 +24,28 @@ constexpr std::uint32_t kFormatVersion = 1;
 constexpr char kMagic[8] = {'R', 'T', 'G', 'I', 'R', 'E', 'F', '1'};
 constexpr std::size_t kHeaderBytes = 8 + 4 * 4 + 16 + 8 + 8 + 8;
 
-std::size_t fileBytes(std::size_t pixels) { return kHeaderBytes + pixels * (4 + 4 + 2) + 16; }
+constexpr std::size_t kBytesPerPixel = 4 + 4 + 2;
+
+// The size of a cache file of width x height pixels; nothing when it would not fit in a
+// size_t (a caller's width and height, or a corrupt header's, must not wrap it around).
+std::optional<std::size_t> fileBytes(std::size_t width, std::size_t height) {
+    const std::size_t room = (std::numeric_limits<std::size_t>::max() - kHeaderBytes - 16) / kBytesPerPixel;
+    if (width && height > room / width) return std::nullopt;
+    return kHeaderBytes + width * height * kBytesPerPixel + 16;
+}
+
+// Why `size` bytes cannot be a cache file of width x height pixels; empty when they can.
+std::string sizeMismatch(std::uintmax_t size, std::size_t width, std::size_t height) {
+    const std::optional<std::size_t> expected = fileBytes(width, height);
+    if (expected && size == *expected) return {};
+    return "size " + std::to_string(size) + " bytes, expected " +
+           (expected ? std::to_string(*expected) : "more than fits in memory");
+}
+
+bool rejectCache(const std::string& name, const std::string& why) {
+    logWarning("reference cache: ignoring " + name + ": " + why + " (recomputing)");
+    return false;
+}
 
 // Appends by resize + memcpy (GCC 12 warns falsely on vector::insert of raw ranges).
 void putBytes(std::vector<unsigned char>& b, const void* data, std::size_t size) {
@@ -77,18 +100,24 @@ std::filesystem::path referenceCachePath(const std::filesystem::path& cacheDir, 
 bool loadReferenceCache(const std::filesystem::path& file, const Hash128& key, int width, int height, ReferenceResult& out) {
     std::error_code ec;
     if (!std::filesystem::exists(file, ec)) return false;
-    const auto reject = [&](const std::string& why) {
-        logWarning("reference cache: ignoring " + file.string() + ": " + why + " (recomputing)");
-        return false;
-    };
     if (width < 0 || height < 0) return false;
-    const std::size_t n = std::size_t(width) * std::size_t(height);
+    const auto reject = [&](const std::string& why) { return rejectCache(file.string(), why); };
     const std::uintmax_t size = std::filesystem::file_size(file, ec);
     if (ec) return reject("cannot stat: " + ec.message());
-    if (size != fileBytes(n)) return reject("size " + std::to_string(size) + " bytes, expected " + std::to_string(fileBytes(n)));
+    // The size is known from width x height: a file of any other size is not read at all.
+    if (auto why = sizeMismatch(size, std::size_t(width), std::size_t(height)); !why.empty()) return reject(why);
     std::ifstream in(file, std::ios::binary);
     std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
     if (!in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size))) return reject("read failed");
+    return parseReferenceCache(bytes, file.string(), key, width, height, out);
+}
+
+bool parseReferenceCache(std::span<const unsigned char> bytes, const std::string& name, const Hash128& key, int width,
+                         int height, ReferenceResult& out) {
+    const auto reject = [&](const std::string& why) { return rejectCache(name, why); };
+    if (width < 0 || height < 0) return reject("negative image size " + std::to_string(width) + "x" + std::to_string(height));
+    if (auto why = sizeMismatch(bytes.size(), std::size_t(width), std::size_t(height)); !why.empty()) return reject(why);
+    const std::size_t n = std::size_t(width) * std::size_t(height);
 
     const unsigned char* p = bytes.data();
     if (std::memcmp(p, kMagic, 8) != 0) return reject("not a reference cache file");
@@ -101,7 +130,7 @@ bool loadReferenceCache(const std::filesystem::path& file, const Hash128& key, i
     stored.lo = get<std::uint64_t>(p);
     stored.hi = get<std::uint64_t>(p);
     if (!(stored == key)) return reject("key mismatch");
-    const std::size_t payload = fileBytes(n) - 16;
+    const std::size_t payload = bytes.size() - 16;
     const unsigned char* tail = bytes.data() + payload;
     Hash128 sum;
     sum.lo = get<std::uint64_t>(tail);
@@ -137,7 +166,7 @@ void storeReferenceCache(const std::filesystem::path& file, const ReferenceResul
     if (r.ao.size() != n || r.stdError.size() != n || r.rays.size() != n) throw Error(file.string(), "result arrays do not match its size");
     if (r.status != ReferenceStatus::Complete) throw Error(file.string(), "refusing to cache an incomplete result");
     std::vector<unsigned char> b;
-    b.reserve(fileBytes(n));
+    b.reserve(kHeaderBytes + n * kBytesPerPixel + 16);
     putBytes(b, kMagic, 8);
     put(b, kFormatVersion);
     put(b, std::uint32_t(r.width));

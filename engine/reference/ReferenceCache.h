@@ -20,6 +20,8 @@
 //     ReferenceResult r;
 //     if (loadReferenceCache(referenceCachePath(dir, key), key, w, h, r)) ...
 #include <filesystem>
+#include <span>
+#include <string>
 
 #include "reference/ReferenceAO.h"
 
@@ -35,6 +37,12 @@ std::filesystem::path referenceCachePath(const std::filesystem::path& cacheDir, 
 // false with a warning logged.
 bool loadReferenceCache(const std::filesystem::path& file, const Hash128& key, int width,
                         int height, ReferenceResult& out);
+
+// The same checks on a cache file's bytes already in memory (loadReferenceCache reads the
+// file and calls this); `name` names them in the warning. Every size is checked against
+// bytes.size() before anything is allocated.
+bool parseReferenceCache(std::span<const unsigned char> bytes, const std::string& name, const Hash128& key,
+                         int width, int height, ReferenceResult& out);
 
 // Writes atomically (temp file + rename), creating the directory. Throws rtgi::Error.
 void storeReferenceCache(const std::filesystem::path& file, const ReferenceResult& result);
