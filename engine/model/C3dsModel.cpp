@@ -187,6 +187,9 @@ private:
     bool percentIsTransparency_ = false;
     std::string* mapName_ = nullptr;
 
+    static bool isEmpty(const RawMesh& m) {
+        return m.positions.empty() && m.uvs.empty() && m.faces.empty() && m.smoothing.empty() && m.groups.empty();
+    }
     RawMesh& mesh(std::uint64_t at) {
         if (meshes_.empty()) r_.fail(at, "mesh data outside a triangle mesh");
         return meshes_.back();
@@ -261,7 +264,9 @@ private:
         }
         case kTriMesh:
             if (parent != kObject) return kLeaf;
-            meshes_.emplace_back();
+            // A mesh that got no data adds nothing to the model; the next one takes its
+            // place, so a file of empty mesh chunks (6 bytes each) costs no memory.
+            if (meshes_.empty() || !isEmpty(meshes_.back())) meshes_.emplace_back();
             meshes_.back().name = objectName_;
             return at;
         case kVertices: {

@@ -7,7 +7,9 @@
 //     upload(img.width, img.height, img.pixels.data());
 //
 // A texture that cannot be read never fails a model load: the caller gets a visible
-// 8x8 magenta/black checker (64x64 pixels) instead, and rtgi::logWarning says why.
+// 8x8 magenta/black checker (64x64 pixels) instead, and rtgi::logWarning says why. So
+// does one whose header declares more than limits::kMaxTextureSide pixels a side
+// (LoadLimits.h), before anything is decoded; at most 4 channels are read.
 #include <cstdint>
 #include <filesystem>
 #include <string>

@@ -42,8 +42,10 @@ namespace rtgi::test {
 // 1 GiB: ten times what any bounded case here needs, far below what an allocation sized
 // by a declared count in the billions asks for.
 inline constexpr std::size_t kBoundedExtraBytes = std::size_t(1) << 30;
-// Generous for sanitizer builds; a linear load of these inputs takes well under a second.
-inline constexpr unsigned kBoundedSeconds = 60;
+// A guard against a hang, not a timing test: the slowest case here (a million-corner face,
+// 37 MB of OBJ) takes about 2 s on an idle 2-core machine, several times that under a
+// sanitizer on a loaded one.
+inline constexpr unsigned kBoundedSeconds = 120;
 
 enum class Outcome {
     Returned,     // the work returned; text is what it returned
@@ -63,6 +65,9 @@ inline const char* toString(Outcome o) {
     }
     return "crashed";
 }
+
+// For gtest's messages: ASSERT_EQ(r.outcome, Outcome::Error) prints the names.
+inline void PrintTo(Outcome o, std::ostream* os) { *os << toString(o); }
 
 struct BoundedResult {
     Outcome outcome = Outcome::Crashed;

@@ -142,6 +142,25 @@ TEST(Limits, ThreeDsChunkLengthsAndCounts) {
     }
 }
 
+// Two million empty mesh chunks, 6 bytes each: a mesh that gets no data must cost
+// nothing, or the 12 MB file would take a few hundred bytes a chunk. The cap here is
+// 256 MiB above what the process maps.
+TEST(Limits, ThreeDsEmptyMeshChunksCostNothing) {
+    constexpr int n = 2000000;
+    test::Bytes meshes;
+    meshes.reserve(6 * std::size_t(n) + 8);
+    test::putStr(meshes, "o");
+    const test::Bytes empty = test::chunk(0x4100, {});
+    for (int i = 0; i < n; ++i) test::putRaw(meshes, empty);
+    const fs::path p = writeFile("3ds-empty-meshes.3ds", test::chunk(0x4D4D, test::chunk(0x3D3D, test::chunk(0x4000, meshes))));
+    auto r = test::runBounded([&] {
+        C3DModel m = loadModel(p);
+        return std::to_string(m.meshes.size()) + " meshes";
+    }, std::size_t(256) << 20);
+    ASSERT_EQ(r.outcome, test::Outcome::Returned) << r;
+    EXPECT_EQ(r.text, "0 meshes");
+}
+
 TEST(Limits, ObjIndexInTheBillions) {
     const fs::path p = writeFile("obj-index-4e9.obj", test::bytesOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4000000000\n"));
     expectRefused(p, "line 4");
