@@ -23,6 +23,7 @@
 #include "DefaultScene.h"
 #include "DeviceCounts.h"
 #include "ResidentMemory.h"
+#include "TestData.h"
 
 namespace rtgi::test {
 namespace {
@@ -123,7 +124,7 @@ TEST(Soak, DefaultSceneSwitchingSettingsHoldsSteady) {
     try {
         backend = render::createBackend("gl", {.context = "egl", .width = kSize, .height = kSize});
     } catch (const Error& e) {
-        GTEST_SKIP() << "GL on EGL unavailable here: " << e.what();
+        RTGI_SKIP_MISSING() << "GL on EGL unavailable here: " << e.what();
     }
     render::CRenderDevice& dev = *backend.device;
     SoakRig rig(dev);

@@ -40,7 +40,7 @@ protected:
         try {
             backend_ = render::createBackend("gl", {.context = "egl", .width = 16, .height = 16});
         } catch (const Error& e) {
-            GTEST_SKIP() << "GL on EGL unavailable here: " << e.what();
+            RTGI_SKIP_MISSING() << "GL on EGL unavailable here: " << e.what();
         }
     }
     render::BackendInstance backend_;
