@@ -1,13 +1,14 @@
 // The logged-error check that this binary's main installs (LoggedErrorCheck.h) catches
 // what it promises: a KHR_debug error from a bad GL call, a GL error the driver's
 // glGetError check finds, a line hidden from stderr by a test's own sink; an expected
-// error passes and an expected error that never comes fails. The last test runs a probe
-// test in a child process to show that the check fails a whole test from its listener.
+// error passes and an expected error that never comes fails. The last test runs itself
+// as a probe in a child process to show that the listener fails a whole test.
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <sys/wait.h>
@@ -108,13 +109,17 @@ TEST(LoggedErrorCheck, AnExpectationAllowsOnlyItsOwnLines) {
         "GL debug (id 1): probe");
 }
 
-// Run only as the child of the next test: an error line and no assertion of its own.
-TEST(LoggedErrorProbe, DISABLED_LeavesAnErrorLine) { logError("probe: left by a test that asserts nothing"); }
-
+// Runs itself in a child process where, seeing the variable, it is the probe: it logs an
+// error line and asserts nothing. The check must fail it there.
 TEST(LoggedErrorCheck, FailsATestThatLeavesAnErrorLine) {
+    constexpr const char* kProbe = "RTGI_LOGGED_ERROR_PROBE";
+    if (std::getenv(kProbe)) {
+        logError("probe: left by a test that asserts nothing");
+        return;
+    }
     const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-    const std::string command = "'" + self + "' --gtest_also_run_disabled_tests"
-                                " --gtest_filter=LoggedErrorProbe.DISABLED_LeavesAnErrorLine 2>&1";
+    const std::string name = "LoggedErrorCheck.FailsATestThatLeavesAnErrorLine";
+    const std::string command = std::string(kProbe) + "=1 '" + self + "' --gtest_filter=" + name + " 2>&1";
     FILE* child = popen(command.c_str(), "r");
     ASSERT_NE(child, nullptr) << command;
     std::string output;
@@ -123,7 +128,7 @@ TEST(LoggedErrorCheck, FailsATestThatLeavesAnErrorLine) {
     const int status = pclose(child);
     ASSERT_TRUE(WIFEXITED(status)) << output;
     EXPECT_EQ(WEXITSTATUS(status), 1) << output;
-    EXPECT_NE(output.find("[  FAILED  ] LoggedErrorProbe.DISABLED_LeavesAnErrorLine"), std::string::npos) << output;
+    EXPECT_NE(output.find("[  FAILED  ] " + name), std::string::npos) << output;
     EXPECT_NE(output.find("probe: left by a test that asserts nothing"), std::string::npos) << output;
 }
 
