@@ -5,6 +5,7 @@ rtgi_add_gtest(rtgi_ao_tests SOURCES
     stability_test.cpp
     invariants_test.cpp
     golden_test.cpp
+    golden_sensitivity_test.cpp
   LIBS rtgi_ao rtgi_backends rtgi_image_compare LABELS render CHECK_LOGGED_ERRORS)
 # Soak: the demo's default scene for 2,000 frames switching method, blur and resolution
 # (RTGI_SOAK_FRAMES=50000 for the long run); under a minute on two cores.
