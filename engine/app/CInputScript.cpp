@@ -10,6 +10,11 @@
 
 namespace rtgi {
 
+namespace {
+// The largest mouse motion one script event may give, in pixels: far beyond any screen.
+constexpr double kMaxMotion = 1e6;
+} // namespace
+
 CInputScript CInputScript::load(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw Error(file.string(), "cannot open input script");
@@ -58,6 +63,9 @@ CInputScript CInputScript::parse(const std::string& text, const std::string& fil
                 auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), *out[k]);
                 if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(*out[k]))
                     bad("'" + s + "' is not a number of pixels");
+                // Motions add up into the cursor position: bounded, no script can drive it to
+                // infinity (two motions of 1e308 would), whatever its length.
+                if (std::fabs(*out[k]) > kMaxMotion) bad("motion of " + s + " pixels is beyond +-1e6");
             }
         } else if (kind == "button") {
             if (w.size() != 4) bad("expected '<frame> button left|right|middle down|up'");

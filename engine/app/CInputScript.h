@@ -8,7 +8,7 @@
 //     # frame  event
 //     0   key W down              # key names as keyName(): W, F1, LeftShift, PageUp, Plus ...
 //     30  key W up
-//     31  mouse 120 -40           # relative motion in pixels (x right, y down)
+//     31  mouse 120 -40           # relative motion in pixels (x right, y down), at most 1e6
 //     31  button right down       # left | right | middle, down | up
 //     40  screenshot shot.png     # saves frame 40 as drawn (overlay included), after it is drawn
 //

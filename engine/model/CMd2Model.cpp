@@ -1,5 +1,7 @@
 #include "model/CMd2Model.h"
 
+#include <cmath>
+
 #include "model/LoadLimits.h"
 #include "model/Md2Normals.h"
 #include "model/detail/ByteReader.h"
@@ -10,6 +12,10 @@ namespace rtgi {
 namespace {
 
 using detail::ByteReader;
+
+// The largest coordinate a frame may decode to: far beyond any model, and small enough that
+// differences, blends and squared lengths of positions stay finite in float.
+constexpr float kMaxCoordinate = 1e18f;
 
 struct Header {
     std::int32_t ident, version, skinWidth, skinHeight, frameSize, numSkins, numXyz, numSt,
@@ -113,6 +119,15 @@ CMd2Model::CMd2Model(std::span<const std::byte> data, const std::string& name, c
         Md2Frame& fr = kf.frames[std::size_t(i)];
         for (int k = 0; k < 3; ++k) fr.scale[k] = r.finite(at + 4 * std::uint64_t(k), "frame scale");
         for (int k = 0; k < 3; ++k) fr.translate[k] = r.finite(at + 12 + 4 * std::uint64_t(k), "frame translate");
+        for (int k = 0; k < 3; ++k) {
+            // Bytes 0..255 decode to translate .. translate + 255 scale; both ends in range
+            // keep every frame's positions, and their blends, finite.
+            const float far = fr.translate[k] + 255.0f * fr.scale[k];
+            if (!(std::fabs(fr.translate[k]) <= kMaxCoordinate && std::fabs(far) <= kMaxCoordinate))
+                r.fail(at + 4 * std::uint64_t(k), "frame scale and translate reach coordinate " +
+                                                      std::to_string(std::fabs(far) > std::fabs(fr.translate[k]) ? far : fr.translate[k]) +
+                                                      ", beyond +-1e18");
+        }
         fr.name = r.fixedString(at + 24, 16);
         r.need(at + 40, 4 * std::uint64_t(h.numXyz), "frame vertices");
         const auto* p = reinterpret_cast<const std::uint8_t*>(r.ptr(at + 40));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <sstream>
 #include <system_error>
 
@@ -43,6 +44,12 @@ public:
         if (!std::isfinite(v)) fail(ptr, "expected a finite number");
         return v;
     }
+    // A number kept as a float: a finite double beyond float's range would become infinity.
+    float single(const json& j, const std::string& ptr) const {
+        const double v = number(j, ptr);
+        if (std::fabs(v) > double(std::numeric_limits<float>::max())) fail(ptr, "out of range for a float, got " + j.dump());
+        return float(v);
+    }
     float numberIn(const json& j, const std::string& ptr, double lo, double hi, bool loOpen, const char* range) const {
         double v = number(j, ptr);
         if (v < lo || (loOpen && v == lo) || v > hi) fail(ptr, std::string("must be ") + range + ", got " + j.dump());
@@ -76,7 +83,7 @@ public:
     }
     glm::vec3 vec3(const json& j, const std::string& ptr) const {
         if (!j.is_array() || j.size() != 3) fail(ptr, std::string("expected an array of 3 numbers, got ") + (j.is_array() ? "an array of " + std::to_string(j.size()) : j.type_name()));
-        return {float(number(j[0], ptr + "/0")), float(number(j[1], ptr + "/1")), float(number(j[2], ptr + "/2"))};
+        return {single(j[0], ptr + "/0"), single(j[1], ptr + "/1"), single(j[2], ptr + "/2")};
     }
 
     fs::path path(const json& j, const std::string& ptr) const {
@@ -113,8 +120,8 @@ public:
                 } else {
                     const json& q = r["quaternion"];
                     if (!q.is_array() || q.size() != 4) fail(rp + "/quaternion", "expected an array of 4 numbers [w, x, y, z]");
-                    glm::quat v(float(number(q[0], rp + "/quaternion/0")), float(number(q[1], rp + "/quaternion/1")),
-                                float(number(q[2], rp + "/quaternion/2")), float(number(q[3], rp + "/quaternion/3")));
+                    glm::quat v(single(q[0], rp + "/quaternion/0"), single(q[1], rp + "/quaternion/1"),
+                                single(q[2], rp + "/quaternion/2"), single(q[3], rp + "/quaternion/3"));
                     if (!(glm::length(v) > 1e-6f)) fail(rp + "/quaternion", "a rotation quaternion must not be zero");
                     t.rotate = glm::normalize(v);
                 }
@@ -125,7 +132,7 @@ public:
         if (m.contains("scale")) {
             const json& s = m["scale"];
             const std::string sp = ptr + "/scale";
-            t.scale = s.is_array() ? vec3(s, sp) : glm::vec3(float(number(s, sp)));
+            t.scale = s.is_array() ? vec3(s, sp) : glm::vec3(single(s, sp));
             if (t.scale.x == 0 || t.scale.y == 0 || t.scale.z == 0) fail(sp, "scale must not be zero");
         }
         return t;
@@ -182,7 +189,7 @@ public:
                 for (const char* key : {"centre", "center"})
                     if (c.contains(key)) circle.centre = vec3(c[key], cp + "/" + key);
                 if (c.contains("radius")) circle.radius = numberIn(c["radius"], cp + "/radius", 0, 1e9, false, ">= 0");
-                if (c.contains("speed")) circle.speed = float(number(c["speed"], cp + "/speed"));
+                if (c.contains("speed")) circle.speed = single(c["speed"], cp + "/speed");
                 out.circle = circle;
             }
         }
@@ -325,6 +332,12 @@ SceneDescription parseSceneText(const std::string& text, const fs::path& file, c
         const std::string marker = "parse error at ";
         if (auto at = what.find(marker); at != std::string::npos) what = what.substr(at + marker.size());
         throw Error(file.string(), "JSON syntax error at " + what);
+    } catch (const json::exception& e) {
+        // The parser's other complaints, e.g. "[json.exception.out_of_range.406] number
+        // overflow parsing '1e400'": bad input too, reported as such without nlohmann's tag.
+        std::string what = e.what();
+        if (auto at = what.find("] "); at != std::string::npos) what = what.substr(at + 2);
+        throw Error(file.string(), "JSON error: " + what);
     }
     return Reader(file, options).scene(root);
 }

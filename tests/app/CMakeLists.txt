@@ -10,3 +10,6 @@ add_dependencies(rtgi_app_tests rtgi-demo)
 add_test(NAME InstalledDemoRunsHeadless
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-output/install-staging)
 set_tests_properties(InstalledDemoRunsHeadless PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The input script parser alone (no program, no GL).
+rtgi_add_gtest(rtgi_input_script_tests SOURCES input_script_test.cpp LIBS rtgi_app)

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <tuple>
 
@@ -122,6 +123,26 @@ TEST(Md2, HeaderChecks) {
     s = {};
     s.numTris = 0;
     EXPECT_EQ(errorMd2(makeMd2(s)), "");  // zero triangles is odd but valid
+}
+
+// Found by fuzz/fuzz_md2.cpp: a frame after the first (only frame 0 is decoded at load)
+// whose scale made its positions overflow to infinity; it must be refused at load.
+TEST(Md2, FrameScaleThatOverflowsIsRefused) {
+    const auto base = makeMd2();
+    const std::size_t frame1 = 68 + 64 + 4 * 3 + 12 + (40 + 4 * 3);
+    auto withFloat = [&](std::size_t at, float v) {
+        auto b = base;
+        std::uint32_t u;
+        std::memcpy(&u, &v, 4);
+        set32(b, at, u);
+        return errorMd2(b);
+    };
+    const std::string scale = withFloat(frame1, -2.7e38f);
+    EXPECT_NE(scale.find("t.md2: byte " + std::to_string(frame1) + ": frame scale and translate reach coordinate"),
+              std::string::npos) << scale;
+    const std::string translate = withFloat(frame1 + 12 + 4, 2e18f);
+    EXPECT_NE(translate.find("beyond +-1e18"), std::string::npos) << translate;
+    EXPECT_EQ(withFloat(frame1 + 8, 3.9e15f), "");  // 255 x 3.9e15 is still inside the range
 }
 
 TEST(Md2, FaerieNormalsMatchGeometry) {

@@ -167,6 +167,21 @@ TEST(SceneFileTest, OtherMistakesAreNamed) {
               std::string::npos);
 }
 
+// Found by fuzz/fuzz_scene.cpp: a number beyond float's range became an infinite position,
+// and one beyond double's escaped as nlohmann's out_of_range instead of an rtgi::Error.
+TEST(SceneFileTest, NumbersBeyondRangeAreErrors) {
+    const std::string big = errorOf(R"({"builtin": "default", "lights": [{"position": [0, 1e39, 0]}]})");
+    EXPECT_NE(big.find("test.json: /lights/0/position/1: out of range for a float, got 1e+39"), std::string::npos) << big;
+    EXPECT_NE(errorOf(R"({"models": [{"path": "box.obj", "scale": -1e300}]})").find("/models/0/scale: out of range for a float"),
+              std::string::npos);
+    EXPECT_NE(errorOf(R"({"models": [{"path": "box.obj", "rotate": {"quaternion": [1e39, 0, 0, 0]}}]})")
+                  .find("/models/0/rotate/quaternion/0: out of range for a float"),
+              std::string::npos);
+    const std::string huge = errorOf(R"({"builtin": "default", "ambient": 1e400})");
+    EXPECT_NE(huge.find("test.json: JSON error: number overflow parsing '1e400'"), std::string::npos) << huge;
+    EXPECT_EQ(errorOf(R"({"builtin": "default", "lights": [{"position": [0, 3e38, 0]}]})"), "");
+}
+
 TEST(SceneFileTest, MissingFileSaysSo) {
     try {
         parseSceneFile("/nonexistent/scene.json");
