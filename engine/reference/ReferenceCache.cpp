@@ -65,6 +65,14 @@ T get(const unsigned char*& p) {
     return v;
 }
 
+// Fills `v` from p on; an empty array (a 0 x 0 image) copies nothing: its data() may be
+// null, which memcpy must not be given even for 0 bytes.
+template <typename T>
+void getArray(const unsigned char*& p, std::vector<T>& v) {
+    if (!v.empty()) std::memcpy(v.data(), p, v.size() * sizeof(T));
+    p += v.size() * sizeof(T);
+}
+
 Hash128 checksum(const unsigned char* data, std::size_t size) {
     Hasher h;
     h.bytes(data, size);
@@ -147,11 +155,9 @@ bool parseReferenceCache(std::span<const unsigned char> bytes, const std::string
     r.ao.resize(n);
     r.stdError.resize(n);
     r.rays.resize(n);
-    std::memcpy(r.ao.data(), p, 4 * n);
-    p += 4 * n;
-    std::memcpy(r.stdError.data(), p, 4 * n);
-    p += 4 * n;
-    std::memcpy(r.rays.data(), p, 2 * n);
+    getArray(p, r.ao);
+    getArray(p, r.stdError);
+    getArray(p, r.rays);
     for (std::size_t i = 0; i < n; ++i)
         if (!(r.ao[i] >= 0.0f && r.ao[i] <= 1.0f) || !(r.stdError[i] >= 0.0f && r.stdError[i] <= 1.0f))
             return reject("value out of range at pixel " + std::to_string(i));

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -218,6 +219,44 @@ TEST(ReferenceImage, CacheRoundTripAndCorruption) {
         EXPECT_FALSE(computeReferenceAO(s, g, o).fromCache);
         EXPECT_EQ(log.warnings.size(), 1u);
     }
+}
+
+// The reader on bytes in memory (parseReferenceCache, what fuzz/fuzz_refcache.cpp drives):
+// a stored file's bytes read back; a 0 x 0 image, which once gave memcpy a null pointer
+// (found by the fuzzer under UBSan), reads as an empty result; sizes whose byte count
+// does not fit a size_t are refused before anything is allocated.
+TEST(ReferenceImage, CacheBytesFromMemory) {
+    const fs::path dir = freshDir("cache-memory");
+    auto bytesOf = [](const fs::path& f) {
+        std::ifstream in(f, std::ios::binary);
+        return std::vector<unsigned char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    };
+    ReferenceResult r;
+    r.width = 2;
+    r.height = 1;
+    r.key = {7, 9};
+    r.ao = {0.25f, 1.0f};
+    r.stdError = {0.01f, 0.0f};
+    r.rays = {64, 256};
+    storeReferenceCache(dir / "two.rtgiref", r);
+    ReferenceResult back;
+    ASSERT_TRUE(parseReferenceCache(bytesOf(dir / "two.rtgiref"), "two", r.key, 2, 1, back));
+    EXPECT_EQ(back.ao, r.ao);
+    EXPECT_EQ(back.rays, r.rays);
+    EXPECT_TRUE(back.fromCache);
+
+    ReferenceResult empty;
+    empty.key = {1, 2};
+    storeReferenceCache(dir / "empty.rtgiref", empty);
+    ReferenceResult none;
+    ASSERT_TRUE(loadReferenceCache(dir / "empty.rtgiref", empty.key, 0, 0, none));
+    EXPECT_TRUE(none.ao.empty() && none.stdError.empty() && none.rays.empty());
+
+    CapturedLog log;
+    EXPECT_FALSE(parseReferenceCache(bytesOf(dir / "two.rtgiref"), "huge", r.key, 0x7FFFFFFF, 0x7FFFFFFF, back));
+    ASSERT_EQ(log.warnings.size(), 1u);
+    EXPECT_NE(log.warnings[0].find("huge: size 100 bytes, expected more than fits in memory"), std::string::npos)
+        << log.warnings[0];
 }
 
 TEST(ReferenceImage, ProgressReportsAndCancels) {
