@@ -9,6 +9,7 @@ foreach(h ${RTGI_FUZZ_HARNESSES})
   target_link_libraries(${target} PRIVATE ${RTGI_FUZZ_LIBS_${h}})
   rtgi_warnings(${target})
   add_test(NAME fuzz.replay.${h} COMMAND ${target} ${PROJECT_SOURCE_DIR}/fuzz/corpus/${h})
-  set_tests_properties(fuzz.replay.${h} PROPERTIES LABELS "unit;fuzz" TIMEOUT 300
-    PASS_REGULAR_EXPRESSION "^replayed [1-9][0-9]* inputs from ")
+  # Judged by the exit code alone: a pass regex would let a run that printed and then
+  # failed pass.
+  set_tests_properties(fuzz.replay.${h} PROPERTIES LABELS "unit;fuzz" TIMEOUT 300)
 endforeach()
