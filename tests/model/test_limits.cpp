@@ -148,10 +148,10 @@ TEST(Limits, ThreeDsChunkLengthsAndCounts) {
 TEST(Limits, ThreeDsEmptyMeshChunksCostNothing) {
     constexpr int n = 2000000;
     test::Bytes meshes;
-    meshes.reserve(6 * std::size_t(n) + 8);
     test::putStr(meshes, "o");
     const test::Bytes empty = test::chunk(0x4100, {});
-    for (int i = 0; i < n; ++i) test::putRaw(meshes, empty);
+    meshes.resize(2 + empty.size() * std::size_t(n));
+    for (std::size_t at = 2; at < meshes.size(); at += empty.size()) std::memcpy(&meshes[at], empty.data(), empty.size());
     const fs::path p = writeFile("3ds-empty-meshes.3ds", test::chunk(0x4D4D, test::chunk(0x3D3D, test::chunk(0x4000, meshes))));
     auto r = test::runBounded([&] {
         C3DModel m = loadModel(p);
