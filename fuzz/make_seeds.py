@@ -107,6 +107,16 @@ def seeds_3ds():
                   object3ds("lamp", light), object3ds("cam", camera)))
     two = [object3ds("a", trimesh(CUBE_V, CUBE_F[:4])), object3ds("b", trimesh(CUBE_V, CUBE_F[4:], smoothing=[3] * 8))]
     write("3ds", "two-objects.3ds", file3ds(*two))
+    # Rejected ones, so replays reach the error paths too: a face index past the vertices,
+    # a chunk longer than its parent; and editor chunks nested 20 deep, which the parser
+    # steps over (it descends only into the containers it knows).
+    write("3ds", "bad-face-index.3ds", file3ds(object3ds("tri", trimesh([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1, 3)]))))
+    good = file3ds(object3ds("tri", tri))
+    write("3ds", "bad-chunk-past-parent.3ds", good[:-12] + struct.pack("<HI", 0x4110, 4000) + good[-6:])
+    deep = chunk(0x4000, cstr("x"))
+    for _ in range(20):
+        deep = chunk(0x3D3D, b"", deep)
+    write("3ds", "nested-editors.3ds", chunk(0x4D4D, b"", deep))
 
 
 # --- MD2: a 68-byte header of 17 int32, then skins, texture coordinates, triangles,
@@ -155,6 +165,11 @@ def seeds_md2():
     f = [("wave%02d" % i, ((0.05, 0.05, 0.05), (0.0, 0.0, 0.0)),
           [(0, 0, 0, 0), (100, 0, i * 20, 50), (0, 100, 0, 100), (100, 100, 255 - i * 20, 150)]) for i in range(1, 5)]
     write("md2", "split-uv-4-frames.md2", md2(f, split_tris, split_st, skins=("a.pcx", "b.pcx")))
+    # Rejected ones: a normal index past the 162-entry table, a file cut inside its frames.
+    bad_normal = [("pose", ((1.0, 1.0, 1.0), (0.0, 0.0, 0.0)), [(0, 0, 0, 5), (10, 0, 0, 162), (0, 10, 0, 7)])]
+    write("md2", "bad-normal-index.md2", md2(bad_normal, [((0, 1, 2), (0, 1, 2))], [(0, 0), (8, 0), (0, 8)]))
+    whole = md2(frames, quad_tris, quad_st)
+    write("md2", "bad-truncated.md2", whole[:len(whole) - 60])
 
 
 # --- Reference cache: "RTGIREF1", u32 version, width, height, reserved, 16-byte key,
