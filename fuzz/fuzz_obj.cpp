@@ -2,9 +2,11 @@
 // The input is an OBJ, optionally followed by a NUL and the MTL library every mtllib line
 // reads, so both parsers are reached. Each input is parsed twice: serially, and on the
 // chunked parallel path forced by LoadOptions::objChunkBytes with chunks of 1 to 64 bytes
-// (taken from the input's size, so a replay cuts the same chunks), which puts chunk joins
-// inside polygons, groups and smoothing runs of even the smallest seed. Both parses must
-// agree: the same rtgi::Error message, or models equal in every array, bit for bit.
+// (taken from the input's size, so a replay cuts the same chunks). Chunks end at line ends,
+// so even the smallest seed has joins between most of its lines: polygons whose corners lie
+// in earlier chunks, groups, materials and smoothing runs that carry across a join. Both
+// parses must agree: the same rtgi::Error message, or the same vertices and mesh indices,
+// bit for bit, with the same meshes, materials and summary.
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
