@@ -9,9 +9,12 @@
 namespace rtgi {
 namespace {
 
-std::mutex& sinkMutex() { static std::mutex m; return m; }
-LogSink& currentSink() { static LogSink s; return s; }
-std::vector<const LogSink*>& observers() { static std::vector<const LogSink*> o; return o; }
+// Never destroyed: a sink or observer owned by another static (a test harness's listener,
+// deleted with gtest's UnitTest at exit) may unregister after this file's statics would
+// have gone, in whatever order exit runs destructors. (Reachable to the end, so not a leak.)
+std::mutex& sinkMutex() { static auto* m = new std::mutex; return *m; }
+LogSink& currentSink() { static auto* s = new LogSink; return *s; }
+std::vector<const LogSink*>& observers() { static auto* o = new std::vector<const LogSink*>; return *o; }
 
 LogLevel thresholdFromEnvironment() {
     const char* v = std::getenv("RTGI_LOG");
