@@ -15,6 +15,7 @@ option(RTGI_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RTGI_BUILD_BENCHMARKS "Build rtgi-bench (Google Benchmark)" ON)
 option(RTGI_BUILD_FUZZERS "Build libFuzzer harnesses (needs clang)" OFF)
 option(RTGI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RTGI_SANITIZE_THREAD "Build with ThreadSanitizer (not with RTGI_SANITIZE)" OFF)
 
 include(GNUInstallDirs)
 
@@ -28,9 +29,16 @@ endif()
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
+if(RTGI_SANITIZE AND RTGI_SANITIZE_THREAD)
+  message(FATAL_ERROR "RTGI_SANITIZE and RTGI_SANITIZE_THREAD exclude each other: configure two build folders")
+endif()
 if(RTGI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(RTGI_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Where the installed programs find their shaders and fonts; the build tree uses the

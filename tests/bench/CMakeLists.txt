@@ -1,22 +1,17 @@
 # Smoke tests of rtgi-bench's frame benchmarks (benchmarks/bench_frames.cpp), so the
 # harness cannot rot: one tiny Google Benchmark case on the built-in Park scene, and the
 # --thesis-table report in a quick variant (2 frames at 64x64, no scaling or extra tables).
-# Both need a GL device (EGL); without one they report "no GL device" and are skipped.
-if(NOT TARGET rtgi-bench)
-  return()
-endif()
+# run_bench.sh passes on the bench's exit code alone (plus proof that the case ran); without
+# a GL device it skips, or fails under RTGI_STRICT=1.
+set(run_bench ${CMAKE_CURRENT_SOURCE_DIR}/run_bench.sh)
 
 add_test(NAME bench.frames.smoke
-  COMMAND rtgi-bench --benchmark_filter=^Frame/Smoke/ --benchmark_min_time=0.01)
-set_tests_properties(bench.frames.smoke PROPERTIES
-  LABELS "bench" TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "median_ms="
-  SKIP_REGULAR_EXPRESSION "no GL device")
+  COMMAND ${run_bench} "Frame/Smoke/" $<TARGET_FILE:rtgi-bench>
+          --benchmark_filter=^Frame/Smoke/ --benchmark_min_time=0.01)
+set_tests_properties(bench.frames.smoke PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 add_test(NAME bench.thesis_table.quick
-  COMMAND rtgi-bench --thesis-table --frames 2 --size 64x64 --no-scaling --no-extra
+  COMMAND ${run_bench} "Figure 11, reproduced" $<TARGET_FILE:rtgi-bench>
+          --thesis-table --frames 2 --size 64x64 --no-scaling --no-extra
           --write ${CMAKE_CURRENT_BINARY_DIR}/benchmarks-quick.md)
-set_tests_properties(bench.thesis_table.quick PROPERTIES
-  LABELS "bench" TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "Figure 11, reproduced"
-  SKIP_REGULAR_EXPRESSION "no GL device")
+set_tests_properties(bench.thesis_table.quick PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)
