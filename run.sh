@@ -78,8 +78,9 @@ case "$verb" in
     configure_and_build
     exec "$build/benchmarks/rtgi-bench" "$@"
     ;;
+  fuzz) exec "$root/fuzz/long.sh" "$@" ;;
   *)
-    echo "usage: ./run.sh demo [rtgi-demo options] | ./run.sh test | ./run.sh setup | ./run.sh bench [options]" >&2
+    echo "usage: ./run.sh demo [rtgi-demo options] | ./run.sh test | ./run.sh setup | ./run.sh bench [options] | ./run.sh fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac

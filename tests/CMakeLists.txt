@@ -31,7 +31,7 @@ function(rtgi_add_gtest name)
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600)
 endfunction()
 
-foreach(area common core backend render model scene ao reference app tradeoff md2 convert bench)
+foreach(area common core backend render model scene ao reference app tradeoff md2 convert bench fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
