@@ -298,7 +298,8 @@ TEST(ConvertTool, BadInputExitsOneAndWritesNothing) {
     auto md2 = rtgi::test::makeMd2();
     writeBytes(dir / "trunc.md2", rtgi::test::Bytes(md2.begin(), md2.begin() + 100));
     writeFile(dir / "garbage.obj", "v 0 0 0\nf 1 2 3\n");
-    writeFile(dir / "garbage.3ds", std::string("MM\xff\xff\xff\xff garbage", 16));
+    const char garbage3ds[] = "MM\xff\xff\xff\xff garbage";   // a main chunk claiming 4 GiB
+    writeFile(dir / "garbage.3ds", std::string(garbage3ds, sizeof garbage3ds - 1));
     writeFile(dir / "garbage.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\nend_header\n");
     writeFile(dir / "garbage.stl", std::string(84, '\x7f'));
     writeFile(dir / "empty.off", "");
