@@ -8,6 +8,10 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${RTGI_BUILD_DIR:-$root/build}"
 jobs="$(nproc 2>/dev/null || echo 2)"
+# ccache (CMakeLists.txt uses it when installed): paths under the checkout hashed relative to
+# it, and the build folder left out of the hash, so a fresh clone elsewhere (CI) and each of
+# the test, sanitizer and fuzz builds reuse what an earlier build compiled.
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
 
 say() { printf '\033[1m[run.sh]\033[0m %s\n' "$*" >&2; }
 
@@ -36,18 +40,42 @@ configure_and_build() {
 }
 
 have_display() { [[ -n "${DISPLAY:-}" || -n "${WAYLAND_DISPLAY:-}" ]]; }
+strict() { [[ -n "${RTGI_STRICT:-}" && "${RTGI_STRICT}" != 0 ]]; }
+
+# Under RTGI_STRICT=1 (CI) the scenes the tests need must be there; say so before building.
+require_scenes() {
+  local scenes="${RTGI_SCENES:-$root/../shared/scenes}" missing=()
+  for f in sponza/sponza.obj sibenik/sibenik.obj sibenik-3ds/sibenik.3DS cornell-box/CornellBox-Original.obj; do
+    [[ -f "$scenes/$f" ]] || missing+=("$f")
+  done
+  ((${#missing[@]} == 0)) && return 0
+  say "RTGI_STRICT=1 and the test scenes are missing from $scenes: ${missing[*]}"
+  say "put the shared scenes beside the checkout (../shared/scenes) or set RTGI_SCENES"
+  exit 1
+}
+
+# ctest's summary of what did not run: skips are listed and counted, never silent.
+report_skips() {
+  local log="$1" skipped
+  skipped="$(grep -cE '\(Skipped\)$' "$log" || true)"
+  if ((skipped > 0)); then
+    say "$skipped tests skipped:"
+    grep -E '\(Skipped\)$' "$log" >&2 || true
+  else
+    say "no test skipped"
+  fi
+}
 
 run_tests() {
   local status=0
   # Under a virtual X server, so the tests that open a real GLFW window run too.
-  say "running the test suite"
-  if have_display; then
-    (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 900) || status=1
-  else
-    (cd "$build" && xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$jobs" --timeout 900) || status=1
-  fi
+  say "running the test suite${RTGI_STRICT:+ (RTGI_STRICT=$RTGI_STRICT: missing data fails)}"
+  local log="$build/ctest.log" display=()
+  have_display || display=(xvfb-run -a -s "-screen 0 1280x1024x24")
+  (cd "$build" && "${display[@]}" ctest --output-on-failure -j "$jobs" --timeout 900) 2>&1 | tee "$log" || status=1
+  report_skips "$log"
   if [[ -x "$root/tests/sanitize.sh" ]]; then
-    say "sanitizer run (ASan + UBSan) and fuzz smoke"
+    say "sanitizer runs (ASan + UBSan + leaks, TSan) and fuzz smoke"
     "$root/tests/sanitize.sh" "$build-sanitize" || status=1
   fi
   return $status
@@ -67,6 +95,7 @@ case "$verb" in
     fi
     ;;
   test)
+    strict && require_scenes
     install_packages
     configure_and_build
     run_tests

@@ -31,8 +31,10 @@ function(rtgi_add_gtest name)
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600)
 endfunction()
 
-foreach(area common core backend render model scene ao reference app tradeoff md2 convert bench fuzz)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+set(areas common core backend render model scene ao reference app tradeoff md2 convert fuzz)
+if(RTGI_BUILD_BENCHMARKS)
+  list(APPEND areas bench)   # the smoke tests of rtgi-bench
+endif()
+foreach(area ${areas})
+  add_subdirectory(${area})  # a missing area is a configure error, not a smaller suite
 endforeach()
