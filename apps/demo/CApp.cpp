@@ -12,7 +12,6 @@
 #include "DefaultScene.h"
 #include "app/ImageFile.h"
 #include "core/Error.h"
-#include "core/ImageRows.h"
 #include "model/ModelFactory.h"
 #include "render/CRenderContext.h"
 #include "scene/CAnimatedMesh.h"
@@ -584,7 +583,8 @@ void CApp::shutdown() {
     if (!device().context().readPixels(tex, px, render::ReadFormat::R32F))
         throw Error(demo_.aoOut, "cannot read the occlusion buffer back");
     const int w = int(rec->width), h = int(rec->height);
-    const std::vector<float> rows = flipRowsAs<float>(px, w, h);
+    std::vector<float> rows(std::size_t(w) * std::size_t(h));
+    std::memcpy(rows.data(), px.data(), rows.size() * sizeof(float));
     writeImageFloat(demo_.aoOut, w, h, 1, rows.data());
 }
 

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "core/Error.h"
+#include "gl/GLBackend.h"
 
 namespace rtgi::demo {
 namespace {
@@ -95,12 +96,17 @@ DemoOptions parseCommandLine(int argc, char** argv) {
             return argv[++i];
         };
         if (a == "--help" || a == "-h") o.help = true;
-        else if (a == "--headless") o.app.headless = true;
+        else if (a == "--headless") {
+            o.app.headless = true;
+            if (auto* gl = std::any_cast<gl::GLOptions>(&o.app.backendOptions); gl && gl->context == "glfw")
+                throw Error("--headless cannot use the glfw context; use egl or osmesa");
+        }
         else if (a == "--quiet") o.app.quiet = true;
         else if (a == "--context") {
             std::string_view c = value();
             if (c != "egl" && c != "osmesa" && c != "glfw") throw Error("--context: '" + std::string(c) + "' is not egl, osmesa or glfw");
-            o.app.context = std::string(c);
+            if (c == "glfw" && o.app.headless) throw Error("--headless cannot use the glfw context; use egl or osmesa");
+            o.app.backendOptions = gl::GLOptions{.context = std::string(c)};
         } else if (a == "--backend") o.app.backend = std::string(value());
         else if (a == "--size") {
             std::string_view s = value();

@@ -25,7 +25,7 @@ struct ReferenceView::Outcome {
     double seconds = 0;
     std::uint64_t rays = 0;
     reference::AoMetrics metrics;
-    std::vector<std::uint8_t> pictures[2];   // RGBA8, rows bottom first: reference, error
+    std::vector<std::uint8_t> pictures[2];   // RGBA8, rows top first: reference, error
 };
 
 namespace {
@@ -112,6 +112,9 @@ void ReferenceView::start(ao::CAORenderer& renderer, const CBasicSceneManager& s
                     ref[4 * i] = ref[4 * i + 1] = ref[4 * i + 2] = g;
                     for (int c = 0; c < 3; ++c) err[4 * i + std::size_t(c)] = heat[3 * i + std::size_t(c)];
                 }
+                // The reference's rows go upwards; textures take them top first.
+                ref = tradeoff::flipRows(ref, width, height, 4);
+                err = tradeoff::flipRows(err, width, height, 4);
             }
         } catch (const std::exception& e) {
             out->error = e.what();
@@ -196,11 +199,11 @@ void ReferenceView::draw(render::CRenderContext& ctx, render::RenderTargetViewHa
                                           .addressV = render::AddressMode::ClampToEdge, .label = "demo.image"});
         if (!pipeline_ || !sampler_) throw Error("reference view", "cannot create the picture's pipeline");
     }
-    ctx.setRenderTargets({target});
-    ctx.setViewport({});
+    ctx.beginRenderPass({.colors = {{.view = target}}});
     ctx.setPipeline(pipeline_);
     ctx.setShaderResource(0, views_[p], sampler_);
     ctx.draw(3);
+    ctx.endRenderPass();
     ctx.setShaderResource(0, {});
 }
 

@@ -8,7 +8,7 @@ namespace rtgi::tradeoff {
 OffscreenFrame::OffscreenFrame(int w, int h, GLChecks checks) : width(w), height(h) {
     registerBuiltinBackends();
     // The default framebuffer is never drawn to; the frame target is this object's own.
-    backend = render::createBackend("gl", {.context = "egl", .width = 64, .height = 64,
+    backend = render::createBackend("gl", {.width = 64, .height = 64,
                                            .debug = checks == GLChecks::On});
     renderer = std::make_unique<ao::CAORenderer>(dev(), resources);
     scene = std::make_unique<CDefaultSceneManager>(dev());

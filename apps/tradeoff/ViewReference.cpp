@@ -30,13 +30,14 @@ EyeGeometry gatherEyeGeometry(const CBasicSceneManager& scene, const glm::dmat4&
 
 namespace {
 
+// The reference counts pixel rows upwards, as clip space does; readbacks come top row first.
 std::vector<float> readChannels(render::CRenderDevice& device, render::TextureHandle t, render::ReadFormat format,
                                 const char* what) {
     std::vector<std::byte> px;
-    if (!t || !device.context().readPixels(t, px, format)) throw Error("tradeoff", std::string("cannot read back ") + what);
-    std::vector<float> out(px.size() / sizeof(float));
-    if (!out.empty()) std::memcpy(out.data(), px.data(), out.size() * sizeof(float));
-    return out;
+    const auto* rec = device.texture(t);
+    if (!rec || !device.context().readPixels(t, px, format)) throw Error("tradeoff", std::string("cannot read back ") + what);
+    const int channels = format == render::ReadFormat::R32F ? 1 : 4;
+    return flipRowsAs<float>(px, int(rec->width), int(rec->height), channels);
 }
 
 } // namespace

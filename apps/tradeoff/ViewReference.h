@@ -16,7 +16,7 @@
 //     renderer.render(ctx, scene, camera, viewport, frame, t);   // any AO method
 //     ViewReference v = computeViewReference(device, renderer, scene, camera, w, h,
 //                                            {.radius = renderer.settings().radius});
-//     // v.result.ao: reference occlusion, rows bottom first (GL order), 0 on background
+//     // v.result.ao: reference occlusion, rows bottom first (as clip-space y), 0 on background
 //     std::vector<float> gpu = readOcclusion(device, renderer, w, h);   // same layout
 //     AoMetrics m = compareAO(gpu, v.result.ao, v.samples.covered, w, h);
 //
@@ -105,7 +105,8 @@ ViewReferenceInputs gatherViewReference(render::CRenderDevice& device, const ao:
                                         int height);
 ViewReference computeViewReference(ViewReferenceInputs inputs, const reference::ReferenceOptions& options);
 
-// Rows top first (for image files) from bottom-first rows: core/ImageRows.h.
+// Rows top first (for image files and textures) from the reference's bottom-first rows:
+// core/ImageRows.h.
 using rtgi::flipRows;
 
 } // namespace rtgi::tradeoff

@@ -1,6 +1,9 @@
 #include "gl/GLBackend.h"
 
+#include <any>
+
 #include "core/CInputManager.h"
+#include "core/Error.h"
 #include "core/Log.h"
 #include "gl/GLApi.h"
 #include "gl/GLDebug.h"
@@ -18,7 +21,6 @@ public:
     std::uint32_t width() const override { return std::uint32_t(context_->width()); }
     std::uint32_t height() const override { return std::uint32_t(context_->height()); }
     bool windowed() const override { return context_->window() != nullptr; }
-    void present() override { context_->swapBuffers(); }
     void pollEvents() override {
         if (context_->window()) pollWindowEvents();
     }
@@ -30,14 +32,21 @@ public:
         if (context_->window()) attachWindowInput(context_->window(), input);
     }
     std::string name() const override { return context_->providerName(); }
+    IGLContext& context() { return *context_; }
 
 private:
     std::unique_ptr<IGLContext> context_;
 };
 
 render::BackendInstance createGL(const render::BackendOptions& o) {
+    GLOptions gl;
+    if (o.specific.has_value()) {
+        const auto* given = std::any_cast<GLOptions>(&o.specific);
+        if (!given) throw Error("gl", std::string("backend options of another backend (") + o.specific.type().name() + ")");
+        gl = *given;
+    }
     ContextOptions co;
-    co.provider = o.context.empty() ? "egl" : o.context;
+    co.provider = !gl.context.empty() ? gl.context : o.window ? "glfw" : "egl";
     co.width = int(o.width);
     co.height = int(o.height);
     co.title = o.title.empty() ? "rtgi" : o.title;
@@ -51,8 +60,10 @@ render::BackendInstance createGL(const render::BackendOptions& o) {
     logInfo("gl: " + info.renderer + ", " + info.version + " via " + context->providerName());
     render::BackendInstance b;
     // The driver is made while the context is current and dies before it (member order).
-    b.surface = std::make_unique<GLSurface>(std::move(context));
-    b.device = std::make_unique<render::CRenderDevice>(std::make_unique<GLDriver>(GLDriverOptions{o.debug}));
+    auto surface = std::make_unique<GLSurface>(std::move(context));
+    b.device = std::make_unique<render::CRenderDevice>(
+        std::make_unique<GLDriver>(GLDriverOptions{.checkErrors = o.debug, .context = &surface->context()}));
+    b.surface = std::move(surface);
     return b;
 }
 

@@ -7,6 +7,7 @@
 #include "gl/CGLSLProgram.h"
 #include "gl/CGLTexture.h"
 #include "gl/GLFormats.h"
+#include "gl/GLRowOrder.h"
 
 namespace rtgi::gl {
 using namespace render;
@@ -63,6 +64,7 @@ GLDriver::GLDriver(const GLDriverOptions& options) : options_(options) {
 }
 
 GLDriver::~GLDriver() {
+    releaseOffscreenSwapChain();
     glBindVertexArray(0);
     glDeleteVertexArrays(1, &vao_);
     glDeleteSamplers(1, &defaultSampler_);
@@ -204,22 +206,94 @@ void GLDriver::destroyTimerQuery(NativeId query) {
     glDeleteQueries(2, q);
 }
 
-// ---- targets and clears --------------------------------------------------------------
+// ---- frames and passes ---------------------------------------------------------------
 
-void GLDriver::bindTargets(const TargetSet& t) {
-    bool complete = true;
-    GLuint fbo = fbos_.get(t, &complete);
-    if (!complete) pendingError_ = "framebuffer incomplete for the bound targets";
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    currentFbo_ = fbo;
+SwapChainRecord GLDriver::swapChain() {
+    return {std::uint32_t(std::max(options_.context->width(), 0)), std::uint32_t(std::max(options_.context->height(), 0))};
 }
 
-void GLDriver::setTargets(const TargetSet& targets) {
-    currentTargets_ = targets;
-    bindTargets(targets);
-    viewport_ = {0, 0, targets.width, targets.height, 0, 1};
-    glViewport(0, 0, GLsizei(targets.width), GLsizei(targets.height));
+// A window's swap chain is GL's default framebuffer. A headless context has none worth
+// drawing into, so its swap chain is an RGBA8 texture of the surface's size in an FBO of
+// its own, made on first use.
+GLuint GLDriver::swapChainFbo() {
+    if (options_.context->window()) return 0;
+    const SwapChainRecord size = swapChain();
+    if (offscreen_.fbo && offscreen_.width == size.width && offscreen_.height == size.height) return offscreen_.fbo;
+    releaseOffscreenSwapChain();
+    for (auto& t : lastTexture_) t = 0;   // texture creation binds GL_TEXTURE_2D
+    TextureRecord rec{.width = std::max(size.width, 1u), .height = std::max(size.height, 1u), .format = Format::RGBA8};
+    offscreen_.texture = CGLTexture::create(rec, nullptr);
+    rec.native = offscreen_.texture;
+    offscreen_.fbo = singleTextureFbo(rec, 0);
+    offscreen_.width = size.width;
+    offscreen_.height = size.height;
+    glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
+    return offscreen_.fbo;
+}
+
+void GLDriver::releaseOffscreenSwapChain() {
+    if (offscreen_.fbo) glDeleteFramebuffers(1, &offscreen_.fbo);
+    if (offscreen_.texture) glDeleteTextures(1, &offscreen_.texture);
+    for (auto& t : lastTexture_)
+        if (t == offscreen_.texture) t = 0;
+    offscreen_ = {};
+}
+
+void GLDriver::beginFrame() {}
+
+void GLDriver::present() { options_.context->swapBuffers(); }
+
+void GLDriver::beginRenderPass(const RenderPassRecord& p) {
+    GLuint fbo = 0;
+    if (p.swapChain) {
+        fbo = swapChainFbo();
+    } else {
+        bool complete = true;
+        fbo = fbos_.get(p.targets, &complete);
+        if (!complete) pendingError_ = "framebuffer incomplete for the pass's attachments";
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    currentFbo_ = fbo;
+    pass_ = p;
+    viewport_ = {0, 0, p.targets.width, p.targets.height, 0, 1};
+    glViewport(0, 0, GLsizei(p.targets.width), GLsizei(p.targets.height));
     glDepthRange(0.0, 1.0);
+
+    const std::uint32_t colors = p.swapChain ? 1 : p.targets.colorCount;
+    for (std::uint32_t i = 0; i < colors; ++i) {
+        if (p.colors[i].load != LoadAction::Clear) continue;
+        const ClearColor& c = p.colors[i].clear;
+        const float rgba[4] = {c.r, c.g, c.b, c.a};
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        invalidateShadow();
+        glClearBufferfv(GL_COLOR, GLint(i), rgba);
+    }
+    if (p.targets.hasDepth && p.depthLoad == LoadAction::Clear) {
+        glDepthMask(GL_TRUE);
+        glStencilMask(0xFF);
+        invalidateShadow();
+        const float depth = p.clearDepth;
+        if (p.targets.depth.texture.format == Format::Depth24Stencil8)
+            glClearBufferfi(GL_DEPTH_STENCIL, 0, depth, p.clearStencil);
+        else glClearBufferfv(GL_DEPTH, 0, &depth);
+    }
+    // LoadAction::DontCare keeps the old contents, which is one of the values "undefined" allows.
+}
+
+void GLDriver::endRenderPass() {
+    // StoreAction::DontCare lets a tiler skip writing the attachment back (GL 4.3's
+    // glInvalidateFramebuffer); on older GL the contents simply stay.
+    if (!pass_.swapChain && currentFbo_ != 0 && glInvalidateFramebuffer) {
+        GLenum discard[kMaxRenderTargets + 1];
+        GLsizei n = 0;
+        for (std::uint32_t i = 0; i < pass_.targets.colorCount; ++i)
+            if (pass_.colors[i].store == StoreAction::DontCare) discard[n++] = GL_COLOR_ATTACHMENT0 + i;
+        if (pass_.targets.hasDepth && pass_.depthStore == StoreAction::DontCare)
+            discard[n++] = pass_.targets.depth.texture.format == Format::Depth24Stencil8 ? GL_DEPTH_STENCIL_ATTACHMENT
+                                                                                        : GL_DEPTH_ATTACHMENT;
+        if (n) glInvalidateFramebuffer(GL_FRAMEBUFFER, n, discard);
+    }
+    pass_ = {};
 }
 
 void GLDriver::setViewport(const Viewport& v) {
@@ -229,51 +303,6 @@ void GLDriver::setViewport(const Viewport& v) {
 }
 
 void GLDriver::invalidateShadow() { lastPipeline_ = 0; }
-
-void GLDriver::clearColor(const TargetSet& current, const ViewRecord& view, const ClearColor& c) {
-    const float rgba[4] = {c.r, c.g, c.b, c.a};
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    invalidateShadow();
-    for (std::uint32_t i = 0; i < current.colorCount; ++i)
-        if (current.colors[i].handleId == view.handleId && currentFbo_ != 0) {
-            glClearBufferfv(GL_COLOR, GLint(i), rgba);
-            return;
-        }
-    // Not bound now: clear it through its own FBO, then restore the bound one.
-    TargetSet single;
-    single.colorCount = 1;
-    single.colors[0] = view;
-    glBindFramebuffer(GL_FRAMEBUFFER, fbos_.get(single));
-    glClearBufferfv(GL_COLOR, 0, rgba);
-    glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
-}
-
-void GLDriver::clearDepthStencil(const TargetSet& current, const ViewRecord& view, float depth, std::uint8_t stencil) {
-    glDepthMask(GL_TRUE);
-    glStencilMask(0xFF);
-    invalidateShadow();
-    const bool bound = current.hasDepth && current.depth.handleId == view.handleId && currentFbo_ != 0;
-    if (!bound) {
-        TargetSet single;
-        single.hasDepth = true;
-        single.depth = view;
-        glBindFramebuffer(GL_FRAMEBUFFER, fbos_.get(single));
-    }
-    if (view.texture.format == Format::Depth24Stencil8) glClearBufferfi(GL_DEPTH_STENCIL, 0, depth, stencil);
-    else glClearBufferfv(GL_DEPTH, 0, &depth);
-    if (!bound) glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
-}
-
-void GLDriver::clearDefault(const ClearColor& c, float depth) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    invalidateShadow();
-    glClearColor(c.r, c.g, c.b, c.a);
-    glClearDepth(depth);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
-}
 
 // ---- drawing -------------------------------------------------------------------------
 
@@ -433,32 +462,36 @@ bool GLDriver::readPixels(const TextureRecord& t, std::uint32_t mip, const Rect&
             fmt = isDepthFormat(t.format) ? GL_DEPTH_COMPONENT : GL_RED;
             type = GL_FLOAT;
         }
-        glReadPixels(GLint(r.x), GLint(r.y), GLsizei(r.width), GLsizei(r.height), fmt, type, out);
+        const std::uint32_t levelHeight = std::max(1u, t.height >> mip);
+        glReadPixels(GLint(r.x), GLint(levelHeight - r.y - r.height), GLsizei(r.width), GLsizei(r.height), fmt, type, out);
+        reverseRows(out, std::size_t(r.width) * bytesPerPixel(format), r.height);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
     glDeleteFramebuffers(1, &fbo);
     return complete;
 }
 
-bool GLDriver::readDefault(const Rect& r, void* out) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+bool GLDriver::readSwapChain(void* out) {
+    const GLuint fbo = swapChainFbo();
+    const SwapChainRecord size = swapChain();
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(GLint(r.x), GLint(r.y), GLsizei(r.width), GLsizei(r.height), GL_RGBA, GL_UNSIGNED_BYTE, out);
+    glReadPixels(0, 0, GLsizei(size.width), GLsizei(size.height), GL_RGBA, GL_UNSIGNED_BYTE, out);
     glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
+    reverseRows(out, std::size_t(size.width) * 4, size.height);
     return true;
 }
 
-void GLDriver::blitToDefault(const TextureRecord& t, std::uint32_t width, std::uint32_t height) {
+void GLDriver::blitToSwapChain(const TextureRecord& t) {
+    const GLuint target = swapChainFbo();
+    const SwapChainRecord size = swapChain();
     GLuint read = singleTextureFbo(t, 0);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, read);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, GLint(t.width), GLint(t.height), 0, 0, GLint(width), GLint(height), GL_COLOR_BUFFER_BIT,
-                      GL_LINEAR);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBlitFramebuffer(0, 0, GLint(t.width), GLint(t.height), 0, 0, GLint(size.width), GLint(size.height),
+                      GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    glBindFramebuffer(GL_FRAMEBUFFER, currentFbo_);
     glDeleteFramebuffers(1, &read);
-    currentFbo_ = 0;
-    currentTargets_ = TargetSet{};
-    currentTargets_.defaultFramebuffer = true;
 }
 
 // ---- timing --------------------------------------------------------------------------

@@ -10,12 +10,14 @@
 
 #include "gl/GLFramebufferCache.h"
 #include "gl/GLApi.h"
+#include "gl/context/GLContextProvider.h"
 #include "render/IBackendDriver.h"
 
 namespace rtgi::gl {
 
 struct GLDriverOptions {
     bool checkErrors = true;     // glGetError after each call (cheap on Mesa)
+    IGLContext* context = nullptr;   // current, outlives the driver: swap chain size and present
 };
 
 class GLDriver final : public render::IBackendDriver {
@@ -43,18 +45,18 @@ public:
     render::NativeId createTimerQuery() override;
     void destroyTimerQuery(render::NativeId query) override;
 
-    void setTargets(const render::TargetSet& targets) override;
+    render::SwapChainRecord swapChain() override;
+    void beginFrame() override;
+    void present() override;
+    void beginRenderPass(const render::RenderPassRecord& pass) override;
+    void endRenderPass() override;
     void setViewport(const render::Viewport& viewport) override;
-    void clearColor(const render::TargetSet& current, const render::ViewRecord& view, const render::ClearColor& c) override;
-    void clearDepthStencil(const render::TargetSet& current, const render::ViewRecord& view, float depth,
-                           std::uint8_t stencil) override;
-    void clearDefault(const render::ClearColor& color, float depth) override;
     void draw(const render::DrawState& state, const render::DrawCall& call) override;
     void copyTexture(const render::TextureRecord& dst, const render::TextureRecord& src) override;
     bool readPixels(const render::TextureRecord& texture, std::uint32_t mip, const render::Rect& rect,
                     render::ReadFormat format, void* out) override;
-    bool readDefault(const render::Rect& rect, void* out) override;
-    void blitToDefault(const render::TextureRecord& texture, std::uint32_t width, std::uint32_t height) override;
+    bool readSwapChain(void* out) override;
+    void blitToSwapChain(const render::TextureRecord& texture) override;
     void beginTimer(render::NativeId query) override;
     void endTimer(render::NativeId query) override;
     std::optional<std::uint64_t> timerResultNs(render::NativeId query, bool wait) override;
@@ -65,7 +67,8 @@ private:
     void applyPipeline(const render::DrawState& s);
     void applyVertexInput(const render::DrawState& s, std::uint32_t firstInstance);
     void applyResources(const render::DrawState& s);
-    void bindTargets(const render::TargetSet& t);
+    GLuint swapChainFbo();
+    void releaseOffscreenSwapChain();
     GLuint singleTextureFbo(const render::TextureRecord& t, std::uint32_t mip);   // caller deletes
     void invalidateShadow();
 
@@ -74,8 +77,9 @@ private:
     GLuint vao_ = 0;
     GLuint defaultSampler_ = 0;
     GLFramebufferCache fbos_;
-    render::TargetSet currentTargets_;
+    render::RenderPassRecord pass_;   // the open pass, for its store actions
     GLuint currentFbo_ = 0;
+    struct { GLuint fbo = 0, texture = 0; std::uint32_t width = 0, height = 0; } offscreen_;   // headless swap chain
     render::Viewport viewport_;
     std::string pendingError_;
 

@@ -10,7 +10,6 @@ GLFramebufferCache::~GLFramebufferCache() {
 
 GLuint GLFramebufferCache::get(const render::TargetSet& t, bool* complete) {
     if (complete) *complete = true;
-    if (t.defaultFramebuffer) return 0;
     Key key{};
     for (std::uint32_t i = 0; i < t.colorCount; ++i) key[i] = t.colors[i].handleId;
     key[render::kMaxRenderTargets] = t.hasDepth ? t.depth.handleId : 0;

@@ -17,7 +17,7 @@ namespace rtgi::gl {
 class GLFramebufferCache {
 public:
     ~GLFramebufferCache();
-    // The FBO for this target set (0 for the default framebuffer). Logs and returns 0
+    // The FBO for this target set. Returns 0
     // with `complete` false if GL reports the combination incomplete.
     GLuint get(const render::TargetSet& targets, bool* complete = nullptr);
     // Render-target and depth view ids come from different pools: say which this is.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/Error.h"
 #include "render/BackendRegistry.h"
 
 namespace rtgi::null {
@@ -22,37 +23,89 @@ NativeId NullDriver::createProgram(const ProgramDesc&, std::string&) {
     return next();
 }
 
-void NullDriver::clearColor(const TargetSet&, const ViewRecord& view, const ClearColor& c) {
-    ++counters_.clears;
-    clearColors_[view.texture.native] = c;
+namespace {
+std::uint8_t unorm8(float v) { return std::uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
+} // namespace
+
+NullDriver::NullDriver(std::uint32_t swapChainWidth, std::uint32_t swapChainHeight)
+    : swapWidth_(swapChainWidth), swapHeight_(swapChainHeight) {}
+
+NativeId NullDriver::createTexture(const TextureDesc& desc, const TextureRecord& rec) {
+    const NativeId id = next();
+    if (desc.initialData) updateTexture({.native = id, .width = rec.width, .height = rec.height, .format = rec.format}, 0,
+                                        desc.initialData);
+    return id;
+}
+
+void NullDriver::updateTexture(const TextureRecord& t, std::uint32_t mip, const void* data) {
+    if (mip != 0 || t.format != Format::RGBA8) return;   // only what readbacks of level 0 can show
+    Contents& c = contents(t.native);
+    c.width = t.width;
+    c.height = t.height;
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    c.pixels.assign(p, p + std::size_t(t.width) * t.height * 4);
+}
+
+void NullDriver::beginRenderPass(const RenderPassRecord& pass) {
+    const std::uint32_t colors = pass.swapChain ? 1 : pass.targets.colorCount;
+    for (std::uint32_t i = 0; i < colors; ++i) {
+        if (pass.colors[i].load != LoadAction::Clear) continue;
+        ++counters_.clears;
+        Contents& c = pass.swapChain ? swapChain_ : contents(pass.targets.colors[i].texture.native);
+        c = {pass.colors[i].clear, 0, 0, {}};
+    }
+    if (pass.targets.hasDepth && pass.depthLoad == LoadAction::Clear) ++counters_.clears;
 }
 
 void NullDriver::copyTexture(const TextureRecord& dst, const TextureRecord& src) {
-    auto it = clearColors_.find(src.native);
-    if (it != clearColors_.end()) clearColors_[dst.native] = it->second;
+    auto it = contents_.find(src.native);
+    contents_[dst.native] = it != contents_.end() ? it->second : Contents{};
 }
 
-bool NullDriver::readPixels(const TextureRecord& t, std::uint32_t, const Rect& r, ReadFormat f, void* out) {
+void NullDriver::read(const Contents& c, const Rect& r, ReadFormat f, void* out) {
+    for (std::uint32_t y = 0; y < r.height; ++y)
+        for (std::uint32_t x = 0; x < r.width; ++x) {
+            const std::size_t i = std::size_t(y) * r.width + x;
+            float px[4] = {c.color.r, c.color.g, c.color.b, c.color.a};
+            if (!c.pixels.empty())
+                for (int k = 0; k < 4; ++k)
+                    px[k] = float(c.pixels[(std::size_t(r.y + y) * c.width + r.x + x) * 4 + std::size_t(k)]) / 255.0f;
+            if (f == ReadFormat::RGBA8)
+                for (int k = 0; k < 4; ++k) static_cast<std::uint8_t*>(out)[4 * i + std::size_t(k)] = unorm8(px[k]);
+            else if (f == ReadFormat::RGBA32F) std::memcpy(static_cast<float*>(out) + 4 * i, px, 16);
+            else static_cast<float*>(out)[i] = px[0];
+        }
+}
+
+bool NullDriver::readPixels(const TextureRecord& t, std::uint32_t mip, const Rect& r, ReadFormat f, void* out) {
     ++counters_.readbacks;
-    ClearColor c{};
-    if (auto it = clearColors_.find(t.native); it != clearColors_.end()) c = it->second;
-    const std::size_t n = std::size_t(r.width) * r.height;
-    if (f == ReadFormat::RGBA8) {
-        auto q = [](float v) { return std::uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
-        const std::uint8_t px[4] = {q(c.r), q(c.g), q(c.b), q(c.a)};
-        for (std::size_t i = 0; i < n; ++i) std::memcpy(static_cast<std::uint8_t*>(out) + 4 * i, px, 4);
-    } else if (f == ReadFormat::RGBA32F) {
-        const float px[4] = {c.r, c.g, c.b, c.a};
-        for (std::size_t i = 0; i < n; ++i) std::memcpy(static_cast<float*>(out) + 4 * i, px, 16);
-    } else {
-        for (std::size_t i = 0; i < n; ++i) static_cast<float*>(out)[i] = c.r;
-    }
+    auto it = contents_.find(t.native);
+    Contents c = it != contents_.end() ? it->second : Contents{};
+    if (mip != 0) c.pixels.clear();   // levels above 0 hold their clear colour only
+    read(c, r, f, out);
     return true;
 }
 
-bool NullDriver::readDefault(const Rect& r, void* out) {
-    std::memset(out, 0, std::size_t(r.width) * r.height * 4);
+bool NullDriver::readSwapChain(void* out) {
+    ++counters_.readbacks;
+    read(swapChain_, {0, 0, swapWidth_, swapHeight_}, ReadFormat::RGBA8, out);
     return true;
+}
+
+// Nearest-neighbour scaling: enough to tell which source row lands where.
+void NullDriver::blitToSwapChain(const TextureRecord& t) {
+    auto it = contents_.find(t.native);
+    const Contents src = it != contents_.end() ? it->second : Contents{};
+    swapChain_ = {src.color, 0, 0, {}};
+    if (src.pixels.empty()) return;
+    swapChain_.width = swapWidth_;
+    swapChain_.height = swapHeight_;
+    swapChain_.pixels.resize(std::size_t(swapWidth_) * swapHeight_ * 4);
+    for (std::uint32_t y = 0; y < swapHeight_; ++y)
+        for (std::uint32_t x = 0; x < swapWidth_; ++x) {
+            const std::size_t sx = std::size_t(x) * src.width / swapWidth_, sy = std::size_t(y) * src.height / swapHeight_;
+            std::memcpy(&swapChain_.pixels[(std::size_t(y) * swapWidth_ + x) * 4], &src.pixels[(sy * src.width + sx) * 4], 4);
+        }
 }
 
 namespace {
@@ -62,7 +115,6 @@ public:
     std::uint32_t width() const override { return w_; }
     std::uint32_t height() const override { return h_; }
     bool windowed() const override { return false; }
-    void present() override {}
     std::string name() const override { return "null"; }
 
 private:
@@ -72,9 +124,13 @@ private:
 
 void registerNullBackend() {
     registerBackend({"null", "validates everything, draws nothing (engine unit tests)", [](const BackendOptions& o) {
+                         if (o.specific.has_value())
+                             throw Error("null", std::string("the null backend has no options of its own; given ") +
+                                                     o.specific.type().name());
                          BackendInstance b;
-                         b.surface = std::make_unique<NullSurface>(o.width ? o.width : 640, o.height ? o.height : 480);
-                         b.device = std::make_unique<CRenderDevice>(std::make_unique<NullDriver>());
+                         const std::uint32_t w = o.width ? o.width : 640, h = o.height ? o.height : 480;
+                         b.surface = std::make_unique<NullSurface>(w, h);
+                         b.device = std::make_unique<CRenderDevice>(std::make_unique<NullDriver>(w, h));
                          return b;
                      }});
 }

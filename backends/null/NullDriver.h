@@ -3,29 +3,33 @@
 //
 // Every call still passes through the validation layer in front of it, so engine code
 // (frame graphs, scene managers, AO pass setup) is tested without a GPU. It counts the
-// draws it was asked for, and readbacks return the last clear colour of the target so
-// simple clear-and-read tests behave like a real device.
+// draws it was asked for and keeps what needs no rasteriser: a texture holds its last
+// clear colour, or the RGBA8 pixels uploaded into it, and copies, blits to the swap chain
+// and readbacks move those, so clear-, upload- and readback-order tests behave as on a
+// real device.
 #include <cstdint>
 #include <unordered_map>
+#include <vector>
 
 #include "render/IBackendDriver.h"
 
 namespace rtgi::null {
 
 struct NullCounters {
-    std::uint64_t draws = 0, clears = 0, readbacks = 0, programsBuilt = 0;
+    std::uint64_t draws = 0, clears = 0, readbacks = 0, programsBuilt = 0, presents = 0;
 };
 
 class NullDriver final : public render::IBackendDriver {
 public:
+    NullDriver(std::uint32_t swapChainWidth, std::uint32_t swapChainHeight);
     render::DeviceInfo info() const override;
 
     render::NativeId createBuffer(const render::BufferDesc&) override { return next(); }
     void destroyBuffer(render::NativeId) override {}
     void updateBuffer(render::NativeId, std::size_t, const void*, std::size_t) override {}
-    render::NativeId createTexture(const render::TextureDesc&, const render::TextureRecord&) override { return next(); }
-    void destroyTexture(render::NativeId t) override { clearColors_.erase(t); }
-    void updateTexture(const render::TextureRecord&, std::uint32_t, const void*) override {}
+    render::NativeId createTexture(const render::TextureDesc& desc, const render::TextureRecord& rec) override;
+    void destroyTexture(render::NativeId t) override { contents_.erase(t); }
+    void updateTexture(const render::TextureRecord& t, std::uint32_t mip, const void* data) override;
     void generateMips(const render::TextureRecord&) override {}
     render::NativeId createView(render::ViewKind, const render::ViewRecord&) override { return next(); }
     void destroyView(render::ViewKind, const render::ViewRecord&) override {}
@@ -38,17 +42,18 @@ public:
     render::NativeId createTimerQuery() override { return next(); }
     void destroyTimerQuery(render::NativeId) override {}
 
-    void setTargets(const render::TargetSet&) override {}
+    render::SwapChainRecord swapChain() override { return {swapWidth_, swapHeight_}; }
+    void beginFrame() override {}
+    void present() override { ++counters_.presents; }
+    void beginRenderPass(const render::RenderPassRecord& pass) override;
+    void endRenderPass() override {}
     void setViewport(const render::Viewport&) override {}
-    void clearColor(const render::TargetSet&, const render::ViewRecord& view, const render::ClearColor& c) override;
-    void clearDepthStencil(const render::TargetSet&, const render::ViewRecord&, float, std::uint8_t) override { ++counters_.clears; }
-    void clearDefault(const render::ClearColor&, float) override { ++counters_.clears; }
     void draw(const render::DrawState&, const render::DrawCall&) override { ++counters_.draws; }
     void copyTexture(const render::TextureRecord& dst, const render::TextureRecord& src) override;
     bool readPixels(const render::TextureRecord& t, std::uint32_t mip, const render::Rect& r, render::ReadFormat f,
                     void* out) override;
-    bool readDefault(const render::Rect& r, void* out) override;
-    void blitToDefault(const render::TextureRecord&, std::uint32_t, std::uint32_t) override {}
+    bool readSwapChain(void* out) override;
+    void blitToSwapChain(const render::TextureRecord& t) override;
     void beginTimer(render::NativeId) override {}
     void endTimer(render::NativeId) override {}
     std::optional<std::uint64_t> timerResultNs(render::NativeId, bool) override { return 0; }
@@ -61,7 +66,17 @@ private:
     render::NativeId next() { return ++lastId_; }
     render::NativeId lastId_ = 0;
     NullCounters counters_;
-    std::unordered_map<render::NativeId, render::ClearColor> clearColors_;
+    // A clear colour everywhere, or (pixels non-empty) width x height RGBA8, top row first.
+    struct Contents {
+        render::ClearColor color;
+        std::uint32_t width = 0, height = 0;
+        std::vector<std::uint8_t> pixels;
+    };
+    Contents& contents(render::NativeId texture) { return contents_[texture]; }
+    static void read(const Contents& c, const render::Rect& r, render::ReadFormat f, void* out);
+    std::unordered_map<render::NativeId, Contents> contents_;
+    Contents swapChain_;
+    std::uint32_t swapWidth_, swapHeight_;
 };
 
 // Registers "null" in the backend table.

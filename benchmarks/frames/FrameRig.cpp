@@ -233,7 +233,7 @@ FrameRig& FrameRig::get() {
 
 FrameRig::FrameRig() {
     registerBuiltinBackends();
-    backend_ = createBackend("gl", {.context = "egl", .width = 64, .height = 64, .debug = false});
+    backend_ = createBackend("gl", {.width = 64, .height = 64, .debug = false});
     ao_ = std::make_unique<ao::CAORenderer>(device(), resources_);
     ProgramDesc d = loadProgramSources(resources_, "fullscreen.vert", "fetchbound.frag");
     d.uniformBlocks[0] = {"AOParams", 2};
@@ -250,7 +250,8 @@ FrameRig::FrameRig() {
     fetchConstants_ = device().createBuffer({.size = sizeof(ao::AOConstants), .usage = BufferUsage::Dynamic,
                                              .bind = Bind::Uniform, .label = "fetchbound.params"});
     std::uint8_t noise[64];
-    for (int i = 0; i < 64; ++i) noise[i] = std::uint8_t(37 * i + 11);
+    // Byte i belongs to texel i / 4 counted from the bottom row; the data goes up top row first.
+    for (int i = 0; i < 64; ++i) noise[((3 - i / 16) * 4 + i / 4 % 4) * 4 + i % 4] = std::uint8_t(37 * i + 11);
     noise_ = device().createTexture({.width = 4, .height = 4, .initialData = noise, .label = "fetchbound.noise"});
     noiseView_ = device().createShaderResourceView({.texture = noise_});
     point_ = device().createSampler({.minFilter = Filter::Nearest, .magFilter = Filter::Nearest,
@@ -342,14 +343,14 @@ double FrameRig::fetchBoundPass(std::uint32_t w, std::uint32_t h) {
     ctx.updateBuffer(fetchConstants_, &a, offsetof(ao::AOConstants, kernel));
     ctx.finish();
     ctx.beginTimer(fetchTimer_);
-    ctx.setRenderTargets({target(w, h).fetchRtv});
-    ctx.setViewport({});
+    ctx.beginRenderPass({.colors = {{.view = target(w, h).fetchRtv}}});
     ctx.setPipeline(fetchPipeline_);
     ctx.setUniformBuffer(2, fetchConstants_);
     ctx.setShaderResource(0, normal, point_);
     ctx.setShaderResource(1, depth, point_);
     ctx.setShaderResource(2, noiseView_, point_);
     ctx.draw(3);
+    ctx.endRenderPass();
     ctx.endTimer(fetchTimer_);
     ctx.finish();
     const double ms = ctx.timerMilliseconds(fetchTimer_, true).value_or(0.0);

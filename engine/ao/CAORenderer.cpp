@@ -100,10 +100,13 @@ CAORenderer::CAORenderer(CRenderDevice& device, const CResourceManager& res) : d
         do v = glm::vec3(next(), next(), next()) * 2.0f - 1.0f;
         while (glm::dot(v, v) > 1.0f || glm::dot(v, v) < 1e-3f);
         v = glm::normalize(v) * 0.5f + 0.5f;
-        noise[i * 4 + 0] = std::uint8_t(v.x * 255.0f + 0.5f);
-        noise[i * 4 + 1] = std::uint8_t(v.y * 255.0f + 0.5f);
-        noise[i * 4 + 2] = std::uint8_t(v.z * 255.0f + 0.5f);
-        noise[i * 4 + 3] = 255;
+        // Vector i is texel (i % 4, i / 4) counted from the bottom row, as gl_FragCoord
+        // tiles it; the data goes up top row first.
+        const int at = ((3 - i / 4) * 4 + i % 4) * 4;
+        noise[at + 0] = std::uint8_t(v.x * 255.0f + 0.5f);
+        noise[at + 1] = std::uint8_t(v.y * 255.0f + 0.5f);
+        noise[at + 2] = std::uint8_t(v.z * 255.0f + 0.5f);
+        noise[at + 3] = 255;
     }
     noise_ = device.createTexture({.width = 4, .height = 4, .initialData = noise, .label = "ao.noise"});
     noiseView_ = device.createShaderResourceView({.texture = noise_});
@@ -170,11 +173,11 @@ void CAORenderer::collectTimes() {
 }
 
 void CAORenderer::fullscreen(FGContext& c, PipelineHandle pipeline, BufferHandle constants, RenderTargetViewHandle target) {
-    c.ctx.setRenderTargets({target});
-    c.ctx.setViewport({});
+    c.ctx.beginRenderPass({.colors = {{.view = target}}});
     c.ctx.setPipeline(pipeline);
     c.ctx.setUniformBuffer(kAOBlock, constants);
     c.ctx.draw(3);
+    c.ctx.endRenderPass();
 }
 
 void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& frame) {
@@ -198,18 +201,17 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
         },
         [this](FGContext& c) {
             const Resources& r = r_;
-            c.ctx.setRenderTargets({c.rtv(r.normal), c.rtv(r.depth), c.rtv(r.albedo)}, c.dsv(r.zbuffer));
-            c.ctx.setViewport({});
-            c.ctx.clearRenderTarget(c.rtv(r.normal), {0, 0, 0, 0});
-            c.ctx.clearRenderTarget(c.rtv(r.depth), {0, 0, 0, 0});   // 0: no surface
-            c.ctx.clearRenderTarget(c.rtv(r.albedo), {0, 0, 0, 0});
-            c.ctx.clearDepthStencil(c.dsv(r.zbuffer), 1.0f);
+            c.ctx.beginRenderPass({.colors = {{.view = c.rtv(r.normal), .load = LoadAction::Clear, .clear = {0, 0, 0, 0}},
+                                              {.view = c.rtv(r.depth), .load = LoadAction::Clear, .clear = {0, 0, 0, 0}},   // 0: no surface
+                                              {.view = c.rtv(r.albedo), .load = LoadAction::Clear, .clear = {0, 0, 0, 0}}},
+                                   .depth = {.view = c.dsv(r.zbuffer), .load = LoadAction::Clear, .clearDepth = 1.0f}});
             c.ctx.setPipeline(gbufferPipeline_);
             c.ctx.setUniformBuffer(Slot::FrameBlock, frameConstants_);
             auto items = scene_->collect(Pass::Geometry);
             scene_->draw(c.ctx, items, &view_);
             auto animated = scene_->collectAnimated(Pass::Geometry);
             scene_->drawAnimated(c.ctx, animated, &view_, gbufferMd2Pipeline_, gbufferPipeline_);
+            c.ctx.endRenderPass();
         });
 
     const bool haao = s.method == AOMethod::HAAONear || s.method == AOMethod::HAAOFar || s.method == AOMethod::HAAOCombined;

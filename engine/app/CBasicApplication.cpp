@@ -9,7 +9,6 @@
 
 #include "app/ImageFile.h"
 #include "core/Error.h"
-#include "core/ImageRows.h"
 #include "core/Log.h"
 #include "render/CRenderContext.h"
 
@@ -60,7 +59,8 @@ void CBasicApplication::saveScreenshot(const std::string& path) {
     if (!device().context().readPixels(frameColor_, px, ReadFormat::RGBA8))
         throw Error(path, "cannot read the frame back for the screenshot");
     const auto w = int(viewport_.width), h = int(viewport_.height);
-    std::vector<std::uint8_t> rows = flipRowsAs<std::uint8_t>(px, w, h, 4);
+    std::vector<std::uint8_t> rows(px.size());
+    std::memcpy(rows.data(), px.data(), px.size());
     // Opaque: the frame's alpha is whatever the last pass wrote, not coverage.
     for (std::size_t i = 3; i < rows.size(); i += 4) rows[i] = 255;
     writeImage(path, w, h, 4, rows.data());
@@ -69,16 +69,18 @@ void CBasicApplication::saveScreenshot(const std::string& path) {
 void CBasicApplication::saveAndVerify(const std::string& path) {
     saveScreenshot(path);
     if (!options_.verifyScreenshot) return;
-    // Read the file back and compare it with what is on screen: the window's back buffer
-    // (the frame was just blitted there), or headless the frame target itself.
+    // Read the file back and compare it with what is on screen: the window's swap chain
+    // (the frame was just blitted there) while a frame is open, else the frame target.
     int fw = 0, fh = 0;
     std::vector<std::uint8_t> file;
     readImageRGBA8(path, fw, fh, file);
     std::vector<std::byte> px;
-    const bool windowed = window_->windowed();
-    const std::uint32_t w = windowed ? window_->width() : viewport_.width, h = windowed ? window_->height() : viewport_.height;
     auto& ctx = device().context();
-    if (windowed ? !ctx.readDefault(w, h, px) : !ctx.readPixels(frameColor_, px, ReadFormat::RGBA8))
+    const SwapChainHandle swapChain = device().swapChain();
+    const bool windowed = window_->windowed() && ctx.insideFrame();
+    const SwapChainRecord screen = device().swapChainSize(swapChain);
+    const std::uint32_t w = windowed ? screen.width : viewport_.width, h = windowed ? screen.height : viewport_.height;
+    if (windowed ? !ctx.readSwapChain(swapChain, px) : !ctx.readPixels(frameColor_, px, ReadFormat::RGBA8))
         throw Error(path, "cannot read the framebuffer back to verify the screenshot");
     if (std::uint32_t(fw) != w || std::uint32_t(fh) != h)
         throw Error(path, "saved " + std::to_string(fw) + "x" + std::to_string(fh) + " but the framebuffer is " +
@@ -87,7 +89,7 @@ void CBasicApplication::saveAndVerify(const std::string& path) {
     for (std::uint32_t y = 0; y < h; ++y)
         for (std::uint32_t x = 0; x < w; ++x)
             for (int c = 0; c < 3; ++c) {
-                const auto a = std::uint8_t(px[(std::size_t(h - 1 - y) * w + x) * 4 + std::size_t(c)]);
+                const auto a = std::uint8_t(px[(std::size_t(y) * w + x) * 4 + std::size_t(c)]);
                 const auto b = file[(std::size_t(y) * w + x) * 4 + std::size_t(c)];
                 if (a != b) {
                     if (!differing) firstX = x, firstY = y;
@@ -126,10 +128,9 @@ void CBasicApplication::printStatistics(const std::vector<double>& ms) {
 int CBasicApplication::run(const ApplicationOptions& opts) {
     options_ = opts;
     try {
-        const bool windowed = !options_.headless && (options_.context == "glfw" || (options_.context.empty() && haveDisplay()));
         BackendOptions bo;
-        bo.context = options_.context.empty() ? (windowed ? "glfw" : "egl") : options_.context;
-        if (options_.headless && bo.context == "glfw") throw Error("--headless cannot use the glfw context; use egl or osmesa");
+        bo.window = !options_.headless && haveDisplay();
+        bo.specific = options_.backendOptions;
         bo.width = options_.width;
         bo.height = options_.height;
         bo.title = options_.title;
@@ -156,6 +157,7 @@ int CBasicApplication::run(const ApplicationOptions& opts) {
 
         std::vector<double> frameMs;
         auto& ctx = device().context();
+        const SwapChainHandle swapChain = device().swapChain();
         bool finalShotSaved = false;
         while (!quit_) {
             if (options_.frames && timer_.frame() >= options_.frames) break;
@@ -169,8 +171,9 @@ int CBasicApplication::run(const ApplicationOptions& opts) {
             input_.beginFrame();
             update(timer_.deltaSeconds());
             scene_->update(timer_.timeSeconds());
+            ctx.beginFrame(swapChain);
             renderFrame(ctx);
-            if (window_->windowed()) ctx.blitToDefault(frameColor_, window_->width(), window_->height());
+            if (window_->windowed()) ctx.blitToSwapChain(swapChain, frameColor_);
             // Saved before present: the back buffer still holds this frame to verify against.
             if (options_.frames && timer_.frame() == options_.frames && !options_.screenshot.empty()) {
                 pendingShots_.push_back(options_.screenshot);
@@ -180,7 +183,7 @@ int CBasicApplication::run(const ApplicationOptions& opts) {
             for (const auto& shot : pendingShots_) saveAndVerify(shot);
             const auto shotTime = std::chrono::steady_clock::now() - shotStart;   // not the frame's cost
             pendingShots_.clear();
-            backend_.surface->present();
+            ctx.present(swapChain);
             // Closing each frame with finish() makes the measured time the frame's real cost.
             ctx.finish();
             frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start - shotTime).count());

@@ -18,6 +18,7 @@
 //
 // Headless runs (no window) advance a fixed time step per frame, so frame N of a run is
 // the same picture every time; they write a screenshot and print one line of statistics.
+#include <any>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -39,7 +40,7 @@ namespace rtgi {
 
 struct ApplicationOptions {
     std::string backend = "gl";
-    std::string context;                 // "egl", "osmesa", "glfw"; empty: glfw with a display, else egl
+    std::any backendOptions;             // the backend's own options (BackendOptions::specific)
     bool headless = false;               // no window even when a display exists
     std::uint32_t width = 1280, height = 720;
     std::uint64_t frames = 0;            // 0: until the window closes (headless: 60)

@@ -9,6 +9,7 @@
 #include FT_FREETYPE_H
 
 #include "core/Error.h"
+#include "core/ImageRows.h"
 #include "render/CRenderContext.h"
 #include "render/CShaderSource.h"
 
@@ -41,8 +42,9 @@ CFont::CFont(CRenderDevice& device, const CResourceManager& resources, const std
     lineHeight_ = float(ft.face->size->metrics.height >> 6);
     ascender_ = float(ft.face->size->metrics.ascender >> 6);
 
-    // Rasterise every printable ASCII glyph, then shelf-pack them. Row 0 of the atlas data
-    // is v = 0; the quads use the same convention, so no flip is needed anywhere.
+    // Rasterise every printable ASCII glyph, then shelf-pack them. The quads address atlas
+    // row r at v = r / height, counting from v = 0, which the render interface samples at
+    // the image's bottom row: the atlas goes up with its rows reversed.
     struct Bitmap { std::uint32_t w = 0, h = 0, x = 0, y = 0; std::vector<std::uint8_t> px; };
     std::vector<Bitmap> bitmaps(kLast - kFirst + 1);
     std::uint32_t penX = 4, penY = 0, shelf = 4;   // (0..3, 0..3): the solid block for panels
@@ -86,7 +88,8 @@ CFont::CFont(CRenderDevice& device, const CResourceManager& resources, const std
     }
 
     atlas_ = device_.createTexture({.width = atlasWidth_, .height = atlasHeight_, .format = Format::R8,
-                                    .initialData = atlas.data(), .label = "font.atlas"});
+                                    .initialData = flipRows(atlas, int(atlasWidth_), int(atlasHeight_)).data(),
+                                    .label = "font.atlas"});
     atlasView_ = device_.createShaderResourceView({.texture = atlas_});
     sampler_ = device_.createSampler({.minFilter = Filter::Nearest, .magFilter = Filter::Nearest,
                                       .addressU = AddressMode::ClampToEdge, .addressV = AddressMode::ClampToEdge,
@@ -185,13 +188,13 @@ void CFont::draw(CRenderContext& ctx, RenderTargetViewHandle target, std::uint32
     const float screen[4] = {float(width), float(height), 0, 0};
     ctx.updateBuffer(constants_, screen, sizeof(screen));
     ctx.updateBuffer(vertexBuffer_, vertices_.data(), bytes);
-    ctx.setRenderTargets({target});
-    ctx.setViewport({});
+    ctx.beginRenderPass({.colors = {{.view = target}}});
     ctx.setPipeline(pipeline_);
     ctx.setVertexBuffer(0, vertexBuffer_);
     ctx.setUniformBuffer(0, constants_);
     ctx.setShaderResource(0, atlasView_, sampler_);
     ctx.draw(std::uint32_t(vertices_.size()));
+    ctx.endRenderPass();
     ctx.setShaderResource(0, {});
     vertices_.clear();
 }

@@ -1,8 +1,11 @@
 #pragma once
-// GL stores images bottom row first; image files and CPU images store the top row first.
-// One function turns either into the other, for any pixel type and channel count.
+// Image rows are stored top row first everywhere in the engine: image files, CPU images,
+// texture data and readbacks at the render interface. Some data counts rows upwards, as
+// clip space and texture coordinates do (v = 0 is the bottom row): an atlas addressed by
+// v = row / height, an MD2 skin's t, the reference AO's pixel order. flipRows turns one
+// order into the other, for any pixel type and channel count.
 //
-//     std::vector<std::uint8_t> top = flipRows(glReadback, width, height, 4);
+//     std::vector<std::uint8_t> upwards = flipRows(topFirst, width, height, 4);
 #include <algorithm>
 #include <cstddef>
 #include <vector>

@@ -40,8 +40,8 @@ inline constexpr std::size_t kObjMaxElements = std::size_t(1) << 31;
 // million corners loads in well under a second. No exporter writes such faces.
 inline constexpr std::size_t kEarClipMaxCorners = 4096;
 
-// Textures: 16,384 is GL_MAX_TEXTURE_SIZE of every GL we target (llvmpipe included); a
-// larger side cannot be uploaded anyway. At most 4 channels are read (RGBA), so the
+// Textures: 16,384 is the largest texture side of every device we target (llvmpipe
+// included); a larger side cannot be uploaded anyway. At most 4 channels are read (RGBA), so the
 // decode buffers stay below 16,384^2 x 8 bytes whatever channel count a header declares.
 inline constexpr int kMaxTextureSide = 16384;
 inline constexpr int kMaxTextureChannels = 64;

@@ -5,7 +5,7 @@
 // each pixel to a diverging colour: blue for e = -range (under-occluded: too bright),
 // white for 0, red for e = +range (over-occluded: too dark), clamped beyond. Background
 // pixels (mask 0) are black, a colour the scale never uses. Rows are written in the order
-// given: flip a bottom-up GL readback first if the file should look upright.
+// given: flip bottom-up rows (core/ImageRows.h) first if the file should look upright.
 //
 //     writeErrorHeatMap("out/ssao-error.png", ssaoAO, ref.ao, g.covered, w, h, 0.25f);
 //     writeVisibilityImage("out/reference.png", ref.ao, g.covered, w, h);

@@ -19,7 +19,7 @@
 //     o.progress = [](float f) { std::printf("\r%3.0f%%", 100 * f); return true; };
 //     ReferenceResult r = computeReferenceAO(scene, g, o);
 //     if (r.status == ReferenceStatus::Cancelled) ...;   // progress returned false
-//     // r.ao[y * w + x], same pixel order as the input (bottom-up for a GL readback)
+//     // r.ao[y * w + x], same pixel order as the input
 //
 // Accuracy. Each pixel starts with minRays rays and adds batches of minRays until its
 // standard error is below targetStdError or it has maxRays. The error estimate is the

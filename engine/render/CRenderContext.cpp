@@ -10,43 +10,101 @@ CRenderContext::CRenderContext(CRenderDevice& device) : device_(device) {}
 
 void CRenderContext::afterBackendCall(const char* operation) { device_.checkBackend(operation); }
 
-// ---- targets -------------------------------------------------------------------------
+// ---- frames and passes ---------------------------------------------------------------
 
-void CRenderContext::setRenderTargets(std::initializer_list<RenderTargetViewHandle> colors,
-                                      DepthStencilViewHandle depth) {
-    setRenderTargets(std::span<const RenderTargetViewHandle>(colors.begin(), colors.size()), depth);
+bool CRenderContext::swapChainInFrame(SwapChainHandle swapChain, const char* operation) {
+    if (!(swapChain == device_.swapChain()))
+        return device_.validation_.fail(swapChain ? ValidationError::HandleStale : ValidationError::HandleNull,
+                                        std::string(operation) + ": not this device's swap chain");
+    if (!inFrame_)
+        return device_.validation_.fail(ValidationError::FrameState,
+                                        std::string(operation) + " outside beginFrame/present");
+    return true;
 }
 
-void CRenderContext::setRenderTargets(std::span<const RenderTargetViewHandle> colors, DepthStencilViewHandle depth) {
-    colors_.assign(colors.begin(), colors.end());
-    depth_ = depth;
-    defaultTarget_ = false;
-    targetsValid_ = resolveTargets(targets_);
-    if (targetsValid_) {
-        device_.driver_->setTargets(targets_);
-        afterBackendCall("setRenderTargets");
+bool CRenderContext::outsidePass(const char* operation) {
+    if (!inPass_) return true;
+    return device_.validation_.fail(ValidationError::PassNesting, std::string(operation) + " inside a render pass");
+}
+
+void CRenderContext::beginFrame(SwapChainHandle swapChain) {
+    if (!(swapChain == device_.swapChain())) {
+        swapChainInFrame(swapChain, "beginFrame");
+        return;
     }
+    if (inFrame_) {
+        device_.validation_.fail(ValidationError::FrameState, "beginFrame while a frame is open (present it first)");
+        return;
+    }
+    inFrame_ = true;
+    device_.driver_->beginFrame();
+    afterBackendCall("beginFrame");
 }
 
-void CRenderContext::setDefaultRenderTarget(std::uint32_t width, std::uint32_t height) {
+void CRenderContext::present(SwapChainHandle swapChain) {
+    if (!swapChainInFrame(swapChain, "present") || !outsidePass("present")) return;
+    inFrame_ = false;
+    device_.driver_->present();
+    afterBackendCall("present");
+}
+
+bool CRenderContext::resolvePass(const RenderPassDesc& pass, RenderPassRecord& out) {
+    auto& v = device_.validation_;
+    out = RenderPassRecord{};
     colors_.clear();
     depth_ = {};
-    defaultTarget_ = true;
-    defaultWidth_ = width;
-    defaultHeight_ = height;
-    targetsValid_ = resolveTargets(targets_);
-    if (targetsValid_) device_.driver_->setTargets(targets_);
+    const bool swapChain = std::any_of(pass.colors.begin(), pass.colors.end(), [](auto& c) { return c.swapChain.valid(); });
+    if (swapChain) {
+        if (pass.colors.size() != 1 || pass.colors[0].view.valid() || pass.depth.view.valid())
+            return v.fail(ValidationError::PassSwapChainMixed,
+                          "a pass onto the swap chain has the back buffer as its only attachment");
+        if (!swapChainInFrame(pass.colors[0].swapChain, "render pass onto the swap chain")) return false;
+        const SwapChainRecord size = device_.driver_->swapChain();
+        out.swapChain = true;
+        out.targets.width = size.width;
+        out.targets.height = size.height;
+    } else {
+        for (const auto& c : pass.colors) colors_.push_back(c.view);
+        depth_ = pass.depth.view;
+        if (!resolveTargets(out.targets)) return false;
+    }
+    for (std::size_t i = 0; i < pass.colors.size(); ++i)
+        out.colors[i] = {pass.colors[i].load, pass.colors[i].store, pass.colors[i].clear};
+    out.depthLoad = pass.depth.load;
+    out.depthStore = pass.depth.store;
+    out.clearDepth = std::clamp(pass.depth.clearDepth, 0.0f, 1.0f);
+    out.clearStencil = pass.depth.clearStencil;
+    return true;
+}
+
+void CRenderContext::beginRenderPass(const RenderPassDesc& pass) {
+    if (inPass_) {
+        device_.validation_.fail(ValidationError::PassNesting, "beginRenderPass inside a render pass (end it first)");
+        return;
+    }
+    RenderPassRecord record;
+    if (!resolvePass(pass, record)) return;
+    inPass_ = true;
+    passOnSwapChain_ = record.swapChain;
+    targets_ = record.targets;
+    device_.driver_->beginRenderPass(record);
+    afterBackendCall("beginRenderPass");
+}
+
+void CRenderContext::endRenderPass() {
+    if (!inPass_) {
+        device_.validation_.fail(ValidationError::PassNesting, "endRenderPass without a render pass");
+        return;
+    }
+    inPass_ = false;
+    passOnSwapChain_ = false;
+    device_.driver_->endRenderPass();
+    afterBackendCall("endRenderPass");
 }
 
 bool CRenderContext::resolveTargets(TargetSet& out) {
     auto& v = device_.validation_;
     out = TargetSet{};
-    if (defaultTarget_) {
-        out.defaultFramebuffer = true;
-        out.width = defaultWidth_;
-        out.height = defaultHeight_;
-        return true;
-    }
     if (colors_.size() > kMaxRenderTargets || colors_.size() > device_.info_.limits.maxRenderTargets)
         return v.fail(ValidationError::TargetTooMany, std::to_string(colors_.size()) + " colour targets bound");
     if (colors_.empty() && !depth_.valid())
@@ -80,36 +138,18 @@ bool CRenderContext::resolveTargets(TargetSet& out) {
 }
 
 void CRenderContext::setViewport(const Viewport& viewport) {
+    if (!inPass_) {
+        device_.validation_.fail(ValidationError::PassRequired, "setViewport outside a render pass");
+        return;
+    }
     if (viewport.minDepth < 0 || viewport.maxDepth > 1 || !(viewport.minDepth <= viewport.maxDepth)) {
         device_.validation_.fail(ValidationError::ViewportInvalid, "viewport depth range outside [0,1]");
         return;
     }
-    viewport_ = viewport;
-    if (targetsValid_) {
-        Viewport v = viewport_;
-        if (v.width == 0) v.width = targets_.width;
-        if (v.height == 0) v.height = targets_.height;
-        device_.driver_->setViewport(v);
-    }
-}
-
-void CRenderContext::clearRenderTarget(RenderTargetViewHandle view, const ClearColor& color) {
-    auto* r = device_.lookup(device_.rtvs_, view, "render-target view");
-    if (!r) return;
-    device_.driver_->clearColor(targets_, r->rec, color);
-    afterBackendCall("clearRenderTarget");
-}
-
-void CRenderContext::clearDepthStencil(DepthStencilViewHandle view, float depth, std::uint8_t stencil) {
-    auto* r = device_.lookup(device_.dsvs_, view, "depth-stencil view");
-    if (!r) return;
-    device_.driver_->clearDepthStencil(targets_, r->rec, std::clamp(depth, 0.0f, 1.0f), stencil);
-    afterBackendCall("clearDepthStencil");
-}
-
-void CRenderContext::clearDefault(const ClearColor& color, float depth) {
-    device_.driver_->clearDefault(color, depth);
-    afterBackendCall("clearDefault");
+    Viewport v = viewport;
+    if (v.width == 0) v.width = targets_.width;
+    if (v.height == 0) v.height = targets_.height;
+    device_.driver_->setViewport(v);
 }
 
 // ---- bindings ------------------------------------------------------------------------
@@ -172,6 +212,7 @@ void CRenderContext::updateTexture(TextureHandle texture, const void* data, std:
 }
 
 void CRenderContext::generateMips(TextureHandle texture) {
+    if (!outsidePass("generateMips")) return;
     auto* r = device_.lookup(device_.textures_, texture, "texture");
     if (!r) return;
     device_.driver_->generateMips(r->rec);
@@ -184,17 +225,13 @@ bool CRenderContext::buildDrawState(DrawState& s, bool indexed, std::uint32_t co
                                     std::int32_t baseVertex, std::uint32_t instanceCount,
                                     std::uint32_t firstInstance) {
     auto& v = device_.validation_;
+    if (!inPass_) return v.fail(ValidationError::PassRequired, "draw outside a render pass");
     if (!pipeline_.valid()) return v.fail(ValidationError::DrawNoPipeline, "draw without a pipeline");
     auto* p = device_.lookup(device_.pipelines_, pipeline_, "pipeline");
     if (!p) return false;
-    // Targets are re-resolved so a view destroyed since setRenderTargets() is caught here.
+    // Targets are re-resolved so a view destroyed since beginRenderPass() is caught here.
     TargetSet current;
-    if (!resolveTargets(current)) return false;
-    if (!targetsValid_) {
-        targets_ = current;
-        targetsValid_ = true;
-        device_.driver_->setTargets(targets_);
-    }
+    if (!passOnSwapChain_ && !resolveTargets(current)) return false;
     s.pipeline = p->native;
     s.pipelineDesc = &p->desc;
     s.program = p->program;
@@ -285,6 +322,7 @@ void CRenderContext::drawIndexed(std::uint32_t indexCount, std::uint32_t firstIn
 // ---- copies and readback -------------------------------------------------------------
 
 void CRenderContext::copyTexture(TextureHandle dst, TextureHandle src) {
+    if (!outsidePass("copyTexture")) return;
     auto* d = device_.lookup(device_.textures_, dst, "copy destination");
     auto* s = device_.lookup(device_.textures_, src, "copy source");
     if (!d || !s) return;
@@ -303,6 +341,7 @@ void CRenderContext::copyTexture(TextureHandle dst, TextureHandle src) {
 bool CRenderContext::readPixels(TextureHandle texture, std::vector<std::byte>& out, ReadFormat format,
                                 const Rect& rectIn, std::uint32_t mip) {
     auto& v = device_.validation_;
+    if (!outsidePass("readPixels")) return false;
     auto* t = device_.lookup(device_.textures_, texture, "readback texture");
     if (!t) return false;
     if (mip >= t->rec.mipLevels) return v.fail(ValidationError::ReadbackRange, "readback of mip " + std::to_string(mip));
@@ -323,24 +362,28 @@ bool CRenderContext::readPixels(TextureHandle texture, std::vector<std::byte>& o
     return true;
 }
 
-bool CRenderContext::readDefault(std::uint32_t width, std::uint32_t height, std::vector<std::byte>& out) {
-    if (width == 0 || height == 0) return device_.validation_.fail(ValidationError::ReadbackRange, "empty readback");
-    out.resize(std::size_t(width) * height * 4);
-    bool ok = device_.driver_->readDefault({0, 0, width, height}, out.data());
-    afterBackendCall("readDefault");
-    return ok;
+bool CRenderContext::readSwapChain(SwapChainHandle swapChain, std::vector<std::byte>& out) {
+    if (!swapChainInFrame(swapChain, "readSwapChain") || !outsidePass("readSwapChain")) return false;
+    const SwapChainRecord size = device_.driver_->swapChain();
+    if (size.width == 0 || size.height == 0)
+        return device_.validation_.fail(ValidationError::ReadbackRange, "readback of an empty swap chain");
+    out.resize(std::size_t(size.width) * size.height * 4);
+    bool ok = device_.driver_->readSwapChain(out.data());
+    afterBackendCall("readSwapChain");
+    if (!ok) return device_.validation_.fail(ValidationError::BackendFailure, "backend swap-chain readback failed");
+    return true;
 }
 
-void CRenderContext::blitToDefault(TextureHandle texture, std::uint32_t width, std::uint32_t height) {
-    auto* t = device_.lookup(device_.textures_, texture, "presented texture");
+void CRenderContext::blitToSwapChain(SwapChainHandle swapChain, TextureHandle texture) {
+    if (!swapChainInFrame(swapChain, "blitToSwapChain") || !outsidePass("blitToSwapChain")) return;
+    auto* t = device_.lookup(device_.textures_, texture, "texture blitted to the swap chain");
     if (!t) return;
     if (!isColorFormat(t->rec.format)) {
-        device_.validation_.fail(ValidationError::ReadbackFormat, "only colour textures can be presented");
+        device_.validation_.fail(ValidationError::ReadbackFormat, "only colour textures can be shown in the swap chain");
         return;
     }
-    device_.driver_->blitToDefault(t->rec, width, height);
-    afterBackendCall("blitToDefault");
-    targetsValid_ = false;   // the driver bound the default framebuffer
+    device_.driver_->blitToSwapChain(t->rec);
+    afterBackendCall("blitToSwapChain");
 }
 
 // ---- timing --------------------------------------------------------------------------
@@ -349,7 +392,7 @@ void CRenderContext::beginTimer(TimerQueryHandle query) {
     auto* r = device_.lookup(device_.timers_, query, "timer query");
     if (!r) return;
     if (runningTimer_.valid()) {
-        device_.validation_.fail(ValidationError::TimerState, "timer queries cannot nest (GL_TIME_ELAPSED)");
+        device_.validation_.fail(ValidationError::TimerState, "timer queries cannot nest");
         return;
     }
     runningTimer_ = query;

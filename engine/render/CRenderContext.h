@@ -1,21 +1,35 @@
 #pragma once
-// The immediate context: sets state, draws, clears, copies, reads back and times GPU
-// work, Direct3D 11's ID3D11DeviceContext in spirit. Get it from CRenderDevice::context().
+// The immediate context: frames, render passes, state, draws, copies, readbacks and GPU
+// timing. Get it from CRenderDevice::context().
 //
-//     ctx.setRenderTargets({albedoRtv, normalRtv}, depthDsv);
-//     ctx.setViewport({});                          // whole target
-//     ctx.clearRenderTarget(albedoRtv, {0, 0, 0, 1});
-//     ctx.clearDepthStencil(depthDsv, 1.0f);
-//     ctx.setPipeline(gbufferPipeline);
+//     ctx.beginRenderPass({.colors = {{.view = albedoRtv, .load = LoadAction::Clear, .clear = {0, 0, 0, 1}},
+//                                     {.view = normalRtv, .load = LoadAction::Clear}},
+//                          .depth = {.view = depthDsv, .load = LoadAction::Clear}});
+//     ctx.setPipeline(gbufferPipeline);             // the viewport is the whole target
 //     ctx.setVertexBuffer(0, vertices);
 //     ctx.setIndexBuffer(indices);
 //     ctx.setUniformBuffer(0, frameConstants);
 //     ctx.setShaderResource(0, diffuseSrv, linearSampler);
 //     ctx.drawIndexed(indexCount);
+//     ctx.endRenderPass();
 //
-// State persists between draws until changed. Handles are resolved at draw time, so a
-// resource destroyed while still bound makes the next draw fail validation
-// (RTGI-V-HANDLE-STALE) rather than draw garbage.
+// Draws happen only inside a pass (else RTGI-V-PASS-REQUIRED); copies, readbacks, blits
+// and mip generation only outside one (else RTGI-V-PASS-NESTING). What reaches the screen
+// goes through the device's swap chain, one frame at a time:
+//
+//     ctx.beginFrame(sc);                           // sc = device.swapChain()
+//     ... passes into textures ...
+//     ctx.blitToSwapChain(sc, frameTexture);        // or a pass with {.swapChain = sc}
+//     ctx.readSwapChain(sc, pixels);                // optional: what will be shown
+//     ctx.present(sc);
+//
+// Image rows are top row first everywhere here: in texture data, readbacks and the swap
+// chain's readback, row 0 is the top of the picture (drawn at clip-space y = +1 and
+// sampled at texture coordinate v = 1). Backends whose API counts otherwise convert.
+//
+// State persists between draws until changed (across passes too). Handles are resolved at
+// draw time, so a resource destroyed while still bound makes the next draw fail
+// validation (RTGI-V-HANDLE-STALE) rather than draw garbage.
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
@@ -34,17 +48,19 @@ class CRenderContext {
 public:
     explicit CRenderContext(CRenderDevice& device);
 
-    // Up to kMaxRenderTargets colour targets and an optional depth target, all the same
-    // size. setDefaultRenderTarget() selects the window's back buffer.
-    void setRenderTargets(std::initializer_list<RenderTargetViewHandle> colors,
-                          DepthStencilViewHandle depth = {});
-    void setRenderTargets(std::span<const RenderTargetViewHandle> colors, DepthStencilViewHandle depth);
-    void setDefaultRenderTarget(std::uint32_t width, std::uint32_t height);
-    void setViewport(const Viewport& viewport);
+    // A frame on the swap chain: begin, passes and transfers, present. The swap chain's
+    // back buffer is drawn, blitted and read only between the two (else RTGI-V-FRAME-STATE).
+    void beginFrame(SwapChainHandle swapChain);
+    void present(SwapChainHandle swapChain);
+    bool insideFrame() const { return inFrame_; }
 
-    void clearRenderTarget(RenderTargetViewHandle view, const ClearColor& color);
-    void clearDepthStencil(DepthStencilViewHandle view, float depth = 1.0f, std::uint8_t stencil = 0);
-    void clearDefault(const ClearColor& color, float depth = 1.0f);
+    // Up to kMaxRenderTargets colour attachments and an optional depth attachment, all the
+    // same size, or the swap chain alone. The viewport becomes the whole target.
+    void beginRenderPass(const RenderPassDesc& pass);
+    void endRenderPass();
+    bool insideRenderPass() const { return inPass_; }
+    // Inside a pass; width/height 0 mean the pass's size. Lasts until the pass ends.
+    void setViewport(const Viewport& viewport);
 
     void setPipeline(PipelineHandle pipeline);
     void setVertexBuffer(std::uint32_t slot, BufferHandle buffer, std::size_t offset = 0);
@@ -55,7 +71,7 @@ public:
     void setShaderResource(std::uint32_t slot, ShaderResourceViewHandle view, SamplerHandle sampler = {});
 
     void updateBuffer(BufferHandle buffer, const void* data, std::size_t size, std::size_t offset = 0);
-    // Replaces one mip level; data is tightly packed in the texture's format.
+    // Replaces one mip level; data is tightly packed in the texture's format, top row first.
     void updateTexture(TextureHandle texture, const void* data, std::uint32_t mip = 0);
     void generateMips(TextureHandle texture);
 
@@ -65,13 +81,14 @@ public:
                      std::uint32_t instanceCount = 1, std::uint32_t firstInstance = 0);
 
     void copyTexture(TextureHandle dst, TextureHandle src);
-    // Synchronous readback; rows come bottom row first (GL and image-file order differ:
-    // callers that save images flip). Returns false (and records why) on a bad request.
+    // Synchronous readback, top row first (rect.y counts from the top). Returns false (and
+    // records why) on a bad request.
     bool readPixels(TextureHandle texture, std::vector<std::byte>& out, ReadFormat format = ReadFormat::RGBA8,
                     const Rect& rect = {}, std::uint32_t mip = 0);
-    bool readDefault(std::uint32_t width, std::uint32_t height, std::vector<std::byte>& outRGBA8);
-    // Copies a colour texture to the window's back buffer (scaled); a no-op headless.
-    void blitToDefault(TextureHandle texture, std::uint32_t width, std::uint32_t height);
+    // The swap chain's current back buffer, RGBA8, top row first, swapChainSize() large.
+    bool readSwapChain(SwapChainHandle swapChain, std::vector<std::byte>& outRGBA8);
+    // Copies a colour texture into the swap chain's back buffer, scaled to its size.
+    void blitToSwapChain(SwapChainHandle swapChain, TextureHandle texture);
 
     // GPU timing: begin/end bracket work; the result arrives some frames later.
     void beginTimer(TimerQueryHandle query);
@@ -84,17 +101,19 @@ public:
 private:
     bool buildDrawState(DrawState& state, bool indexed, std::uint32_t count, std::uint32_t first,
                         std::int32_t baseVertex, std::uint32_t instanceCount, std::uint32_t firstInstance);
+    bool resolvePass(const RenderPassDesc& pass, RenderPassRecord& out);
     bool resolveTargets(TargetSet& out);
+    bool outsidePass(const char* operation);
+    bool swapChainInFrame(SwapChainHandle swapChain, const char* operation);
     void afterBackendCall(const char* operation);
 
     CRenderDevice& device_;
-    std::vector<RenderTargetViewHandle> colors_;
+    bool inFrame_ = false;
+    bool inPass_ = false;
+    bool passOnSwapChain_ = false;
+    std::vector<RenderTargetViewHandle> colors_;   // the pass's views, re-resolved per draw
     DepthStencilViewHandle depth_;
-    bool defaultTarget_ = false;
-    std::uint32_t defaultWidth_ = 0, defaultHeight_ = 0;
-    bool targetsValid_ = false;
     TargetSet targets_;
-    Viewport viewport_;
     PipelineHandle pipeline_;
     struct VB { BufferHandle buffer; std::size_t offset = 0; } vertexBuffers_[kMaxVertexBuffers];
     BufferHandle indexBuffer_;

@@ -59,6 +59,10 @@ R* CRenderDevice::lookup(Pool<H, R>& pool, H h, const char* what) {
     return r;
 }
 
+SwapChainRecord CRenderDevice::swapChainSize(SwapChainHandle h) {
+    return h == swapChain() ? driver_->swapChain() : SwapChainRecord{};
+}
+
 void CRenderDevice::checkBackend(const char* operation) {
     std::string err = driver_->takeError();
     if (!err.empty()) validation_.fail(ValidationError::BackendFailure, std::string(operation) + ": " + err);
@@ -205,7 +209,7 @@ HandleT CRenderDevice::createView(ViewKind kind, Pool<HandleT, ViewRec>& pool, T
         return {};
     }
     auto* stored = pool.get(h);
-    stored->rec.handleId = h.id;   // FBO caches key on this, never on GL names (GL reuses them)
+    stored->rec.handleId = h.id;   // framebuffer caches key on this, never on native names (APIs reuse them)
     stored->rec.native = driver_->createView(kind, stored->rec);
     checkBackend("createView");
     if (!stored->rec.native) {

@@ -10,8 +10,9 @@
 //                                   .bind = Bind::RenderTarget | Bind::ShaderResource});
 //     auto rtv = dev.createRenderTargetView({.texture = tex});
 //     CRenderContext& ctx = dev.context();
-//     ctx.setRenderTargets({rtv});
+//     ctx.beginRenderPass({.colors = {{.view = rtv, .load = LoadAction::Clear}}});
 //     ...
+//     ctx.endRenderPass();
 //     dev.destroyRenderTargetView(rtv);
 //     dev.destroyTexture(tex);      // views first, or RTGI-V-TEXTURE-HAS-VIEWS
 //
@@ -74,6 +75,12 @@ public:
     void destroyPipeline(PipelineHandle h);
     TimerQueryHandle createTimerQuery();
     void destroyTimerQuery(TimerQueryHandle h);
+
+    // The swap chain the backend made for its surface: a window's back buffers, or headless an
+    // off-screen image of the surface's size. Frames and passes onto it: CRenderContext.
+    SwapChainHandle swapChain() const { return SwapChainHandle::make(1, 1); }
+    // Its back buffer's size now (a window's follows the window); 0x0 for another handle.
+    SwapChainRecord swapChainSize(SwapChainHandle h);
 
     // Size and format of a live texture, or nothing for a stale handle.
     const TextureRecord* texture(TextureHandle h) const;

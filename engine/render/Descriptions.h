@@ -57,7 +57,7 @@ struct TextureDesc {
     std::uint32_t mipLevels = 0;       // 0 means 1; kFullMipChain means down to 1x1
     Format format = Format::Default;
     std::uint32_t bind = 0;            // Bind::ShaderResource | RenderTarget | DepthStencil
-    const void* initialData = nullptr; // level 0, tightly packed rows, bottom row first
+    const void* initialData = nullptr; // level 0, tightly packed rows, top row first
     std::string label;
 };
 inline constexpr std::uint32_t kFullMipChain = 0xFFFFFFFFu;
@@ -194,6 +194,54 @@ struct Rect {
 
 struct ClearColor {
     float r = 0, g = 0, b = 0, a = 0;
+};
+
+// ---- Render passes -------------------------------------------------------------------
+//
+// Every draw happens inside a render pass, which names the targets it draws into and
+// says per attachment what happens to the old contents when the pass begins (load) and
+// to the new ones when it ends (store), as Vulkan's, Metal's and D3D12's passes do:
+//
+//     ctx.beginRenderPass({.colors = {{.view = albedoRtv, .load = LoadAction::Clear, .clear = {0, 0, 0, 1}}},
+//                          .depth = {.view = depthDsv, .load = LoadAction::Clear, .clearDepth = 1.0f}});
+//     ... draws ...
+//     ctx.endRenderPass();
+//
+// A pass onto the swap chain's back buffer names the swap chain instead of a view:
+// `.colors = {{.swapChain = device.swapChain(), .load = LoadAction::Clear}}`.
+
+enum class LoadAction : std::uint8_t {
+    Default = 0,
+    Load = Default,    // keep what the attachment holds
+    Clear,             // fill with the attachment's clear value
+    DontCare,          // contents undefined: the pass overwrites every pixel it needs
+};
+
+enum class StoreAction : std::uint8_t {
+    Default = 0,
+    Store = Default,   // keep what the pass drew
+    DontCare,          // contents undefined after the pass (a depth buffer no later pass reads)
+};
+
+struct ColorAttachment {
+    RenderTargetViewHandle view;       // this, or:
+    SwapChainHandle swapChain;         // the swap chain's back buffer (the pass's only attachment)
+    LoadAction load = LoadAction::Default;
+    StoreAction store = StoreAction::Default;
+    ClearColor clear;                  // used by LoadAction::Clear
+};
+
+struct DepthAttachment {
+    DepthStencilViewHandle view;       // null: the pass has no depth buffer
+    LoadAction load = LoadAction::Default;
+    StoreAction store = StoreAction::Default;
+    float clearDepth = 1.0f;           // used by LoadAction::Clear, clamped to [0, 1]
+    std::uint8_t clearStencil = 0;
+};
+
+struct RenderPassDesc {
+    std::vector<ColorAttachment> colors;   // up to kMaxRenderTargets, all the same size
+    DepthAttachment depth;
 };
 
 } // namespace rtgi::render

@@ -35,6 +35,7 @@ using SamplerHandle = Handle<struct SamplerTag>;
 using ProgramHandle = Handle<struct ProgramTag>;
 using PipelineHandle = Handle<struct PipelineTag>;
 using TimerQueryHandle = Handle<struct TimerQueryTag>;
+using SwapChainHandle = Handle<struct SwapChainTag>;
 
 } // namespace rtgi::render
 

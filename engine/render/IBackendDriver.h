@@ -31,7 +31,7 @@ struct DeviceInfo {
     bool timerQueries = false;
 };
 
-// What the driver knows about a texture: enough to size a readback or an FBO.
+// What the driver knows about a texture: enough to size a readback or a framebuffer.
 struct TextureRecord {
     NativeId native = 0;
     std::uint32_t width = 0, height = 0, mipLevels = 1;
@@ -42,19 +42,40 @@ struct TextureRecord {
 enum class ViewKind : std::uint8_t { RenderTarget, DepthStencil, ShaderResource };
 
 struct ViewRecord {
-    std::uint32_t handleId = 0;   // stable across GL name reuse: key for FBO caches
+    std::uint32_t handleId = 0;   // stable when the API reuses native names: key for framebuffer caches
     NativeId native = 0;
     TextureRecord texture;
     std::uint32_t firstMip = 0, mipCount = 1;
 };
 
+// The views a render pass draws into; also the key of a backend's framebuffer cache.
 struct TargetSet {
-    bool defaultFramebuffer = false;     // the window's back buffer
     std::uint32_t colorCount = 0;
     ViewRecord colors[kMaxRenderTargets];
     bool hasDepth = false;
     ViewRecord depth;
     std::uint32_t width = 0, height = 0; // of the bound targets
+};
+
+// What the front hands beginRenderPass: the resolved targets (or the swap chain) and what
+// to do with each attachment's contents.
+struct RenderPassRecord {
+    bool swapChain = false;              // the swap chain's back buffer is the only colour target
+    TargetSet targets;                   // views (empty for a swap-chain pass); width/height always set
+    struct Color {
+        LoadAction load = LoadAction::Load;
+        StoreAction store = StoreAction::Store;
+        ClearColor clear;
+    } colors[kMaxRenderTargets];         // [0] is the swap chain's for a swap-chain pass
+    LoadAction depthLoad = LoadAction::Load;
+    StoreAction depthStore = StoreAction::Store;
+    float clearDepth = 1.0f;
+    std::uint8_t clearStencil = 0;
+};
+
+// The back buffer's size now (a window's can change between frames).
+struct SwapChainRecord {
+    std::uint32_t width = 0, height = 0;
 };
 
 struct BoundBuffer {
@@ -100,6 +121,7 @@ public:
     virtual void destroyBuffer(NativeId buffer) = 0;
     virtual void updateBuffer(NativeId buffer, std::size_t offset, const void* data, std::size_t size) = 0;
 
+    // desc.initialData and updateTexture's data: rows top first (see the transfers below).
     virtual NativeId createTexture(const TextureDesc& desc, const TextureRecord& resolved) = 0;
     virtual void destroyTexture(NativeId texture) = 0;
     virtual void updateTexture(const TextureRecord& texture, std::uint32_t mip, const void* data) = 0;
@@ -120,19 +142,30 @@ public:
     virtual NativeId createTimerQuery() = 0;
     virtual void destroyTimerQuery(NativeId query) = 0;
 
-    // ---- context ----
-    virtual void setTargets(const TargetSet& targets) = 0;
-    virtual void setViewport(const Viewport& viewport) = 0;
-    virtual void clearColor(const TargetSet& current, const ViewRecord& view, const ClearColor& color) = 0;
-    virtual void clearDepthStencil(const TargetSet& current, const ViewRecord& view, float depth, std::uint8_t stencil) = 0;
-    virtual void clearDefault(const ClearColor& color, float depth) = 0;
+    // ---- frames and passes ----
+    // The swap chain the backend made for its surface: a window's back buffers, or headless
+    // an off-screen image of the surface's size, so that every backend can be read back.
+    virtual SwapChainRecord swapChain() = 0;
+    virtual void beginFrame() = 0;             // acquire the next back buffer
+    virtual void present() = 0;                // show it; its contents are undefined afterwards
+    virtual void beginRenderPass(const RenderPassRecord& pass) = 0;   // binds, applies load actions,
+                                                                        // viewport = whole target
+    virtual void endRenderPass() = 0;                                   // applies store actions
+    virtual void setViewport(const Viewport& viewport) = 0;            // inside a pass; resolved size
     virtual void draw(const DrawState& state, const DrawCall& call) = 0;
+
+    // ---- transfers (outside passes) ----
+    // Image rows at this interface are top row first: row 0 of data and of readbacks is the
+    // top of the image (the row drawn at clip-space y = +1, sampled at v = 1). A backend whose
+    // API counts rows differently converts.
     virtual void copyTexture(const TextureRecord& dst, const TextureRecord& src) = 0;
+    // rect.y counts from the top row.
     virtual bool readPixels(const TextureRecord& texture, std::uint32_t mip, const Rect& rect,
                             ReadFormat format, void* out) = 0;
-    virtual bool readDefault(const Rect& rect, void* outRGBA8) = 0;
-    // Shows a colour texture in the window's back buffer, scaled to width x height.
-    virtual void blitToDefault(const TextureRecord& texture, std::uint32_t width, std::uint32_t height) = 0;
+    // The current back buffer, RGBA8, whole, top row first.
+    virtual bool readSwapChain(void* outRGBA8) = 0;
+    // Copies a colour texture into the current back buffer, scaled to its size (linear filter).
+    virtual void blitToSwapChain(const TextureRecord& texture) = 0;
     virtual void beginTimer(NativeId query) = 0;
     virtual void endTimer(NativeId query) = 0;
     virtual std::optional<std::uint64_t> timerResultNs(NativeId query, bool wait) = 0;

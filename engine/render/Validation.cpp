@@ -43,6 +43,10 @@ std::string_view id(ValidationError e) {
     case ValidationError::CopyMismatch: return "RTGI-V-COPY-MISMATCH";
     case ValidationError::TimerState: return "RTGI-V-TIMER-STATE";
     case ValidationError::BackendFailure: return "RTGI-V-BACKEND-FAILURE";
+    case ValidationError::PassRequired: return "RTGI-V-PASS-REQUIRED";
+    case ValidationError::PassNesting: return "RTGI-V-PASS-NESTING";
+    case ValidationError::PassSwapChainMixed: return "RTGI-V-PASS-SWAPCHAIN-MIXED";
+    case ValidationError::FrameState: return "RTGI-V-FRAME-STATE";
     }
     return "RTGI-V-UNKNOWN";
 }

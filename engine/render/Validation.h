@@ -55,6 +55,11 @@ enum class ValidationError : std::uint16_t {
     CopyMismatch = 82,         // copy between textures of different size or format
     TimerState = 90,           // end without begin, nested begins, result of unused query
     BackendFailure = 100,      // the backend reported an error (a GL error, out of memory)
+    PassRequired = 101,        // a draw or setViewport outside beginRenderPass/endRenderPass
+    PassNesting = 102,         // a pass begun inside a pass, ended outside one, or a transfer
+                               // (copy, readback, blit, mip generation) inside one
+    PassSwapChainMixed = 103,  // a swap-chain pass with a second colour or a depth attachment
+    FrameState = 104,          // the swap chain used outside beginFrame/present, or frames nested
 };
 
 std::string_view id(ValidationError e);   // "RTGI-V-HANDLE-STALE"

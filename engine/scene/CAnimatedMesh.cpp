@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "core/Error.h"
+#include "core/ImageRows.h"
 #include "core/Log.h"
 #include "model/CMd2Model.h"
 #include "model/Image.h"
@@ -124,10 +125,14 @@ std::shared_ptr<CAnimatedMesh> CAnimatedMesh::create(render::CRenderDevice& devi
     }
     std::vector<glm::vec4> normals(kMd2NormalCount);
     for (int i = 0; i < kMd2NormalCount; ++i) normals[std::size_t(i)] = glm::vec4(md2Normal(i), 0.0f);
+    // The shader's texelFetch(ivec2(x, y)) counts y from the bottom row, as texture
+    // coordinates do; the device takes rows top first, so both tables go up reversed.
+    const std::vector<std::uint8_t> packedRows = flipRows(packed, int(m->frameWidth_), int(rows), 4);
+    const std::vector<glm::vec4> paramRows = flipRows(params, 2, int(kf.frames.size()));
     m->frames_ = device.createTexture({.width = m->frameWidth_, .height = std::uint32_t(rows), .format = render::Format::RGBA8,
-                                       .initialData = packed.data(), .label = L + ".md2.frames"});
+                                       .initialData = packedRows.data(), .label = L + ".md2.frames"});
     m->params_ = device.createTexture({.width = 2, .height = std::uint32_t(kf.frames.size()), .format = render::Format::RGBA32F,
-                                       .initialData = params.data(), .label = L + ".md2.frameParams"});
+                                       .initialData = paramRows.data(), .label = L + ".md2.frameParams"});
     m->normals_ = device.createTexture({.width = kMd2NormalCount, .height = 1, .format = render::Format::RGBA32F,
                                         .initialData = normals.data(), .label = L + ".md2.normals"});
     if (!m->vertices_ || !m->indices_ || !m->frames_ || !m->params_ || !m->normals_)
@@ -139,8 +144,10 @@ std::shared_ptr<CAnimatedMesh> CAnimatedMesh::create(render::CRenderDevice& devi
                                              .addressU = render::AddressMode::ClampToEdge,
                                              .addressV = render::AddressMode::ClampToEdge, .label = L + ".md2.point"});
 
-    // Skin: rows uploaded as the file stores them (top first), since MD2's t grows
-    // downwards: t = 0 then addresses GL's first row, the image's top.
+    // Skin: MD2's t grows downwards from the image's top, while the render interface
+    // samples v = 0 at the bottom row. The skin goes up with its rows reversed, so t used
+    // as v still lands on the row it names (reversing t in the shader would round
+    // differently).
     const std::filesystem::path skinFile = findMd2Skin(model);
     CImage img;
     if (skinFile.empty()) {
@@ -151,11 +158,12 @@ std::shared_ptr<CAnimatedMesh> CAnimatedMesh::create(render::CRenderDevice& devi
     } else {
         img = loadImage(skinFile);
     }
+    const std::vector<std::uint8_t> skinRows = flipRows(img.pixels, img.width, img.height, 4);
     m->skinFallback_ = img.fallback;
     m->skinPath_ = skinFile.string();
     m->skinTexture_ = device.createTexture({.width = std::uint32_t(img.width), .height = std::uint32_t(img.height),
                                             .mipLevels = render::kFullMipChain, .format = render::Format::RGBA8,
-                                            .initialData = img.pixels.data(), .label = L + ".skin"});
+                                            .initialData = skinRows.data(), .label = L + ".skin"});
     if (m->skinTexture_) {
         device.context().generateMips(m->skinTexture_);
         m->skinView_ = device.createShaderResourceView({.texture = m->skinTexture_});

@@ -24,7 +24,7 @@
 //       format. 4 bytes a vertex a frame: sydney.md2 (342 x 198) is 265 KiB.
 //   md2FrameParams (slot 2, RGBA32F, 2 x frameCount): row f = (scale, translate) of frame
 //       f. A texture, not a uniform array: 1024 frames x 2 vec4 = 32 KiB would exceed the
-//       16 KiB GL_MAX_UNIFORM_BLOCK_SIZE a driver may stop at.
+//       16 KiB uniform block size a driver may stop at.
 //   md2Normals (slot 3, RGBA32F, 162 x 1): the normal table of Md2Normals.h.
 //   Object block (per mesh, per draw): material as for static meshes; flags.x = textured,
 //       flags.y = sourceVertexCount.

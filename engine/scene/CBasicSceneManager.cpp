@@ -10,8 +10,8 @@
 
 namespace rtgi {
 namespace {
-// Uniform-buffer offsets must be multiples of GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT; 256 is
-// the largest any driver asks for, so one stride serves every backend.
+// Uniform-buffer offsets must be multiples of the device's uniform offset alignment; 256
+// is the largest any API or driver asks for, so one stride serves every backend.
 constexpr std::size_t kObjectStride = 256;
 static_assert(sizeof(ObjectConstants) <= kObjectStride);
 } // namespace

@@ -3,7 +3,6 @@
 #include <map>
 
 #include "core/Error.h"
-#include "core/ImageRows.h"
 #include "model/Image.h"
 #include "render/CRenderContext.h"
 
@@ -52,12 +51,11 @@ std::shared_ptr<CMesh> CMesh::create(render::CRenderDevice& device, const C3DMod
         if (auto it = byTexture.find(textureIndex); it != byTexture.end()) return it->second;
         const TextureRef& ref = model.textures[std::size_t(textureIndex)];
         CImage img = ref.found() ? loadImage(ref.path) : fallbackImage();
-        // Image rows are top to bottom; GL's texture origin is the bottom row. Flip so
-        // the model's texture coordinates (OBJ/3DS: v up) address the right texel.
-        const std::vector<std::uint8_t> flipped = flipRows(img.pixels, img.width, img.height, 4);
+        // Rows top first, as the render interface takes them; the models' texture
+        // coordinates (OBJ/3DS: v up from the bottom row) match its sampling convention.
         auto tex = device.createTexture({.width = std::uint32_t(img.width), .height = std::uint32_t(img.height),
                                          .mipLevels = render::kFullMipChain, .format = render::Format::RGBA8,
-                                         .initialData = flipped.data(), .label = ref.name});
+                                         .initialData = img.pixels.data(), .label = ref.name});
         if (!tex) return byTexture[textureIndex] = {};
         device.context().generateMips(tex);
         auto view = device.createShaderResourceView({.texture = tex});

@@ -6,7 +6,7 @@
 //     rig.scene->root().addChild("box").addEntity({.mesh = rig.mesh(makeBox({1, 1, 1}))});
 //     rig.camera.lookAt({0, 0, 3}, {0, 0, 0});
 //     rig.render({.method = AOMethod::SSAO});
-//     std::vector<float> ao = rig.occlusion();  // rows bottom first, R32F
+//     std::vector<float> ao = rig.occlusion();  // rows top first, R32F
 //
 // Every error line the engine logs fails the test: the AO test binary runs under the
 // logged-error check (tests/common/LoggedErrorCheck.h).
@@ -42,7 +42,7 @@ struct AORig {
     AORig(const std::string& backendName, std::uint32_t w, std::uint32_t h) {
         registerBuiltinBackends();
         try {
-            backend = render::createBackend(backendName, {.context = "egl", .width = 64, .height = 64});
+            backend = render::createBackend(backendName, {.width = 64, .height = 64});
         } catch (const Error& e) {
             skipReason = "backend " + backendName + " unavailable here: " + e.what();
             return;
@@ -96,7 +96,7 @@ struct AORig {
         for (int i = 0; i < frames; ++i) ao->render(ctx(), *scene, camera, vp, {frame, frameRtv}, 0.0);
     }
 
-    // R32F readback of any colour texture (first channel), rows bottom first.
+    // R32F readback of any colour texture (first channel), rows top first.
     std::vector<float> readR(render::TextureHandle t) { return readFloats(ctx(), t, render::ReadFormat::R32F); }
     std::vector<float> readRGBA(render::TextureHandle t) { return readFloats(ctx(), t, render::ReadFormat::RGBA32F); }
     std::vector<float> occlusion() { return readR(ao->occlusionTexture()); }
@@ -109,9 +109,7 @@ struct AORig {
         std::vector<std::byte> px;
         EXPECT_TRUE(ctx().readPixels(t, px, render::ReadFormat::RGBA8));
         Image img(int(rec->width), int(rec->height));
-        const std::size_t row = std::size_t(img.width) * 4;
-        for (int y = 0; y < img.height; ++y)
-            std::memcpy(img.at(0, y), px.data() + std::size_t(img.height - 1 - y) * row, row);
+        std::memcpy(img.pixels.data(), px.data(), img.pixels.size());
         return img;
     }
     Image frameImage() { return readImage(frame); }
@@ -124,7 +122,7 @@ struct AORig {
         Image img(w, h);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
-                const float v = 1.0f - a[std::size_t(h - 1 - y) * std::size_t(w) + std::size_t(x)];
+                const float v = 1.0f - a[std::size_t(y) * std::size_t(w) + std::size_t(x)];
                 const auto g = std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
                 std::uint8_t* p = img.at(x, y);
                 p[0] = p[1] = p[2] = g;
@@ -134,7 +132,7 @@ struct AORig {
     }
 
     // World position of every G-buffer pixel with a surface (NaN where none), from the
-    // linear depth the way the shaders reconstruct it; rows bottom first.
+    // linear depth the way the shaders reconstruct it; rows top first.
     std::vector<glm::vec3> worldPositions() {
         std::vector<float> d = depth();
         const glm::mat4 proj = camera.projection(float(width) / float(height));
@@ -144,8 +142,9 @@ struct AORig {
             for (std::uint32_t x = 0; x < width; ++x) {
                 const float z = d[std::size_t(y) * width + x];
                 if (!(z > 0.0f)) continue;
+                const std::uint32_t up = height - 1 - y;   // clip-space y grows upwards
                 const glm::vec2 ndc((float(x) + 0.5f) / float(width) * 2.0f - 1.0f,
-                                    (float(y) + 0.5f) / float(height) * 2.0f - 1.0f);
+                                    (float(up) + 0.5f) / float(height) * 2.0f - 1.0f);
                 const glm::dvec4 v(double(ndc.x) * z / proj[0][0], double(ndc.y) * z / proj[1][1], -double(z), 1.0);
                 out[std::size_t(y) * width + x] = glm::vec3(inv * v);
             }

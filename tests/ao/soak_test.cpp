@@ -122,7 +122,7 @@ TEST(Soak, DefaultSceneSwitchingSettingsHoldsSteady) {
     registerBuiltinBackends();
     render::BackendInstance backend;
     try {
-        backend = render::createBackend("gl", {.context = "egl", .width = kSize, .height = kSize});
+        backend = render::createBackend("gl", {.width = kSize, .height = kSize});
     } catch (const Error& e) {
         RTGI_SKIP_MISSING() << "GL on EGL unavailable here: " << e.what();
     }

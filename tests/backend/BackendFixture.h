@@ -21,7 +21,7 @@ protected:
     void SetUp() override {
         registerBuiltinBackends();
         try {
-            backend_ = render::createBackend(GetParam(), {.context = "egl", .width = 64, .height = 64});
+            backend_ = render::createBackend(GetParam(), {.width = 64, .height = 64});
         } catch (const Error& e) {
             RTGI_SKIP_MISSING() << "backend " << GetParam() << " unavailable here: " << e.what();
         }

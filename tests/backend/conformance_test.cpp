@@ -42,8 +42,9 @@ TEST_P(Conformance, NullHandleIsReportedNotCrashed) {
     ExpectLoggedErrors expected{"RTGI-V-HANDLE-NULL"};
     dev().destroyTexture({});
     EXPECT_EQ(last(), ValidationError::HandleNull);
-    ctx().setRenderTargets({RenderTargetViewHandle{}});
+    ctx().beginRenderPass({.colors = {{.view = RenderTargetViewHandle{}}}});
     EXPECT_EQ(last(), ValidationError::HandleNull);
+    EXPECT_FALSE(ctx().insideRenderPass());
 }
 
 TEST_P(Conformance, StaleHandleAfterDestroy) {
@@ -120,18 +121,23 @@ TEST_P(Conformance, BadTextureDescriptions) {
 }
 
 TEST_P(Conformance, DrawWithoutPipelineOrTarget) {
-    ExpectLoggedErrors expected{"RTGI-V-DRAW-NO-PIPELINE", "RTGI-V-DRAW-NO-TARGET"};
+    ExpectLoggedErrors expected{"RTGI-V-DRAW-NO-PIPELINE", "RTGI-V-DRAW-NO-TARGET", "RTGI-V-PASS-REQUIRED"};
+    auto color = dev().createTexture({.width = 8, .height = 8, .bind = Bind::RenderTarget});
+    auto rtv = dev().createRenderTargetView({.texture = color});
+    ctx().beginRenderPass({.colors = {{.view = rtv}}});
     ctx().draw(3);
     EXPECT_EQ(last(), ValidationError::DrawNoPipeline);
+    ctx().endRenderPass();
     auto program = dev().createProgram(simpleProgram());
     ASSERT_TRUE(program) << id(last());
     auto pipeline = dev().createPipeline(simplePipeline(program));
     ASSERT_TRUE(pipeline);
     ctx().setPipeline(pipeline);
-    ctx().setRenderTargets(std::span<const RenderTargetViewHandle>{}, {});
+    ctx().beginRenderPass({});
     EXPECT_EQ(last(), ValidationError::DrawNoTarget);
-    ctx().draw(3);
-    EXPECT_EQ(last(), ValidationError::DrawNoTarget);
+    EXPECT_FALSE(ctx().insideRenderPass());
+    ctx().draw(3);   // the pass did not begin
+    EXPECT_EQ(last(), ValidationError::PassRequired);
 }
 
 TEST_P(Conformance, DrawChecksVertexBuffersAndRanges) {
@@ -144,7 +150,7 @@ TEST_P(Conformance, DrawChecksVertexBuffersAndRanges) {
     auto rtv = dev().createRenderTargetView({.texture = color});
     auto program = dev().createProgram(simpleProgram());
     auto pipeline = dev().createPipeline(simplePipeline(program));
-    ctx().setRenderTargets({rtv});
+    ctx().beginRenderPass({.colors = {{.view = rtv}}});
     ctx().setPipeline(pipeline);
     ctx().draw(3);
     EXPECT_EQ(last(), ValidationError::DrawVertexBufferMissing);
@@ -167,6 +173,7 @@ TEST_P(Conformance, DrawChecksVertexBuffersAndRanges) {
     dev().destroyBuffer(vb);
     ctx().draw(3);
     EXPECT_EQ(last(), ValidationError::HandleStale);
+    ctx().endRenderPass();
 }
 
 TEST_P(Conformance, TargetsMustMatchInSize) {
@@ -175,10 +182,11 @@ TEST_P(Conformance, TargetsMustMatchInSize) {
     auto b = dev().createTexture({.width = 16, .height = 8, .bind = Bind::RenderTarget});
     auto va = dev().createRenderTargetView({.texture = a});
     auto vb = dev().createRenderTargetView({.texture = b});
-    ctx().setRenderTargets({va, vb});
+    ctx().beginRenderPass({.colors = {{.view = va}, {.view = vb}}});
     EXPECT_EQ(last(), ValidationError::TargetSizeMismatch);
-    ctx().setRenderTargets({va, va});
+    ctx().beginRenderPass({.colors = {{.view = va}, {.view = va}}});
     EXPECT_EQ(last(), ValidationError::TargetSameTwice);
+    EXPECT_FALSE(ctx().insideRenderPass());
 }
 
 TEST_P(Conformance, SlotsOutOfRange) {
@@ -207,8 +215,8 @@ TEST_P(Conformance, ClearAndReadBack) {
     auto t = dev().createTexture({.width = 4, .height = 2, .format = Format::RGBA32F,
                                   .bind = Bind::RenderTarget | Bind::ShaderResource});
     auto v = dev().createRenderTargetView({.texture = t});
-    ctx().setRenderTargets({v});
-    ctx().clearRenderTarget(v, {0.25f, 0.5f, 0.75f, 1.0f});
+    ctx().beginRenderPass({.colors = {{.view = v, .load = LoadAction::Clear, .clear = {0.25f, 0.5f, 0.75f, 1.0f}}}});
+    ctx().endRenderPass();
     std::vector<std::byte> px;
     ASSERT_TRUE(ctx().readPixels(t, px, ReadFormat::RGBA32F));
     ASSERT_EQ(px.size(), 4u * 2 * 16);

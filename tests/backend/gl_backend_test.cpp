@@ -1,10 +1,12 @@
 // GL-specific behaviour behind the interface: real pixels, compile errors that name the
-// file and line, instancing, depth, timers. Runs on EGL and on OSMesa.
+// file and line, instancing, depth, timers, drawing into the swap chain. Runs on EGL and
+// on OSMesa.
 #include <cstring>
 
 #include "BackendFixture.h"
 #include "LoggedErrorCheck.h"
 #include "core/Log.h"
+#include "gl/GLBackend.h"
 
 namespace rtgi::test {
 namespace {
@@ -15,7 +17,7 @@ protected:
     void SetUp() override {
         registerBuiltinBackends();
         try {
-            backend_ = createBackend("gl", {.context = GetParam(), .width = 32, .height = 32});
+            backend_ = createBackend("gl", {.width = 32, .height = 32, .specific = gl::GLOptions{.context = GetParam()}});
         } catch (const Error& e) {
             RTGI_SKIP_MISSING() << "GL on " << GetParam() << " unavailable here: " << e.what();
         }
@@ -106,17 +108,16 @@ TEST_P(GLBackend, InstancedQuadsWithDepthTest) {
     auto vb = dev().createBuffer({.size = sizeof quad, .initialData = quad});
     auto ib = dev().createBuffer({.size = sizeof idx, .bind = Bind::Index, .initialData = idx});
     auto ivb = dev().createBuffer({.size = sizeof inst, .initialData = inst});
-    ctx().setRenderTargets({t.rtv}, t.dsv);
-    ctx().setViewport({});
-    ctx().clearRenderTarget(t.rtv, {1, 0, 0, 1});
-    ctx().clearDepthStencil(t.dsv, 1.0f);
+    ctx().beginRenderPass({.colors = {{.view = t.rtv, .load = LoadAction::Clear, .clear = {1, 0, 0, 1}}},
+                           .depth = {.view = t.dsv, .load = LoadAction::Clear, .clearDepth = 1.0f}});
     ctx().setPipeline(pipe);
     ctx().setVertexBuffer(0, vb);
     ctx().setVertexBuffer(1, ivb);
     ctx().setIndexBuffer(ib, IndexType::UInt16);
     ctx().drawIndexed(6, 0, 0, 2, 1);
+    ctx().endRenderPass();
     EXPECT_EQ(dev().validation().count(), 0u) << errors_;
-    // Pixel rows start at the bottom. x = 4 is only instance 1 (covers x in [-0.75,0.25]).
+    // Row 16 is inside every quad's rows (y in [-0.5, 0.5]). x = 4 is only instance 1 (covers x in [-0.75,0.25]).
     EXPECT_EQ(pixel(t.color, 4, 16)[0], 64);
     // x = 14 (ndc -0.09) both overlap: the nearer grey wins.
     EXPECT_EQ(pixel(t.color, 14, 16)[0], 64);
@@ -138,13 +139,14 @@ TEST_P(GLBackend, TimerMeasuresDraw) {
     auto vb = dev().createBuffer({.size = sizeof quad, .initialData = quad});
     auto ivb = dev().createBuffer({.size = sizeof inst, .initialData = inst});
     auto q = dev().createTimerQuery();
-    ctx().setRenderTargets({t.rtv}, t.dsv);
+    ctx().beginRenderPass({.colors = {{.view = t.rtv}}, .depth = {.view = t.dsv}});
     ctx().setPipeline(pipe);
     ctx().setVertexBuffer(0, vb);
     ctx().setVertexBuffer(1, ivb);
     ctx().beginTimer(q);
     ctx().draw(3);
     ctx().endTimer(q);
+    ctx().endRenderPass();
     auto ms = ctx().timerMilliseconds(q, true);
     ASSERT_TRUE(ms);
     EXPECT_GT(*ms, 0.0);
@@ -155,8 +157,8 @@ TEST_P(GLBackend, TimerMeasuresDraw) {
 TEST_P(GLBackend, DepthReadsBackAsFloat) {
     ExpectLoggedErrors expected{"RTGI-V-READBACK-FORMAT"};
     auto t = makeTarget(8, 8);
-    ctx().setRenderTargets({t.rtv}, t.dsv);
-    ctx().clearDepthStencil(t.dsv, 0.375f);
+    ctx().beginRenderPass({.colors = {{.view = t.rtv}}, .depth = {.view = t.dsv, .load = LoadAction::Clear, .clearDepth = 0.375f}});
+    ctx().endRenderPass();
     std::vector<std::byte> px;
     ASSERT_TRUE(ctx().readPixels(t.depth, px, ReadFormat::R32F));
     float d = 0;
@@ -169,13 +171,47 @@ TEST_P(GLBackend, DepthReadsBackAsFloat) {
 TEST_P(GLBackend, CopyTextureCopiesPixels) {
     auto a = makeTarget(8, 8);
     auto b = makeTarget(8, 8);
-    ctx().setRenderTargets({a.rtv}, a.dsv);
-    ctx().clearRenderTarget(a.rtv, {0, 1, 0, 1});
-    ctx().clearRenderTarget(b.rtv, {0, 0, 1, 1});
+    ctx().beginRenderPass({.colors = {{.view = a.rtv, .load = LoadAction::Clear, .clear = {0, 1, 0, 1}}}});
+    ctx().endRenderPass();
+    ctx().beginRenderPass({.colors = {{.view = b.rtv, .load = LoadAction::Clear, .clear = {0, 0, 1, 1}}}});
+    ctx().endRenderPass();
     ctx().copyTexture(b.color, a.color);
     auto p = pixel(b.color, 3, 3);
     EXPECT_EQ(p[1], 255);
     EXPECT_EQ(p[2], 0);
+    EXPECT_TRUE(errors_.empty()) << errors_;
+}
+
+// A quad over the top half of the swap chain (clip-space y > 0) reads back in rows
+// 0 .. height/2 - 1: the swap chain's readback is top row first, drawn or blitted.
+TEST_P(GLBackend, SwapChainDrawInTopHalfIsRowZero) {
+    auto p = dev().createProgram(program());
+    ASSERT_TRUE(p) << errors_;
+    PipelineDesc d = pipeline(p);
+    d.depth.test = Toggle::Off;
+    auto pipe = dev().createPipeline(d);
+    // The shader halves positions and adds the instance offset: x in [-1, 1], y in [0, 1].
+    const float quad[] = {-2, -1, 0, 2, -1, 0, 2, 1, 0, -2, -1, 0, 2, 1, 0, -2, 1, 0};
+    const float inst[] = {0, 0.5f, 0, 1};
+    auto vb = dev().createBuffer({.size = sizeof quad, .initialData = quad});
+    auto ivb = dev().createBuffer({.size = sizeof inst, .initialData = inst});
+    const SwapChainHandle sc = dev().swapChain();
+    ctx().beginFrame(sc);
+    ctx().beginRenderPass({.colors = {{.swapChain = sc, .load = LoadAction::Clear, .clear = {0, 0, 0, 1}}}});
+    ctx().setPipeline(pipe);
+    ctx().setVertexBuffer(0, vb);
+    ctx().setVertexBuffer(1, ivb);
+    ctx().draw(6);
+    ctx().endRenderPass();
+    std::vector<std::byte> px;
+    ASSERT_TRUE(ctx().readSwapChain(sc, px));
+    const SwapChainRecord size = dev().swapChainSize(sc);
+    auto red = [&](std::uint32_t y) { return std::uint8_t(px[(std::size_t(y) * size.width + 5) * 4]); };
+    EXPECT_EQ(red(0), 255) << "row 0 is the top, where the quad is";
+    EXPECT_EQ(red(size.height / 2 - 1), 255);
+    EXPECT_EQ(red(size.height / 2), 0);
+    EXPECT_EQ(red(size.height - 1), 0);
+    ctx().present(sc);
     EXPECT_TRUE(errors_.empty()) << errors_;
 }
 

@@ -39,7 +39,7 @@ protected:
     void SetUp() override {
         registerBuiltinBackends();
         try {
-            backend_ = render::createBackend("gl", {.context = "egl", .width = 16, .height = 16});
+            backend_ = render::createBackend("gl", {.width = 16, .height = 16});
         } catch (const Error& e) {
             RTGI_SKIP_MISSING() << "GL on EGL unavailable here: " << e.what();
         }

@@ -1,6 +1,7 @@
 #pragma once
 // Float readback of a texture for render tests: R32F (first channel) or RGBA32F, rows
-// bottom first as GL stores them. A failed readback is a test failure and an empty vector.
+// top first as the render interface gives them. A failed readback is a test failure and
+// an empty vector.
 #include <gtest/gtest.h>
 
 #include <cstring>

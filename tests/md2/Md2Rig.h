@@ -33,7 +33,7 @@ struct Md2Rig {
     explicit Md2Rig(std::uint32_t w = 64, std::uint32_t h = 64) : width(w), height(h) {
         registerBuiltinBackends();
         try {
-            backend = render::createBackend("gl", {.context = "egl", .width = 64, .height = 64});
+            backend = render::createBackend("gl", {.width = 64, .height = 64});
         } catch (const Error& e) {
             skipReason = std::string("GL on EGL unavailable here: ") + e.what();
             return;
@@ -73,9 +73,7 @@ struct Md2Rig {
         std::vector<std::byte> px;
         EXPECT_TRUE(ctx().readPixels(frame, px, render::ReadFormat::RGBA8));
         Image img(static_cast<int>(width), static_cast<int>(height));
-        const std::size_t row = std::size_t(width) * 4;
-        for (std::uint32_t y = 0; y < height; ++y)
-            std::memcpy(img.at(0, int(y)), px.data() + std::size_t(height - 1 - y) * row, row);
+        std::memcpy(img.pixels.data(), px.data(), img.pixels.size());
         return img;
     }
 

@@ -74,10 +74,8 @@ struct DebugReadback {
         ctx.updateBuffer(frame_, &f, sizeof f);
         ctx.updateBuffer(object_, &o, sizeof o);
         ctx.updateBuffer(instance_, &inst, sizeof inst);
-        ctx.setRenderTargets({rtvs_[0], rtvs_[1]});
-        ctx.setViewport({});
-        ctx.clearRenderTarget(rtvs_[0], {NAN, NAN, NAN, 0});
-        ctx.clearRenderTarget(rtvs_[1], {NAN, NAN, NAN, 0});
+        ctx.beginRenderPass({.colors = {{.view = rtvs_[0], .load = render::LoadAction::Clear, .clear = {NAN, NAN, NAN, 0}},
+                                        {.view = rtvs_[1], .load = render::LoadAction::Clear, .clear = {NAN, NAN, NAN, 0}}}});
         ctx.setPipeline(pipeline_);
         ctx.setUniformBuffer(Slot::FrameBlock, frame_);
         ctx.setUniformBuffer(Slot::ObjectBlock, object_);
@@ -85,11 +83,17 @@ struct DebugReadback {
         ctx.setShaderResource(0, {});
         ctx.setVertexBuffer(1, instance_);
         ctx.draw(n, 0, 1);
+        ctx.endRenderPass();
         for (int i = 0; i < 2; ++i) {
             std::vector<float> px = rig_.readRGBA(targets_[std::size_t(i)]);
             auto& out = i == 0 ? pos : nrm;
             out.resize(n);
-            for (std::uint32_t v = 0; v < n; ++v) out[v] = {px[4 * v], px[4 * v + 1], px[4 * v + 2]};
+            // md2_debug.vert puts vertex v at (v % w, v / w) in clip space, y up; readback
+            // rows count from the top.
+            for (std::uint32_t v = 0; v < n; ++v) {
+                const std::size_t p = 4 * (std::size_t(h - 1 - v / w) * w + v % w);
+                out[v] = {px[p], px[p + 1], px[p + 2]};
+            }
         }
     }
 
@@ -263,7 +267,7 @@ void goldenPair(const std::string& name, const char* animation) {
         Image aoImg(int(rig.width), int(rig.height));
         for (std::size_t k = 0; k < occ.size(); ++k) {
             const auto g = std::uint8_t(std::lround(std::clamp(1.0f - occ[k], 0.0f, 1.0f) * 255.0f));
-            std::uint8_t* px = aoImg.at(int(k % rig.width), int(rig.height - 1 - k / rig.width));
+            std::uint8_t* px = aoImg.at(int(k % rig.width), int(k / rig.width));
             px[0] = px[1] = px[2] = g;
             px[3] = 255;
         }
