@@ -1,11 +1,12 @@
-#version 330 core
+#version 450 core
+#include "include/slots.glsl"
 // One direction of the separable Gaussian blur of the AO buffer (thesis 3.1.4 step 7),
 // made to respect depth edges: a tap on another surface (relative depth difference
 // beyond the sharpness) gets no weight, so occlusion does not bleed across silhouettes.
 #include "include/aoparams.glsl"
 
-uniform sampler2D aoMap;
-uniform sampler2D depthMap;
+layout(binding = RTGI_TEX_BLUR_INPUT) uniform sampler2D aoMap;
+layout(binding = RTGI_TEX_BLUR_DEPTH) uniform sampler2D depthMap;
 
 in vec2 uv;
 out float occlusion;

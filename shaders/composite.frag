@@ -1,11 +1,12 @@
-#version 330 core
+#version 450 core
+#include "include/slots.glsl"
 // Phong composite in view space (thesis: Color * (1 - Occlusion)). Ambient light is
 // attenuated by the AO; with the "AO on all light" option the direct light is too.
 // Lights arrive in view space, computed on the CPU in double precision.
 #include "include/aoparams.glsl"
 
 #define MAX_LIGHTS 8
-layout(std140) uniform Composite {
+layout(std140, binding = RTGI_BLOCK_COMPOSITE) uniform Composite {
     vec4 lightPositionRange[MAX_LIGHTS];  // view xyz, w = range
     vec4 lightColor[MAX_LIGHTS];          // rgb * intensity
     ivec4 lightCount;                     // x
@@ -14,10 +15,10 @@ layout(std140) uniform Composite {
     vec4 background;
 };
 
-uniform sampler2D albedoMap;
-uniform sampler2D normalMap;
-uniform sampler2D depthMap;
-uniform sampler2D aoMap;
+layout(binding = RTGI_TEX_COMPOSITE_ALBEDO) uniform sampler2D albedoMap;
+layout(binding = RTGI_TEX_COMPOSITE_NORMAL) uniform sampler2D normalMap;
+layout(binding = RTGI_TEX_COMPOSITE_DEPTH) uniform sampler2D depthMap;
+layout(binding = RTGI_TEX_COMPOSITE_AO) uniform sampler2D aoMap;
 
 in vec2 uv;
 out vec4 fragColor;

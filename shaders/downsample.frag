@@ -1,12 +1,13 @@
-#version 330 core
+#version 450 core
+#include "include/slots.glsl"
 // The coarse buffer for HAAO's distant occluders: each texel keeps the view-space
 // position of the nearest surface in its block (nearest, so thin foreground occluders
 // are not averaged away; its own position, not the block centre's, so a slanted plane
 // stays on its plane and does not occlude itself). w = linear depth, 0 = no surface.
 #include "include/aoparams.glsl"
 
-uniform sampler2D normalMap;
-uniform sampler2D depthMap;
+layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
+layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
 
 in vec2 uv;
 out vec4 positionDepth;

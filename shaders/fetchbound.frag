@@ -1,4 +1,5 @@
-#version 330 core
+#version 450 core
+#include "include/slots.glsl"
 // Benchmark-only: the texture-fetch limit of the SSAO pass (rtgi-bench, docs/benchmarks.md).
 // It reads exactly what ssao.frag reads, from the same G-buffer textures, and nothing
 // else: depth (R32F), normal (RGBA16F) and the 4x4 noise at the pixel, then one depth
@@ -9,9 +10,9 @@
 // its memory traffic.
 #include "include/aoparams.glsl"
 
-uniform sampler2D normalMap;
-uniform sampler2D depthMap;
-uniform sampler2D noiseMap;
+layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
+layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
+layout(binding = RTGI_TEX_AO_NOISE) uniform sampler2D noiseMap;
 
 in vec2 uv;
 out float occlusion;

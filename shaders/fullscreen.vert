@@ -1,4 +1,4 @@
-#version 330 core
+#version 450 core
 // One triangle that covers the screen; no vertex buffer (gl_VertexID 0, 1, 2).
 out vec2 uv;
 void main() {

@@ -1,4 +1,5 @@
-#version 330 core
+#version 450 core
+#include "include/slots.glsl"
 // Writes the ND-buffer (view-space normal and linear depth) and albedo.
 //   target 0: normal.xyz (view space, unit), w = Phong exponent / 1000
 //   target 1: linear depth = distance along -Z in view space (0 means "no surface")
@@ -11,7 +12,7 @@ in vec3 viewPosition;
 in vec3 viewNormal;
 in vec2 texcoord;
 
-uniform sampler2D diffuseMap;
+layout(binding = RTGI_TEX_DIFFUSE) uniform sampler2D diffuseMap;
 
 layout(location = 0) out vec4 outNormal;
 layout(location = 1) out float outDepth;

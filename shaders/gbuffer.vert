@@ -1,4 +1,4 @@
-#version 330 core
+#version 450 core
 // G-buffer pass. `model` holds model-view here: the CPU multiplies view * model in double
 // precision, so a scene a million units from the origin keeps centimetre detail in eye
 // space (a float world position there is only good to 1/16 unit).

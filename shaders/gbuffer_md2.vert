@@ -1,4 +1,4 @@
-#version 330 core
+#version 450 core
 // G-buffer pass for MD2 models: keyframes interpolated here, one instanced draw per mesh.
 // Writes what gbuffer.vert writes, so gbuffer.frag serves both. The instance's model-view
 // comes multiplied on the CPU in double precision, as the static path's does.

@@ -1,4 +1,5 @@
-#version 330 core
+#version 450 core
+#include "include/slots.glsl"
 // Hardware-accelerated ambient occlusion, thesis 3.1.5 (after Shanmugam & Arikan 2007).
 // Every ND-buffer pixel is a sphere <C, r>; P gathers
 //     A(P, n) = sum S_omega(P, C, r) * max(n . PC/|PC|, 0)
@@ -20,10 +21,10 @@
 //    (offScreen below), and the near square's grid is jittered per pixel (no bands).
 #include "include/aoparams.glsl"
 
-uniform sampler2D normalMap;
-uniform sampler2D depthMap;
-uniform sampler2D noiseMap;
-uniform sampler2D coarseMap;     // xyz = view position, w = linear depth (far mode)
+layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
+layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
+layout(binding = RTGI_TEX_AO_NOISE) uniform sampler2D noiseMap;
+layout(binding = RTGI_TEX_AO_COARSE) uniform sampler2D coarseMap;     // xyz = view position, w = linear depth (far mode)
 
 in vec2 uv;
 out float occlusion;

@@ -1,4 +1,4 @@
-#version 330 core
+#version 450 core
 // Test-only partner of md2_debug.vert: target 0 position, target 1 normal (RGBA32F).
 flat in vec3 debugPosition;
 flat in vec3 debugNormal;

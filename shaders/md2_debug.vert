@@ -1,4 +1,4 @@
-#version 330 core
+#version 450 core
 // Test-only: the object-space position and normal the MD2 shader computes for each
 // vertex, drawn as one point per vertex at pixel (i % W, i / W) of a W x H target
 // (W, H = viewport.xy of the Frame block), for comparison with the CPU reference.

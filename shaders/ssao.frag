@@ -1,4 +1,5 @@
-#version 330 core
+#version 450 core
+#include "include/slots.glsl"
 // Screen-space ambient occlusion, thesis 3.1.4 (after Crytek, Mittring 2007):
 //  recover the eye-space position P from depth; place sample points inside and on a
 //  sphere of the AO radius around it; reflect each about a per-pixel random vector from a
@@ -13,9 +14,9 @@
 //  - samples that project behind the camera or off the screen count as unoccluded.
 #include "include/aoparams.glsl"
 
-uniform sampler2D normalMap;
-uniform sampler2D depthMap;
-uniform sampler2D noiseMap;
+layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
+layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
+layout(binding = RTGI_TEX_AO_NOISE) uniform sampler2D noiseMap;
 
 in vec2 uv;
 out float occlusion;

@@ -1,7 +1,8 @@
-#version 330 core
+#version 450 core
+#include "include/slots.glsl"
 // Coverage from the glyph atlas (R8) times the quad's colour; blended over the frame.
 // Panels point their texcoords at the atlas's solid texel.
-uniform sampler2D atlas;
+layout(binding = RTGI_TEX_TEXT_ATLAS) uniform sampler2D atlas;
 in vec2 uv;
 in vec4 tint;
 out vec4 fragColor;

@@ -1,6 +1,7 @@
-#version 330 core
+#version 450 core
+#include "include/slots.glsl"
 // Overlay text and panels (CFont): quads in pixels, top-left origin, y down.
-layout(std140) uniform Text {
+layout(std140, binding = RTGI_BLOCK_TEXT) uniform Text {
     vec4 screen;   // xy = target size in pixels
 };
 layout(location = 0) in vec2 position;

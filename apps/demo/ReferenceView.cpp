@@ -13,6 +13,7 @@
 #include "reference/ReferenceAO.h"
 #include "render/CRenderContext.h"
 #include "render/CShaderSource.h"
+#include "slots.glsl"
 
 namespace fs = std::filesystem;
 
@@ -182,7 +183,6 @@ void ReferenceView::draw(render::CRenderContext& ctx, render::RenderTargetViewHa
     if (!ready_ || !views_[p]) return;
     if (!pipeline_) {
         render::ProgramDesc pd = render::loadProgramSources(resources_, "fullscreen.vert", "image.frag");
-        pd.textures[0] = {"image", 0};
         pd.label = "demo.image";
         program_ = device_.createProgram(pd);
         if (!program_) throw Error("fullscreen.vert + image.frag", "shader program failed to build (see the log)");
@@ -199,9 +199,9 @@ void ReferenceView::draw(render::CRenderContext& ctx, render::RenderTargetViewHa
     ctx.setRenderTargets({target});
     ctx.setViewport({});
     ctx.setPipeline(pipeline_);
-    ctx.setShaderResource(0, views_[p], sampler_);
+    ctx.setShaderResource(RTGI_TEX_IMAGE, views_[p], sampler_);
     ctx.draw(3);
-    ctx.setShaderResource(0, {});
+    ctx.setShaderResource(RTGI_TEX_IMAGE, {});
 }
 
 void ReferenceView::freePictures() {

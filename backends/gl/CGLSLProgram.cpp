@@ -30,21 +30,6 @@ CGLSLProgram::CGLSLProgram(const render::ProgramDesc& desc) {
         glDeleteProgram(p);
         return;
     }
-    for (const auto& b : desc.uniformBlocks) {
-        if (b.name.empty()) continue;
-        GLuint index = glGetUniformBlockIndex(p, b.name.c_str());
-        // A block the compiler optimised away is not an error: the shader just ignores it.
-        if (index != GL_INVALID_INDEX) glUniformBlockBinding(p, index, b.slot);
-    }
-    GLint previous = 0;
-    glGetIntegerv(GL_CURRENT_PROGRAM, &previous);
-    glUseProgram(p);
-    for (const auto& t : desc.textures) {
-        if (t.name.empty()) continue;
-        GLint location = glGetUniformLocation(p, t.name.c_str());
-        if (location >= 0) glUniform1i(location, GLint(t.slot));
-    }
-    glUseProgram(GLuint(previous));
     program_ = p;
 }
 

@@ -3,9 +3,9 @@
 // shaders and application").
 //
 // Uniforms travel in uniform blocks bound to numbered slots, and samplers to numbered
-// texture units, the way Direct3D binds cbuffers and textures to registers. The slot
-// tables of render::ProgramDesc are applied once here, after linking, so GLSL 3.30
-// shaders need no `layout(binding = N)` (a 4.20 feature).
+// texture units, the way Direct3D binds cbuffers and textures to registers. The shaders
+// (GLSL 4.50) name those slots themselves with `layout(binding = N)`, so linking is all
+// there is to do: nothing is looked up by name.
 #include <string>
 
 #include "gl/CGLSLShader.h"

@@ -2,7 +2,7 @@
 // A GL 2D texture made from a render::TextureDesc (thesis 4.2.2's CGLTexture, minus the
 // image decoding, which the engine does once through OpenImageIO for every backend).
 //
-// Storage is allocated per level with glTexImage2D so the same code runs on GL 3.3;
+// Storage is allocated per level with glTexImage2D so it needs only GL 3.3 core functions;
 // GL_TEXTURE_MAX_LEVEL is set to the last level so a texture with one level is complete
 // whatever the sampler's filter.
 #include "gl/GLApi.h"

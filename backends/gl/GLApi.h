@@ -50,7 +50,8 @@ class IGLContext;
 // the loader gave (under glvnd that is nearly all of them, whether or not the driver
 // implements them: glvnd hands out dispatch stubs for any gl* name, so test extension
 // flags, not pointers). Throws rtgi::Error, naming the provider, when the context is
-// older than GL 3.3 or a function GL 3.3 core requires is missing.
+// older than GL 4.5 (the shaders are GLSL 4.50) or a function GL 3.3 core requires is
+// missing (the driver calls nothing newer).
 int loadFunctions(const IGLContext& context);
 
 // What the current context is; valid after loadFunctions.

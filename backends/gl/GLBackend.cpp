@@ -59,7 +59,7 @@ render::BackendInstance createGL(const render::BackendOptions& o) {
 } // namespace
 
 void registerGLBackend() {
-    render::registerBackend({"gl", "OpenGL 3.3+ core (contexts: egl, osmesa, glfw)", createGL});
+    render::registerBackend({"gl", "OpenGL 4.5+ core (contexts: egl, osmesa, glfw)", createGL});
 }
 
 } // namespace rtgi::gl

@@ -1,7 +1,7 @@
 #pragma once
 // The OpenGL core-profile driver behind render::IBackendDriver.
 //
-// Runs on GL 3.3 and up (4.5 on Mesa's llvmpipe). It keeps a shadow of the state it last
+// Runs on GL 4.5 and up (GLSL 4.50 shaders; GL 3.3 core calls). It keeps a shadow of the state it last
 // set so per-draw calls skip what did not change. In debug mode every call is followed by
 // a glGetError check and KHR_debug messages go to the engine log (GLDebug.h); errors
 // surface through takeError() as RTGI-V-BACKEND-FAILURE, which render tests treat as

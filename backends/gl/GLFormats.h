@@ -38,6 +38,7 @@ inline GLenum glCompare(render::CompareFunc c) {
     case CompareFunc::NotEqual: return GL_NOTEQUAL;
     case CompareFunc::Always: return GL_ALWAYS;
     case CompareFunc::Never: return GL_NEVER;
+    case CompareFunc::Count: break;   // refused by validatePipelineDesc
     }
     return GL_LESS;
 }
@@ -51,6 +52,7 @@ inline GLenum glBlend(render::BlendFactor b) {
     case BlendFactor::OneMinusSrcAlpha: return GL_ONE_MINUS_SRC_ALPHA;
     case BlendFactor::DstColor: return GL_DST_COLOR;
     case BlendFactor::SrcColor: return GL_SRC_COLOR;
+    case BlendFactor::Count: break;   // refused by validatePipelineDesc
     }
     return GL_ONE;
 }
@@ -62,6 +64,7 @@ inline GLenum glTopology(render::Topology t) {
     case Topology::TriangleStrip: return GL_TRIANGLE_STRIP;
     case Topology::Lines: return GL_LINES;
     case Topology::Points: return GL_POINTS;
+    case Topology::Count: break;   // refused by validatePipelineDesc
     }
     return GL_TRIANGLES;
 }
@@ -73,6 +76,7 @@ inline GLenum glAddress(render::AddressMode a) {
     case AddressMode::ClampToEdge: return GL_CLAMP_TO_EDGE;
     case AddressMode::MirroredRepeat: return GL_MIRRORED_REPEAT;
     case AddressMode::ClampToBorder: return GL_CLAMP_TO_BORDER;
+    case AddressMode::Count: break;   // refused by validateSamplerDesc
     }
     return GL_REPEAT;
 }

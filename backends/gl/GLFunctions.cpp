@@ -54,10 +54,10 @@ int loadFunctions(const IGLContext& context) {
 
     int major = 0, minor = 0;
     queryVersion(major, minor);
-    if (major * 10 + minor < 33)
+    if (major * 10 + minor < 45)
         throw Error(provider, "OpenGL " + std::to_string(major) + "." + std::to_string(minor) +
                                   " context (\"" + str(GL_VERSION) + "\", " + str(GL_RENDERER) +
-                                  "); rtgi needs OpenGL 3.3 core or newer");
+                                  "); rtgi needs OpenGL 4.5 core or newer (its shaders are GLSL 4.50)");
     if (!missing.empty()) {
         std::string list;
         for (std::size_t i = 0; i < missing.size() && i < 8; ++i)

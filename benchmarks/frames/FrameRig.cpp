@@ -18,6 +18,7 @@
 #include "render/CShaderSource.h"
 #include "scene/CMesh.h"
 #include "scene/MeshData.h"
+#include "slots.glsl"
 
 #ifndef RTGI_DEFAULT_SCENES_DIR
 #define RTGI_DEFAULT_SCENES_DIR "../shared/scenes"
@@ -236,10 +237,6 @@ FrameRig::FrameRig() {
     backend_ = createBackend("gl", {.context = "egl", .width = 64, .height = 64, .debug = false});
     ao_ = std::make_unique<ao::CAORenderer>(device(), resources_);
     ProgramDesc d = loadProgramSources(resources_, "fullscreen.vert", "fetchbound.frag");
-    d.uniformBlocks[0] = {"AOParams", 2};
-    d.textures[0] = {"normalMap", 0};
-    d.textures[1] = {"depthMap", 1};
-    d.textures[2] = {"noiseMap", 2};
     fetchProgram_ = device().createProgram(d);
     if (!fetchProgram_) throw Error("fetchbound.frag", "shader program failed to build");
     PipelineDesc p{.program = fetchProgram_, .label = "fetchbound"};
@@ -345,15 +342,15 @@ double FrameRig::fetchBoundPass(std::uint32_t w, std::uint32_t h) {
     ctx.setRenderTargets({target(w, h).fetchRtv});
     ctx.setViewport({});
     ctx.setPipeline(fetchPipeline_);
-    ctx.setUniformBuffer(2, fetchConstants_);
-    ctx.setShaderResource(0, normal, point_);
-    ctx.setShaderResource(1, depth, point_);
-    ctx.setShaderResource(2, noiseView_, point_);
+    ctx.setUniformBuffer(RTGI_BLOCK_AO_PARAMS, fetchConstants_);
+    ctx.setShaderResource(RTGI_TEX_AO_NORMAL, normal, point_);
+    ctx.setShaderResource(RTGI_TEX_AO_DEPTH, depth, point_);
+    ctx.setShaderResource(RTGI_TEX_AO_NOISE, noiseView_, point_);
     ctx.draw(3);
     ctx.endTimer(fetchTimer_);
     ctx.finish();
     const double ms = ctx.timerMilliseconds(fetchTimer_, true).value_or(0.0);
-    for (std::uint32_t i = 0; i < 3; ++i) ctx.setShaderResource(i, {});
+    for (std::uint32_t slot : {RTGI_TEX_AO_NORMAL, RTGI_TEX_AO_DEPTH, RTGI_TEX_AO_NOISE}) ctx.setShaderResource(slot, {});
     device().destroyShaderResourceView(normal);
     device().destroyShaderResourceView(depth);
     return ms;

@@ -13,8 +13,8 @@ using namespace render;
 
 namespace {
 
-// Slots of the AO passes, beyond the scene's (SceneConstants.h).
-constexpr std::uint32_t kAOBlock = 2, kCompositeBlock = 3;
+// Uniform-block slots of the AO passes, beyond the scene's (values: slots.glsl).
+constexpr std::uint32_t kAOBlock = RTGI_BLOCK_AO_PARAMS, kCompositeBlock = RTGI_BLOCK_COMPOSITE;
 
 float halton(std::uint32_t index, std::uint32_t base) {
     float f = 1.0f, r = 0.0f;
@@ -38,16 +38,9 @@ void fillKernel(glm::vec4 (&kernel)[256]) {
     }
 }
 
-ProgramHandle buildProgram(CRenderDevice& device, const CResourceManager& res, const char* vs, const char* fs,
-                           std::initializer_list<const char*> textures) {
-    ProgramDesc d = loadProgramSources(res, vs, fs);
-    d.uniformBlocks[0] = {"Frame", Slot::FrameBlock};
-    d.uniformBlocks[1] = {"Object", Slot::ObjectBlock};
-    d.uniformBlocks[2] = {"AOParams", kAOBlock};
-    d.uniformBlocks[3] = {"Composite", kCompositeBlock};
-    std::uint32_t slot = 0;
-    for (const char* t : textures) d.textures[slot] = {t, slot}, ++slot;
-    ProgramHandle p = device.createProgram(d);
+// The shaders bind their blocks and samplers to the slots of slots.glsl themselves.
+ProgramHandle buildProgram(CRenderDevice& device, const CResourceManager& res, const char* vs, const char* fs) {
+    ProgramHandle p = device.createProgram(loadProgramSources(res, vs, fs));
     if (!p) throw Error(std::string(vs) + " + " + fs, "shader program failed to build (see the log)");
     return p;
 }
@@ -63,17 +56,15 @@ PipelineDesc fullscreenPipeline(ProgramHandle p, const char* label) {
 } // namespace
 
 CAORenderer::CAORenderer(CRenderDevice& device, const CResourceManager& res) : device_(device), graph_(device) {
-    gbufferProgram_ = buildProgram(device, res, "gbuffer.vert", "gbuffer.frag", {"diffuseMap"});
-    ssaoProgram_ = buildProgram(device, res, "fullscreen.vert", "ssao.frag", {"normalMap", "depthMap", "noiseMap"});
-    haaoProgram_ = buildProgram(device, res, "fullscreen.vert", "haao.frag", {"normalMap", "depthMap", "noiseMap", "coarseMap"});
-    downsampleProgram_ = buildProgram(device, res, "fullscreen.vert", "downsample.frag", {"normalMap", "depthMap"});
-    blurProgram_ = buildProgram(device, res, "fullscreen.vert", "blur.frag", {"aoMap", "depthMap"});
-    compositeProgram_ = buildProgram(device, res, "fullscreen.vert", "composite.frag",
-                                     {"albedoMap", "normalMap", "depthMap", "aoMap"});
+    gbufferProgram_ = buildProgram(device, res, "gbuffer.vert", "gbuffer.frag");
+    ssaoProgram_ = buildProgram(device, res, "fullscreen.vert", "ssao.frag");
+    haaoProgram_ = buildProgram(device, res, "fullscreen.vert", "haao.frag");
+    downsampleProgram_ = buildProgram(device, res, "fullscreen.vert", "downsample.frag");
+    blurProgram_ = buildProgram(device, res, "fullscreen.vert", "blur.frag");
+    compositeProgram_ = buildProgram(device, res, "fullscreen.vert", "composite.frag");
     gbufferPipeline_ = device.createPipeline({.program = gbufferProgram_, .layout = staticMeshLayout(), .label = "gbuffer"});
     // MD2 models: keyframes interpolated in the vertex shader, instanced (CAnimatedMesh.h).
-    gbufferMd2Program_ = buildProgram(device, res, "gbuffer_md2.vert", "gbuffer.frag",
-                                      {kMd2TextureNames[0], kMd2TextureNames[1], kMd2TextureNames[2], kMd2TextureNames[3]});
+    gbufferMd2Program_ = buildProgram(device, res, "gbuffer_md2.vert", "gbuffer.frag");
     gbufferMd2Pipeline_ = device.createPipeline({.program = gbufferMd2Program_, .layout = animatedMeshLayout(), .label = "gbuffer.md2"});
     ssaoPipeline_ = device.createPipeline(fullscreenPipeline(ssaoProgram_, "ssao"));
     haaoPipeline_ = device.createPipeline(fullscreenPipeline(haaoProgram_, "haao"));
@@ -221,8 +212,8 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
             [&](FGBuilder& b) { b.read(r_.normal); b.read(r_.depth); r_.coarse = b.create({"haao.coarse", cw, ch, Format::RGBA32F}); },
             [this](FGContext& c) {
                 const Resources& r = r_;
-                c.ctx.setShaderResource(0, c.srv(r.normal), pointSampler_);
-                c.ctx.setShaderResource(1, c.srv(r.depth), pointSampler_);
+                c.ctx.setShaderResource(RTGI_TEX_AO_NORMAL, c.srv(r.normal), pointSampler_);
+                c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(r.depth), pointSampler_);
                 fullscreen(c, downsamplePipeline_, coarseConstants_, c.rtv(r.coarse));
             });
     }
@@ -237,12 +228,12 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
             },
             [this, far, haao](FGContext& c) {
                 const Resources& r = r_;
-                c.ctx.setShaderResource(0, c.srv(r.normal), pointSampler_);
-                c.ctx.setShaderResource(1, c.srv(r.depth), pointSampler_);
-                c.ctx.setShaderResource(2, noiseView_, pointSampler_);
-                c.ctx.setShaderResource(3, far ? c.srv(r.coarse) : ShaderResourceViewHandle{}, pointSampler_);
+                c.ctx.setShaderResource(RTGI_TEX_AO_NORMAL, c.srv(r.normal), pointSampler_);
+                c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(r.depth), pointSampler_);
+                c.ctx.setShaderResource(RTGI_TEX_AO_NOISE, noiseView_, pointSampler_);
+                c.ctx.setShaderResource(RTGI_TEX_AO_COARSE, far ? c.srv(r.coarse) : ShaderResourceViewHandle{}, pointSampler_);
                 fullscreen(c, haao ? haaoPipeline_ : ssaoPipeline_, aoConstants_, c.rtv(r.raw));
-                c.ctx.setShaderResource(3, {});
+                c.ctx.setShaderResource(RTGI_TEX_AO_COARSE, {});
             });
         if (s.blur) {
             // The separable blur: horizontal into blurH, then vertical into blurV.
@@ -251,8 +242,8 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
                 addTimedPass(pass,
                     [&, label, in, out](FGBuilder& b) { b.read(r_.*in); b.read(r_.depth); r_.*out = b.create({label, aw, ah, Format::R16F}); },
                     [this, in, out, constants](FGContext& c) {
-                        c.ctx.setShaderResource(0, c.srv(r_.*in), pointSampler_);
-                        c.ctx.setShaderResource(1, c.srv(r_.depth), pointSampler_);
+                        c.ctx.setShaderResource(RTGI_TEX_BLUR_INPUT, c.srv(r_.*in), pointSampler_);
+                        c.ctx.setShaderResource(RTGI_TEX_BLUR_DEPTH, c.srv(r_.depth), pointSampler_);
                         fullscreen(c, blurPipeline_, constants, c.rtv(r_.*out));
                     });
             };
@@ -271,13 +262,14 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
         },
         [this](FGContext& c) {
             const Resources& r = r_;
-            c.ctx.setShaderResource(0, c.srv(r.albedo), pointSampler_);
-            c.ctx.setShaderResource(1, c.srv(r.normal), pointSampler_);
-            c.ctx.setShaderResource(2, c.srv(r.depth), pointSampler_);
-            c.ctx.setShaderResource(3, r.occlusion.valid() ? c.srv(r.occlusion) : ShaderResourceViewHandle{}, linearSampler_);
+            c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_ALBEDO, c.srv(r.albedo), pointSampler_);
+            c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_NORMAL, c.srv(r.normal), pointSampler_);
+            c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_DEPTH, c.srv(r.depth), pointSampler_);
+            c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_AO, r.occlusion.valid() ? c.srv(r.occlusion) : ShaderResourceViewHandle{}, linearSampler_);
             c.ctx.setUniformBuffer(kCompositeBlock, compositeConstants_);
             fullscreen(c, compositePipeline_, aoConstants_, c.rtv(r.out));
-            for (std::uint32_t i = 0; i < 4; ++i) c.ctx.setShaderResource(i, {});
+            for (std::uint32_t slot : {RTGI_TEX_COMPOSITE_ALBEDO, RTGI_TEX_COMPOSITE_NORMAL, RTGI_TEX_COMPOSITE_DEPTH, RTGI_TEX_COMPOSITE_AO})
+                c.ctx.setShaderResource(slot, {});
         });
     graph_.markOutput(r_.out);
     graph_.compile();

@@ -11,6 +11,7 @@
 #include "core/Error.h"
 #include "render/CRenderContext.h"
 #include "render/CShaderSource.h"
+#include "slots.glsl"
 
 namespace rtgi {
 using namespace render;
@@ -92,8 +93,6 @@ CFont::CFont(CRenderDevice& device, const CResourceManager& resources, const std
                                       .addressU = AddressMode::ClampToEdge, .addressV = AddressMode::ClampToEdge,
                                       .label = "font.sampler"});
     ProgramDesc pd = loadProgramSources(resources, "text.vert", "text.frag");
-    pd.uniformBlocks[0] = {"Text", 0};
-    pd.textures[0] = {"atlas", 0};
     pd.label = "text";
     program_ = device_.createProgram(pd);
     if (!program_) throw Error("text.vert + text.frag", "shader program failed to build (see the log)");
@@ -189,10 +188,10 @@ void CFont::draw(CRenderContext& ctx, RenderTargetViewHandle target, std::uint32
     ctx.setViewport({});
     ctx.setPipeline(pipeline_);
     ctx.setVertexBuffer(0, vertexBuffer_);
-    ctx.setUniformBuffer(0, constants_);
-    ctx.setShaderResource(0, atlasView_, sampler_);
+    ctx.setUniformBuffer(RTGI_BLOCK_TEXT, constants_);
+    ctx.setShaderResource(RTGI_TEX_TEXT_ATLAS, atlasView_, sampler_);
     ctx.draw(std::uint32_t(vertices_.size()));
-    ctx.setShaderResource(0, {});
+    ctx.setShaderResource(RTGI_TEX_TEXT_ATLAS, {});
     vertices_.clear();
 }
 

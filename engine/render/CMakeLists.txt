@@ -3,6 +3,7 @@
 add_library(rtgi_render
   Formats.cpp
   Validation.cpp
+  ValidateDesc.cpp
   CRenderDevice.cpp
   CRenderContext.cpp
   BackendRegistry.cpp

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 
-#include "render/CRenderDevice.h"
+#include "render/DeviceCore.h"
+#include "render/ValidateDesc.h"
 
 namespace rtgi::render {
 
-CRenderContext::CRenderContext(CRenderDevice& device) : device_(device) {}
+CRenderContext::CRenderContext(detail::CDeviceCore& core) : core_(core) {}
 
-void CRenderContext::afterBackendCall(const char* operation) { device_.checkBackend(operation); }
+void CRenderContext::afterBackendCall(const char* operation) { core_.checkBackend(operation); }
 
 // ---- targets -------------------------------------------------------------------------
 
@@ -23,7 +24,7 @@ void CRenderContext::setRenderTargets(std::span<const RenderTargetViewHandle> co
     defaultTarget_ = false;
     targetsValid_ = resolveTargets(targets_);
     if (targetsValid_) {
-        device_.driver_->setTargets(targets_);
+        core_.driver().setTargets(targets_);
         afterBackendCall("setRenderTargets");
     }
 }
@@ -35,11 +36,11 @@ void CRenderContext::setDefaultRenderTarget(std::uint32_t width, std::uint32_t h
     defaultWidth_ = width;
     defaultHeight_ = height;
     targetsValid_ = resolveTargets(targets_);
-    if (targetsValid_) device_.driver_->setTargets(targets_);
+    if (targetsValid_) core_.driver().setTargets(targets_);
 }
 
 bool CRenderContext::resolveTargets(TargetSet& out) {
-    auto& v = device_.validation_;
+    auto& v = core_.validation();
     out = TargetSet{};
     if (defaultTarget_) {
         out.defaultFramebuffer = true;
@@ -47,7 +48,7 @@ bool CRenderContext::resolveTargets(TargetSet& out) {
         out.height = defaultHeight_;
         return true;
     }
-    if (colors_.size() > kMaxRenderTargets || colors_.size() > device_.info_.limits.maxRenderTargets)
+    if (colors_.size() > kMaxRenderTargets || colors_.size() > core_.info().limits.maxRenderTargets)
         return v.fail(ValidationError::TargetTooMany, std::to_string(colors_.size()) + " colour targets bound");
     if (colors_.empty() && !depth_.valid())
         return v.fail(ValidationError::DrawNoTarget, "no render target and no depth target bound");
@@ -55,12 +56,12 @@ bool CRenderContext::resolveTargets(TargetSet& out) {
         for (std::size_t j = 0; j < i; ++j)
             if (colors_[i] == colors_[j])
                 return v.fail(ValidationError::TargetSameTwice, "a render-target view is bound twice");
-        auto* r = device_.lookup(device_.rtvs_, colors_[i], "render-target view");
+        auto* r = core_.resolve(colors_[i], "render-target view");
         if (!r) return false;
         out.colors[out.colorCount++] = r->rec;
     }
     if (depth_.valid()) {
-        auto* r = device_.lookup(device_.dsvs_, depth_, "depth-stencil view");
+        auto* r = core_.resolve(depth_, "depth-stencil view");
         if (!r) return false;
         out.hasDepth = true;
         out.depth = r->rec;
@@ -80,35 +81,32 @@ bool CRenderContext::resolveTargets(TargetSet& out) {
 }
 
 void CRenderContext::setViewport(const Viewport& viewport) {
-    if (viewport.minDepth < 0 || viewport.maxDepth > 1 || !(viewport.minDepth <= viewport.maxDepth)) {
-        device_.validation_.fail(ValidationError::ViewportInvalid, "viewport depth range outside [0,1]");
-        return;
-    }
+    if (!validateViewport(viewport, core_.validation())) return;
     viewport_ = viewport;
     if (targetsValid_) {
         Viewport v = viewport_;
         if (v.width == 0) v.width = targets_.width;
         if (v.height == 0) v.height = targets_.height;
-        device_.driver_->setViewport(v);
+        core_.driver().setViewport(v);
     }
 }
 
 void CRenderContext::clearRenderTarget(RenderTargetViewHandle view, const ClearColor& color) {
-    auto* r = device_.lookup(device_.rtvs_, view, "render-target view");
+    auto* r = core_.resolve(view, "render-target view");
     if (!r) return;
-    device_.driver_->clearColor(targets_, r->rec, color);
+    core_.driver().clearColor(targets_, r->rec, color);
     afterBackendCall("clearRenderTarget");
 }
 
 void CRenderContext::clearDepthStencil(DepthStencilViewHandle view, float depth, std::uint8_t stencil) {
-    auto* r = device_.lookup(device_.dsvs_, view, "depth-stencil view");
+    auto* r = core_.resolve(view, "depth-stencil view");
     if (!r) return;
-    device_.driver_->clearDepthStencil(targets_, r->rec, std::clamp(depth, 0.0f, 1.0f), stencil);
+    core_.driver().clearDepthStencil(targets_, r->rec, std::clamp(depth, 0.0f, 1.0f), stencil);
     afterBackendCall("clearDepthStencil");
 }
 
 void CRenderContext::clearDefault(const ClearColor& color, float depth) {
-    device_.driver_->clearDefault(color, depth);
+    core_.driver().clearDefault(color, depth);
     afterBackendCall("clearDefault");
 }
 
@@ -118,7 +116,7 @@ void CRenderContext::setPipeline(PipelineHandle pipeline) { pipeline_ = pipeline
 
 void CRenderContext::setVertexBuffer(std::uint32_t slot, BufferHandle buffer, std::size_t offset) {
     if (slot >= kMaxVertexBuffers) {
-        device_.validation_.fail(ValidationError::SlotRange, "vertex-buffer slot " + std::to_string(slot));
+        core_.validation().fail(ValidationError::SlotRange, "vertex-buffer slot " + std::to_string(slot));
         return;
     }
     vertexBuffers_[slot] = {buffer, offset};
@@ -132,7 +130,7 @@ void CRenderContext::setIndexBuffer(BufferHandle buffer, IndexType type, std::si
 
 void CRenderContext::setUniformBuffer(std::uint32_t slot, BufferHandle buffer, std::size_t offset, std::size_t size) {
     if (slot >= kMaxUniformSlots) {
-        device_.validation_.fail(ValidationError::SlotRange, "uniform slot " + std::to_string(slot));
+        core_.validation().fail(ValidationError::SlotRange, "uniform slot " + std::to_string(slot));
         return;
     }
     uniformBuffers_[slot] = {buffer, offset, size};
@@ -140,41 +138,41 @@ void CRenderContext::setUniformBuffer(std::uint32_t slot, BufferHandle buffer, s
 
 void CRenderContext::setShaderResource(std::uint32_t slot, ShaderResourceViewHandle view, SamplerHandle sampler) {
     if (slot >= kMaxTextureSlots) {
-        device_.validation_.fail(ValidationError::SlotRange, "texture slot " + std::to_string(slot));
+        core_.validation().fail(ValidationError::SlotRange, "texture slot " + std::to_string(slot));
         return;
     }
     textures_[slot] = {view, sampler};
 }
 
 void CRenderContext::updateBuffer(BufferHandle buffer, const void* data, std::size_t size, std::size_t offset) {
-    auto* r = device_.lookup(device_.buffers_, buffer, "buffer");
+    auto* r = core_.resolve(buffer, "buffer");
     if (!r) return;
     if (offset > r->desc.size || size > r->desc.size - offset) {
-        device_.validation_.fail(ValidationError::BufferRange, "update of " + std::to_string(size) + " bytes at " +
+        core_.validation().fail(ValidationError::BufferRange, "update of " + std::to_string(size) + " bytes at " +
                                                                    std::to_string(offset) + " past the end of a " +
                                                                    std::to_string(r->desc.size) + "-byte buffer");
         return;
     }
     if (size == 0) return;
-    device_.driver_->updateBuffer(r->native, offset, data, size);
+    core_.driver().updateBuffer(r->native, offset, data, size);
     afterBackendCall("updateBuffer");
 }
 
 void CRenderContext::updateTexture(TextureHandle texture, const void* data, std::uint32_t mip) {
-    auto* r = device_.lookup(device_.textures_, texture, "texture");
+    auto* r = core_.resolve(texture, "texture");
     if (!r) return;
     if (mip >= r->rec.mipLevels) {
-        device_.validation_.fail(ValidationError::ViewMipRange, "update of mip " + std::to_string(mip));
+        core_.validation().fail(ValidationError::TextureUpdateMip, "update of mip " + std::to_string(mip));
         return;
     }
-    device_.driver_->updateTexture(r->rec, mip, data);
+    core_.driver().updateTexture(r->rec, mip, data);
     afterBackendCall("updateTexture");
 }
 
 void CRenderContext::generateMips(TextureHandle texture) {
-    auto* r = device_.lookup(device_.textures_, texture, "texture");
+    auto* r = core_.resolve(texture, "texture");
     if (!r) return;
-    device_.driver_->generateMips(r->rec);
+    core_.driver().generateMips(r->rec);
     afterBackendCall("generateMips");
 }
 
@@ -183,9 +181,9 @@ void CRenderContext::generateMips(TextureHandle texture) {
 bool CRenderContext::buildDrawState(DrawState& s, bool indexed, std::uint32_t count, std::uint32_t first,
                                     std::int32_t baseVertex, std::uint32_t instanceCount,
                                     std::uint32_t firstInstance) {
-    auto& v = device_.validation_;
+    auto& v = core_.validation();
     if (!pipeline_.valid()) return v.fail(ValidationError::DrawNoPipeline, "draw without a pipeline");
-    auto* p = device_.lookup(device_.pipelines_, pipeline_, "pipeline");
+    auto* p = core_.resolve(pipeline_, "pipeline");
     if (!p) return false;
     // Targets are re-resolved so a view destroyed since setRenderTargets() is caught here.
     TargetSet current;
@@ -193,7 +191,7 @@ bool CRenderContext::buildDrawState(DrawState& s, bool indexed, std::uint32_t co
     if (!targetsValid_) {
         targets_ = current;
         targetsValid_ = true;
-        device_.driver_->setTargets(targets_);
+        core_.driver().setTargets(targets_);
     }
     s.pipeline = p->native;
     s.pipelineDesc = &p->desc;
@@ -204,7 +202,7 @@ bool CRenderContext::buildDrawState(DrawState& s, bool indexed, std::uint32_t co
     std::uint64_t vertices = 0;
     if (indexed) {
         if (!indexBuffer_.valid()) return v.fail(ValidationError::DrawIndexBufferMissing, "indexed draw without an index buffer");
-        auto* ib = device_.lookup(device_.buffers_, indexBuffer_, "index buffer");
+        auto* ib = core_.resolve(indexBuffer_, "index buffer");
         if (!ib) return false;
         if (!(ib->desc.bind & Bind::Index)) return v.fail(ValidationError::BufferBindMissing, "index buffer lacks Bind::Index");
         const std::uint64_t indexSize = indexType_ == IndexType::UInt16 ? 2 : 4;
@@ -226,7 +224,7 @@ bool CRenderContext::buildDrawState(DrawState& s, bool indexed, std::uint32_t co
         if (!vertexBuffers_[b].buffer.valid())
             return v.fail(ValidationError::DrawVertexBufferMissing, "pipeline reads vertex-buffer slot " +
                                                                         std::to_string(b) + " but none is bound");
-        auto* vb = device_.lookup(device_.buffers_, vertexBuffers_[b].buffer, "vertex buffer");
+        auto* vb = core_.resolve(vertexBuffers_[b].buffer, "vertex buffer");
         if (!vb) return false;
         if (!(vb->desc.bind & Bind::Vertex)) return v.fail(ValidationError::BufferBindMissing, "vertex buffer lacks Bind::Vertex");
         const std::uint64_t elements = layout.buffers[b].perInstance ? instances : vertices;
@@ -236,7 +234,7 @@ bool CRenderContext::buildDrawState(DrawState& s, bool indexed, std::uint32_t co
     }
     for (std::uint32_t u = 0; u < kMaxUniformSlots; ++u) {
         if (!uniformBuffers_[u].buffer.valid()) continue;
-        auto* ub = device_.lookup(device_.buffers_, uniformBuffers_[u].buffer, "uniform buffer");
+        auto* ub = core_.resolve(uniformBuffers_[u].buffer, "uniform buffer");
         if (!ub) return false;
         if (!(ub->desc.bind & Bind::Uniform)) return v.fail(ValidationError::BufferBindMissing, "uniform buffer lacks Bind::Uniform");
         std::size_t size = uniformBuffers_[u].size ? uniformBuffers_[u].size : ub->desc.size - std::min(ub->desc.size, uniformBuffers_[u].offset);
@@ -246,15 +244,15 @@ bool CRenderContext::buildDrawState(DrawState& s, bool indexed, std::uint32_t co
     }
     for (std::uint32_t t = 0; t < kMaxTextureSlots; ++t) {
         if (!textures_[t].view.valid()) continue;
-        auto* srv = device_.lookup(device_.srvs_, textures_[t].view, "shader-resource view");
+        auto* srv = core_.resolve(textures_[t].view, "shader-resource view");
         if (!srv) return false;
         for (std::uint32_t c = 0; c < current.colorCount; ++c)
             if (current.colors[c].texture.native == srv->rec.texture.native)
-                return v.fail(ValidationError::TargetSameTwice, "a texture is both sampled and rendered to");
+                return v.fail(ValidationError::DrawFeedbackLoop, "a texture is both sampled and rendered to");
         s.textures[t].view = srv->rec.native;
         s.textures[t].texture = srv->rec.texture;
         if (textures_[t].sampler.valid()) {
-            auto* smp = device_.lookup(device_.samplers_, textures_[t].sampler, "sampler");
+            auto* smp = core_.resolve(textures_[t].sampler, "sampler");
             if (!smp) return false;
             s.textures[t].sampler = smp->native;
         }
@@ -270,7 +268,7 @@ void CRenderContext::draw(std::uint32_t vertexCount, std::uint32_t firstVertex, 
                           std::uint32_t firstInstance) {
     DrawState s;
     if (!buildDrawState(s, false, vertexCount, firstVertex, 0, instanceCount, firstInstance)) return;
-    device_.driver_->draw(s, {false, vertexCount, firstVertex, 0, instanceCount, firstInstance});
+    core_.driver().draw(s, {false, vertexCount, firstVertex, 0, instanceCount, firstInstance});
     afterBackendCall("draw");
 }
 
@@ -278,32 +276,32 @@ void CRenderContext::drawIndexed(std::uint32_t indexCount, std::uint32_t firstIn
                                  std::uint32_t instanceCount, std::uint32_t firstInstance) {
     DrawState s;
     if (!buildDrawState(s, true, indexCount, firstIndex, baseVertex, instanceCount, firstInstance)) return;
-    device_.driver_->draw(s, {true, indexCount, firstIndex, baseVertex, instanceCount, firstInstance});
+    core_.driver().draw(s, {true, indexCount, firstIndex, baseVertex, instanceCount, firstInstance});
     afterBackendCall("drawIndexed");
 }
 
 // ---- copies and readback -------------------------------------------------------------
 
 void CRenderContext::copyTexture(TextureHandle dst, TextureHandle src) {
-    auto* d = device_.lookup(device_.textures_, dst, "copy destination");
-    auto* s = device_.lookup(device_.textures_, src, "copy source");
+    auto* d = core_.resolve(dst, "copy destination");
+    auto* s = core_.resolve(src, "copy source");
     if (!d || !s) return;
     if (d->rec.width != s->rec.width || d->rec.height != s->rec.height || d->rec.format != s->rec.format) {
-        device_.validation_.fail(ValidationError::CopyMismatch, "copy between textures of different size or format");
+        core_.validation().fail(ValidationError::CopyMismatch, "copy between textures of different size or format");
         return;
     }
     if (d == s) {
-        device_.validation_.fail(ValidationError::CopyMismatch, "copy of a texture onto itself");
+        core_.validation().fail(ValidationError::CopySameTexture, "copy of a texture onto itself");
         return;
     }
-    device_.driver_->copyTexture(d->rec, s->rec);
+    core_.driver().copyTexture(d->rec, s->rec);
     afterBackendCall("copyTexture");
 }
 
 bool CRenderContext::readPixels(TextureHandle texture, std::vector<std::byte>& out, ReadFormat format,
                                 const Rect& rectIn, std::uint32_t mip) {
-    auto& v = device_.validation_;
-    auto* t = device_.lookup(device_.textures_, texture, "readback texture");
+    auto& v = core_.validation();
+    auto* t = core_.resolve(texture, "readback texture");
     if (!t) return false;
     if (mip >= t->rec.mipLevels) return v.fail(ValidationError::ReadbackRange, "readback of mip " + std::to_string(mip));
     const std::uint32_t w = std::max(1u, t->rec.width >> mip), h = std::max(1u, t->rec.height >> mip);
@@ -317,28 +315,28 @@ bool CRenderContext::readPixels(TextureHandle texture, std::vector<std::byte>& o
     if (isDepthFormat(t->rec.format) && format != ReadFormat::R32F)
         return v.fail(ValidationError::ReadbackFormat, "depth textures read back as R32F only");
     out.resize(std::size_t(rect.width) * rect.height * bytesPerPixel(format));
-    bool ok = device_.driver_->readPixels(t->rec, mip, rect, format, out.data());
+    bool ok = core_.driver().readPixels(t->rec, mip, rect, format, out.data());
     afterBackendCall("readPixels");
     if (!ok) return v.fail(ValidationError::BackendFailure, "backend readback failed");
     return true;
 }
 
 bool CRenderContext::readDefault(std::uint32_t width, std::uint32_t height, std::vector<std::byte>& out) {
-    if (width == 0 || height == 0) return device_.validation_.fail(ValidationError::ReadbackRange, "empty readback");
+    if (width == 0 || height == 0) return core_.validation().fail(ValidationError::ReadbackRange, "empty readback");
     out.resize(std::size_t(width) * height * 4);
-    bool ok = device_.driver_->readDefault({0, 0, width, height}, out.data());
+    bool ok = core_.driver().readDefault({0, 0, width, height}, out.data());
     afterBackendCall("readDefault");
     return ok;
 }
 
 void CRenderContext::blitToDefault(TextureHandle texture, std::uint32_t width, std::uint32_t height) {
-    auto* t = device_.lookup(device_.textures_, texture, "presented texture");
+    auto* t = core_.resolve(texture, "presented texture");
     if (!t) return;
     if (!isColorFormat(t->rec.format)) {
-        device_.validation_.fail(ValidationError::ReadbackFormat, "only colour textures can be presented");
+        core_.validation().fail(ValidationError::PresentFormat, "only colour textures can be presented");
         return;
     }
-    device_.driver_->blitToDefault(t->rec, width, height);
+    core_.driver().blitToDefault(t->rec, width, height);
     afterBackendCall("blitToDefault");
     targetsValid_ = false;   // the driver bound the default framebuffer
 }
@@ -346,41 +344,41 @@ void CRenderContext::blitToDefault(TextureHandle texture, std::uint32_t width, s
 // ---- timing --------------------------------------------------------------------------
 
 void CRenderContext::beginTimer(TimerQueryHandle query) {
-    auto* r = device_.lookup(device_.timers_, query, "timer query");
+    auto* r = core_.resolve(query, "timer query");
     if (!r) return;
     if (runningTimer_.valid()) {
-        device_.validation_.fail(ValidationError::TimerState, "timer queries cannot nest (GL_TIME_ELAPSED)");
+        core_.validation().fail(ValidationError::TimerNested, "timer queries cannot nest");
         return;
     }
     runningTimer_ = query;
-    r->state = CRenderDevice::TimerRec::Running;
-    device_.driver_->beginTimer(r->native);
+    r->state = detail::TimerRec::Running;
+    core_.driver().beginTimer(r->native);
 }
 
 void CRenderContext::endTimer(TimerQueryHandle query) {
-    auto* r = device_.lookup(device_.timers_, query, "timer query");
+    auto* r = core_.resolve(query, "timer query");
     if (!r) return;
     if (!(runningTimer_ == query)) {
-        device_.validation_.fail(ValidationError::TimerState, "endTimer on a query that is not running");
+        core_.validation().fail(ValidationError::TimerNotRunning, "endTimer on a query that is not running");
         return;
     }
     runningTimer_ = {};
-    r->state = CRenderDevice::TimerRec::Ended;
-    device_.driver_->endTimer(r->native);
+    r->state = detail::TimerRec::Ended;
+    core_.driver().endTimer(r->native);
 }
 
 std::optional<double> CRenderContext::timerMilliseconds(TimerQueryHandle query, bool wait) {
-    auto* r = device_.lookup(device_.timers_, query, "timer query");
+    auto* r = core_.resolve(query, "timer query");
     if (!r) return std::nullopt;
-    if (r->state != CRenderDevice::TimerRec::Ended) {
-        device_.validation_.fail(ValidationError::TimerState, "result of a timer query that has not ended");
+    if (r->state != detail::TimerRec::Ended) {
+        core_.validation().fail(ValidationError::TimerNotEnded, "result of a timer query that has not ended");
         return std::nullopt;
     }
-    auto ns = device_.driver_->timerResultNs(r->native, wait);
+    auto ns = core_.driver().timerResultNs(r->native, wait);
     if (!ns) return std::nullopt;
     return double(*ns) * 1e-6;
 }
 
-void CRenderContext::finish() { device_.driver_->finish(); }
+void CRenderContext::finish() { core_.driver().finish(); }
 
 } // namespace rtgi::render

@@ -28,11 +28,12 @@
 
 namespace rtgi::render {
 
-class CRenderDevice;
+namespace detail { class CDeviceCore; }
 
 class CRenderContext {
 public:
-    explicit CRenderContext(CRenderDevice& device);
+    // Made by CRenderDevice, which owns it; get it from CRenderDevice::context().
+    explicit CRenderContext(detail::CDeviceCore& core);
 
     // Up to kMaxRenderTargets colour targets and an optional depth target, all the same
     // size. setDefaultRenderTarget() selects the window's back buffer.
@@ -87,7 +88,7 @@ private:
     bool resolveTargets(TargetSet& out);
     void afterBackendCall(const char* operation);
 
-    CRenderDevice& device_;
+    detail::CDeviceCore& core_;
     std::vector<RenderTargetViewHandle> colors_;
     DepthStencilViewHandle depth_;
     bool defaultTarget_ = false;

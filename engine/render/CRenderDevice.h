@@ -16,7 +16,8 @@
 //     dev.destroyTexture(tex);      // views first, or RTGI-V-TEXTURE-HAS-VIEWS
 //
 // A failed create returns an invalid handle (test with `if (!h)`) and records its id
-// in validation(). The device counts what it holds (stats(), liveTextures()) so tests
+// in validation(). The checks themselves are the validate*Desc functions of
+// ValidateDesc.h, which run before the backend is called. The device counts what it holds (stats(), liveTextures()) so tests
 // can assert that a configuration allocates exactly what it needs.
 #include <memory>
 #include <string>
@@ -24,12 +25,12 @@
 
 #include "render/Descriptions.h"
 #include "render/IBackendDriver.h"
-#include "render/Pool.h"
 #include "render/Validation.h"
 
 namespace rtgi::render {
 
 class CRenderContext;
+namespace detail { class CDeviceCore; }
 
 struct ResourceStats {
     std::size_t buffers = 0, bufferBytes = 0;
@@ -51,9 +52,9 @@ public:
     CRenderDevice(const CRenderDevice&) = delete;
     CRenderDevice& operator=(const CRenderDevice&) = delete;
 
-    DeviceInfo info() const { return info_; }
+    DeviceInfo info() const;
     CRenderContext& context() { return *context_; }
-    CValidation& validation() { return validation_; }
+    CValidation& validation();
 
     BufferHandle createBuffer(const BufferDesc& desc);
     void destroyBuffer(BufferHandle h);
@@ -82,34 +83,8 @@ public:
     std::vector<LiveTexture> liveTextures() const;
 
 private:
-    friend class CRenderContext;
-    struct BufferRec { NativeId native = 0; BufferDesc desc; };
-    struct TextureRec { TextureRecord rec; std::string label; std::uint32_t views = 0; std::size_t bytes = 0; };
-    struct ViewRec { ViewRecord rec; TextureHandle texture; };
-    struct SamplerRec { NativeId native = 0; };
-    struct ProgramRec { NativeId native = 0; std::string label; };
-    struct PipelineRec { NativeId native = 0; PipelineDesc desc; NativeId program = 0; };
-    struct TimerRec { NativeId native = 0; enum State { Idle, Running, Ended } state = Idle; };
-
-    template <class H, class R> R* lookup(Pool<H, R>& pool, H h, const char* what);
-    template <class HandleT>
-    HandleT createView(ViewKind kind, Pool<HandleT, ViewRec>& pool, TextureHandle texture,
-                       std::uint32_t firstMip, std::uint32_t mipCount);
-    template <class HandleT> void destroyView(ViewKind kind, Pool<HandleT, ViewRec>& pool, HandleT h);
-    void checkBackend(const char* operation);
-
-    std::unique_ptr<IBackendDriver> driver_;
-    DeviceInfo info_;
-    CValidation validation_;
-    Pool<BufferHandle, BufferRec> buffers_;
-    Pool<TextureHandle, TextureRec> textures_;
-    Pool<RenderTargetViewHandle, ViewRec> rtvs_;
-    Pool<DepthStencilViewHandle, ViewRec> dsvs_;
-    Pool<ShaderResourceViewHandle, ViewRec> srvs_;
-    Pool<SamplerHandle, SamplerRec> samplers_;
-    Pool<ProgramHandle, ProgramRec> programs_;
-    Pool<PipelineHandle, PipelineRec> pipelines_;
-    Pool<TimerQueryHandle, TimerRec> timers_;
+    // Driver, validation record and resource tables, shared with the context (DeviceCore.h).
+    std::unique_ptr<detail::CDeviceCore> core_;
     std::unique_ptr<CRenderContext> context_;
 };
 

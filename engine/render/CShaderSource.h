@@ -8,8 +8,7 @@
 //
 //     CResourceManager res;
 //     ProgramDesc desc = loadProgramSources(res, "forward.vert", "forward.frag");
-//     desc.uniformBlocks[0] = {"Frame", 0};
-//     auto program = device.createProgram(desc);
+//     auto program = device.createProgram(desc);   // slots: layout(binding = N) in the text
 #include <filesystem>
 #include <string>
 #include <vector>

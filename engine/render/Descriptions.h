@@ -26,6 +26,7 @@ enum class BufferUsage : std::uint8_t {
     Default = 0,   // written once at creation (static geometry)
     Dynamic,       // updated now and then (per-frame uniforms)
     Stream,        // rewritten every frame (CPU-animated vertices)
+    Count
 };
 
 namespace Bind {
@@ -39,6 +40,8 @@ enum : std::uint32_t {
     RenderTarget = 1u << 4,
     DepthStencil = 1u << 5,
 };
+inline constexpr std::uint32_t kBufferFlags = Vertex | Index | Uniform;
+inline constexpr std::uint32_t kTextureFlags = ShaderResource | RenderTarget | DepthStencil;
 } // namespace Bind
 
 struct BufferDesc {
@@ -79,9 +82,9 @@ struct ShaderResourceViewDesc {
 
 // ---- Samplers ------------------------------------------------------------------------
 
-enum class Filter : std::uint8_t { Default = 0, Linear = Default, Nearest };
-enum class MipFilter : std::uint8_t { Default = 0, None = Default, Nearest, Linear };
-enum class AddressMode : std::uint8_t { Default = 0, Repeat = Default, ClampToEdge, MirroredRepeat, ClampToBorder };
+enum class Filter : std::uint8_t { Default = 0, Linear = Default, Nearest, Count };
+enum class MipFilter : std::uint8_t { Default = 0, None = Default, Nearest, Linear, Count };
+enum class AddressMode : std::uint8_t { Default = 0, Repeat = Default, ClampToEdge, MirroredRepeat, ClampToBorder, Count };
 
 struct SamplerDesc {
     Filter minFilter = Filter::Default;
@@ -96,17 +99,16 @@ struct SamplerDesc {
 
 // ---- Shader programs -----------------------------------------------------------------
 
-// A name in the shader bound to a numbered slot, as D3D's register(b0)/register(t0).
-struct SlotBinding {
-    std::string name;
-    std::uint32_t slot = 0;
-};
-
+// Slots a program's uniform blocks and samplers are bound to, as D3D's register(b0)/(t0).
 inline constexpr std::size_t kMaxUniformSlots = 8;
 inline constexpr std::size_t kMaxTextureSlots = 16;
 
+// Shaders name their slots themselves: every uniform block and sampler carries an
+// explicit binding (GLSL 4.50 `layout(binding = N)`), and the numbers come from the
+// header both the shaders and the C++ that binds them include (shaders/include/slots.glsl).
+// A program description is therefore only the stage texts and the names for errors.
 struct ProgramDesc {
-    std::string vertexSource;          // complete GLSL source (the backend adds nothing)
+    std::string vertexSource;          // complete source in the backend's language (GLSL 4.50 for gl)
     std::string fragmentSource;
     std::string vertexName;            // file names used in compile errors: "gbuffer.vert"
     std::string fragmentName;
@@ -114,18 +116,16 @@ struct ProgramDesc {
     // include names that file. CShaderSource fills these.
     std::vector<std::string> vertexIncludes;
     std::vector<std::string> fragmentIncludes;
-    std::array<SlotBinding, kMaxUniformSlots> uniformBlocks{};   // empty name: unused
-    std::array<SlotBinding, kMaxTextureSlots> textures{};
     std::string label;
 };
 
 // ---- Pipeline state ------------------------------------------------------------------
 
-enum class Topology : std::uint8_t { Default = 0, Triangles = Default, TriangleStrip, Lines, Points };
-enum class CullMode : std::uint8_t { Default = 0, Back = Default, Front, None };
-enum class CompareFunc : std::uint8_t { Default = 0, Less = Default, LessEqual, Greater, GreaterEqual, Equal, NotEqual, Always, Never };
-enum class BlendFactor : std::uint8_t { Default = 0, One = Default, Zero, SrcAlpha, OneMinusSrcAlpha, DstColor, SrcColor };
-enum class Toggle : std::uint8_t { Default = 0, On, Off };
+enum class Topology : std::uint8_t { Default = 0, Triangles = Default, TriangleStrip, Lines, Points, Count };
+enum class CullMode : std::uint8_t { Default = 0, Back = Default, Front, None, Count };
+enum class CompareFunc : std::uint8_t { Default = 0, Less = Default, LessEqual, Greater, GreaterEqual, Equal, NotEqual, Always, Never, Count };
+enum class BlendFactor : std::uint8_t { Default = 0, One = Default, Zero, SrcAlpha, OneMinusSrcAlpha, DstColor, SrcColor, Count };
+enum class Toggle : std::uint8_t { Default = 0, On, Off, Count };
 
 inline constexpr std::size_t kMaxVertexAttributes = 12;
 inline constexpr std::size_t kMaxVertexBuffers = 4;

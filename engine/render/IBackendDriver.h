@@ -39,7 +39,7 @@ struct TextureRecord {
     std::uint32_t bind = 0;
 };
 
-enum class ViewKind : std::uint8_t { RenderTarget, DepthStencil, ShaderResource };
+enum class ViewKind : std::uint8_t { RenderTarget, DepthStencil, ShaderResource, Count };
 
 struct ViewRecord {
     std::uint32_t handleId = 0;   // stable across GL name reuse: key for FBO caches

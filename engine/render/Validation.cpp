@@ -1,50 +1,62 @@
 #include "render/Validation.h"
 
 #include <algorithm>
+#include <iterator>
 
 #include "core/Log.h"
 
 namespace rtgi::render {
+namespace {
+
+struct Row {
+    ValidationError error;
+    std::string_view id;
+    ValidationSeverity severity;
+    std::string_view meaning;
+};
+
+constexpr Row kRows[] = {
+#define RTGI_VALIDATION_ROW(name, number, suffix, sev, text) \
+    {ValidationError::name, "RTGI-V-" suffix, ValidationSeverity::sev, text},
+    RTGI_VALIDATION_ERRORS(RTGI_VALIDATION_ROW)
+#undef RTGI_VALIDATION_ROW
+};
+
+constexpr bool numbersAndIdsUnique() {
+    for (std::size_t i = 0; i < std::size(kRows); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (kRows[i].error == kRows[j].error || kRows[i].id == kRows[j].id) return false;
+    return true;
+}
+static_assert(numbersAndIdsUnique(), "two rows of RTGI_VALIDATION_ERRORS share a number or an id");
+
+const Row* find(ValidationError e) {
+    for (const Row& r : kRows)
+        if (r.error == e) return &r;
+    return nullptr;
+}
+
+} // namespace
 
 std::string_view id(ValidationError e) {
-    switch (e) {
-    case ValidationError::None: return "RTGI-V-NONE";
-    case ValidationError::HandleNull: return "RTGI-V-HANDLE-NULL";
-    case ValidationError::HandleStale: return "RTGI-V-HANDLE-STALE";
-    case ValidationError::PoolExhausted: return "RTGI-V-POOL-EXHAUSTED";
-    case ValidationError::BufferSizeZero: return "RTGI-V-BUFFER-SIZE-ZERO";
-    case ValidationError::BufferBindMissing: return "RTGI-V-BUFFER-BIND-MISSING";
-    case ValidationError::BufferRange: return "RTGI-V-BUFFER-RANGE";
-    case ValidationError::TextureSize: return "RTGI-V-TEXTURE-SIZE";
-    case ValidationError::TextureFormat: return "RTGI-V-TEXTURE-FORMAT";
-    case ValidationError::TextureMipLevels: return "RTGI-V-TEXTURE-MIP-LEVELS";
-    case ValidationError::TextureBindMissing: return "RTGI-V-TEXTURE-BIND-MISSING";
-    case ValidationError::ViewFormatMismatch: return "RTGI-V-VIEW-FORMAT-MISMATCH";
-    case ValidationError::ViewMipRange: return "RTGI-V-VIEW-MIP-RANGE";
-    case ValidationError::TextureHasViews: return "RTGI-V-TEXTURE-HAS-VIEWS";
-    case ValidationError::ProgramSourceMissing: return "RTGI-V-PROGRAM-SOURCE-MISSING";
-    case ValidationError::ProgramCompile: return "RTGI-V-PROGRAM-COMPILE";
-    case ValidationError::ProgramSlotRange: return "RTGI-V-PROGRAM-SLOT-RANGE";
-    case ValidationError::PipelineProgramMissing: return "RTGI-V-PIPELINE-PROGRAM-MISSING";
-    case ValidationError::PipelineLayout: return "RTGI-V-PIPELINE-LAYOUT";
-    case ValidationError::DrawNoPipeline: return "RTGI-V-DRAW-NO-PIPELINE";
-    case ValidationError::DrawNoTarget: return "RTGI-V-DRAW-NO-TARGET";
-    case ValidationError::DrawVertexBufferMissing: return "RTGI-V-DRAW-VERTEX-BUFFER-MISSING";
-    case ValidationError::DrawIndexBufferMissing: return "RTGI-V-DRAW-INDEX-BUFFER-MISSING";
-    case ValidationError::DrawRange: return "RTGI-V-DRAW-RANGE";
-    case ValidationError::DrawZeroCount: return "RTGI-V-DRAW-ZERO-COUNT";
-    case ValidationError::TargetSizeMismatch: return "RTGI-V-TARGET-SIZE-MISMATCH";
-    case ValidationError::TargetTooMany: return "RTGI-V-TARGET-TOO-MANY";
-    case ValidationError::TargetSameTwice: return "RTGI-V-TARGET-SAME-TWICE";
-    case ValidationError::SlotRange: return "RTGI-V-SLOT-RANGE";
-    case ValidationError::ViewportInvalid: return "RTGI-V-VIEWPORT-INVALID";
-    case ValidationError::ReadbackRange: return "RTGI-V-READBACK-RANGE";
-    case ValidationError::ReadbackFormat: return "RTGI-V-READBACK-FORMAT";
-    case ValidationError::CopyMismatch: return "RTGI-V-COPY-MISMATCH";
-    case ValidationError::TimerState: return "RTGI-V-TIMER-STATE";
-    case ValidationError::BackendFailure: return "RTGI-V-BACKEND-FAILURE";
-    }
-    return "RTGI-V-UNKNOWN";
+    const Row* r = find(e);
+    return r ? r->id : "RTGI-V-UNKNOWN";
+}
+
+std::string_view meaning(ValidationError e) {
+    const Row* r = find(e);
+    return r ? r->meaning : "an id outside the table";
+}
+
+ValidationSeverity severity(ValidationError e) {
+    const Row* r = find(e);
+    return r ? r->severity : ValidationSeverity::Error;
+}
+
+std::vector<ValidationError> allValidationErrors() {
+    std::vector<ValidationError> out;
+    for (const Row& r : kRows) out.push_back(r.error);
+    return out;
 }
 
 bool CValidation::fail(ValidationError e, std::string_view detail) {
@@ -54,7 +66,7 @@ bool CValidation::fail(ValidationError e, std::string_view detail) {
     std::string line(id(e));
     line += ": ";
     line += detail;
-    if (e == ValidationError::DrawZeroCount) logWarning(line);
+    if (severity(e) == ValidationSeverity::Warning) logWarning(line);
     else logError(line);
     return false;
 }

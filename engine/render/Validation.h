@@ -1,16 +1,19 @@
 #pragma once
-// The validation layer's error ids.
+// The validation layer's error ids, each with its one meaning beside it.
 //
 // Every call into a CRenderDevice or CRenderContext is checked before a backend sees it.
 // A failed check does nothing else (the create returns an invalid handle, the draw is
-// skipped), logs one error line that starts with the id, and is recorded so that tests
-// can assert on the id rather than the wording:
+// skipped), logs one line that starts with the id, and is recorded so that tests can
+// assert on the id rather than the wording:
 //
 //     auto view = device.createRenderTargetView({.texture = depthTexture});
 //     EXPECT_FALSE(view);
 //     EXPECT_EQ(device.validation().last(), ValidationError::ViewFormatMismatch);
 //
-// Ids are stable: append new ones, never renumber.
+// The table below is the only list of ids: the enum, the "RTGI-V-..." strings, the
+// severities and the messages are all made from it. An id names one kind of mistake;
+// a new kind of check gets a new row rather than borrowing a near one. Numbers are
+// stable: append rows, never renumber.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -19,45 +22,76 @@
 
 namespace rtgi::render {
 
+// X(Name, number, "ID-SUFFIX", severity, "what it means")
+#define RTGI_VALIDATION_ERRORS(X)                                                                          \
+    X(None, 0, "NONE", Error, "no error")                                                                  \
+    X(HandleNull, 1, "HANDLE-NULL", Error, "a required handle is zero")                                    \
+    X(HandleStale, 2, "HANDLE-STALE", Error, "the handle's resource was destroyed or never existed")       \
+    X(PoolExhausted, 3, "POOL-EXHAUSTED", Error, "too many live resources of one kind")                    \
+    X(BufferSizeZero, 10, "BUFFER-SIZE-ZERO", Error, "a buffer of size 0")                                 \
+    X(BufferBindMissing, 11, "BUFFER-BIND-MISSING", Error,                                                 \
+      "a buffer bound as vertex, index or uniform buffer was made without that Bind flag")                 \
+    X(BufferRange, 12, "BUFFER-RANGE", Error, "an update or a uniform range past the buffer's end")        \
+    X(BufferBindInvalid, 13, "BUFFER-BIND-INVALID", Error, "a buffer made with texture-only Bind flags")    \
+    X(BufferUsage, 14, "BUFFER-USAGE", Error, "a BufferUsage value outside the enum")                      \
+    X(TextureSize, 20, "TEXTURE-SIZE", Error, "width or height zero or above the device limit")           \
+    X(TextureFormat, 21, "TEXTURE-FORMAT", Error, "a Format value outside the enum")                       \
+    X(TextureMipLevels, 22, "TEXTURE-MIP-LEVELS", Error, "more mip levels than the size has")             \
+    X(TextureBindMissing, 23, "TEXTURE-BIND-MISSING", Error,                                               \
+      "a view needs a Bind flag the texture was not made with")                                            \
+    X(ViewFormatMismatch, 24, "VIEW-FORMAT-MISMATCH", Error,                                               \
+      "a render-target view of a depth texture or a depth-stencil view of a colour one")                   \
+    X(ViewMipRange, 25, "VIEW-MIP-RANGE", Error, "a view's mip range outside the texture's levels")        \
+    X(TextureHasViews, 26, "TEXTURE-HAS-VIEWS", Error, "destroying a texture whose views are alive")       \
+    X(TextureBindInvalid, 27, "TEXTURE-BIND-INVALID", Error, "a texture made with buffer-only Bind flags") \
+    X(TextureBindFormat, 28, "TEXTURE-BIND-FORMAT", Error,                                                 \
+      "a depth format with Bind::RenderTarget or a colour format with Bind::DepthStencil")                 \
+    X(TextureUpdateMip, 29, "TEXTURE-UPDATE-MIP", Error, "an update of a mip level the texture lacks")     \
+    X(ProgramSourceMissing, 30, "PROGRAM-SOURCE-MISSING", Error, "a program without a vertex or fragment source") \
+    X(ProgramCompile, 31, "PROGRAM-COMPILE", Error, "compile or link failed; the log names file and line") \
+    X(PipelineProgramMissing, 40, "PIPELINE-PROGRAM-MISSING", Error, "a pipeline without a program")       \
+    X(PipelineLayout, 41, "PIPELINE-LAYOUT", Error,                                                        \
+      "a vertex attribute with a bad format, buffer slot or offset, or a location used twice")             \
+    X(PipelineState, 42, "PIPELINE-STATE", Error,                                                          \
+      "a topology, cull, compare, blend or toggle value outside its enum")                                 \
+    X(DrawNoPipeline, 50, "DRAW-NO-PIPELINE", Error, "a draw without a pipeline")                          \
+    X(DrawNoTarget, 51, "DRAW-NO-TARGET", Error, "no render target and no depth target bound")             \
+    X(DrawVertexBufferMissing, 52, "DRAW-VERTEX-BUFFER-MISSING", Error,                                    \
+      "the pipeline reads a vertex-buffer slot with nothing bound")                                        \
+    X(DrawIndexBufferMissing, 53, "DRAW-INDEX-BUFFER-MISSING", Error, "an indexed draw without an index buffer") \
+    X(DrawRange, 54, "DRAW-RANGE", Error, "a draw reads vertices or indices past a buffer's end")          \
+    X(DrawZeroCount, 55, "DRAW-ZERO-COUNT", Warning, "a draw of zero vertices or instances (a no-op)")     \
+    X(DrawFeedbackLoop, 56, "DRAW-FEEDBACK-LOOP", Error, "a texture is both sampled and rendered to")      \
+    X(TargetSizeMismatch, 60, "TARGET-SIZE-MISMATCH", Error, "bound targets differ in size")               \
+    X(TargetTooMany, 61, "TARGET-TOO-MANY", Error, "more colour targets than the device allows")           \
+    X(TargetSameTwice, 62, "TARGET-SAME-TWICE", Error, "one render-target view bound to two slots")        \
+    X(SlotRange, 70, "SLOT-RANGE", Error, "a texture, uniform or vertex-buffer slot out of range")         \
+    X(ViewportInvalid, 71, "VIEWPORT-INVALID", Error, "a viewport depth range outside [0,1]")              \
+    X(ReadbackRange, 80, "READBACK-RANGE", Error, "a readback rectangle or mip outside the texture")       \
+    X(ReadbackFormat, 81, "READBACK-FORMAT", Error, "a depth texture read as colour, or the reverse")      \
+    X(CopyMismatch, 82, "COPY-MISMATCH", Error, "a copy between textures of different size or format")    \
+    X(CopySameTexture, 83, "COPY-SAME-TEXTURE", Error, "a copy of a texture onto itself")                  \
+    X(PresentFormat, 84, "PRESENT-FORMAT", Error, "presenting a texture that is not a colour texture")     \
+    X(TimerNested, 90, "TIMER-NESTED", Error, "a timer query begun while another is running")              \
+    X(TimerNotRunning, 91, "TIMER-NOT-RUNNING", Error, "a timer query ended that is not running")          \
+    X(TimerNotEnded, 92, "TIMER-NOT-ENDED", Error, "the result of a timer query that has not ended")       \
+    X(BackendFailure, 100, "BACKEND-FAILURE", Error, "the backend reported an error (a GL error, out of memory)") \
+    X(SamplerFilter, 110, "SAMPLER-FILTER", Error, "a Filter or MipFilter value outside its enum")          \
+    X(SamplerAddress, 111, "SAMPLER-ADDRESS", Error, "an AddressMode value outside the enum")
+
 enum class ValidationError : std::uint16_t {
-    None = 0,
-    HandleNull = 1,            // a required handle is zero
-    HandleStale = 2,           // the handle's resource was destroyed (or never existed)
-    PoolExhausted = 3,         // too many live resources of one kind
-    BufferSizeZero = 10,
-    BufferBindMissing = 11,    // bound as vertex/index/uniform without that Bind flag
-    BufferRange = 12,          // update or bind past the buffer's end
-    TextureSize = 20,          // width/height zero or above the device limit
-    TextureFormat = 21,
-    TextureMipLevels = 22,
-    TextureBindMissing = 23,   // view needs a Bind flag the texture was not made with
-    ViewFormatMismatch = 24,   // render-target view of a depth texture and the like
-    ViewMipRange = 25,
-    TextureHasViews = 26,      // destroying a texture whose views are alive
-    ProgramSourceMissing = 30,
-    ProgramCompile = 31,       // compile or link failed; the log names file and line
-    ProgramSlotRange = 32,
-    PipelineProgramMissing = 40,
-    PipelineLayout = 41,       // attribute without buffer stride, bad format, overlap
-    DrawNoPipeline = 50,
-    DrawNoTarget = 51,         // no render target and no depth target bound
-    DrawVertexBufferMissing = 52,
-    DrawIndexBufferMissing = 53,
-    DrawRange = 54,            // vertices or indices read past a buffer's end
-    DrawZeroCount = 55,        // only a warning-level record; the draw is a no-op
-    TargetSizeMismatch = 60,   // bound targets differ in size
-    TargetTooMany = 61,
-    TargetSameTwice = 62,
-    SlotRange = 70,            // texture/uniform/vertex-buffer slot out of range
-    ViewportInvalid = 71,
-    ReadbackRange = 80,        // readback rectangle outside the texture
-    ReadbackFormat = 81,       // depth read as colour, or the reverse
-    CopyMismatch = 82,         // copy between textures of different size or format
-    TimerState = 90,           // end without begin, nested begins, result of unused query
-    BackendFailure = 100,      // the backend reported an error (a GL error, out of memory)
+#define RTGI_VALIDATION_ENUM(name, number, suffix, severity, meaning) name = number,
+    RTGI_VALIDATION_ERRORS(RTGI_VALIDATION_ENUM)
+#undef RTGI_VALIDATION_ENUM
 };
 
-std::string_view id(ValidationError e);   // "RTGI-V-HANDLE-STALE"
+enum class ValidationSeverity : std::uint8_t { Warning, Error };
+
+std::string_view id(ValidationError e);        // "RTGI-V-HANDLE-STALE"
+std::string_view meaning(ValidationError e);   // "a required handle is zero"
+ValidationSeverity severity(ValidationError e);
+// Every id in the table, in table order (for tests and documentation).
+std::vector<ValidationError> allValidationErrors();
 
 class CValidation {
 public:

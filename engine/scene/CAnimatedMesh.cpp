@@ -183,7 +183,7 @@ void CAnimatedMesh::bind(render::CRenderContext& ctx, render::SamplerHandle skin
     ctx.setShaderResource(Md2Slot::Frames, framesView_, pointSampler_);
     ctx.setShaderResource(Md2Slot::FrameParams, paramsView_, pointSampler_);
     ctx.setShaderResource(Md2Slot::Normals, normalsView_, pointSampler_);
-    ctx.setShaderResource(0, skinView_, skinSampler);
+    ctx.setShaderResource(Slot::DiffuseMap, skinView_, skinSampler);
 }
 
 void CAnimatedMesh::interpolate(const AnimationSample& s, std::vector<Vertex>& out) const {

@@ -54,18 +54,16 @@
 #include "render/CRenderContext.h"
 #include "render/CRenderDevice.h"
 #include "scene/MD2Animation.h"
+#include "scene/SceneConstants.h"
 
 namespace rtgi {
 
-// Texture slots of the MD2 pipeline beside Slot::DiffuseMap (0).
+// Texture slots of the MD2 pipeline beside Slot::DiffuseMap (values: slots.glsl).
 namespace Md2Slot {
-inline constexpr std::uint32_t Frames = 1;
-inline constexpr std::uint32_t FrameParams = 2;
-inline constexpr std::uint32_t Normals = 3;
+inline constexpr std::uint32_t Frames = RTGI_TEX_MD2_FRAMES;
+inline constexpr std::uint32_t FrameParams = RTGI_TEX_MD2_FRAME_PARAMS;
+inline constexpr std::uint32_t Normals = RTGI_TEX_MD2_NORMALS;
 } // namespace Md2Slot
-
-// The shader-side names of those slots, in slot order after "diffuseMap".
-inline constexpr const char* kMd2TextureNames[4] = {"diffuseMap", "md2Frames", "md2FrameParams", "md2Normals"};
 
 struct Md2StaticVertex {
     std::uint32_t sourceVertex = 0;

@@ -15,3 +15,6 @@ rtgi_warnings(rtgi_scene)
 find_package(nlohmann_json 3 REQUIRED)
 target_sources(rtgi_scene PRIVATE SceneFile.cpp)
 target_link_libraries(rtgi_scene PRIVATE nlohmann_json::nlohmann_json)
+
+# The binding slots shared by the shaders and the C++ that binds them (slots.glsl).
+target_include_directories(rtgi_scene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders/include>)

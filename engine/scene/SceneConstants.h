@@ -1,7 +1,11 @@
 #pragma once
 // C++ mirrors of the std140 uniform blocks in shaders/include/frame.glsl.
 // Every member is a vec4 or mat4, so std140 adds no padding the compiler does not.
+#include <cstdint>
+
 #include <glm/glm.hpp>
+
+#include "slots.glsl"   // the slot numbers, shared with the shaders
 
 namespace rtgi {
 
@@ -30,12 +34,12 @@ struct ObjectConstants {
 };
 static_assert(sizeof(ObjectConstants) == 2 * 64 + 3 * 16);
 
-// Uniform-block and texture slots shared by every scene pass.
+// Uniform-block and texture slots shared by every scene pass (values: slots.glsl).
 namespace Slot {
-inline constexpr std::uint32_t FrameBlock = 0;
-inline constexpr std::uint32_t ObjectBlock = 1;
-inline constexpr std::uint32_t PassBlock = 2;
-inline constexpr std::uint32_t DiffuseMap = 0;
+inline constexpr std::uint32_t FrameBlock = RTGI_BLOCK_FRAME;
+inline constexpr std::uint32_t ObjectBlock = RTGI_BLOCK_OBJECT;
+inline constexpr std::uint32_t PassBlock = RTGI_BLOCK_AO_PARAMS;
+inline constexpr std::uint32_t DiffuseMap = RTGI_TEX_DIFFUSE;
 } // namespace Slot
 
 } // namespace rtgi

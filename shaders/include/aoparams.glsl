@@ -1,5 +1,6 @@
 // Constants of the AO passes (std140; C++ mirror: AOConstants in engine/ao/AOConstants.h).
-layout(std140) uniform AOParams {
+#include "slots.glsl"
+layout(std140, binding = RTGI_BLOCK_AO_PARAMS) uniform AOParams {
     mat4 projection;              // the camera's, for projecting sample points
     vec4 projectionScale;         // x = P[0][0], y = P[1][1], z = 1 for ortho, w = 0
     vec4 gbufferSize;             // w, h, 1/w, 1/h of the G-buffer

@@ -1,8 +1,9 @@
 // Per-frame and per-object constants, std140. The C++ mirrors are FrameConstants and
 // ObjectConstants in engine/scene/SceneConstants.h: change both together.
+#include "slots.glsl"
 #define MAX_LIGHTS 8
 
-layout(std140) uniform Frame {
+layout(std140, binding = RTGI_BLOCK_FRAME) uniform Frame {
     mat4 view;
     mat4 projection;
     mat4 viewProjection;
@@ -15,7 +16,7 @@ layout(std140) uniform Frame {
     vec4 time;                    // x = scene seconds
 };
 
-layout(std140) uniform Object {
+layout(std140, binding = RTGI_BLOCK_OBJECT) uniform Object {
     mat4 model;
     mat4 normalMatrix;            // inverse transpose of model's 3x3, padded
     vec4 diffuseOpacity;          // rgb, a = opacity

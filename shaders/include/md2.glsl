@@ -2,9 +2,10 @@
 // vertex of a frame and interpolates two frames the way interpolateMd2 does on the CPU:
 // p = pa + (pb - pa) * t, n = normalize(na * (1 - t) + nb * t), frame a's normal where
 // opposite normals cancel.
-uniform sampler2D md2Frames;       // RGBA8: x, y, z, normal index, as bytes / 255
-uniform sampler2D md2FrameParams;  // RGBA32F, 2 x frames: (scale, translate) per row
-uniform sampler2D md2Normals;      // RGBA32F, 162 x 1
+#include "slots.glsl"
+layout(binding = RTGI_TEX_MD2_FRAMES) uniform sampler2D md2Frames;       // RGBA8: x, y, z, normal index, as bytes / 255
+layout(binding = RTGI_TEX_MD2_FRAME_PARAMS) uniform sampler2D md2FrameParams;  // RGBA32F, 2 x frames: (scale, translate) per row
+layout(binding = RTGI_TEX_MD2_NORMALS) uniform sampler2D md2Normals;      // RGBA32F, 162 x 1
 
 void md2Decode(uint sourceVertex, uint sourceCount, uint frame, out vec3 p, out vec3 n) {
     int width = textureSize(md2Frames, 0).x;

@@ -1,7 +1,8 @@
 #pragma once
 // A device of each registered backend, for tests that every backend must pass.
 // GL runs on EGL (Mesa surfaceless in CI); when no EGL context can be made here the GL
-// case skips with the provider's own reason.
+// case skips with the provider's own reason. Programs come from programDesc(), in the
+// language of the backend under test (BackendShaders.h).
 #include <gtest/gtest.h>
 
 #include "TestData.h"
@@ -9,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "BackendShaders.h"
 #include "BuiltinBackends.h"
 #include "core/Error.h"
 #include "render/BackendRegistry.h"
@@ -29,6 +31,7 @@ protected:
     render::CRenderDevice& dev() { return *backend_.device; }
     render::CRenderContext& ctx() { return backend_.device->context(); }
     render::ValidationError last() { return dev().validation().last(); }
+    render::ProgramDesc programDesc(TestProgram p) { return testProgram(GetParam(), p); }
 
     render::BackendInstance backend_;
 };

@@ -1,6 +1,7 @@
 // Interface conformance: every registered backend gives the same validation error ids
 // for the same mistakes, and the same results for the same correct calls. Each test
 // names the errors it provokes (ExpectLoggedErrors); any other error line fails it.
+// No shader text here: programs come from the fixture, per backend (BackendShaders.h).
 #include <cstring>
 
 #include "BackendFixture.h"
@@ -10,22 +11,6 @@
 namespace rtgi::test {
 namespace {
 using namespace render;
-
-const char* kVS = R"(#version 330 core
-layout(location = 0) in vec2 position;
-void main() { gl_Position = vec4(position, 0.0, 1.0); }
-)";
-const char* kFS = R"(#version 330 core
-layout(std140) uniform Params { vec4 color; };
-out vec4 fragColor;
-void main() { fragColor = color; }
-)";
-
-ProgramDesc simpleProgram() {
-    ProgramDesc d{.vertexSource = kVS, .fragmentSource = kFS, .vertexName = "simple.vert", .fragmentName = "simple.frag"};
-    d.uniformBlocks[0] = {"Params", 0};
-    return d;
-}
 
 PipelineDesc simplePipeline(ProgramHandle p) {
     PipelineDesc d{.program = p};
@@ -72,7 +57,7 @@ TEST_P(Conformance, ForgedHandleIsStale) {
 }
 
 TEST_P(Conformance, WrongViewTypeForFormat) {
-    ExpectLoggedErrors expected{"RTGI-V-VIEW-FORMAT-MISMATCH"};
+    ExpectLoggedErrors expected{"RTGI-V-VIEW-FORMAT-MISMATCH", "RTGI-V-TEXTURE-BIND-FORMAT"};
     auto depth = dev().createTexture({.width = 8, .height = 8, .format = Format::Depth32F,
                                       .bind = Bind::DepthStencil | Bind::ShaderResource});
     ASSERT_TRUE(depth);
@@ -83,7 +68,9 @@ TEST_P(Conformance, WrongViewTypeForFormat) {
     EXPECT_FALSE(dev().createDepthStencilView({.texture = color}));
     EXPECT_EQ(last(), ValidationError::ViewFormatMismatch);
     EXPECT_FALSE(dev().createTexture({.width = 8, .height = 8, .format = Format::R32F, .bind = Bind::DepthStencil}));
-    EXPECT_EQ(last(), ValidationError::ViewFormatMismatch);
+    EXPECT_EQ(last(), ValidationError::TextureBindFormat);
+    EXPECT_FALSE(dev().createTexture({.width = 8, .height = 8, .format = Format::Depth32F, .bind = Bind::RenderTarget}));
+    EXPECT_EQ(last(), ValidationError::TextureBindFormat);
 }
 
 TEST_P(Conformance, ViewNeedsBindFlag) {
@@ -123,7 +110,7 @@ TEST_P(Conformance, DrawWithoutPipelineOrTarget) {
     ExpectLoggedErrors expected{"RTGI-V-DRAW-NO-PIPELINE", "RTGI-V-DRAW-NO-TARGET"};
     ctx().draw(3);
     EXPECT_EQ(last(), ValidationError::DrawNoPipeline);
-    auto program = dev().createProgram(simpleProgram());
+    auto program = dev().createProgram(programDesc(TestProgram::SolidColor));
     ASSERT_TRUE(program) << id(last());
     auto pipeline = dev().createPipeline(simplePipeline(program));
     ASSERT_TRUE(pipeline);
@@ -142,7 +129,7 @@ TEST_P(Conformance, DrawChecksVertexBuffersAndRanges) {
                                 "RTGI-V-HANDLE-STALE"};
     auto color = dev().createTexture({.width = 8, .height = 8, .bind = Bind::RenderTarget});
     auto rtv = dev().createRenderTargetView({.texture = color});
-    auto program = dev().createProgram(simpleProgram());
+    auto program = dev().createProgram(programDesc(TestProgram::SolidColor));
     auto pipeline = dev().createPipeline(simplePipeline(program));
     ctx().setRenderTargets({rtv});
     ctx().setPipeline(pipeline);
@@ -193,7 +180,7 @@ TEST_P(Conformance, SlotsOutOfRange) {
 
 TEST_P(Conformance, PipelineLayoutIsChecked) {
     ExpectLoggedErrors expected{"RTGI-V-PIPELINE-LAYOUT", "RTGI-V-PIPELINE-PROGRAM-MISSING"};
-    auto program = dev().createProgram(simpleProgram());
+    auto program = dev().createProgram(programDesc(TestProgram::SolidColor));
     PipelineDesc d = simplePipeline(program);
     d.layout.buffers[0].stride = 4;   // a Float2 does not fit
     EXPECT_FALSE(dev().createPipeline(d));
@@ -222,25 +209,64 @@ TEST_P(Conformance, ClearAndReadBack) {
 }
 
 TEST_P(Conformance, CopyNeedsMatchingTextures) {
-    ExpectLoggedErrors expected{"RTGI-V-COPY-MISMATCH"};
+    ExpectLoggedErrors expected{"RTGI-V-COPY-MISMATCH", "RTGI-V-COPY-SAME-TEXTURE"};
     auto a = dev().createTexture({.width = 8, .height = 8});
     auto b = dev().createTexture({.width = 8, .height = 8, .format = Format::R8});
     ctx().copyTexture(a, b);
     EXPECT_EQ(last(), ValidationError::CopyMismatch);
+    ctx().copyTexture(a, a);
+    EXPECT_EQ(last(), ValidationError::CopySameTexture);
+}
+
+TEST_P(Conformance, SampledTextureMayNotBeTheTarget) {
+    ExpectLoggedErrors expected{"RTGI-V-DRAW-FEEDBACK-LOOP"};
+    auto t = dev().createTexture({.width = 8, .height = 8, .bind = Bind::RenderTarget | Bind::ShaderResource});
+    auto rtv = dev().createRenderTargetView({.texture = t});
+    auto srv = dev().createShaderResourceView({.texture = t});
+    auto pipeline = dev().createPipeline(simplePipeline(dev().createProgram(programDesc(TestProgram::SolidColor))));
+    const float tri[6] = {-1, -1, 1, -1, 0, 1};
+    auto vb = dev().createBuffer({.size = sizeof tri, .initialData = tri});
+    ctx().setRenderTargets({rtv});
+    ctx().setPipeline(pipeline);
+    ctx().setVertexBuffer(0, vb);
+    ctx().setShaderResource(0, srv);
+    ctx().draw(3);
+    EXPECT_EQ(last(), ValidationError::DrawFeedbackLoop);
+    EXPECT_EQ(dev().validation().count(ValidationError::DrawFeedbackLoop), 1u);
+    ctx().setShaderResource(0, {});
+}
+
+TEST_P(Conformance, UpdatesStayInsideTheResource) {
+    ExpectLoggedErrors expected{"RTGI-V-TEXTURE-UPDATE-MIP", "RTGI-V-BUFFER-RANGE"};
+    auto t = dev().createTexture({.width = 4, .height = 4});
+    const std::uint8_t px[64] = {};
+    ctx().updateTexture(t, px, 1);
+    EXPECT_EQ(last(), ValidationError::TextureUpdateMip);
+    auto b = dev().createBuffer({.size = 16});
+    ctx().updateBuffer(b, px, 17);
+    EXPECT_EQ(last(), ValidationError::BufferRange);
+}
+
+TEST_P(Conformance, BindFlagsOfTheOtherKindAreRefused) {
+    ExpectLoggedErrors expected{"RTGI-V-BUFFER-BIND-INVALID", "RTGI-V-TEXTURE-BIND-INVALID"};
+    EXPECT_FALSE(dev().createBuffer({.size = 16, .bind = Bind::Vertex | Bind::RenderTarget}));
+    EXPECT_EQ(last(), ValidationError::BufferBindInvalid);
+    EXPECT_FALSE(dev().createTexture({.width = 4, .height = 4, .bind = Bind::ShaderResource | Bind::Uniform}));
+    EXPECT_EQ(last(), ValidationError::TextureBindInvalid);
 }
 
 TEST_P(Conformance, TimerQueryStates) {
-    ExpectLoggedErrors expected{"RTGI-V-TIMER-STATE"};
+    ExpectLoggedErrors expected{"RTGI-V-TIMER-NOT-RUNNING", "RTGI-V-TIMER-NOT-ENDED", "RTGI-V-TIMER-NESTED"};
     auto q = dev().createTimerQuery();
     ASSERT_TRUE(q);
     ctx().endTimer(q);
-    EXPECT_EQ(last(), ValidationError::TimerState);
+    EXPECT_EQ(last(), ValidationError::TimerNotRunning);
     EXPECT_FALSE(ctx().timerMilliseconds(q));
-    EXPECT_EQ(last(), ValidationError::TimerState);
+    EXPECT_EQ(last(), ValidationError::TimerNotEnded);
     auto q2 = dev().createTimerQuery();
     ctx().beginTimer(q);
     ctx().beginTimer(q2);
-    EXPECT_EQ(last(), ValidationError::TimerState);
+    EXPECT_EQ(last(), ValidationError::TimerNested);
     ctx().endTimer(q);
     auto ms = ctx().timerMilliseconds(q, true);
     ASSERT_TRUE(ms);

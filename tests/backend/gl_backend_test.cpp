@@ -49,7 +49,7 @@ protected:
     std::string errors_;
 };
 
-const char* kVS = R"(#version 330 core
+const char* kVS = R"(#version 450 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec4 instanceOffsetColor;   // xy offset, z depth, w grey
 flat out float grey;
@@ -58,7 +58,7 @@ void main() {
     gl_Position = vec4(position.xy * 0.5 + instanceOffsetColor.xy, instanceOffsetColor.z, 1.0);
 }
 )";
-const char* kFS = R"(#version 330 core
+const char* kFS = R"(#version 450 core
 flat in float grey;
 out vec4 fragColor;
 void main() { fragColor = vec4(grey, grey, grey, 1.0); }
@@ -84,7 +84,7 @@ TEST_P(GLBackend, CompileErrorNamesFileAndLine) {
     std::string log;
     ScopedLogSink capture([&](LogLevel, std::string_view m) { log += m; });
     ProgramDesc d = program();
-    d.fragmentSource = "#version 330 core\nout vec4 c;\nvoid main() { c = undefinedThing; }\n";
+    d.fragmentSource = "#version 450 core\nout vec4 c;\nvoid main() { c = undefinedThing; }\n";
     d.fragmentName = "broken.frag";
     EXPECT_FALSE(dev().createProgram(d));
     EXPECT_EQ(dev().validation().last(), ValidationError::ProgramCompile);

@@ -22,9 +22,6 @@ namespace {
 struct DebugReadback {
     explicit DebugReadback(Md2Rig& rig) : rig_(rig) {
         render::ProgramDesc d = render::loadProgramSources(rig.resources, "md2_debug.vert", "md2_debug.frag");
-        d.uniformBlocks[0] = {"Frame", Slot::FrameBlock};
-        d.uniformBlocks[1] = {"Object", Slot::ObjectBlock};
-        for (std::uint32_t i = 1; i < 4; ++i) d.textures[i] = {kMd2TextureNames[i], i};
         program_ = rig.dev().createProgram(d);
         render::PipelineDesc p{.program = program_, .layout = animatedMeshLayout(), .topology = render::Topology::Points,
                                .label = "md2.debug"};

@@ -145,7 +145,7 @@ Image createAndDraw(const ContextOptions& options, std::unique_ptr<IGLContext>& 
               << info.vendor << " | GLSL " << info.glslVersion << " | core " << info.coreProfile
               << " debug " << info.debugContext << " | " << loaded << " functions | create "
               << createMs << " ms, load " << loadMs << " ms, draw+readback " << drawMs << " ms\n";
-    EXPECT_GE(info.major * 10 + info.minor, 33);
+    EXPECT_GE(info.major * 10 + info.minor, 45);
     EXPECT_TRUE(info.coreProfile);
     EXPECT_TRUE(GLEW_VERSION_3_3);
     // The provider's loader resolves GL 1.0/1.1 entry points too (EGL through
@@ -167,12 +167,12 @@ TEST(GLContext, EglDrawsTriangle) {
     saveForInspection(img, "egl");
 }
 
-TEST(GLContext, EglFallsBackTo33) {
-    // Asking for exactly 3.3 gives at least 3.3 (Mesa returns its highest compatible
-    // version); what matters is that the attribute path for 3.3 works.
+TEST(GLContext, EglGivesAnExactVersion) {
+    // Asking for exactly 4.5, the minimum, gives at least 4.5 (Mesa returns its highest
+    // compatible version); what matters is that the explicit-version attribute path works.
     std::unique_ptr<IGLContext> ctx;
     Image img = createAndDraw({.provider = "egl", .width = kSize, .height = kSize, .debug = false,
-                               .majorVersion = 3, .minorVersion = 3}, ctx);
+                               .majorVersion = 4, .minorVersion = 5}, ctx);
     expectTriangle(img);
 }
 
@@ -299,6 +299,8 @@ TEST(GLContext, UnknownProviderNamesTheChoices) {
 
 TEST(GLContext, TooOldVersionIsRefused) {
     EXPECT_THROW(rtgi::gl::createContext({.provider = "egl", .majorVersion = 2, .minorVersion = 1}), rtgi::Error);
+    // GLSL 4.50 shaders need a 4.5 context: 3.3 is refused before any context is made.
+    EXPECT_THROW(rtgi::gl::createContext({.provider = "egl", .majorVersion = 3, .minorVersion = 3}), rtgi::Error);
 }
 
 // A loader that knows nothing: loadFunctions must throw, naming the provider, not crash.

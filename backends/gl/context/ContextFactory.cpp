@@ -9,10 +9,10 @@ namespace rtgi::gl {
 std::vector<std::string> availableProviders() { return {"egl", "osmesa", "glfw"}; }
 
 std::unique_ptr<IGLContext> createContext(const ContextOptions& options) {
-    if (options.majorVersion > 0 && options.majorVersion * 10 + options.minorVersion < 33)
+    if (options.majorVersion > 0 && options.majorVersion * 10 + options.minorVersion < 45)
         throw Error(options.provider, "OpenGL " + std::to_string(options.majorVersion) + "." +
                                           std::to_string(options.minorVersion) +
-                                          " requested; rtgi needs 3.3 core or newer");
+                                          " requested; rtgi needs 4.5 core or newer");
     if (options.provider == "egl") return detail::createEglContext(options);
     if (options.provider == "osmesa") return detail::createOsmesaContext(options);
     if (options.provider == "glfw") return detail::createGlfwContext(options);

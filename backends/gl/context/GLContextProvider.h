@@ -32,7 +32,7 @@ struct ContextOptions {
     bool visible = true;            // glfw: show the window
     bool vsync = false;             // glfw: swap interval 1
     bool debug = true;              // request a debug context (KHR_debug messages)
-    int majorVersion = 0;           // 0: try 4.5, then fall back to 3.3 (the minimum)
+    int majorVersion = 0;           // 0: 4.5, the minimum (GLSL 4.50 shaders)
     int minorVersion = 0;
 };
 

@@ -9,11 +9,11 @@ std::unique_ptr<IGLContext> createEglContext(const ContextOptions& options);
 std::unique_ptr<IGLContext> createOsmesaContext(const ContextOptions& options);
 std::unique_ptr<IGLContext> createGlfwContext(const ContextOptions& options);
 
-// The GL versions to try, best first: the one asked for, or 4.5 then 3.3.
+// The GL versions to try, best first: the one asked for, or 4.5 (the shaders are GLSL 4.50).
 struct GLVersion { int major, minor; };
 inline std::vector<GLVersion> versionsToTry(const ContextOptions& o) {
     if (o.majorVersion > 0) return {{o.majorVersion, o.minorVersion}};
-    return {{4, 5}, {3, 3}};
+    return {{4, 5}};
 }
 inline std::string versionList(const std::vector<GLVersion>& v) {
     std::string s;
