@@ -42,11 +42,12 @@
 
 namespace rtgi::render {
 
-class CRenderDevice;
+namespace detail { class CDeviceCore; }
 
 class CRenderContext {
 public:
-    explicit CRenderContext(CRenderDevice& device);
+    // Made by CRenderDevice, which owns it; get it from CRenderDevice::context().
+    explicit CRenderContext(detail::CDeviceCore& core);
 
     // A frame on the swap chain: begin, passes and transfers, present. The swap chain's
     // back buffer is drawn, blitted and read only between the two (else RTGI-V-FRAME-STATE).
@@ -107,7 +108,7 @@ private:
     bool swapChainInFrame(SwapChainHandle swapChain, const char* operation);
     void afterBackendCall(const char* operation);
 
-    CRenderDevice& device_;
+    detail::CDeviceCore& core_;
     bool inFrame_ = false;
     bool inPass_ = false;
     bool passOnSwapChain_ = false;
