@@ -247,6 +247,21 @@ TEST_P(Conformance, UpdatesStayInsideTheResource) {
     EXPECT_EQ(last(), ValidationError::BufferRange);
 }
 
+TEST_P(Conformance, EnumValuesOutsideTheirEnumAreRefused) {
+    ExpectLoggedErrors expected{"RTGI-V-SAMPLER-FILTER", "RTGI-V-SAMPLER-ADDRESS", "RTGI-V-PIPELINE-STATE"};
+    EXPECT_FALSE(dev().createSampler({.magFilter = Filter::Count}));
+    EXPECT_EQ(last(), ValidationError::SamplerFilter);
+    EXPECT_FALSE(dev().createSampler({.addressU = AddressMode::Count}));
+    EXPECT_EQ(last(), ValidationError::SamplerAddress);
+    auto program = dev().createProgram(programDesc(TestProgram::SolidColor));
+    PipelineDesc d = simplePipeline(program);
+    d.topology = Topology::Count;
+    EXPECT_FALSE(dev().createPipeline(d));
+    EXPECT_EQ(last(), ValidationError::PipelineState);
+    EXPECT_EQ(dev().stats().samplers, 0u);
+    EXPECT_EQ(dev().stats().pipelines, 0u);
+}
+
 TEST_P(Conformance, BindFlagsOfTheOtherKindAreRefused) {
     ExpectLoggedErrors expected{"RTGI-V-BUFFER-BIND-INVALID", "RTGI-V-TEXTURE-BIND-INVALID"};
     EXPECT_FALSE(dev().createBuffer({.size = 16, .bind = Bind::Vertex | Bind::RenderTarget}));
