@@ -14,7 +14,7 @@
 //     ctx.endRenderPass();
 //
 // Draws happen only inside a pass (else RTGI-V-PASS-REQUIRED); copies, readbacks, blits
-// and mip generation only outside one (else RTGI-V-PASS-NESTING). What reaches the screen
+// and mip generation only outside one (else RTGI-V-TRANSFER-IN-PASS). What reaches the screen
 // goes through the device's swap chain, one frame at a time:
 //
 //     ctx.beginFrame(sc);                           // sc = device.swapChain()

@@ -46,7 +46,7 @@ TEST_P(RenderPass, DrawsAndViewportsNeedAPass) {
 }
 
 TEST_P(RenderPass, PassesDoNotNestAndTransfersStayOutside) {
-    ExpectLoggedErrors expected{"RTGI-V-PASS-NESTING"};
+    ExpectLoggedErrors expected{"RTGI-V-PASS-NESTING", "RTGI-V-TRANSFER-IN-PASS"};
     auto t = dev().createTexture({.width = 4, .height = 4, .bind = Bind::RenderTarget | Bind::ShaderResource});
     auto u = dev().createTexture({.width = 4, .height = 4});
     auto rtv = dev().createRenderTargetView({.texture = t});
@@ -60,7 +60,8 @@ TEST_P(RenderPass, PassesDoNotNestAndTransfersStayOutside) {
     EXPECT_FALSE(ctx().readPixels(t, px));
     ctx().copyTexture(u, t);
     ctx().generateMips(t);
-    EXPECT_EQ(dev().validation().count(ValidationError::PassNesting), 5u);
+    EXPECT_EQ(dev().validation().count(ValidationError::PassNesting), 2u);
+    EXPECT_EQ(dev().validation().count(ValidationError::TransferInPass), 3u);
     EXPECT_EQ(dev().validation().count(), before + 4);
     ctx().endRenderPass();
     EXPECT_FALSE(ctx().insideRenderPass());
