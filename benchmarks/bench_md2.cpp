@@ -21,6 +21,7 @@
 #include <memory>
 
 #include "ao/CAORenderer.h"
+#include "app/COffscreenRenderer.h"
 #include "core/CResourceManager.h"
 #include "core/Error.h"
 #include "frames/FrameRig.h"
@@ -29,6 +30,7 @@
 #include "scene/CAnimatedMesh.h"
 #include "scene/CBasicSceneManager.h"
 #include "scene/CMesh.h"
+#include "scene/SceneFraming.h"
 
 namespace rtgi::bench {
 namespace {
@@ -37,26 +39,17 @@ constexpr const char* kSydney = "/usr/share/assimp/models/MD2/sydney.md2";
 constexpr std::uint32_t kSize = 256;
 
 struct Md2Rig {
+    // Its own AO renderer, camera and target on the frame benchmarks' device.
+    COffscreenRenderer offscreen;
     render::CRenderDevice& device;
-    CResourceManager resources;
-    std::unique_ptr<ao::CAORenderer> ao;
     std::shared_ptr<CAnimatedMesh> mesh;
-    render::TextureHandle frame;
-    render::RenderTargetViewHandle rtv;
-    CCamera camera;
+    CCamera& camera;
 
-    explicit Md2Rig(render::CRenderDevice& d) : device(d) {
-        ao = std::make_unique<ao::CAORenderer>(device, resources);
+    explicit Md2Rig(render::CRenderDevice& d)
+        : offscreen(d, {.width = kSize, .height = kSize, .label = "md2.bench"}), device(d), camera(offscreen.camera()) {
         const C3DModel model = loadModel(kSydney);
         mesh = CAnimatedMesh::create(device, model, "sydney.md2");
         still = CMesh::create(device, model, "sydney.static");
-        frame = device.createTexture({.width = kSize, .height = kSize, .format = render::Format::RGBA8,
-                                      .bind = render::Bind::RenderTarget | render::Bind::ShaderResource, .label = "md2.bench"});
-        rtv = device.createRenderTargetView({.texture = frame});
-    }
-    ~Md2Rig() {
-        device.destroyRenderTargetView(rtv);
-        device.destroyTexture(frame);
     }
 
     // A square grid of n characters, each with its own animation and phase, all in view.
@@ -70,7 +63,7 @@ struct Md2Rig {
         for (int i = 0; i < n; ++i) {
             CSceneNode& node = s->root().addChild("i" + std::to_string(i));
             node.setTranslation({float(i / side) * -spacing, 0.0f, (float(i % side) - float(side - 1) * 0.5f) * spacing});
-            node.setRotation(glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0)));
+            node.setRotation(zUpToYUp());
             if (animated)
                 node.addEntity({.animated = mesh,
                                 .animation = mesh->play(anims[std::size_t(i) % anims.size()].name, {.startTime = 0.137 * i})});
@@ -88,8 +81,7 @@ struct Md2Rig {
         auto t0 = std::chrono::steady_clock::now();
         s.animationPath = path;
         s.update(time);
-        CViewport vp{0, 0, kSize, kSize, &camera};
-        ao->render(device.context(), s, camera, vp, {frame, rtv}, time);
+        offscreen.renderFrame(s, time);
         device.context().finish();
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
@@ -118,7 +110,7 @@ void BM_Md2Animation(benchmark::State& state) {
     auto still = r->scene(n, false);
     ao::AOSettings settings;
     settings.method = ao::AOMethod::None;
-    r->ao->setSettings(settings);
+    r->offscreen.ao().setSettings(settings);
     double time = 0.0, gpu = 0.0, cpu = 0.0, base = 0.0;
     for (int i = 0; i < 3; ++i) r->frameMs(*scene, AnimationPath::Gpu, 0), r->frameMs(*scene, AnimationPath::Cpu, 0);
     std::int64_t frames = 0;

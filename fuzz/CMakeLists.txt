@@ -8,7 +8,7 @@ include(Harnesses.cmake)
 
 # libFuzzer steers by the coverage of the code it reaches; the parsers live in the engine
 # libraries, so those need the coverage instrumentation too, not only the harness files.
-foreach(lib rtgi_core rtgi_model rtgi_render rtgi_scene rtgi_ao rtgi_app rtgi_reference)
+foreach(lib rtgi_core rtgi_model rtgi_render rtgi_scene rtgi_framegraph rtgi_ao rtgi_app rtgi_reference)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 endforeach()
 

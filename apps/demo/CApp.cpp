@@ -13,10 +13,12 @@
 #include "app/ImageFile.h"
 #include "core/Error.h"
 #include "core/ImageRows.h"
+#include "core/Numbers.h"
 #include "model/ModelFactory.h"
 #include "render/CRenderContext.h"
 #include "scene/CAnimatedMesh.h"
 #include "scene/CMesh.h"
+#include "scene/SceneFraming.h"
 
 namespace fs = std::filesystem;
 
@@ -29,11 +31,7 @@ bool hasExtension(const fs::path& p, const char* ext) {
     return e == ext;
 }
 
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
+std::string fmt(const char* f, double v) { return formatNumber(f, v); }
 
 std::string vec(const glm::vec3& v) {
     char buf[96];
@@ -158,7 +156,7 @@ Bounds CApp::addAnimatedInstances(const C3DModel& model, const fs::path& file) {
     const glm::vec3 ms = mb.max - mb.min;
     const float spacing = std::max(ms.x, ms.y) * 1.5f;
     const int n = demo_.instances, side = int(std::ceil(std::sqrt(double(n))));
-    const glm::quat zUp = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    const glm::quat zUp = zUpToYUp();
     const auto& anims = mesh->animations();
     Bounds all;
     for (int i = 0; i < n; ++i) {
@@ -170,9 +168,9 @@ Bounds CApp::addAnimatedInstances(const C3DModel& model, const fs::path& file) {
         node.setTranslation({-float(i / side) * spacing, 0.0f, (float(i % side) - float(side - 1) * 0.5f) * spacing});
         node.setRotation(zUp);
         node.addEntity({.animated = mesh, .animation = std::move(a)});
-        const glm::mat4 t = node.localTransform();
-        for (int c = 0; c < 8; ++c)
-            all.add(glm::vec3(t * glm::vec4(c & 1 ? mb.max.x : mb.min.x, c & 2 ? mb.max.y : mb.min.y, c & 4 ? mb.max.z : mb.min.z, 1)));
+        const Bounds placed = transformBounds(mb, node.localTransform());
+        all.add(placed.min);
+        all.add(placed.max);
     }
     return all;
 }
@@ -190,15 +188,14 @@ void CApp::loadModelFile(const fs::path& file) {
         scene().root().addChild("model").addEntity({.mesh = mesh});
         b = model.bounds();
     }
-    const glm::vec3 size = b.max - b.min, centre = (b.min + b.max) * 0.5f;
-    const float extent = std::max({size.x, size.y, size.z, 1e-6f});
-    if (!demo_.aoGiven.radius) aoSettings().radius = 0.03f * glm::length(size);
-    camera().setPerspective(1.0471976f, extent * 1e-3f, extent * 10.0f);
+    const SceneFraming f = frameScene(b);
+    if (!demo_.aoGiven.radius) aoSettings().radius = f.aoRadius;
+    camera().setPerspective(1.0471976f, f.nearPlane, f.farPlane);
     if (!model.cameras.empty()) camera().lookAt(model.cameras.front().position, model.cameras.front().target);
-    else placeCamera(centre, size, model.format == "md2");
-    addDefaultLights(centre, size);
+    else placeCamera(f.centre, f.size, model.format == "md2");
+    addDefaultLights(f.centre, f.size);
     scene().ambientStrength = 0.5f;
-    moveSpeed_ = extent * 0.15f;
+    moveSpeed_ = f.extent * 0.15f;
 }
 
 void CApp::loadJsonScene(const fs::path& file) {
@@ -250,18 +247,18 @@ void CApp::loadJsonScene(const fs::path& file) {
         if (m.animation) animations_.push_back({&node, *m.animation});
         const Bounds b = model.bounds();
         if (b.empty()) continue;
-        const glm::mat4 t = node.localTransform();
-        for (int c = 0; c < 8; ++c)
-            all.add(glm::vec3(t * glm::vec4(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y, c & 4 ? b.max.z : b.min.z, 1)));
+        const Bounds placed = transformBounds(b, node.localTransform());
+        all.add(placed.min);
+        all.add(placed.max);
     }
-    glm::vec3 size(10.0f), centre(0.0f);
-    if (!all.empty()) size = all.max - all.min, centre = (all.min + all.max) * 0.5f;
-    const float extent = std::max({size.x, size.y, size.z, 1e-6f});
+    // No model (the built-in room alone): a 10 m box at the origin.
+    if (all.empty()) all.add(glm::vec3(-5.0f)), all.add(glm::vec3(5.0f));
+    const SceneFraming f = frameScene(all);
     if (d.builtin.empty()) {
-        aoSettings().radius = 0.03f * glm::length(size);
-        placeCamera(centre, size, allCharacters);
+        aoSettings().radius = f.aoRadius;
+        placeCamera(f.centre, f.size, allCharacters);
         scene().ambientStrength = 0.5f;
-        moveSpeed_ = extent * 0.15f;
+        moveSpeed_ = f.extent * 0.15f;
     }
 
     for (const SceneLight& l : d.lights) {
@@ -275,12 +272,12 @@ void CApp::loadJsonScene(const fs::path& file) {
         }
         scene().lights().push_back(light);
     }
-    if (scene().lights().empty()) addDefaultLights(centre, size);
+    if (scene().lights().empty()) addDefaultLights(f.centre, f.size);
     if (d.ambient) scene().ambientStrength = *d.ambient;
 
     const SceneCamera& cam = d.camera;
-    const float nearPlane = cam.nearPlane.value_or(d.builtin.empty() ? extent * 1e-3f : 0.1f);
-    const float farPlane = cam.farPlane.value_or(d.builtin.empty() ? extent * 10.0f : 500.0f);
+    const float nearPlane = cam.nearPlane.value_or(d.builtin.empty() ? f.nearPlane : 0.1f);
+    const float farPlane = cam.farPlane.value_or(d.builtin.empty() ? f.farPlane : 500.0f);
     camera().setPerspective(glm::radians(cam.fovDegrees), nearPlane, std::max(farPlane, nearPlane * 2));
     if (cam.eye) camera().lookAt(*cam.eye, *cam.target);
     if (!cam.path.empty()) {
@@ -487,8 +484,14 @@ std::string CApp::selectionText() const {
     return buf;
 }
 
+ao::CAORenderer& CApp::aoRenderer() {
+    if (!ao_) ao_ = std::make_unique<ao::CAORenderer>(device(), resources());
+    return *ao_;
+}
+
 void CApp::renderFrame(render::CRenderContext& ctx) {
-    CBasicApplication::renderFrame(ctx);
+    aoRenderer().setSettings(aoSettings_);
+    aoRenderer().render(ctx, scene(), camera(), viewport(), {frameColor(), frameRenderTarget()}, timer().timeSeconds());
     if (startReference_) {
         startReference_ = false;
         if (!reference_) reference_ = std::make_unique<ReferenceView>(device(), resources());

@@ -10,6 +10,7 @@
 
 #include "CommandLine.h"
 #include "ReferenceView.h"
+#include "ao/CAORenderer.h"
 #include "app/CBasicApplication.h"
 #include "app/CFont.h"
 #include "scene/SceneFile.h"
@@ -25,7 +26,7 @@ struct NodeAnimation {
 
 class CApp final : public CBasicApplication {
 public:
-    explicit CApp(DemoOptions options) : demo_(std::move(options)) {}
+    explicit CApp(DemoOptions options) : demo_(std::move(options)), aoSettings_(demo_.ao) {}
     ~CApp() override;
 
     const std::vector<NodeAnimation>& animations() const { return animations_; }
@@ -59,8 +60,13 @@ private:
     void drawOverlay(render::CRenderContext& ctx);
     std::string selectionText() const;
     std::string currentViewName() const;
+    ao::AOSettings& aoSettings() { return aoSettings_; }
+    ao::CAORenderer& aoRenderer();
 
     DemoOptions demo_;
+    ao::AOSettings aoSettings_;
+    // The AO frame (G-buffer, AO, blur, Phong composite); made on the first frame.
+    std::unique_ptr<ao::CAORenderer> ao_;
     std::vector<NodeAnimation> animations_;
     std::vector<Selectable> selectables_;
     int selected_ = -1;

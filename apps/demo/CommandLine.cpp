@@ -86,7 +86,7 @@ const char* usageText() {
 DemoOptions parseCommandLine(int argc, char** argv) {
     DemoOptions o;
     o.app.title = "rtgi-demo";
-    o.app.ao.blur = true;
+    o.ao.blur = true;
     AOOverrides& g = o.aoGiven;
     for (int i = 1; i < argc; ++i) {
         std::string_view a = argv[i];
@@ -192,7 +192,7 @@ DemoOptions parseCommandLine(int argc, char** argv) {
         }
         else throw Error("unknown option '" + std::string(a) + "' (see --help)");
     }
-    g.applyTo(o.app.ao);
+    g.applyTo(o.ao);
     return o;
 }
 

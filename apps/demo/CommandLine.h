@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "ao/AOSettings.h"
 #include "app/CBasicApplication.h"
 #include "scene/SceneFile.h"
 
@@ -14,6 +15,7 @@ namespace rtgi::demo {
 
 struct DemoOptions {
     ApplicationOptions app;
+    ao::AOSettings ao;             // the AO frame's settings at start
     std::string scene;             // a scene file (.json) or a model file (3DS, OBJ, MD2); empty: built-in
     std::vector<std::string> dataDirs;   // --data, searched before RTGI_DATA and the defaults
     std::string aoOut;             // write the occlusion buffer alone (EXR float, PNG 16-bit)

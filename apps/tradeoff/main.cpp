@@ -25,18 +25,20 @@
 #include <nlohmann/json.hpp>
 
 #include "BuiltinBackends.h"
-#include "OffscreenFrame.h"
 #include "Plot.h"
 #include "ViewReference.h"
 #include "ao/CAORenderer.h"
+#include "app/COffscreenRenderer.h"
 #include "core/CResourceManager.h"
 #include "core/Error.h"
+#include "core/Numbers.h"
 #include "model/ModelFactory.h"
 #include "reference/HeatMap.h"
 #include "reference/Metrics.h"
 #include "render/BackendRegistry.h"
 #include "render/CRenderContext.h"
 #include "scene/CMesh.h"
+#include "scene/SceneFraming.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -221,34 +223,31 @@ struct SceneDef {
 };
 
 // The tool's renderer, plus the timing of a setting on the current view.
-struct Bench : tradeoff::OffscreenFrame {
-    using OffscreenFrame::OffscreenFrame;
+// GL on EGL without debug checks: the timings are the tool's product.
+struct Bench : COffscreenRenderer {
+    Bench(int width, int height)
+        : COffscreenRenderer({.width = std::uint32_t(width), .height = std::uint32_t(height), .debug = false,
+                              .label = "tradeoff.frame"}) {}
 
     struct Timing {
         double ms = 0, aoMs = 0, wallMs = 0;
     };
-    static double median(std::vector<double> v) {
-        if (v.empty()) return NAN;
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    }
     // Renders warm-up then timed frames; GPU times are sums of passTimesMs (all passes,
     // and the AO passes alone: everything but the G-buffer and the composite).
     Timing run(const AOSettings& s, int warmup, int frames) {
-        renderer->setSettings(s);
+        ao().setSettings(s);
         // passTimesMs() reports the frame two before: two more frames before timing, so
         // no timed value comes from a warm-up frame (the first after a rebuild includes
         // llvmpipe's shader compilation).
         for (int i = 0; i < warmup + 2; ++i) renderFrame();
-        dev().context().finish();
+        context().finish();
         std::vector<double> total, aoOnly, wall;
         for (int i = 0; i < frames; ++i) {
             const auto t0 = std::chrono::steady_clock::now();
             renderFrame();
-            dev().context().finish();
+            context().finish();
             wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-            const auto& times = renderer->passTimesMs();
+            const auto& times = ao().passTimesMs();
             if (times.empty()) continue;
             double sum = 0, aoSum = 0;
             for (const auto& p : times) {
@@ -291,23 +290,7 @@ std::vector<SceneDef> loadViews(const fs::path& file, std::vector<float>& fracti
     return out;
 }
 
-std::string fmt(double v, int prec = 2) {
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    if (std::isnan(v)) return "nan";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", prec, v);
-    return buf;
-}
-
-std::string cpuModel() {
-    std::ifstream in("/proc/cpuinfo");
-    for (std::string line; std::getline(in, line);)
-        if (line.rfind("model name", 0) == 0) {
-            const auto c = line.find(':');
-            if (c != std::string::npos) return line.substr(c + 2);
-        }
-    return "unknown CPU";
-}
+std::string fmt(double v, int decimals = 2) { return fixed(v, decimals); }
 
 json metricsJson(const reference::AoMetrics& m) {
     auto num = [](double v) -> json { return std::isfinite(v) ? json(v) : json(nullptr); };
@@ -356,42 +339,43 @@ int runAll(const Options& o) {
         return (a.name == fitScene) > (b.name == fitScene);
     });
 
+    registerBuiltinBackends();
     Bench bench(o.width, o.height);
     // The renderer as GL reports it, so the report names the device that produced it.
-    const render::DeviceInfo gl = bench.dev().info();
+    const render::DeviceInfo gl = bench.device().info();
     const std::string renderer = gl.renderer + ", OpenGL " + gl.version + " on EGL";
     for (const SceneDef& def : chosen) {
         const fs::path file = o.scenesDir / def.file;
         progress("[" + def.name + "] loading " + file.string());
         C3DModel model = loadModel(file);
-        bench.scene = std::make_unique<CDefaultSceneManager>(bench.dev());
-        auto mesh = CMesh::create(bench.dev(), model, def.name);
-        CSceneNode& node = bench.scene->root().addChild("model");
+        bench.resetScene();
+        auto mesh = CMesh::create(bench.device(), model, def.name);
+        CSceneNode& node = bench.scene().root().addChild("model");
         node.setRotation(glm::angleAxis(glm::radians(def.rotateX), glm::vec3(1, 0, 0)));
         node.addEntity({.mesh = mesh});
-        bench.scene->update(0.0);
+        bench.scene().update(0.0);
+        // A quarter turn about x (the Z-up files) leaves the diagonal and the extent alone.
         const Bounds b = model.bounds();
-        const glm::vec3 size = b.max - b.min;
-        const float diagonal = glm::length(size);
-        const float extent = std::max({size.x, size.y, size.z, 1e-6f});
+        const SceneFraming framing = frameScene(b);
+        const float diagonal = framing.diagonal;
         progress("[" + def.name + "] " + std::to_string(mesh->triangleCount()) + " triangles, bounds min (" + fmt(b.min.x) + ", " +
                  fmt(b.min.y) + ", " + fmt(b.min.z) + ") max (" + fmt(b.max.x) + ", " + fmt(b.max.y) + ", " + fmt(b.max.z) +
                  "), diagonal " + fmt(diagonal) +
                  (def.rotateX != 0 ? ", turned " + fmt(def.rotateX, 0) + " degrees about x" : ""));
-        bench.camera.setPerspective(glm::radians(def.fov), extent * 1e-3f, extent * 10.0f);
+        bench.camera().setPerspective(glm::radians(def.fov), framing.nearPlane, framing.farPlane);
         std::vector<float> radii;
         for (float f : fractions) radii.push_back(f * diagonal);
 
         for (int vi = 0; vi < int(def.views.size()); ++vi) {
             const std::string tag = def.name + " v" + std::to_string(vi);
-            bench.camera.lookAt(def.views[std::size_t(vi)].eye, def.views[std::size_t(vi)].target);
+            bench.camera().lookAt(def.views[std::size_t(vi)].eye, def.views[std::size_t(vi)].target);
             // One frame for the G-buffer; the geometry and samples are per view.
             bench.run(AOSettings{.method = AOMethod::SSAO}, 1, 1);
-            const tradeoff::EyeGeometry geo = tradeoff::gatherEyeGeometry(*bench.scene, bench.camera.viewDouble());
+            const tradeoff::EyeGeometry geo = tradeoff::gatherEyeGeometry(bench.scene(), bench.camera().viewDouble());
             const reference::ReferenceScene rs(geo.xyz, geo.indices);
             tradeoff::SampleStats stats;
             const reference::GBufferSamples samples =
-                tradeoff::gbufferSamples(bench.dev(), *bench.renderer, bench.camera, o.width, o.height, rs, &stats);
+                tradeoff::gbufferSamples(bench.device(), bench.ao(), bench.camera(), o.width, o.height, rs, &stats);
             progress("[" + tag + "] " + std::to_string(stats.covered) + " covered pixels, " + std::to_string(stats.rayNormals) +
                      " ray-cast normals, " + std::to_string(stats.fallbackNormals) + " fallbacks, " +
                      std::to_string(stats.depthMismatch) + " depth mismatches");
@@ -442,7 +426,7 @@ int runAll(const Options& o) {
 
             auto evaluate = [&](const AOSettings& s, int ri, int warmup, int frames, std::vector<float>* keep) {
                 Bench::Timing t = bench.run(s, warmup, frames);
-                std::vector<float> est = tradeoff::readOcclusion(bench.dev(), *bench.renderer, o.width, o.height);
+                std::vector<float> est = tradeoff::readOcclusion(bench.device(), bench.ao(), o.width, o.height);
                 const auto& ref = refs.at(ri);
                 reference::AoMetrics m = reference::compareAO(est, ref.ao, samples.covered, o.width, o.height);
                 if (keep) *keep = std::move(est);

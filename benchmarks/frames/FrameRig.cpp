@@ -18,6 +18,7 @@
 #include "render/CShaderSource.h"
 #include "scene/CMesh.h"
 #include "scene/MeshData.h"
+#include "scene/SceneFraming.h"
 
 #ifndef RTGI_DEFAULT_SCENES_DIR
 #define RTGI_DEFAULT_SCENES_DIR "../shared/scenes"
@@ -29,13 +30,6 @@ using namespace render;
 std::string scenesDir() {
     const char* env = std::getenv("RTGI_SCENES");
     return env && *env ? env : RTGI_DEFAULT_SCENES_DIR;
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
@@ -145,7 +139,7 @@ void buildPark(BenchScene& s, render::CRenderDevice& device) {
     addDynamics(s, device, b, 0.0f);
     if (s.triangles != kParkTriangles)
         throw Error("park", "built " + std::to_string(s.triangles) + " triangles, expected " + std::to_string(kParkTriangles));
-    s.aoRadius = 0.03f * glm::length(b.max - b.min);
+    s.aoRadius = frameScene(b).aoRadius;
     s.nearPlane = 0.1f;
     s.farPlane = 200.0f;
     // A walk: in through the trees, round the fountain, out past the benches.
@@ -164,13 +158,9 @@ void buildInterior(BenchScene& s, render::CRenderDevice& device, const std::file
     node.addEntity({.mesh = mesh});
     Bounds b = model.bounds();
     if (model.format == "3ds") {
-        // 3DS scenes are Z-up (Sibenik: z is its height); the camera's up is +Y. Turn the
-        // model -90 degrees about X (y' = z, z' = -y) and take the turned bounds.
-        node.setRotation(glm::angleAxis(-1.5707963f, glm::vec3(1, 0, 0)));
-        const Bounds z = b;
-        b = {};
-        b.add({z.min.x, z.min.z, -z.max.y});
-        b.add({z.max.x, z.max.z, -z.min.y});
+        // 3DS scenes are Z-up (Sibenik: z is its height); the camera's up is +Y.
+        node.setRotation(zUpToYUp());
+        b = turnZUpToYUp(b);
     }
     const glm::vec3 size = b.max - b.min;
     const bool alongX = size.x >= size.z;
@@ -180,10 +170,10 @@ void buildInterior(BenchScene& s, render::CRenderDevice& device, const std::file
     s.path = {{at(0.10f, 0.18f, 0.50f), at(0.90f, 0.25f, 0.50f)}, {at(0.35f, 0.30f, 0.35f), at(0.80f, 0.15f, 0.65f)},
               {at(0.65f, 0.22f, 0.55f), at(0.95f, 0.45f, 0.40f)}, {at(0.85f, 0.30f, 0.50f), at(0.10f, 0.20f, 0.50f)},
               {at(0.50f, 0.55f, 0.60f), at(0.20f, 0.10f, 0.40f)}};
-    s.aoRadius = 0.03f * glm::length(size);
-    const float extent = std::max({size.x, size.y, size.z, 1e-6f});
-    s.nearPlane = extent * 1e-3f;
-    s.farPlane = extent * 10.0f;
+    const SceneFraming framing = frameScene(b);
+    s.aoRadius = framing.aoRadius;
+    s.nearPlane = framing.nearPlane;
+    s.farPlane = framing.farPlane;
     addDynamics(s, device, b, b.min.y + 0.02f * size.y);
     // Named inside the scenes folder: the report is committed, so no machine's path goes in it.
     s.source = (file.parent_path().filename() / file.filename()).string() + " (scenes folder)";
@@ -233,10 +223,9 @@ FrameRig& FrameRig::get() {
 
 FrameRig::FrameRig() {
     registerBuiltinBackends();
-    backend_ = createBackend("gl", {.context = "egl", .width = 64, .height = 64, .debug = false});
-    ao_ = std::make_unique<ao::CAORenderer>(device(), resources_);
-    ProgramDesc d = loadProgramSources(resources_, "fullscreen.vert", "fetchbound.frag");
-    d.uniformBlocks[0] = {"AOParams", 2};
+    offscreen_ = std::make_unique<COffscreenRenderer>(OffscreenOptions{.debug = false, .label = "bench.frame"});
+    ProgramDesc d = loadProgramSources(offscreen_->resources(), "fullscreen.vert", "fetchbound.frag");
+    d.uniformBlocks[0] = {"AOParams", ao::kAOParamsSlot};
     d.textures[0] = {"normalMap", 0};
     d.textures[1] = {"depthMap", 1};
     d.textures[2] = {"noiseMap", 2};
@@ -261,12 +250,15 @@ FrameRig::FrameRig() {
 FrameRig::~FrameRig() {
     // The process is ending; the device goes with it. Scenes first: they hold meshes.
     scenes_.clear();
-    ao_.reset();
+    offscreen_.reset();
 }
 
-std::string FrameRig::renderer() const { return backend_.device->info().renderer; }
-std::string FrameRig::rendererVersion() const { return backend_.device->info().version; }
-std::string FrameRig::eglProvider() const { return backend_.surface ? backend_.surface->name() : "?"; }
+std::string FrameRig::renderer() const { return offscreen_->backend().device->info().renderer; }
+std::string FrameRig::rendererVersion() const { return offscreen_->backend().device->info().version; }
+std::string FrameRig::eglProvider() const {
+    const auto& b = offscreen_->backend();
+    return b.surface ? b.surface->name() : "?";
+}
 
 BenchScene* FrameRig::scene(const std::string& key) {
     if (auto it = scenes_.find(key); it != scenes_.end()) return it->second.get();
@@ -311,14 +303,11 @@ std::string FrameRig::whyAbsent(const std::string& key) const {
 
 FrameRig::Target& FrameRig::target(std::uint32_t w, std::uint32_t h) {
     auto& t = targets_[{w, h}];
-    if (!t.texture) {
-        t.texture = device().createTexture({.width = w, .height = h, .format = Format::RGBA8,
-                                            .bind = Bind::RenderTarget | Bind::ShaderResource, .label = "bench.frame"});
-        t.rtv = device().createRenderTargetView({.texture = t.texture});
+    if (!t.fetchOut) {
         t.fetchOut = device().createTexture({.width = w, .height = h, .format = Format::R16F,
                                              .bind = Bind::RenderTarget | Bind::ShaderResource, .label = "bench.fetch"});
         t.fetchRtv = device().createRenderTargetView({.texture = t.fetchOut});
-        if (!t.rtv || !t.fetchRtv) throw Error("cannot create " + std::to_string(w) + "x" + std::to_string(h) + " targets");
+        if (!t.fetchRtv) throw Error("cannot create " + std::to_string(w) + "x" + std::to_string(h) + " targets");
     }
     return t;
 }
@@ -326,12 +315,12 @@ FrameRig::Target& FrameRig::target(std::uint32_t w, std::uint32_t h) {
 // The fetch-bound reference: reads the G-buffer the AO renderer just drew (same textures,
 // same formats), with SSAO's sample count and radius, into an R16F target like ao.raw.
 double FrameRig::fetchBoundPass(std::uint32_t w, std::uint32_t h) {
-    const auto g = ao_->gbufferTextures();
+    const auto g = offscreen_->ao().gbufferTextures();
     if (!g.depth || !g.normal) return 0.0;
     auto normal = device().createShaderResourceView({.texture = g.normal});
     auto depth = device().createShaderResourceView({.texture = g.depth});
-    const CViewport vp{0, 0, w, h, &camera_};
-    const glm::mat4 proj = camera_.projection(vp.aspect());
+    const CViewport vp{0, 0, w, h, &offscreen_->camera()};
+    const glm::mat4 proj = offscreen_->camera().projection(vp.aspect());
     ao::AOConstants a;
     a.projection = proj;
     a.projectionScale = {proj[0][0], proj[1][1], 0.0f, 0.0f};
@@ -345,7 +334,7 @@ double FrameRig::fetchBoundPass(std::uint32_t w, std::uint32_t h) {
     ctx.setRenderTargets({target(w, h).fetchRtv});
     ctx.setViewport({});
     ctx.setPipeline(fetchPipeline_);
-    ctx.setUniformBuffer(2, fetchConstants_);
+    ctx.setUniformBuffer(ao::kAOParamsSlot, fetchConstants_);
     ctx.setShaderResource(0, normal, point_);
     ctx.setShaderResource(1, depth, point_);
     ctx.setShaderResource(2, noiseView_, point_);
@@ -360,35 +349,30 @@ double FrameRig::fetchBoundPass(std::uint32_t w, std::uint32_t h) {
 }
 
 double FrameRig::coverage() {
-    const auto g = ao_->gbufferTextures();
-    std::vector<std::byte> px;
-    if (!g.depth || !device().context().readPixels(g.depth, px, ReadFormat::R32F)) return 0.0;
-    std::size_t n = px.size() / 4, hit = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        float d;
-        std::memcpy(&d, px.data() + i * 4, 4);
-        hit += d > 0.0f;
-    }
-    return n ? double(hit) / double(n) : 0.0;
+    if (!offscreen_->ao().gbufferTextures().depth) return 0.0;
+    const FloatImage depth = offscreen_->depth();
+    std::size_t hit = 0;
+    for (float d : depth.pixels) hit += d > 0.0f;
+    return depth.pixels.empty() ? 0.0 : double(hit) / double(depth.pixels.size());
 }
 
 double FrameRig::frame(BenchScene& s, const ao::AOSettings& settings, std::uint32_t w, std::uint32_t h,
                        std::uint64_t index, std::vector<ao::PassTime>* passes, double* fetchBoundMs) {
     ao::AOSettings st = settings;
     st.radius = s.aoRadius;
-    ao_->setSettings(st);
-    current_ = ao_->settings();
+    offscreen_->ao().setSettings(st);
+    current_ = offscreen_->ao().settings();
     curW_ = w, curH_ = h;
-    camera_.setPerspective(1.0471976f, s.nearPlane, s.farPlane);
-    Target& t = target(w, h);
+    offscreen_->camera().setPerspective(1.0471976f, s.nearPlane, s.farPlane);
+    target(w, h);
+    offscreen_->resize(w, h);
     auto& ctx = device().context();
-    const CViewport vp{0, 0, w, h, &camera_};
     const auto start = std::chrono::steady_clock::now();
-    s.place(camera_, index);
-    ao_->render(ctx, *s.manager, camera_, vp, {t.texture, t.rtv}, double(index) * kFrameStep);
+    s.place(offscreen_->camera(), index);
+    offscreen_->renderFrame(*s.manager, double(index) * kFrameStep);
     ctx.finish();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (passes) *passes = ao_->passTimesMs();
+    if (passes) *passes = offscreen_->ao().passTimesMs();
     if (fetchBoundMs) *fetchBoundMs = fetchBoundPass(w, h);
     return ms;
 }
@@ -419,7 +403,7 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
         st.maxMs = *std::max_element(wall.begin(), wall.end());
     }
     for (auto& [name, v] : passes) st.gpuSumMs += st.passMs[name] = median(v);
-    st.fetchBoundMs = median(fetch);
+    st.fetchBoundMs = fetch.empty() ? 0.0 : median(fetch);
     return st;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The frame-rate benchmarks' shared rig (bench_frames.cpp, the --thesis-table report):
-// one GL device per process (EGL: surfaceless on Mesa, the device platform on NVIDIA),
-// one CAORenderer, the benchmark scenes loaded once and cached, and a frame runner that
+// one offscreen renderer per process (GL on EGL: surfaceless on Mesa, the device platform
+// on NVIDIA; app/COffscreenRenderer.h), the benchmark scenes loaded once and cached, and a frame runner that
 // walks a scene's fixed camera path and reports median wall-clock frame time and median
 // GPU time per pass.
 //
@@ -25,6 +25,8 @@
 #include <glm/glm.hpp>
 
 #include "ao/CAORenderer.h"
+#include "app/COffscreenRenderer.h"
+#include "core/Numbers.h"
 #include "render/BackendRegistry.h"
 #include "scene/CBasicSceneManager.h"
 #include "scene/CCamera.h"
@@ -95,16 +97,15 @@ public:
     double frame(BenchScene& s, const ao::AOSettings& settings, std::uint32_t w, std::uint32_t h,
                  std::uint64_t frame, std::vector<ao::PassTime>* passes, double* fetchBoundMs);
 
-    render::CRenderDevice& device() { return *backend_.device; }
+    render::CRenderDevice& device() { return offscreen_->device(); }
     std::string renderer() const;
     std::string rendererVersion() const;
     std::string eglProvider() const;
 
 private:
     FrameRig();
+    // The fetch-bound pass's target at a frame size (the frame is the renderer's own).
     struct Target {
-        render::TextureHandle texture;
-        render::RenderTargetViewHandle rtv;
         render::TextureHandle fetchOut;
         render::RenderTargetViewHandle fetchRtv;
     };
@@ -112,10 +113,7 @@ private:
     double fetchBoundPass(std::uint32_t w, std::uint32_t h);
     double coverage();
 
-    render::BackendInstance backend_;
-    CResourceManager resources_;
-    std::unique_ptr<ao::CAORenderer> ao_;
-    CCamera camera_;
+    std::unique_ptr<COffscreenRenderer> offscreen_;
     std::map<std::string, std::unique_ptr<BenchScene>> scenes_;
     std::map<std::string, std::string> absent_;
     std::map<std::pair<std::uint32_t, std::uint32_t>, Target> targets_;
@@ -133,7 +131,6 @@ private:
 
 // Where the shared scenes are: $RTGI_SCENES, else the build's RTGI_DEFAULT_SCENES_DIR.
 std::string scenesDir();
-double median(std::vector<double> v);
 // Least-squares slope of log(y) on log(x).
 double logLogSlope(const std::vector<double>& x, const std::vector<double>& y);
 

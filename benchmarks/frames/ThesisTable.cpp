@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "BenchExtensions.h"
+#include "core/Numbers.h"
 #include "frames/FrameRig.h"
 
 namespace rtgi::bench {
@@ -44,27 +45,13 @@ ao::AOSettings column(int c) {
     return {.method = ao::AOMethod::SSAO, .samples = c == 0 ? 8 : c == 1 ? 16 : 32, .blur = c == 3};
 }
 
-std::string fmt(const char* f, double a) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, a);
-    return b;
-}
+std::string fmt(const char* f, double a) { return formatNumber(f, a); }
 std::string thousands(std::size_t n) {
     std::string s = std::to_string(n);
     for (int i = int(s.size()) - 3; i > 0; i -= 3) s.insert(std::size_t(i), ",");
     return s;
 }
 
-std::string cpuModel() {
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0) {
-            auto p = line.find(':');
-            return p == std::string::npos ? line : line.substr(p + 2);
-        }
-    return "unknown CPU";
-}
 std::string loadAvg() {
     std::ifstream in("/proc/loadavg");
     std::string a, b, c;

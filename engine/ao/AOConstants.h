@@ -6,6 +6,10 @@
 
 namespace rtgi::ao {
 
+// The uniform-block slot of AOParams (aoparams.glsl): a pass of its own that reads the
+// same parameters as the AO passes (a benchmark's fetch-bound reference) binds it here.
+inline constexpr std::uint32_t kAOParamsSlot = 2;
+
 struct AOConstants {
     glm::mat4 projection{1.0f};
     glm::vec4 projectionScale{1.0f};

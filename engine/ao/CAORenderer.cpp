@@ -14,7 +14,7 @@ using namespace render;
 namespace {
 
 // Slots of the AO passes, beyond the scene's (SceneConstants.h).
-constexpr std::uint32_t kAOBlock = 2, kCompositeBlock = 3;
+constexpr std::uint32_t kAOBlock = kAOParamsSlot, kCompositeBlock = 3;
 
 float halton(std::uint32_t index, std::uint32_t base) {
     float f = 1.0f, r = 0.0f;

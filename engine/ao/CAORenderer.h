@@ -18,7 +18,7 @@
 
 #include "ao/AOConstants.h"
 #include "ao/AOSettings.h"
-#include "ao/CFrameGraph.h"
+#include "framegraph/CFrameGraph.h"
 #include "core/CResourceManager.h"
 #include "scene/CBasicSceneManager.h"
 #include "scene/CCamera.h"

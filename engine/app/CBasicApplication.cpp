@@ -38,22 +38,13 @@ void CBasicApplication::createFrameTargets(std::uint32_t w, std::uint32_t h) {
 }
 
 void CBasicApplication::destroyFrameTargets() {
-    ao_.reset();
     if (frameRtv_) device().destroyRenderTargetView(frameRtv_);
     if (frameColor_) device().destroyTexture(frameColor_);
     frameRtv_ = {};
     frameColor_ = {};
 }
 
-ao::CAORenderer& CBasicApplication::aoRenderer() {
-    if (!ao_) ao_ = std::make_unique<ao::CAORenderer>(device(), resources());
-    return *ao_;
-}
-
-void CBasicApplication::renderFrame(CRenderContext& ctx) {
-    aoRenderer().setSettings(aoSettings_);
-    aoRenderer().render(ctx, scene(), camera(), viewport(), {frameColor_, frameRtv_}, timer().timeSeconds());
-}
+void CBasicApplication::renderFrame(CRenderContext& ctx) { ctx.clearRenderTarget(frameRtv_, background); }
 
 void CBasicApplication::saveScreenshot(const std::string& path) {
     std::vector<std::byte> px;
@@ -150,7 +141,6 @@ int CBasicApplication::run(const ApplicationOptions& opts) {
         // Headless frames have the requested size; a window's framebuffer may differ (HiDPI).
         viewport_ = {0, 0, headless ? options_.width : window_->width(), headless ? options_.height : window_->height(), &camera_};
         camera_.setPerspective(1.0471976f, 0.1f, 500.0f);
-        aoSettings_ = options_.ao;
         createFrameTargets(viewport_.width, viewport_.height);
         createScene();
 

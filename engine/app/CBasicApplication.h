@@ -4,7 +4,8 @@
 //
 // It owns the backend (window or headless context), the scene manager, camera, timer,
 // input and resources, and runs the main loop. An application derives from it (the
-// thesis's CApp) and overrides createScene(); everything else has a working default:
+// thesis's CApp), fills the scene in createScene() and draws it in renderFrame(); the
+// renderer (the AO frame, say) is the application's own:
 //
 //     class CApp : public rtgi::CBasicApplication {
 //         void createScene() override {
@@ -13,6 +14,12 @@
 //             scene().lights().push_back({.position = {0, 5, 0}});
 //             camera().lookAt({0, 2, 5}, {0, 0, 0});
 //         }
+//         void renderFrame(render::CRenderContext& ctx) override {
+//             if (!ao_) ao_ = std::make_unique<ao::CAORenderer>(device(), resources());
+//             ao_->render(ctx, scene(), camera(), viewport(), {frameColor(), frameRenderTarget()},
+//                         timer().timeSeconds());
+//         }
+//         std::unique_ptr<ao::CAORenderer> ao_;
 //     };
 //     int main(int argc, char** argv) { return CApp().run(options); }
 //
@@ -32,7 +39,6 @@
 #include "render/BackendRegistry.h"
 #include "scene/CBasicSceneManager.h"
 #include "scene/CCamera.h"
-#include "ao/CAORenderer.h"
 #include "scene/CViewport.h"
 
 namespace rtgi {
@@ -47,7 +53,6 @@ struct ApplicationOptions {
     double frameCap = 0;                 // fps limit for windowed runs; 0: none
     std::string screenshot;              // written after the last frame
     std::string title = "rtgi";
-    ao::AOSettings ao;                   // the AO frame's settings at start
     bool quiet = false;                  // no statistics line
     std::string script;                  // recorded input to replay (CInputScript)
     bool verifyScreenshot = false;       // re-read each saved frame; compare with the framebuffer
@@ -75,8 +80,7 @@ protected:
     virtual void createScene() = 0;
     // Per frame, before the scene's animators run: react to input, move things.
     virtual void update(double /*dt*/) {}
-    // Draws the frame into the frame target; the default is the AO frame (G-buffer, AO,
-    // blur, Phong composite) with aoSettings().
+    // Draws the frame into frameRenderTarget(); the default clears it to `background`.
     virtual void renderFrame(render::CRenderContext& ctx);
     // After the loop, before the screenshot (the device is still alive).
     virtual void shutdown() {}
@@ -90,13 +94,12 @@ protected:
     CTimer& timer() { return timer_; }
     CResourceManager& resources() { return resources_; }
     CRenderWindow& window() { return *window_; }
-    ao::AOSettings& aoSettings() { return aoSettings_; }
-    ao::CAORenderer& aoRenderer();
     const ApplicationOptions& options() const { return options_; }
     render::TextureHandle frameColor() const { return frameColor_; }
     // The frame's render target: draw overlays into it after the AO frame (renderFrame).
     render::RenderTargetViewHandle frameRenderTarget() const { return frameRtv_; }
     void requestQuit() { quit_ = true; }
+    render::ClearColor background{0.62f, 0.72f, 0.85f, 1.0f};
 
     // Writes the last rendered frame (PNG, JPG, BMP, TGA, ... by extension).
     void saveScreenshot(const std::string& path);
@@ -113,8 +116,6 @@ private:
     render::BackendInstance backend_;
     std::unique_ptr<CRenderWindow> window_;
     std::unique_ptr<CBasicSceneManager> scene_;
-    std::unique_ptr<ao::CAORenderer> ao_;
-    ao::AOSettings aoSettings_;
     CCamera camera_;
     CViewport viewport_;
     CInputManager input_;

@@ -6,6 +6,7 @@ add_library(rtgi_app
   CFont.cpp
   CInputScript.cpp
   ImageFile.cpp
+  COffscreenRenderer.cpp
 )
 target_link_libraries(rtgi_app PUBLIC rtgi_ao rtgi_scene rtgi_render PRIVATE OpenImageIO::OpenImageIO Freetype::Freetype)
 rtgi_warnings(rtgi_app)

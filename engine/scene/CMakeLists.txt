@@ -7,6 +7,7 @@ add_library(rtgi_scene
   CBasicSceneManager.cpp
   CAnimatedMesh.cpp
   MD2Animation.cpp
+  SceneFraming.cpp
 )
 target_link_libraries(rtgi_scene PUBLIC rtgi_render rtgi_model glm::glm)
 rtgi_warnings(rtgi_scene)

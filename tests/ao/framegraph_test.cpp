@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <tuple>
 
-#include "AORig.h"
-#include "ao/CFrameGraph.h"
+#include "AOTestCases.h"
+#include "framegraph/CFrameGraph.h"
 
 namespace rtgi::test {
 namespace {
@@ -57,28 +57,28 @@ std::vector<Alloc> plus(std::vector<Alloc> a, const std::vector<Alloc>& b) {
 class FrameGraphAllocations : public ::testing::Test {
 protected:
     void SetUp() override {
-        rig_ = std::make_unique<AORig>("null", W, H);
-        RTGI_REQUIRE_RIG(*rig_);
-        rig_->add(makeBox({1, 1, 1}));
-        rig_->camera.lookAt({0, 1, 3}, {0, 0, 0});
+        rig_ = std::make_unique<TestRenderer>("null", W, H);
+        RTGI_REQUIRE_RENDERER(*rig_);
+        (*rig_)->add(makeBox({1, 1, 1}));
+        (*rig_)->camera().lookAt({0, 1, 3}, {0, 0, 0});
         // What the device holds before the graph exists: the renderer's noise texture and
         // the test's frame target.
-        baseBytes_ = rig_->dev().stats().textureBytes;
+        baseBytes_ = (*rig_)->device().stats().textureBytes;
     }
     void TearDown() override {
-        if (rig_ && rig_->ok) {
-            EXPECT_EQ(rig_->dev().validation().count(), 0u);
+        if (rig_ && *rig_) {
+            EXPECT_EQ((*rig_)->device().validation().count(), 0u);
         }
     }
     void expectExactly(const AOSettings& s, const std::vector<Alloc>& expected, const std::vector<std::string>& passes) {
-        rig_->render(s);
-        EXPECT_EQ(actual(rig_->ao->allocations()), sorted(expected));
-        EXPECT_EQ(rig_->ao->executedPasses(), passes);
-        EXPECT_EQ(rig_->dev().stats().textureBytes, baseBytes_ + total(expected))
+        (*rig_)->render(s);
+        EXPECT_EQ(actual((*rig_)->ao().allocations()), sorted(expected));
+        EXPECT_EQ((*rig_)->ao().executedPasses(), passes);
+        EXPECT_EQ((*rig_)->device().stats().textureBytes, baseBytes_ + total(expected))
             << "the device holds more (or less) than the graph's allocations: an old set was not freed";
     }
 
-    std::unique_ptr<AORig> rig_;
+    std::unique_ptr<TestRenderer> rig_;
     std::size_t baseBytes_ = 0;
 };
 
@@ -86,8 +86,8 @@ const std::size_t kPx = std::size_t(W) * H;
 
 TEST_F(FrameGraphAllocations, MethodNoneHoldsOnlyTheGBuffer) {
     expectExactly({.method = AOMethod::None}, gbuffer(), {"gbuffer", "composite"});
-    EXPECT_FALSE(rig_->ao->occlusionTexture().valid());
-    EXPECT_FALSE(rig_->ao->gbufferTextures().coarse.valid());
+    EXPECT_FALSE((*rig_)->ao().occlusionTexture().valid());
+    EXPECT_FALSE((*rig_)->ao().gbufferTextures().coarse.valid());
 }
 
 TEST_F(FrameGraphAllocations, SSAOWithoutBlurAddsTheRawTarget) {
@@ -153,19 +153,19 @@ TEST_F(FrameGraphAllocations, SwitchingAtRunTimeRebuildsToTheNewExactSet) {
                   {"gbuffer", "haao.coarse", "haao", "composite"});
     expectExactly({.method = AOMethod::SSAO, .blur = true}, ssaoBlur, {"gbuffer", "ssao", "blur.h", "blur.v", "composite"});
     // A new viewport size rebuilds too (the frame target is remade at the new size).
-    rig_->resize(40, 20);
-    rig_->render({.method = AOMethod::SSAO});
+    (*rig_)->resize(40, 20);
+    (*rig_)->render({.method = AOMethod::SSAO});
     std::size_t graphBytes = 0;
-    for (const auto& a : rig_->ao->allocations()) {
+    for (const auto& a : (*rig_)->ao().allocations()) {
         EXPECT_EQ(a.width, 40u) << a.name;
         EXPECT_EQ(a.height, 20u) << a.name;
         graphBytes += a.bytes;
     }
     EXPECT_EQ(graphBytes, std::size_t(40) * 20 * (8 + 4 + 4 + 4 + 2));
-    EXPECT_EQ(rig_->dev().stats().textureBytes, baseBytes_ - std::size_t(W) * H * 4 + 40 * 20 * 4 + graphBytes);
+    EXPECT_EQ((*rig_)->device().stats().textureBytes, baseBytes_ - std::size_t(W) * H * 4 + 40 * 20 * 4 + graphBytes);
     // Destroying the renderer frees everything it made: only the test's frame is left.
-    rig_->ao.reset();
-    EXPECT_EQ(rig_->dev().stats().textureBytes, std::size_t(40) * 20 * 4);
+    (*rig_)->destroyAO();
+    EXPECT_EQ((*rig_)->device().stats().textureBytes, std::size_t(40) * 20 * 4);
 }
 
 // --- CFrameGraph on its own ---------------------------------------------------------

@@ -6,7 +6,7 @@
 
 #include <iostream>
 
-#include "AORig.h"
+#include "AOTestCases.h"
 #include "GoldenTolerances.h"
 #include "model/ModelFactory.h"
 
@@ -30,47 +30,49 @@ std::vector<GoldenMethod> methods(float radius) {
     };
 }
 
-void renderAndCompare(AORig& rig, const std::string& scene, float radius) {
+void renderAndCompare(COffscreenRenderer& rig, const std::string& scene, float radius) {
     for (const GoldenMethod& m : methods(radius)) {
         SCOPED_TRACE(scene + " " + m.name);
-        rig.render(m.settings, 2);
+        rig.render(m.settings, 0.0, 2);
         const std::string base = scene + "-" + m.name;
         const auto dir = outputDir("AOGolden." + scene);
         const bool none = m.settings.method == AOMethod::None;
-        auto frame = compareToGolden(rig.frameImage(), goldenPath("ao/" + base + "-frame.png"), dir,
+        auto frame = compareToGolden(toImage(rig.frameImage()), goldenPath("ao/" + base + "-frame.png"), dir,
                                      none ? golden::kFrameNoAo : golden::kFrame);
         EXPECT_TRUE(frame.pass) << frame.message;
         std::cout << "[golden] " << frame.message << "\n";
         if (!none) {
-            auto ao = compareOcclusionToGolden(rig.aoImage(), goldenPath("ao/" + base + "-ao.png"), dir, golden::kAoOnly);
+            auto ao = compareOcclusionToGolden(toImage(rig.aoImage()), goldenPath("ao/" + base + "-ao.png"), dir, golden::kAoOnly);
             EXPECT_TRUE(ao.pass) << ao.message;
             std::cout << "[golden] " << ao.message << "\n";
         }
-        EXPECT_EQ(rig.dev().validation().count(), 0u);
+        EXPECT_EQ(rig.device().validation().count(), 0u);
     }
 }
 
 TEST(AOGolden, CornellBox) {
     RTGI_REQUIRE_SCENE(path, "cornell-box/CornellBox-Original.obj");
-    AORig rig("gl", 256, 256);
-    RTGI_REQUIRE_RIG(rig);
+    TestRenderer made("gl", 256, 256);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
     const C3DModel model = loadModel(path);
-    rig.scene->root().addChild("cornell").addEntity({.mesh = CMesh::create(rig.dev(), model, "cornell")});
+    rig.scene().root().addChild("cornell").addEntity({.mesh = CMesh::create(rig.device(), model, "cornell")});
     // Looking in through the open front, a little above the boxes' tops.
-    rig.camera.setPerspective(glm::radians(60.0f), 0.01f, 20.0f);
-    rig.camera.lookAt({0.0f, 1.0f, 3.0f}, {0.0f, 0.9f, 0.0f});
-    rig.scene->lights().push_back({.name = "ceiling", .position = {0.0f, 1.85f, 0.0f}, .color = {1.0f, 0.95f, 0.85f},
+    rig.camera().setPerspective(glm::radians(60.0f), 0.01f, 20.0f);
+    rig.camera().lookAt({0.0f, 1.0f, 3.0f}, {0.0f, 0.9f, 0.0f});
+    rig.scene().lights().push_back({.name = "ceiling", .position = {0.0f, 1.85f, 0.0f}, .color = {1.0f, 0.95f, 0.85f},
                                    .intensity = 1.0f, .range = 5.0f});
-    rig.scene->ambientStrength = 0.5f;
+    rig.scene().ambientStrength = 0.5f;
     renderAndCompare(rig, "cornell", 0.3f);
 }
 
 TEST(AOGolden, Sponza) {
     RTGI_REQUIRE_SCENE(path, "sponza/sponza.obj");
-    AORig rig("gl", 256, 256);
-    RTGI_REQUIRE_RIG(rig);
+    TestRenderer made("gl", 256, 256);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
     const C3DModel model = loadModel(path);
-    rig.scene->root().addChild("sponza").addEntity({.mesh = CMesh::create(rig.dev(), model, "sponza")});
+    rig.scene().root().addChild("sponza").addEntity({.mesh = CMesh::create(rig.device(), model, "sponza")});
     // Inside the atrium, along its length, looking at the far arcades (as rtgi-demo does).
     const Bounds b = model.bounds();
     const glm::vec3 size = b.max - b.min, centre = (b.min + b.max) * 0.5f;
@@ -78,12 +80,12 @@ TEST(AOGolden, Sponza) {
     const bool alongX = size.x >= size.z;
     const glm::vec3 axis = alongX ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
     const float half = (alongX ? size.x : size.z) * 0.4f;
-    rig.camera.setPerspective(glm::radians(60.0f), extent * 1e-3f, extent * 2.0f);
-    rig.camera.lookAt(centre - axis * half + glm::vec3(0, -size.y * 0.25f, 0),
+    rig.camera().setPerspective(glm::radians(60.0f), extent * 1e-3f, extent * 2.0f);
+    rig.camera().lookAt(centre - axis * half + glm::vec3(0, -size.y * 0.25f, 0),
                       centre + axis * half + glm::vec3(0, -size.y * 0.2f, 0));
-    rig.scene->lights().push_back({.name = "key", .position = centre + glm::vec3(0, size.y * 0.3f, 0),
+    rig.scene().lights().push_back({.name = "key", .position = centre + glm::vec3(0, size.y * 0.3f, 0),
                                    .color = {1.0f, 0.95f, 0.85f}, .intensity = 1.0f, .range = extent * 1.5f});
-    rig.scene->ambientStrength = 0.5f;
+    rig.scene().ambientStrength = 0.5f;
     renderAndCompare(rig, "sponza", 0.03f * glm::length(size));
 }
 

@@ -5,7 +5,7 @@
 
 #include <set>
 
-#include "AORig.h"
+#include "AOTestCases.h"
 
 namespace rtgi::test {
 namespace {
@@ -14,23 +14,23 @@ using namespace rtgi::ao;
 
 class AOInvariants : public ::testing::TestWithParam<MethodCase> {
 protected:
-    static void SetUpTestSuite() { rig_ = new AORig("gl", 96, 96); }
+    static void SetUpTestSuite() { rig_ = new TestRenderer("gl", 96, 96); }
     static void TearDownTestSuite() {
         delete rig_;
         rig_ = nullptr;
     }
     void TearDown() override {
-        if (rig_->ok) {
-            EXPECT_EQ(rig_->dev().validation().count(), 0u);
+        if (*rig_) {
+            EXPECT_EQ((*rig_)->device().validation().count(), 0u);
         }
     }
     AOSettings settings(int samples = 16) const {
         return {.method = GetParam().method, .samples = samples, .radius = 0.5f,
                 .neighbourhood = GetParam().neighbourhood};
     }
-    static AORig* rig_;
+    static TestRenderer* rig_;
 };
-AORig* AOInvariants::rig_ = nullptr;
+TestRenderer* AOInvariants::rig_ = nullptr;
 
 // A plane 20 km across, seen from heights 0.05 to 200 at pitches from straight down to
 // grazing (5 degrees below the horizon: the plane's pixels there are seen at 85 degrees
@@ -39,20 +39,20 @@ AORig* AOInvariants::rig_ = nullptr;
 // occlude itself anywhere, and a single pixel above 0.02 is the self-occlusion artefact
 // the shaders are written to avoid.
 TEST_P(AOInvariants, UnoccludedPlaneShowsNoOcclusionAtAnyDistanceOrAngle) {
-    RTGI_REQUIRE_RIG(*rig_);
-    rig_->resetScene();
-    rig_->add(makePlane(2e4f, 2e4f, 8));
+    RTGI_REQUIRE_RENDERER(*rig_);
+    (*rig_)->resetScene();
+    (*rig_)->add(makePlane(2e4f, 2e4f, 8));
     float worstOfAll = 0.0f;
     for (const bool fp32 : {false, true})
         for (const float height : {0.05f, 2.0f, 20.0f, 200.0f})
             for (const float pitch : {-89.0f, -60.0f, -30.0f, -10.0f, -5.0f}) {
-                rig_->camera.setPerspective(glm::radians(60.0f), height * 0.01f, 3e4f);
-                rig_->camera.setPosition({0.0f, height, 0.0f});
-                rig_->camera.setYawPitch(glm::radians(30.0f), glm::radians(pitch));
+                (*rig_)->camera().setPerspective(glm::radians(60.0f), height * 0.01f, 3e4f);
+                (*rig_)->camera().setPosition({0.0f, height, 0.0f});
+                (*rig_)->camera().setYawPitch(glm::radians(30.0f), glm::radians(pitch));
                 AOSettings s = settings();
                 s.fp32 = fp32;
-                rig_->render(s);
-                const std::vector<float> a = rig_->occlusion(), d = rig_->depth();
+                (*rig_)->render(s);
+                const std::vector<float> a = (*rig_)->occlusion().pixels, d = (*rig_)->depth().pixels;
                 float worst = 0.0f;
                 std::size_t covered = 0, at = 0;
                 for (std::size_t i = 0; i < a.size(); ++i) {
@@ -64,28 +64,28 @@ TEST_P(AOInvariants, UnoccludedPlaneShowsNoOcclusionAtAnyDistanceOrAngle) {
                 ASSERT_GT(covered, a.size() / 4) << "the plane should fill much of the view";
                 EXPECT_LE(worst, 0.02f) << GetParam().name << (fp32 ? " fp32" : " fp16") << " height " << height
                                         << " pitch " << pitch << ": max occlusion " << worst << " at pixel ("
-                                        << at % rig_->width << ", " << at / rig_->width << "), depth " << d[at];
+                                        << at % (*rig_)->width() << ", " << at / (*rig_)->width() << "), depth " << d[at];
             }
     RecordProperty("max_occlusion", std::to_string(worstOfAll));
     std::printf("[ info     ] %s: max occlusion over all views %.5f\n", GetParam().name, double(worstOfAll));
 }
 
 // A room's corner: floor y = 0, walls x = 0 and z = 0, all 10 x 10, seen from the room.
-void cornerScene(AORig& rig) {
+void cornerScene(COffscreenRenderer& rig) {
     rig.resetScene();
     rig.add(makePlane(10, 10, 1), {5, 0, 5});
     rig.add(makePlane(10, 10, 1), {0, 5, 5}, rotationZ(-90.0f));   // normal +x
     rig.add(makePlane(10, 10, 1), {5, 5, 0}, rotationX(90.0f));    // normal +z
-    rig.camera.setPerspective(glm::radians(60.0f), 0.05f, 100.0f);
-    rig.camera.lookAt({3.2f, 2.4f, 3.2f}, {0.8f, 0.3f, 0.8f});
+    rig.camera().setPerspective(glm::radians(60.0f), 0.05f, 100.0f);
+    rig.camera().lookAt({3.2f, 2.4f, 3.2f}, {0.8f, 0.3f, 0.8f});
 }
 
 TEST_P(AOInvariants, InsideCornerIsClearlyDarkerThanAnOpenFace) {
-    RTGI_REQUIRE_RIG(*rig_);
-    cornerScene(*rig_);
-    rig_->render(settings(64));
-    const std::vector<float> a = rig_->occlusion();
-    const std::vector<glm::vec3> p = rig_->worldPositions();
+    RTGI_REQUIRE_RENDERER(*rig_);
+    cornerScene(**rig_);
+    (*rig_)->render(settings(64));
+    const std::vector<float> a = (*rig_)->occlusion().pixels;
+    const std::vector<glm::vec3> p = worldPositions(**rig_);
     double cornerSum = 0, openSum = 0;
     std::size_t corner = 0, open = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -116,16 +116,17 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, AOInvariants, ::testing::ValuesIn(kMethods)
 class AOConvergence : public ::testing::TestWithParam<MethodCase> {};
 
 TEST_P(AOConvergence, DoublingSamplesApproachesTheHighSampleResult) {
-    AORig rig("gl", 96, 96);
-    RTGI_REQUIRE_RIG(rig);
+    TestRenderer made("gl", 96, 96);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
     cornerScene(rig);
     rig.add(makeSphere(0.5f, 24, 12), {1.4f, 0.5f, 1.0f});
     rig.add(makeBox({0.6f, 0.6f, 0.6f}), {0.9f, 0.3f, 2.0f});
     auto run = [&](int n) {
         rig.render({.method = GetParam().method, .samples = n, .radius = 0.5f, .neighbourhood = GetParam().neighbourhood});
-        return rig.occlusion();
+        return rig.occlusion().pixels;
     };
-    const std::vector<float> ref = run(256), d = rig.depth();
+    const std::vector<float> ref = run(256), d = rig.depth().pixels;
     double previous = 1e9;
     std::string trail;
     for (int n : {8, 16, 32, 64}) {
@@ -141,7 +142,7 @@ TEST_P(AOConvergence, DoublingSamplesApproachesTheHighSampleResult) {
     }
     RecordProperty("errors", trail);
     std::printf("[ info     ] %s: mean |AO_n - AO_256|%s\n", GetParam().name, trail.c_str());
-    EXPECT_EQ(rig.dev().validation().count(), 0u);
+    EXPECT_EQ(rig.device().validation().count(), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(SamplingMethods, AOConvergence,
@@ -151,13 +152,14 @@ INSTANTIATE_TEST_SUITE_P(SamplingMethods, AOConvergence,
 
 // GL timer queries: after a few frames every executed pass has a time, named, >= 0.
 TEST(AOTiming, TimerQueriesGivePerPassTimes) {
-    AORig rig("gl", 64, 64);
-    RTGI_REQUIRE_RIG(rig);
+    TestRenderer made("gl", 64, 64);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
     cornerScene(rig);
     for (const AOSettings& s : {AOSettings{.method = AOMethod::SSAO, .blur = true},
                                 AOSettings{.method = AOMethod::HAAOCombined}, AOSettings{.method = AOMethod::None}}) {
-        rig.render(s, 5);
-        const auto& times = rig.ao->passTimesMs();
+        rig.render(s, 0.0, 5);
+        const auto& times = rig.ao().passTimesMs();
         ASSERT_FALSE(times.empty()) << toString(s.method);
         std::vector<std::string> names;
         for (const auto& t : times) {
@@ -165,9 +167,9 @@ TEST(AOTiming, TimerQueriesGivePerPassTimes) {
             EXPECT_TRUE(std::isfinite(t.ms) && t.ms >= 0.0) << t.pass << ": " << t.ms;
             names.push_back(t.pass);
         }
-        EXPECT_EQ(names, rig.ao->executedPasses()) << toString(s.method);
+        EXPECT_EQ(names, rig.ao().executedPasses()) << toString(s.method);
     }
-    EXPECT_EQ(rig.dev().validation().count(), 0u);
+    EXPECT_EQ(rig.device().validation().count(), 0u);
 }
 
 } // namespace

@@ -19,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-#include "AORig.h"
+#include "AOTestCases.h"
 #include "DefaultScene.h"
 #include "DeviceCounts.h"
 #include "ResidentMemory.h"

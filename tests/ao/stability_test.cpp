@@ -9,7 +9,7 @@
 #include <chrono>
 #include <functional>
 
-#include "AORig.h"
+#include "AOTestCases.h"
 
 namespace rtgi::test {
 namespace {
@@ -17,29 +17,29 @@ using namespace rtgi::ao;
 
 
 // Checks every buffer the last render left; returns how many values were bad.
-std::size_t checkBuffers(AORig& rig, const std::string& what) {
+std::size_t checkBuffers(COffscreenRenderer& rig, const std::string& what) {
     std::size_t bad = 0;
     auto report = [&](const char* buffer, std::size_t i, float v) {
         if (bad++ < 3) ADD_FAILURE() << what << ": " << buffer << "[" << i << "] = " << v;
     };
-    const auto g = rig.ao->gbufferTextures();
-    const std::vector<float> depth = rig.readR(g.depth);
-    EXPECT_EQ(depth.size(), std::size_t(rig.width) * rig.height) << what;
+    const auto g = rig.ao().gbufferTextures();
+    const std::vector<float> depth = rig.readFloat(g.depth, 1).pixels;
+    EXPECT_EQ(depth.size(), std::size_t(rig.width()) * rig.height()) << what;
     for (std::size_t i = 0; i < depth.size(); ++i)
         if (!std::isfinite(depth[i]) || depth[i] < 0.0f) report("depth", i, depth[i]);
-    if (std::size_t(rig.width) * rig.height <= 1024 * 1024) {   // 4096^2 RGBA32F would be 256 MiB
-        const std::vector<float> n = rig.readRGBA(g.normal);
+    if (std::size_t(rig.width()) * rig.height() <= 1024 * 1024) {   // 4096^2 RGBA32F would be 256 MiB
+        const std::vector<float> n = rig.readFloat(g.normal, 4).pixels;
         for (std::size_t i = 0; i < n.size(); ++i)
             if (!std::isfinite(n[i]) || std::abs(n[i]) > 1.001f) report("normal", i, n[i]);
     }
     if (g.coarse.valid()) {
-        const std::vector<float> c = rig.readRGBA(g.coarse);
+        const std::vector<float> c = rig.readFloat(g.coarse, 4).pixels;
         for (std::size_t i = 0; i < c.size(); ++i)
             if (!std::isfinite(c[i])) report("coarse", i, c[i]);
     }
-    if (rig.ao->settings().method != AOMethod::None) {
-        const std::vector<float> a = rig.occlusion();
-        const auto* rec = rig.dev().texture(rig.ao->occlusionTexture());
+    if (rig.ao().settings().method != AOMethod::None) {
+        const std::vector<float> a = rig.occlusion().pixels;
+        const auto* rec = rig.device().texture(rig.ao().occlusionTexture());
         EXPECT_TRUE(rec != nullptr) << what;
         if (rec) {
             EXPECT_EQ(a.size(), std::size_t(rec->width) * rec->height) << what;
@@ -47,19 +47,19 @@ std::size_t checkBuffers(AORig& rig, const std::string& what) {
         for (std::size_t i = 0; i < a.size(); ++i)
             if (!std::isfinite(a[i]) || a[i] < 0.0f || a[i] > 1.0f) report("occlusion", i, a[i]);
     }
-    EXPECT_EQ(rig.dev().validation().count(), 0u) << what;
-    rig.dev().validation().clear();
+    EXPECT_EQ(rig.device().validation().count(), 0u) << what;
+    rig.device().validation().clear();
     return bad;
 }
 
 // The ordinary test scene: a box and a sphere on a floor, 64x64, seen from 3 units.
-void ordinaryScene(AORig& rig, const glm::vec3& offset = glm::vec3(0.0f)) {
+void ordinaryScene(COffscreenRenderer& rig, const glm::vec3& offset = glm::vec3(0.0f)) {
     rig.resetScene();
     rig.add(makePlane(20, 20, 2), offset);
     rig.add(makeBox({1, 1, 1}), offset + glm::vec3(0, 0.5f, 0));
     rig.add(makeSphere(0.4f, 16, 8), offset + glm::vec3(0.9f, 0.4f, 0.3f));
-    rig.camera.setPerspective(glm::radians(60.0f), 0.1f, 100.0f);
-    rig.camera.lookAt(offset + glm::vec3(0.5f, 1.5f, 3.0f), offset + glm::vec3(0, 0.3f, 0));
+    rig.camera().setPerspective(glm::radians(60.0f), 0.1f, 100.0f);
+    rig.camera().lookAt(offset + glm::vec3(0.5f, 1.5f, 3.0f), offset + glm::vec3(0, 0.3f, 0));
 }
 
 // Zero-area triangles (repeated and collinear vertices, zero normals) among a few slivers
@@ -85,30 +85,30 @@ MeshData degenerateMesh() {
 
 struct Extreme {
     const char* name;
-    std::function<void(AORig&, AOSettings&)> setup;
+    std::function<void(COffscreenRenderer&, AOSettings&)> setup;
 };
 
 std::vector<Extreme> extremes() {
     return {
-        {"ordinary", [](AORig& r, AOSettings&) { ordinaryScene(r); }},
+        {"ordinary", [](COffscreenRenderer& r, AOSettings&) { ordinaryScene(r); }},
         {"near1e-4far1e6",
-         [](AORig& r, AOSettings&) { ordinaryScene(r); r.camera.setPerspective(glm::radians(60.0f), 1e-4f, 1e6f); }},
+         [](COffscreenRenderer& r, AOSettings&) { ordinaryScene(r); r.camera().setPerspective(glm::radians(60.0f), 1e-4f, 1e6f); }},
         {"near1far10",
-         [](AORig& r, AOSettings&) { ordinaryScene(r); r.camera.setPerspective(glm::radians(60.0f), 1.0f, 10.0f); }},
-        {"translated1e6", [](AORig& r, AOSettings&) { ordinaryScene(r, {1e6f, 0.0f, -1e6f}); }},
-        {"radius1e-4", [](AORig& r, AOSettings& s) { ordinaryScene(r); s.radius = 1e-4f; }},
-        {"radius1e4", [](AORig& r, AOSettings& s) { ordinaryScene(r); s.radius = 1e4f; }},
-        {"samples1", [](AORig& r, AOSettings& s) { ordinaryScene(r); s.samples = 1; }},
-        {"samples256", [](AORig& r, AOSettings& s) { ordinaryScene(r); s.samples = 256; }},
-        {"viewport1x1", [](AORig& r, AOSettings&) { ordinaryScene(r); r.resize(1, 1); }},
-        {"viewport3x7", [](AORig& r, AOSettings&) { ordinaryScene(r); r.resize(3, 7); }},
+         [](COffscreenRenderer& r, AOSettings&) { ordinaryScene(r); r.camera().setPerspective(glm::radians(60.0f), 1.0f, 10.0f); }},
+        {"translated1e6", [](COffscreenRenderer& r, AOSettings&) { ordinaryScene(r, {1e6f, 0.0f, -1e6f}); }},
+        {"radius1e-4", [](COffscreenRenderer& r, AOSettings& s) { ordinaryScene(r); s.radius = 1e-4f; }},
+        {"radius1e4", [](COffscreenRenderer& r, AOSettings& s) { ordinaryScene(r); s.radius = 1e4f; }},
+        {"samples1", [](COffscreenRenderer& r, AOSettings& s) { ordinaryScene(r); s.samples = 1; }},
+        {"samples256", [](COffscreenRenderer& r, AOSettings& s) { ordinaryScene(r); s.samples = 256; }},
+        {"viewport1x1", [](COffscreenRenderer& r, AOSettings&) { ordinaryScene(r); r.resize(1, 1); }},
+        {"viewport3x7", [](COffscreenRenderer& r, AOSettings&) { ordinaryScene(r); r.resize(3, 7); }},
         {"degenerateTriangles",
-         [](AORig& r, AOSettings&) {
+         [](COffscreenRenderer& r, AOSettings&) {
              ordinaryScene(r);
              r.add(degenerateMesh(), {0, 0, 1.2f});
          }},
         {"cameraInsideClosedBox",
-         [](AORig& r, AOSettings& s) {
+         [](COffscreenRenderer& r, AOSettings& s) {
              // Inside a closed box: its inward faces are back faces (culled or flipped by
              // the G-buffer), and a second box around the camera is cut by the near plane.
              ordinaryScene(r);
@@ -117,41 +117,41 @@ std::vector<Extreme> extremes() {
              s.radius = 2.0f;
          }},
         {"ortho",
-         [](AORig& r, AOSettings&) {
+         [](COffscreenRenderer& r, AOSettings&) {
              ordinaryScene(r);
-             r.camera.setOrtho(4.0f, 0.0f, 50.0f);
+             r.camera().setOrtho(4.0f, 0.0f, 50.0f);
          }},
     };
 }
 
 class AOStability : public ::testing::TestWithParam<MethodCase> {
 protected:
-    static void SetUpTestSuite() { rig_ = new AORig("gl", 64, 64); }
+    static void SetUpTestSuite() { rig_ = new TestRenderer("gl", 64, 64); }
     static void TearDownTestSuite() {
         delete rig_;
         rig_ = nullptr;
     }
-    static AORig* rig_;
+    static TestRenderer* rig_;
 };
-AORig* AOStability::rig_ = nullptr;
+TestRenderer* AOStability::rig_ = nullptr;
 
 TEST_P(AOStability, NoNaNInfOrUnboundedValuesAtTheExtremes) {
-    RTGI_REQUIRE_RIG(*rig_);
+    RTGI_REQUIRE_RENDERER(*rig_);
     const MethodCase m = GetParam();
     for (int config = 0; config < 8; ++config) {
         const bool blur = config & 1, fp32 = config & 2, half = config & 4;
         for (const Extreme& e : extremes()) {
             AOSettings s{.method = m.method, .samples = 16, .radius = 0.5f, .blur = blur, .fp32 = fp32,
                          .halfResolution = half, .neighbourhood = m.neighbourhood};
-            rig_->resize(64, 64);
-            e.setup(*rig_, s);
-            rig_->render(s);
+            (*rig_)->resize(64, 64);
+            e.setup(**rig_, s);
+            (*rig_)->render(s);
             const std::string what = std::string(m.name) + (blur ? " blur" : "") + (fp32 ? " fp32" : " fp16") +
                                      (half ? " half" : " full") + " " + e.name;
-            checkBuffers(*rig_, what);
+            checkBuffers(**rig_, what);
             if (std::string(e.name) == "ordinary") {
                 // The sweep must not pass vacuously: the ordinary scene has contact shadows.
-                const std::vector<float> a = rig_->occlusion();
+                const std::vector<float> a = (*rig_)->occlusion().pixels;
                 EXPECT_GT(*std::max_element(a.begin(), a.end()), 0.1f) << what << ": no occlusion at all";
             }
         }
@@ -164,16 +164,17 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, AOStability, ::testing::ValuesIn(kMethods),
 // The largest viewport, for one method (SSAO, fp16, blurred): finite, bounded, and within
 // llvmpipe's time and memory (the graph holds w*h*(8+4+4+4+2+2) bytes: 384 MiB here).
 TEST(AOStabilityLarge, Viewport4096x4096) {
-    AORig rig("gl", 4096, 4096);
-    RTGI_REQUIRE_RIG(rig);
+    TestRenderer made("gl", 4096, 4096);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
     AOSettings s{.method = AOMethod::SSAO, .samples = 8, .radius = 0.5f, .blur = true};
     ordinaryScene(rig);
     const auto t0 = std::chrono::steady_clock::now();
     rig.render(s);
-    rig.ctx().finish();
+    rig.context().finish();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::size_t bytes = 0;
-    for (const auto& a : rig.ao->allocations()) bytes += a.bytes;
+    for (const auto& a : rig.ao().allocations()) bytes += a.bytes;
     EXPECT_EQ(bytes, std::size_t(4096) * 4096 * (8 + 4 + 4 + 4 + 2 + 2));
     const auto t1 = std::chrono::steady_clock::now();
     checkBuffers(rig, "SSAO 4096x4096");

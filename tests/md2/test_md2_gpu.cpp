@@ -6,7 +6,12 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "Md2Rig.h"
+#include "Md2Models.h"
+#include "Readback.h"
+#include "TestRenderer.h"
+#include "model/ModelFactory.h"
+#include "scene/CAnimatedMesh.h"
+#include "scene/SceneFraming.h"
 #include "Writers.h"
 #include "model/CMd2Model.h"
 #include "render/CShaderSource.h"
@@ -20,27 +25,27 @@ namespace {
 // Renders the debug shader (md2_debug.vert/.frag): one point per render vertex at pixel
 // (i % W, i / W), target 0 = interpolated object-space position, target 1 = normal.
 struct DebugReadback {
-    explicit DebugReadback(Md2Rig& rig) : rig_(rig) {
-        render::ProgramDesc d = render::loadProgramSources(rig.resources, "md2_debug.vert", "md2_debug.frag");
+    explicit DebugReadback(COffscreenRenderer& rig) : rig_(rig) {
+        render::ProgramDesc d = render::loadProgramSources(rig.resources(), "md2_debug.vert", "md2_debug.frag");
         d.uniformBlocks[0] = {"Frame", Slot::FrameBlock};
         d.uniformBlocks[1] = {"Object", Slot::ObjectBlock};
         for (std::uint32_t i = 1; i < 4; ++i) d.textures[i] = {kMd2TextureNames[i], i};
-        program_ = rig.dev().createProgram(d);
+        program_ = rig.device().createProgram(d);
         render::PipelineDesc p{.program = program_, .layout = animatedMeshLayout(), .topology = render::Topology::Points,
                                .label = "md2.debug"};
         p.raster.cull = render::CullMode::None;
         p.depth.test = render::Toggle::Off;
         p.depth.write = render::Toggle::Off;
-        pipeline_ = rig.dev().createPipeline(p);
-        frame_ = rig.dev().createBuffer({.size = sizeof(FrameConstants), .usage = render::BufferUsage::Dynamic,
+        pipeline_ = rig.device().createPipeline(p);
+        frame_ = rig.device().createBuffer({.size = sizeof(FrameConstants), .usage = render::BufferUsage::Dynamic,
                                          .bind = render::Bind::Uniform, .label = "md2.debug.frame"});
-        object_ = rig.dev().createBuffer({.size = sizeof(ObjectConstants), .usage = render::BufferUsage::Dynamic,
+        object_ = rig.device().createBuffer({.size = sizeof(ObjectConstants), .usage = render::BufferUsage::Dynamic,
                                           .bind = render::Bind::Uniform, .label = "md2.debug.object"});
-        instance_ = rig.dev().createBuffer({.size = sizeof(Md2Instance), .usage = render::BufferUsage::Dynamic,
+        instance_ = rig.device().createBuffer({.size = sizeof(Md2Instance), .usage = render::BufferUsage::Dynamic,
                                             .bind = render::Bind::Vertex, .label = "md2.debug.instance"});
     }
     ~DebugReadback() {
-        auto& d = rig_.dev();
+        auto& d = rig_.device();
         for (auto v : rtvs_) d.destroyRenderTargetView(v);
         for (auto t : targets_) d.destroyTexture(t);
         for (auto b : {frame_, object_, instance_}) d.destroyBuffer(b);
@@ -50,18 +55,18 @@ struct DebugReadback {
     bool ok() const { return program_.valid() && pipeline_.valid(); }
 
     void run(const CAnimatedMesh& mesh, AnimationSample s, std::vector<glm::vec3>& pos, std::vector<glm::vec3>& nrm) {
-        auto& ctx = rig_.ctx();
+        auto& ctx = rig_.context();
         const std::uint32_t n = mesh.vertexCount(), w = 64, h = (n + w - 1) / w;
         if (targets_.empty() || h != h_) {
-            for (auto v : rtvs_) rig_.dev().destroyRenderTargetView(v);
-            for (auto t : targets_) rig_.dev().destroyTexture(t);
+            for (auto v : rtvs_) rig_.device().destroyRenderTargetView(v);
+            for (auto t : targets_) rig_.device().destroyTexture(t);
             targets_.clear();
             rtvs_.clear();
             for (int i = 0; i < 2; ++i) {
-                targets_.push_back(rig_.dev().createTexture({.width = w, .height = h, .format = render::Format::RGBA32F,
+                targets_.push_back(rig_.device().createTexture({.width = w, .height = h, .format = render::Format::RGBA32F,
                                                              .bind = render::Bind::RenderTarget | render::Bind::ShaderResource,
                                                              .label = "md2.debug.target"}));
-                rtvs_.push_back(rig_.dev().createRenderTargetView({.texture = targets_.back()}));
+                rtvs_.push_back(rig_.device().createRenderTargetView({.texture = targets_.back()}));
             }
             h_ = h;
         }
@@ -86,7 +91,7 @@ struct DebugReadback {
         ctx.setVertexBuffer(1, instance_);
         ctx.draw(n, 0, 1);
         for (int i = 0; i < 2; ++i) {
-            std::vector<float> px = rig_.readRGBA(targets_[std::size_t(i)]);
+            std::vector<float> px = readFloats(rig_.context(), targets_[std::size_t(i)], render::ReadFormat::RGBA32F);
             auto& out = i == 0 ? pos : nrm;
             out.resize(n);
             for (std::uint32_t v = 0; v < n; ++v) out[v] = {px[4 * v], px[4 * v + 1], px[4 * v + 2]};
@@ -94,7 +99,7 @@ struct DebugReadback {
     }
 
 private:
-    Md2Rig& rig_;
+    COffscreenRenderer& rig_;
     render::ProgramHandle program_;
     render::PipelineHandle pipeline_;
     render::BufferHandle frame_, object_, instance_;
@@ -127,12 +132,13 @@ void expectMatchesCpu(DebugReadback& dbg, const CAnimatedMesh& mesh, AnimationSa
 }
 
 TEST(Md2Gpu, InterpolationMatchesCpuReference) {
-    Md2Rig rig;
-    RTGI_REQUIRE_MD2_RIG(rig);
+    TestRenderer made("gl", 64, 64);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
     for (const char* name : {"sydney.md2", "faerie.md2"}) {
         RTGI_REQUIRE_MD2_FILE(path, name);
         C3DModel model = loadModel(path);
-        auto mesh = CAnimatedMesh::create(rig.dev(), model, name);
+        auto mesh = CAnimatedMesh::create(rig.device(), model, name);
         DebugReadback dbg(rig);
         ASSERT_TRUE(dbg.ok());
         for (float t : {0.0f, 0.25f, 0.5f, 1.0f}) expectMatchesCpu(dbg, *mesh, {0, 1, t}, std::string(name) + " 0->1 at " + std::to_string(t));
@@ -150,11 +156,12 @@ TEST(Md2Gpu, InterpolationMatchesCpuReference) {
 }
 
 TEST(Md2Gpu, SingleFrameModel) {
-    Md2Rig rig;
-    RTGI_REQUIRE_MD2_RIG(rig);
+    TestRenderer made("gl", 64, 64);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
     C3DModel model = CMd2Model(makeMd2({.numXyz = 5, .numSt = 4, .numTris = 4, .numFrames = 1}), "one-frame.md2");
     ASSERT_EQ(model.frameCount(), 1u);
-    auto mesh = CAnimatedMesh::create(rig.dev(), model, "one-frame.md2");   // no skin: warning, checker
+    auto mesh = CAnimatedMesh::create(rig.device(), model, "one-frame.md2");   // no skin: warning, checker
     EXPECT_TRUE(mesh->skinIsFallback());
     AnimationState s = mesh->playDefault();
     EXPECT_EQ(s.name, "stand");
@@ -164,10 +171,11 @@ TEST(Md2Gpu, SingleFrameModel) {
 }
 
 TEST(Md2Gpu, UnknownAnimationNamesModelAndChoices) {
-    Md2Rig rig;
-    RTGI_REQUIRE_MD2_RIG(rig);
+    TestRenderer made("gl", 64, 64);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
     RTGI_REQUIRE_MD2_FILE(path, "sydney.md2");
-    auto mesh = CAnimatedMesh::create(rig.dev(), loadModel(path), "sydney.md2");
+    auto mesh = CAnimatedMesh::create(rig.device(), loadModel(path), "sydney.md2");
     try {
         mesh->play("moonwalk");
         FAIL() << "no error";
@@ -177,33 +185,33 @@ TEST(Md2Gpu, UnknownAnimationNamesModelAndChoices) {
         EXPECT_NE(m.find("moonwalk"), std::string::npos) << m;
         EXPECT_NE(m.find("stand, run, attack"), std::string::npos) << m;
     }
-    EXPECT_THROW(CAnimatedMesh::create(rig.dev(), C3DModel{}, "static"), Error);
+    EXPECT_THROW(CAnimatedMesh::create(rig.device(), C3DModel{}, "static"), Error);
 }
 
 // MD2 is Z-up, the engine Y-up: characters stand on nodes turned -90 degrees about X.
-const glm::quat kZUpToYUp = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0));
+const glm::quat kZUpToYUp = zUpToYUp();
 
 // A character standing in front of the camera (it faces +X), lit, as the demo frames it.
-void frameCharacter(Md2Rig& rig, const CAnimatedMesh& mesh, float distance = 0.9f) {
+void frameCharacter(COffscreenRenderer& rig, const CAnimatedMesh& mesh, float distance = 0.9f) {
     const Bounds b = mesh.bounds();
     const glm::vec3 centre = kZUpToYUp * ((b.min + b.max) * 0.5f);
     const glm::vec3 size = b.max - b.min;
     const float extent = std::max({size.x, size.y, size.z});
-    rig.camera.setPerspective(glm::radians(50.0f), extent * 0.01f, extent * 10.0f);
-    rig.camera.lookAt(centre + glm::vec3(extent * distance, extent * 0.15f, extent * 0.35f), centre);
-    rig.scene->lights().push_back({.name = "key", .position = centre + glm::vec3(extent, extent * 0.8f, extent * 0.6f),
+    rig.camera().setPerspective(glm::radians(50.0f), extent * 0.01f, extent * 10.0f);
+    rig.camera().lookAt(centre + glm::vec3(extent * distance, extent * 0.15f, extent * 0.35f), centre);
+    rig.scene().lights().push_back({.name = "key", .position = centre + glm::vec3(extent, extent * 0.8f, extent * 0.6f),
                                    .intensity = 1.0f, .range = extent * 6.0f});
-    rig.scene->ambientStrength = 0.6f;
+    rig.scene().ambientStrength = 0.6f;
     // A floor under the feet: AO shows where the character meets it.
     MeshData floor = makePlane(extent * 3.0f, extent * 3.0f, 1);
-    CSceneNode& f = rig.scene->root().addChild("floor");
+    CSceneNode& f = rig.scene().root().addChild("floor");
     f.setTranslation({centre.x, b.min.z, centre.z});
-    f.addEntity({.mesh = CMesh::create(rig.dev(), floor, "floor")});
+    f.addEntity({.mesh = CMesh::create(rig.device(), floor, "floor")});
 }
 
-CSceneNode& addCharacter(Md2Rig& rig, const std::shared_ptr<CAnimatedMesh>& mesh, AnimationState a,
+CSceneNode& addCharacter(COffscreenRenderer& rig, const std::shared_ptr<CAnimatedMesh>& mesh, AnimationState a,
                          const glm::vec3& at = glm::vec3(0.0f)) {
-    CSceneNode& n = rig.scene->root().addChild("c" + std::to_string(rig.scene->root().children().size()));
+    CSceneNode& n = rig.scene().root().addChild("c" + std::to_string(rig.scene().root().children().size()));
     n.setTranslation(at);
     n.setRotation(kZUpToYUp);
     n.addEntity({.animated = mesh, .animation = std::move(a)});
@@ -211,19 +219,19 @@ CSceneNode& addCharacter(Md2Rig& rig, const std::shared_ptr<CAnimatedMesh>& mesh
 }
 
 TEST(Md2Gpu, GpuAndCpuPathsDrawTheSameGBuffer) {
-    Md2Rig rig(128, 128);
-    RTGI_REQUIRE_MD2_RIG(rig);
+    TestRenderer made("gl", 128, 128);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
     RTGI_REQUIRE_MD2_FILE(path, "sydney.md2");
-    rig.makeRenderer();
-    auto mesh = CAnimatedMesh::create(rig.dev(), loadModel(path), "sydney.md2");
+    auto mesh = CAnimatedMesh::create(rig.device(), loadModel(path), "sydney.md2");
     for (int i = 0; i < 3; ++i)
         addCharacter(rig, mesh, mesh->play(i == 1 ? "run" : "stand", {.startTime = 0.1 * i}), {0, 0, float(i - 1) * 25.0f});
     frameCharacter(rig, *mesh, 2.0f);
     std::vector<float> depth[2];
     for (int p = 0; p < 2; ++p) {
-        rig.scene->animationPath = p == 0 ? AnimationPath::Gpu : AnimationPath::Cpu;
+        rig.scene().animationPath = p == 0 ? AnimationPath::Gpu : AnimationPath::Cpu;
         rig.render({.method = ao::AOMethod::SSAO}, 0.43);
-        depth[p] = rig.readR(rig.ao->gbufferTextures().depth);
+        depth[p] = rig.depth().pixels;
     }
     ASSERT_EQ(depth[0].size(), depth[1].size());
     std::size_t covered = 0, differ = 0;
@@ -241,11 +249,11 @@ TEST(Md2Gpu, GpuAndCpuPathsDrawTheSameGBuffer) {
 // sydney.md2 and faerie.md2 at two times: each image matches its golden, and the two
 // times differ (the animation moved).
 void goldenPair(const std::string& name, const char* animation) {
-    Md2Rig rig(256, 256);
-    RTGI_REQUIRE_MD2_RIG(rig);
+    TestRenderer made("gl", 256, 256);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
     RTGI_REQUIRE_MD2_FILE(path, name);
-    rig.makeRenderer();
-    auto mesh = CAnimatedMesh::create(rig.dev(), loadModel(path), name);
+    auto mesh = CAnimatedMesh::create(rig.device(), loadModel(path), name);
     EXPECT_FALSE(mesh->skinIsFallback()) << "no skin found for " << name;
     addCharacter(rig, mesh, mesh->play(animation, {.fps = 10}));
     frameCharacter(rig, *mesh);
@@ -254,20 +262,13 @@ void goldenPair(const std::string& name, const char* animation) {
     const double times[2] = {0.0, 0.25};
     for (int i = 0; i < 2; ++i) {
         rig.render({.method = ao::AOMethod::SSAO, .samples = 16, .radius = 6.0f, .strength = 1.5f, .blur = true}, times[i]);
-        img[i] = rig.frameImage();
+        img[i] = toImage(rig.frameImage());
         // AO is on and reaches the character: where the G-buffer has a surface, some
         // pixels are occluded (folds of the body, where it meets the floor).
-        const std::vector<float> occ = rig.readR(rig.ao->occlusionTexture());
+        const std::vector<float> occ = rig.occlusion().pixels;
         std::size_t occluded = 0;
         for (float o : occ) occluded += o > 0.1f;
-        Image aoImg(int(rig.width), int(rig.height));
-        for (std::size_t k = 0; k < occ.size(); ++k) {
-            const auto g = std::uint8_t(std::lround(std::clamp(1.0f - occ[k], 0.0f, 1.0f) * 255.0f));
-            std::uint8_t* px = aoImg.at(int(k % rig.width), int(rig.height - 1 - k / rig.width));
-            px[0] = px[1] = px[2] = g;
-            px[3] = 255;
-        }
-        savePng(outputDir("Md2Gpu." + stem) / (stem + "-ao-t" + std::to_string(i) + ".png"), aoImg);
+        savePng(outputDir("Md2Gpu." + stem) / (stem + "-ao-t" + std::to_string(i) + ".png"), toImage(rig.aoImage()));
         EXPECT_GT(occluded, occ.size() / 200) << "no visible occlusion at time " << times[i];
         const std::string golden = "md2/" + stem + "-" + animation + "-t" + std::to_string(i) + ".png";
         auto r = compareToGolden(img[i], goldenPath(golden), outputDir("Md2Gpu." + stem), {.maxChannelDiff = 3, .maxFailingFraction = 0.002});

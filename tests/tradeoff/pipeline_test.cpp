@@ -8,7 +8,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "BuiltinBackends.h"
-#include "OffscreenFrame.h"
+#include "TestRenderer.h"
 #include "TestData.h"
 #include "ViewReference.h"
 #include "core/CResourceManager.h"
@@ -22,34 +22,11 @@
 namespace rtgi::tradeoff {
 namespace {
 
-// The tool's OffscreenFrame at 96 x 96 with GL error checks on, or why there is none.
-struct Rig {
-    std::unique_ptr<OffscreenFrame> f;
-    bool ok = false;
-    std::string why;
-
-    Rig() {
-        try {
-            f = std::make_unique<OffscreenFrame>(96, 96, GLChecks::On);
-        } catch (const Error& e) {
-            why = e.what();
-            return;
-        }
-        f->camera.setPerspective(glm::radians(60.0f), 0.05f, 100.0f);
-        ok = true;
+// The engine's offscreen renderer at 96 x 96 with GL error checks on, as the tool renders.
+struct Rig : test::TestRenderer {
+    Rig() : TestRenderer("gl", 96, 96, true) {
+        if (renderer) renderer->camera().setPerspective(glm::radians(60.0f), 0.05f, 100.0f);
     }
-    void add(const MeshData& m, glm::vec3 t, glm::quat q = glm::quat(1, 0, 0, 0)) {
-        CSceneNode& n = f->scene->root().addChild("n" + std::to_string(nodes++));
-        n.setTranslation(t);
-        n.setRotation(q);
-        n.addEntity({.mesh = CMesh::create(f->dev(), m, "mesh")});
-    }
-    void render(const ao::AOSettings& s) {
-        f->renderer->setSettings(s);
-        f->scene->update(0.0);
-        for (int i = 0; i < 2; ++i) f->renderFrame();
-    }
-    int nodes = 0;
 };
 
 reference::ReferenceOptions refOptions(float radius) {
@@ -63,53 +40,53 @@ reference::ReferenceOptions refOptions(float radius) {
 
 TEST(TradeoffPipeline, OpenPlaneHasNoReferenceOcclusionAndSsaoAgrees) {
     Rig rig;
-    if (!rig.ok) RTGI_SKIP_MISSING() << "GL unavailable: " << rig.why;
-    rig.add(makePlane(40, 40, 1), {0, 0, 0});
-    rig.f->camera.lookAt({0.5f, 3.0f, 4.0f}, {0, 0, 0});
+    RTGI_REQUIRE_RENDERER(rig);
+    rig->add(makePlane(40, 40, 1), {0, 0, 0});
+    rig->camera().lookAt({0.5f, 3.0f, 4.0f}, {0, 0, 0});
     const float radius = 0.5f;
-    rig.render({.method = ao::AOMethod::SSAO, .samples = 16, .radius = radius});
-    ViewReference v = computeViewReference(rig.f->dev(), *rig.f->renderer, *rig.f->scene, rig.f->camera, rig.f->width, rig.f->height, refOptions(radius));
-    ASSERT_GT(v.stats.covered, std::size_t(rig.f->width * rig.f->height / 2));
+    rig->render({.method = ao::AOMethod::SSAO, .samples = 16, .radius = radius}, 0.0, 2);
+    ViewReference v = computeViewReference(rig->device(), rig->ao(), rig->scene(), rig->camera(), int(rig->width()), int(rig->height()), refOptions(radius));
+    ASSERT_GT(v.stats.covered, std::size_t(int(rig->width()) * int(rig->height()) / 2));
     EXPECT_EQ(v.stats.fallbackNormals, 0u);
     EXPECT_EQ(v.stats.depthMismatch, 0u);
     EXPECT_EQ(v.result.invalidPixels, 0u);
     // Every normal is the plane's, +y in world space, in eye space.
-    const glm::vec3 up = glm::normalize(glm::vec3(rig.f->camera.view() * glm::vec4(0, 1, 0, 0)));
+    const glm::vec3 up = glm::normalize(glm::vec3(rig->camera().view() * glm::vec4(0, 1, 0, 0)));
     float worstAo = 0, worstNormal = 1;
     for (std::size_t i = 0; i < v.samples.covered.size(); ++i) {
         if (!v.samples.covered[i]) continue;
         worstAo = std::max(worstAo, v.result.ao[i]);
         worstNormal = std::min(worstNormal, glm::dot(glm::normalize(v.samples.normal[i]), up));
         // The reconstructed position lies on the plane y = 0.
-        const glm::vec3 world = glm::vec3(glm::inverse(rig.f->camera.view()) * glm::vec4(v.samples.position[i], 1.0f));
+        const glm::vec3 world = glm::vec3(glm::inverse(rig->camera().view()) * glm::vec4(v.samples.position[i], 1.0f));
         ASSERT_NEAR(world.y, 0.0f, 1e-3f * glm::length(v.samples.position[i]));
     }
     EXPECT_EQ(worstAo, 0.0f);
     EXPECT_GT(worstNormal, 0.9999f);
-    const std::vector<float> gpu = readOcclusion(rig.f->dev(), *rig.f->renderer, rig.f->width, rig.f->height);
-    const reference::AoMetrics m = reference::compareAO(gpu, v.result.ao, v.samples.covered, rig.f->width, rig.f->height);
+    const std::vector<float> gpu = readOcclusion(rig->device(), rig->ao(), int(rig->width()), int(rig->height()));
+    const reference::AoMetrics m = reference::compareAO(gpu, v.result.ao, v.samples.covered, int(rig->width()), int(rig->height()));
     EXPECT_LT(m.mae, 0.03) << "SSAO on an open plane";
     EXPECT_GT(m.psnrSrgbVisibility, 25.0);
     // Half resolution upsamples to the same size and stays close too.
-    rig.render({.method = ao::AOMethod::SSAO, .samples = 16, .radius = radius, .halfResolution = true});
-    const std::vector<float> half = readOcclusion(rig.f->dev(), *rig.f->renderer, rig.f->width, rig.f->height);
+    rig->render({.method = ao::AOMethod::SSAO, .samples = 16, .radius = radius, .halfResolution = true}, 0.0, 2);
+    const std::vector<float> half = readOcclusion(rig->device(), rig->ao(), int(rig->width()), int(rig->height()));
     ASSERT_EQ(half.size(), gpu.size());
-    EXPECT_LT(reference::compareAO(half, v.result.ao, v.samples.covered, rig.f->width, rig.f->height).mae, 0.03);
+    EXPECT_LT(reference::compareAO(half, v.result.ao, v.samples.covered, int(rig->width()), int(rig->height())).mae, 0.03);
 }
 
 TEST(TradeoffPipeline, BoxCornerIsOccludedInBothTheReferenceAndSsao) {
     Rig rig;
-    if (!rig.ok) RTGI_SKIP_MISSING() << "GL unavailable: " << rig.why;
+    RTGI_REQUIRE_RENDERER(rig);
     // Three faces meeting at the origin: floor y = 0, walls x = 0 and z = 0, each 2 x 2.
-    rig.add(makePlane(2, 2, 1), {1, 0, 1});
-    rig.add(makePlane(2, 2, 1), {0, 1, 1}, glm::angleAxis(glm::radians(-90.0f), glm::vec3(0, 0, 1)));
-    rig.add(makePlane(2, 2, 1), {1, 1, 0}, glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0)));
-    rig.f->camera.lookAt({2.6f, 2.2f, 2.6f}, {0.3f, 0.3f, 0.3f});
+    rig->add(makePlane(2, 2, 1), {1, 0, 1});
+    rig->add(makePlane(2, 2, 1), {0, 1, 1}, glm::angleAxis(glm::radians(-90.0f), glm::vec3(0, 0, 1)));
+    rig->add(makePlane(2, 2, 1), {1, 1, 0}, glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0)));
+    rig->camera().lookAt({2.6f, 2.2f, 2.6f}, {0.3f, 0.3f, 0.3f});
     const float radius = 0.5f;
-    rig.render({.method = ao::AOMethod::SSAO, .samples = 32, .radius = radius, .blur = true});
-    ViewReference v = computeViewReference(rig.f->dev(), *rig.f->renderer, *rig.f->scene, rig.f->camera, rig.f->width, rig.f->height, refOptions(radius));
-    const std::vector<float> gpu = readOcclusion(rig.f->dev(), *rig.f->renderer, rig.f->width, rig.f->height);
-    const glm::mat4 inv = glm::inverse(rig.f->camera.view());
+    rig->render({.method = ao::AOMethod::SSAO, .samples = 32, .radius = radius, .blur = true}, 0.0, 2);
+    ViewReference v = computeViewReference(rig->device(), rig->ao(), rig->scene(), rig->camera(), int(rig->width()), int(rig->height()), refOptions(radius));
+    const std::vector<float> gpu = readOcclusion(rig->device(), rig->ao(), int(rig->width()), int(rig->height()));
+    const glm::mat4 inv = glm::inverse(rig->camera().view());
     double refNear = 0, gpuNear = 0, refOpen = 0, gpuOpen = 0;
     int nNear = 0, nOpen = 0;
     for (std::size_t i = 0; i < v.samples.covered.size(); ++i) {

@@ -26,7 +26,7 @@
 #include "render/CRenderContext.h"
 #include "render/CRenderDevice.h"
 
-namespace rtgi::ao {
+namespace rtgi {
 
 struct FGResource {
     std::uint32_t index = ~0u;
@@ -141,4 +141,4 @@ private:
     std::vector<std::uint32_t> outputs_;
 };
 
-} // namespace rtgi::ao
+} // namespace rtgi

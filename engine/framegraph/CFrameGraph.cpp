@@ -1,10 +1,10 @@
-#include "ao/CFrameGraph.h"
+#include "framegraph/CFrameGraph.h"
 
 #include <algorithm>
 
 #include "core/Error.h"
 
-namespace rtgi::ao {
+namespace rtgi {
 using namespace render;
 
 FGResource FGBuilder::create(const FGTextureDesc& desc) {
@@ -172,10 +172,10 @@ bool CFrameGraph::alive(FGResource r) const {
     return r.valid() && r.index < resources_.size() && (resources_[r.index].imported || resources_[r.index].physical >= 0);
 }
 
-} // namespace rtgi::ao
+} // namespace rtgi
 
-namespace rtgi::ao {
+namespace rtgi {
 render::TextureHandle CFrameGraph::texture(FGResource r) const {
     return alive(r) ? resources_[r.index].texture : render::TextureHandle{};
 }
-} // namespace rtgi::ao
+} // namespace rtgi

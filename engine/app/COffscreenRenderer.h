@@ -1,0 +1,142 @@
+#pragma once
+// Rendering without a window: a backend (by registry name, headless context), the
+// resources for shaders, a scene manager, a camera, the AO frame (CAORenderer) and a
+// colour target of its own size; and readbacks of what a frame produced as images, rows
+// top first (as files store them).
+//
+//     rtgi::registerBuiltinBackends();                         // backends/BuiltinBackends.h
+//     rtgi::COffscreenRenderer r({.width = 256, .height = 256});   // GL on EGL
+//     const Bounds b = r.add(loadModel("sponza.obj"));          // or r.add(makeBox({1, 1, 1}))
+//     const SceneFraming f = frameScene(b);                      // scene/SceneFraming.h
+//     r.camera().setPerspective(glm::radians(60.0f), f.nearPlane, f.farPlane);
+//     r.camera().lookAt(eye, target);
+//     r.scene().lights().push_back({.position = f.centre});
+//     r.render({.method = ao::AOMethod::SSAO, .radius = f.aoRadius});
+//     r.writeFrame("frame.png");                                 // or frameImage(), aoImage()
+//
+// Construction throws rtgi::Error naming the backend when it cannot be made (no EGL, an
+// unknown name). A renderer can also share another's device (several scenes or targets
+// in one process): COffscreenRenderer(device, options) owns no backend then.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "ao/CAORenderer.h"
+#include "core/CResourceManager.h"
+#include "model/C3DModel.h"
+#include "model/Image.h"
+#include "render/BackendRegistry.h"
+#include "scene/CBasicSceneManager.h"
+#include "scene/CCamera.h"
+#include "scene/CViewport.h"
+
+namespace rtgi {
+
+class CMesh;
+struct MeshData;
+
+struct OffscreenOptions {
+    std::string backend = "gl";       // a name registered in render/BackendRegistry.h
+    std::string context = "egl";      // GL: "egl" or "osmesa" (headless either way)
+    std::uint32_t width = 256, height = 256;   // the frame target (resize() changes it)
+    bool debug = true;                // backend debug checks (KHR_debug); off for timing
+    std::string label = "offscreen.frame";
+};
+
+// Float pixels of a readback, rows top first: width * height * channels values.
+struct FloatImage {
+    int width = 0, height = 0, channels = 1;
+    std::vector<float> pixels;
+    float at(int x, int y, int c = 0) const {
+        return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)];
+    }
+};
+
+// The headless backend COffscreenRenderer(options) makes; throws rtgi::Error naming the
+// backend when it cannot be made.
+render::BackendInstance createOffscreenBackend(const OffscreenOptions& options);
+
+class COffscreenRenderer {
+public:
+    explicit COffscreenRenderer(const OffscreenOptions& options = {});
+    // On a backend made by the caller (who may want to tell "no backend here" apart from
+    // other errors); options.backend and context are not used.
+    COffscreenRenderer(render::BackendInstance backend, const OffscreenOptions& options);
+    // On a device that outlives this object (options.backend and context are not used).
+    COffscreenRenderer(render::CRenderDevice& device, const OffscreenOptions& options);
+    ~COffscreenRenderer();
+    COffscreenRenderer(const COffscreenRenderer&) = delete;
+    COffscreenRenderer& operator=(const COffscreenRenderer&) = delete;
+
+    render::CRenderDevice& device() { return *device_; }
+    render::CRenderContext& context();
+    // The backend this renderer made (its surface names the context); empty when shared.
+    const render::BackendInstance& backend() const { return backend_; }
+    CResourceManager& resources() { return resources_; }
+    CDefaultSceneManager& scene() { return *scene_; }
+    // A fresh, empty scene (the old one's meshes are released).
+    void resetScene();
+    CCamera& camera() { return camera_; }
+    // The AO frame; made again after destroyAO().
+    ao::CAORenderer& ao();
+    // Frees the AO renderer and every target its graph holds (a test counting what the
+    // device holds; a caller done with AO). The frame target and the scene stay.
+    void destroyAO() { ao_.reset(); }
+
+    std::uint32_t width() const { return width_; }
+    std::uint32_t height() const { return height_; }
+    // A new frame target of this size (a no-op at the current size).
+    void resize(std::uint32_t width, std::uint32_t height);
+    ao::FrameTarget target() const { return {frame_, frameRtv_}; }
+    CViewport viewport() { return {0, 0, width_, height_, &camera_}; }
+
+    // Scene building shortcuts: a GPU mesh on this device; a node at the root drawing it.
+    std::shared_ptr<CMesh> mesh(const MeshData& data, const std::string& label = "mesh");
+    CSceneNode& add(const MeshData& data, const glm::vec3& translation = glm::vec3(0.0f),
+                    const glm::quat& rotation = glm::quat(1, 0, 0, 0));
+    // A model as one node; returns its bounds (for frameScene).
+    Bounds add(const C3DModel& model, const std::string& label = "model");
+
+    // Settings, scene.update(sceneTime), then `frames` frames (the AO renderer's timer
+    // queries and history settle over a few).
+    void render(const ao::AOSettings& settings, double sceneTime = 0.0, int frames = 1);
+    // One frame with the current settings and no scene update: of scene(), or of another
+    // scene on this device.
+    void renderFrame(double sceneTime = 0.0);
+    void renderFrame(CBasicSceneManager& scene, double sceneTime);
+
+    // Readbacks of the last frame, rows top first. An empty image where the texture does
+    // not exist (no AO buffer with AOMethod::None, a G-buffer target the graph culled).
+    CImage frameImage();                 // RGBA8 as drawn (alpha as the last pass left it)
+    CImage aoImage();                    // visibility (1 - occlusion) as 8-bit grey, alpha 255
+    FloatImage occlusion();              // the AO buffer, 1 channel, at its own resolution
+    FloatImage depth();                  // G-buffer linear eye depth (0: no surface)
+    FloatImage normals();                // G-buffer eye-space normals, 4 channels
+    FloatImage albedo();                 // G-buffer albedo, 4 channels
+    FloatImage readFloat(render::TextureHandle texture, int channels);   // 1 (R) or 4 (RGBA)
+    CImage readRGBA8(render::TextureHandle texture);
+    // The frame as an image file (by extension), opaque: alpha is set to 255.
+    void writeFrame(const std::filesystem::path& path);
+
+private:
+    void init(const OffscreenOptions& options);
+    void destroyTarget();
+
+    render::BackendInstance backend_;
+    render::CRenderDevice* device_ = nullptr;
+    CResourceManager resources_;
+    std::unique_ptr<ao::CAORenderer> ao_;
+    std::unique_ptr<CDefaultSceneManager> scene_;
+    CCamera camera_;
+    std::string label_;
+    std::uint32_t width_ = 0, height_ = 0;
+    render::TextureHandle frame_;
+    render::RenderTargetViewHandle frameRtv_;
+    int nodes_ = 0;
+};
+
+} // namespace rtgi
