@@ -11,8 +11,8 @@
 
 #include "DefaultScene.h"
 #include "app/ImageFile.h"
+#include "app/TextureReadback.h"
 #include "core/Error.h"
-#include "core/ImageRows.h"
 #include "core/Numbers.h"
 #include "model/ModelFactory.h"
 #include "render/CRenderContext.h"
@@ -581,14 +581,14 @@ void CApp::shutdown() {
     font_.reset();
     if (demo_.aoOut.empty()) return;
     auto tex = aoRenderer().occlusionTexture();
-    const auto* rec = device().texture(tex);
-    if (!rec) throw Error(demo_.aoOut, "no occlusion buffer to write");
-    std::vector<std::byte> px;
-    if (!device().context().readPixels(tex, px, render::ReadFormat::R32F))
+    if (!device().texture(tex)) throw Error(demo_.aoOut, "no occlusion buffer to write");
+    FloatImage occlusion;
+    try {
+        occlusion = readFloatImage(device(), tex, 1);
+    } catch (const Error&) {
         throw Error(demo_.aoOut, "cannot read the occlusion buffer back");
-    const int w = int(rec->width), h = int(rec->height);
-    const std::vector<float> rows = flipRowsAs<float>(px, w, h);
-    writeImageFloat(demo_.aoOut, w, h, 1, rows.data());
+    }
+    writeImageFloat(demo_.aoOut, occlusion.width, occlusion.height, 1, occlusion.pixels.data());
 }
 
 std::string CApp::statisticsSuffix() const {

@@ -8,8 +8,8 @@
 #include <numeric>
 
 #include "app/ImageFile.h"
+#include "app/TextureReadback.h"
 #include "core/Error.h"
-#include "core/ImageRows.h"
 #include "core/Log.h"
 #include "render/CRenderContext.h"
 
@@ -47,14 +47,15 @@ void CBasicApplication::destroyFrameTargets() {
 void CBasicApplication::renderFrame(CRenderContext& ctx) { ctx.clearRenderTarget(frameRtv_, background); }
 
 void CBasicApplication::saveScreenshot(const std::string& path) {
-    std::vector<std::byte> px;
-    if (!device().context().readPixels(frameColor_, px, ReadFormat::RGBA8))
+    CImage frame;
+    try {
+        frame = readRGBA8Image(device(), frameColor_);
+    } catch (const Error&) {
         throw Error(path, "cannot read the frame back for the screenshot");
-    const auto w = int(viewport_.width), h = int(viewport_.height);
-    std::vector<std::uint8_t> rows = flipRowsAs<std::uint8_t>(px, w, h, 4);
+    }
     // Opaque: the frame's alpha is whatever the last pass wrote, not coverage.
-    for (std::size_t i = 3; i < rows.size(); i += 4) rows[i] = 255;
-    writeImage(path, w, h, 4, rows.data());
+    for (std::size_t i = 3; i < frame.pixels.size(); i += 4) frame.pixels[i] = 255;
+    writeImage(path, frame.width, frame.height, 4, frame.pixels.data());
 }
 
 void CBasicApplication::saveAndVerify(const std::string& path) {

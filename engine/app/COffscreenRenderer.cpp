@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "app/ImageFile.h"
 #include "core/Error.h"
-#include "core/ImageRows.h"
 #include "render/CRenderContext.h"
 #include "scene/CMesh.h"
 #include "scene/MeshData.h"
@@ -14,22 +12,6 @@
 namespace rtgi {
 using namespace render;
 
-namespace {
-// The one place a readback's rows are put in file order: the interface returns them
-// bottom row first.
-template <class T>
-std::vector<T> readTopFirst(CRenderDevice& device, TextureHandle texture, ReadFormat format, int channels, int& width,
-                            int& height) {
-    const auto* rec = device.texture(texture);
-    if (!rec) return {};
-    std::vector<std::byte> px;
-    if (!device.context().readPixels(texture, px, format))
-        throw Error("offscreen readback", "cannot read a " + std::to_string(rec->width) + "x" + std::to_string(rec->height) + " texture back");
-    width = int(rec->width);
-    height = int(rec->height);
-    return flipRowsAs<T>(px, width, height, channels);
-}
-} // namespace
 
 BackendInstance createOffscreenBackend(const OffscreenOptions& options) {
     // The surface is never drawn to; the frame target is the renderer's own.
@@ -60,7 +42,7 @@ COffscreenRenderer::~COffscreenRenderer() {
     // The scene's meshes and the renderer's targets go before the device they live on.
     scene_.reset();
     ao_.reset();
-    if (device_) destroyTarget();
+    frame_.reset();
 }
 
 CRenderContext& COffscreenRenderer::context() { return device_->context(); }
@@ -75,22 +57,15 @@ void COffscreenRenderer::resetScene() {
     nodes_ = 0;
 }
 
-void COffscreenRenderer::destroyTarget() {
-    if (frameRtv_) device().destroyRenderTargetView(frameRtv_);
-    if (frame_) device().destroyTexture(frame_);
-    frameRtv_ = {};
-    frame_ = {};
-}
-
 void COffscreenRenderer::resize(std::uint32_t w, std::uint32_t h) {
-    if (frame_ && w == width_ && h == height_) return;
-    destroyTarget();
     width_ = w;
     height_ = h;
-    frame_ = device().createTexture({.width = w, .height = h, .format = Format::RGBA8,
-                                     .bind = Bind::RenderTarget | Bind::ShaderResource, .label = label_});
-    frameRtv_ = device().createRenderTargetView({.texture = frame_});
-    if (!frameRtv_) throw Error(label_, "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " frame target");
+    if (frame_) {
+        frame_->resize(w, h);
+        return;
+    }
+    frame_ = std::make_unique<CFBO>(device(), FBODesc{.width = w, .height = h, .label = label_});
+    frame_->setCamera(&camera_);
 }
 
 std::shared_ptr<CMesh> COffscreenRenderer::mesh(const MeshData& data, const std::string& label) {
@@ -123,20 +98,12 @@ void COffscreenRenderer::renderFrame(CBasicSceneManager& scene, double sceneTime
 }
 
 FloatImage COffscreenRenderer::readFloat(TextureHandle texture, int channels) {
-    FloatImage img;
-    img.channels = channels;
-    img.pixels = readTopFirst<float>(device(), texture, channels == 1 ? ReadFormat::R32F : ReadFormat::RGBA32F, channels,
-                                     img.width, img.height);
-    return img;
+    return readFloatImage(device(), texture, channels);
 }
 
-CImage COffscreenRenderer::readRGBA8(TextureHandle texture) {
-    CImage img;
-    img.pixels = readTopFirst<std::uint8_t>(device(), texture, ReadFormat::RGBA8, 4, img.width, img.height);
-    return img;
-}
+CImage COffscreenRenderer::readRGBA8(TextureHandle texture) { return readRGBA8Image(device(), texture); }
 
-CImage COffscreenRenderer::frameImage() { return readRGBA8(frame_); }
+CImage COffscreenRenderer::frameImage() { return readRGBA8(frame_->colour(0)); }
 
 FloatImage COffscreenRenderer::occlusion() { return readFloat(ao().occlusionTexture(), 1); }
 FloatImage COffscreenRenderer::depth() { return readFloat(ao().gbufferTextures().depth, 1); }

@@ -26,12 +26,14 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "ao/CAORenderer.h"
+#include "app/TextureReadback.h"
 #include "core/CResourceManager.h"
 #include "model/C3DModel.h"
 #include "model/Image.h"
 #include "render/BackendRegistry.h"
 #include "scene/CBasicSceneManager.h"
 #include "scene/CCamera.h"
+#include "scene/CFBO.h"
 #include "scene/CViewport.h"
 
 namespace rtgi {
@@ -45,15 +47,6 @@ struct OffscreenOptions {
     std::uint32_t width = 256, height = 256;   // the frame target (resize() changes it)
     bool debug = true;                // backend debug checks (KHR_debug); off for timing
     std::string label = "offscreen.frame";
-};
-
-// Float pixels of a readback, rows top first: width * height * channels values.
-struct FloatImage {
-    int width = 0, height = 0, channels = 1;
-    std::vector<float> pixels;
-    float at(int x, int y, int c = 0) const {
-        return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)];
-    }
 };
 
 // The headless backend COffscreenRenderer(options) makes; throws rtgi::Error naming the
@@ -91,7 +84,9 @@ public:
     std::uint32_t height() const { return height_; }
     // A new frame target of this size (a no-op at the current size).
     void resize(std::uint32_t width, std::uint32_t height);
-    ao::FrameTarget target() const { return {frame_, frameRtv_}; }
+    // The frame target: an off-screen buffer (CFBO) that this renderer's camera draws into.
+    CFBO& frame() { return *frame_; }
+    ao::FrameTarget target() const { return {frame_->colour(0), frame_->renderTarget(0)}; }
     CViewport viewport() { return {0, 0, width_, height_, &camera_}; }
 
     // Scene building shortcuts: a GPU mesh on this device; a node at the root drawing it.
@@ -124,7 +119,6 @@ public:
 
 private:
     void init(const OffscreenOptions& options);
-    void destroyTarget();
 
     render::BackendInstance backend_;
     render::CRenderDevice* device_ = nullptr;
@@ -134,8 +128,7 @@ private:
     CCamera camera_;
     std::string label_;
     std::uint32_t width_ = 0, height_ = 0;
-    render::TextureHandle frame_;
-    render::RenderTargetViewHandle frameRtv_;
+    std::unique_ptr<CFBO> frame_;
     int nodes_ = 0;
 };
 

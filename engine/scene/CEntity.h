@@ -1,6 +1,6 @@
 #pragma once
 // What a scene node draws (thesis 4.2.2: "render mode, pass, shader, 3D model, FBO"):
-// a mesh on the GPU, its material, and which passes it takes part in.
+// a mesh on the GPU, its material, which passes it takes part in, and where it is drawn.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -14,6 +14,7 @@ namespace rtgi {
 
 class CMesh;
 class CAnimatedMesh;
+class CFBO;
 
 namespace Pass {
 // Bit flags of the passes an entity takes part in.
@@ -39,6 +40,9 @@ struct CEntity {
     std::uint32_t passes = Pass::Default;
     RenderMode mode = RenderMode::Perspective;
     bool selectable = true;
+    // The off-screen target this entity is drawn into, with its camera (scene/CFBO.h); a
+    // pass that draws off screen picks the entities that carry one. Empty: the frame.
+    std::shared_ptr<CFBO> fbo;
 };
 
 } // namespace rtgi

@@ -8,6 +8,7 @@ add_library(rtgi_scene
   CAnimatedMesh.cpp
   MD2Animation.cpp
   SceneFraming.cpp
+  CFBO.cpp
 )
 target_link_libraries(rtgi_scene PUBLIC rtgi_render rtgi_model glm::glm)
 rtgi_warnings(rtgi_scene)
