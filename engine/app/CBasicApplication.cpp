@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "app/ImageFile.h"
+#include "app/TextureReadback.h"
 #include "core/Error.h"
 #include "core/Log.h"
 #include "render/CRenderContext.h"
@@ -37,33 +38,27 @@ void CBasicApplication::createFrameTargets(std::uint32_t w, std::uint32_t h) {
 }
 
 void CBasicApplication::destroyFrameTargets() {
-    ao_.reset();
     if (frameRtv_) device().destroyRenderTargetView(frameRtv_);
     if (frameColor_) device().destroyTexture(frameColor_);
     frameRtv_ = {};
     frameColor_ = {};
 }
 
-ao::CAORenderer& CBasicApplication::aoRenderer() {
-    if (!ao_) ao_ = std::make_unique<ao::CAORenderer>(device(), resources());
-    return *ao_;
-}
-
 void CBasicApplication::renderFrame(CRenderContext& ctx) {
-    aoRenderer().setSettings(aoSettings_);
-    aoRenderer().render(ctx, scene(), camera(), viewport(), {frameColor_, frameRtv_}, timer().timeSeconds());
+    ctx.beginRenderPass({.colors = {{.view = frameRtv_, .load = LoadAction::Clear, .clear = background}}});
+    ctx.endRenderPass();
 }
 
 void CBasicApplication::saveScreenshot(const std::string& path) {
-    std::vector<std::byte> px;
-    if (!device().context().readPixels(frameColor_, px, ReadFormat::RGBA8))
+    CImage frame;
+    try {
+        frame = readRGBA8Image(device(), frameColor_);
+    } catch (const Error&) {
         throw Error(path, "cannot read the frame back for the screenshot");
-    const auto w = int(viewport_.width), h = int(viewport_.height);
-    std::vector<std::uint8_t> rows(px.size());
-    std::memcpy(rows.data(), px.data(), px.size());
+    }
     // Opaque: the frame's alpha is whatever the last pass wrote, not coverage.
-    for (std::size_t i = 3; i < rows.size(); i += 4) rows[i] = 255;
-    writeImage(path, w, h, 4, rows.data());
+    for (std::size_t i = 3; i < frame.pixels.size(); i += 4) frame.pixels[i] = 255;
+    writeImage(path, frame.width, frame.height, 4, frame.pixels.data());
 }
 
 void CBasicApplication::saveAndVerify(const std::string& path) {
@@ -151,7 +146,6 @@ int CBasicApplication::run(const ApplicationOptions& opts) {
         // Headless frames have the requested size; a window's framebuffer may differ (HiDPI).
         viewport_ = {0, 0, headless ? options_.width : window_->width(), headless ? options_.height : window_->height(), &camera_};
         camera_.setPerspective(1.0471976f, 0.1f, 500.0f);
-        aoSettings_ = options_.ao;
         createFrameTargets(viewport_.width, viewport_.height);
         createScene();
 
