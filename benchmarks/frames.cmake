@@ -4,4 +4,4 @@ target_sources(rtgi-bench PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/frames/FrameRig.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/frames/ThesisTable.cpp)
 target_include_directories(rtgi-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rtgi-bench PRIVATE rtgi_ao rtgi_scene rtgi_backends rtgi_model)
+target_link_libraries(rtgi-bench PRIVATE rtgi_ao rtgi_scene rtgi_backends rtgi_model rtgi_cli)

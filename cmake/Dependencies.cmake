@@ -10,6 +10,7 @@ find_package(OpenImageIO REQUIRED)
 find_package(OpenMesh REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 
 # OpenMesh's Debian config exports plain library names; wrap them in one target.
 if(NOT TARGET rtgi::openmesh)

@@ -1,6 +1,6 @@
 // rtgi-convert: inspect and convert models.
 //
-//     rtgi-convert --info scenes/sponza/sponza.obj [--json]
+//     rtgi-convert --info [--json] scenes/sponza/sponza.obj      (options in any order)
 //     rtgi-convert sibenik.3DS out/sibenik.obj --up y --copy-textures
 //     rtgi-convert sponza.obj sponza.ply
 //     rtgi-convert sydney.md2 sydney.obj --frame 10
@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "ModelInfo.h"
+#include "ProgramOptions.h"
 #include "core/Error.h"
 #include "core/Log.h"
 #include "model/MeshProcessing.h"
@@ -38,57 +39,26 @@
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kOk = 0, kBadInput = 1, kUsage = 2;
+constexpr int kOk = 0, kBadInput = 1;   // and rtgi::cli::kUsageExit (2) for a bad command line
 
-const char* kHelp =
-    "usage: rtgi-convert --info FILE [--json]\n"
-    "       rtgi-convert IN OUT [options]\n"
+const char* kDescription =
+    "rtgi-convert --info FILE [--json]: what the model holds\n"
+    "rtgi-convert IN OUT [options]: convert IN to OUT\n"
     "\n"
     "Reads 3DS, OBJ (+MTL), MD2, and OFF, PLY, STL, OM (through OpenMesh).\n"
     "Writes OBJ (+MTL, same name), PLY, OFF, STL, OM, chosen by OUT's extension, or\n"
     "JSON: an rtgi-demo scene file with the geometry beside it as OUT.obj + OUT.mtl, the\n"
     "first camera as the start pose (vertical fov from the lens on a 36x24 mm frame) and\n"
-    "the lights as point lights; the model is made Y-up (the demo's up) unless --up z.\n"
-    "\n"
-    "  --info FILE         print format, meshes, triangles, vertices, materials, frames,\n"
-    "                      animations and bounds of a model\n"
-    "  --json              with --info: print one JSON object instead of text\n"
-    "\n"
-    "conversion options:\n"
-    "  --frame N           MD2: write keyframe N (decoded on the CPU); with --animation,\n"
-    "                      the animation's N-th frame\n"
-    "  --all-frames        MD2: write every frame as OUT_000.EXT, OUT_001.EXT, ... (OBJs\n"
-    "                      share one OUT.mtl)\n"
-    "  --animation NAME    MD2: the frames of animation NAME only (as a sequence unless\n"
-    "                      --frame); an unknown name lists the model's animations\n"
-    "  --scale S           multiply positions by S (S > 0)\n"
-    "  --up y|z            make Y or Z the up axis (a rotation about X, never a mirror)\n"
-    "  --from-up y|z       the input's up axis (default: z for 3DS, MD2 and STL, y else);\n"
-    "                      with --up, or with a JSON target\n"
-    "  --recompute-normals smooth angle-weighted normals over faces sharing a position\n"
-    "  --weld EPS          merge vertices equal within EPS (position, normal, UV);\n"
-    "                      0 merges exact duplicates\n"
-    "  --merge-meshes      one mesh per material\n"
-    "  --drop-degenerate   remove triangles with a repeated corner or zero area\n"
-    "  --copy-textures     copy found textures beside OUT and name them there (OBJ);\n"
-    "                      otherwise they are referenced relative to OUT's folder\n"
-    "  --ascii             text PLY and STL (default binary; OFF is always text)\n"
-    "  --strict            fail (exit 1, nothing written) when OUT's format cannot hold\n"
-    "                      something of the model; otherwise a warning lists what is dropped\n"
-    "  --force             replace existing output files\n"
-    "  --fsync             flush outputs to disk before renaming them into place (also\n"
-    "                      safe against a power cut; slower)\n"
-    "  --quiet             no progress bar and no warnings (the progress bar shows only\n"
-    "                      on a terminal, after a second)\n"
-    "  --help              this text\n"
-    "\n"
+    "the lights as point lights; the model is made Y-up (the demo's up) unless --up z.";
+
+const char* kFooter =
     "The input is never overwritten. An interrupted run leaves existing outputs intact;\n"
     "after SIGKILL, temporaries named .OUT.tmp-PID.EXT may remain beside OUT.\n"
     "\n"
     "exit codes: 0 ok, 1 bad input or refused, 2 usage\n";
 
 struct Args {
-    enum class Mode { None, Info, Convert, Help } mode = Mode::None;
+    enum class Mode { None, Info, Convert } mode = Mode::None;
     std::string input, output;
     bool json = false;
     long frame = -1;
@@ -100,11 +70,6 @@ struct Args {
     float weld = -1.0f;
     bool ascii = false, strict = false, force = false, quiet = false, fsync = false;
 };
-
-int usage(const std::string& why) {
-    std::fprintf(stderr, "rtgi-convert: %s\n%s", why.c_str(), kHelp);
-    return kUsage;
-}
 
 // A progress bar on stderr, drawn only on a terminal and only once the work has taken a
 // second (short conversions print nothing).
@@ -350,94 +315,117 @@ int runConvert(const Args& a) {
     return kOk;
 }
 
-bool parseNumber(const char* s, double& v) {
-    char* end = nullptr;
-    errno = 0;
-    v = std::strtod(s, &end);
-    return end != s && *end == '\0' && errno == 0 && std::isfinite(v);
+// The axis of --up and --from-up, as 'y' or 'z' (either case accepted).
+CLI::Option* addAxisOption(CLI::App& app, const std::string& name, char& axis, const std::string& help) {
+    return app
+        .add_option_function<std::string>(
+            name, [&axis](const std::string& v) { axis = char(std::tolower(static_cast<unsigned char>(v[0]))); }, help)
+        ->check(CLI::IsMember({"y", "z"}, CLI::ignore_case))
+        ->type_name("y|z");
+}
+
+// Fills `a` from the command line; std::nullopt when there is work to do, else the exit
+// code (0 after --help, 2 after a bad command line, its message printed).
+std::optional<int> parseArgs(int argc, char** argv, Args& a) {
+    CLI::App app{kDescription, "rtgi-convert"};
+    rtgi::cli::setUp(app);
+    app.footer(kFooter);
+    std::vector<std::string> files;
+    bool info = false;
+    app.add_option("FILES", files, "IN OUT to convert, or FILE with --info")->take_all()->type_name("");
+    app.add_flag("--info", info,
+                 "print format, meshes, triangles, vertices, materials, frames,\n"
+                 "animations and bounds of the model FILE");
+    app.add_flag("--json", a.json, "with --info: print one JSON object instead of text");
+
+    const char* conversion = "conversion options";
+    auto* frame = app.add_option("--frame", a.frame,
+                                 "MD2: write keyframe N (decoded on the CPU); with --animation,\n"
+                                 "the animation's N-th frame")
+                      ->check(CLI::Range(0L, 1000000000L))
+                      ->type_name("N")
+                      ->group(conversion);
+    app.add_flag("--all-frames", a.allFrames,
+                 "MD2: write every frame as OUT_000.EXT, OUT_001.EXT, ... (OBJs\n"
+                 "share one OUT.mtl)")
+        ->excludes(frame)
+        ->group(conversion);
+    app.add_option("--animation", a.animation,
+                   "MD2: the frames of animation NAME only (as a sequence unless\n"
+                   "--frame); an unknown name lists the model's animations")
+        ->check(CLI::Validator([](std::string& v) { return v.empty() ? "needs a name" : ""; }, "", "name"))
+        ->type_name("NAME")
+        ->group(conversion);
+    app.add_option("--scale", a.scale, "multiply positions by S (S > 0)")
+        ->check(rtgi::cli::number([](double v) { return v > 0 && std::isfinite(float(v)); }, "positive"))
+        ->type_name("S")
+        ->group(conversion);
+    addAxisOption(app, "--up", a.up, "make Y or Z the up axis (a rotation about X, never a mirror)")->group(conversion);
+    addAxisOption(app, "--from-up", a.fromUp,
+                  "the input's up axis (default: z for 3DS, MD2 and STL, y else);\n"
+                  "with --up, or with a JSON target")
+        ->group(conversion);
+    app.add_flag("--recompute-normals", a.recomputeNormals, "smooth angle-weighted normals over faces sharing a position")
+        ->group(conversion);
+    app.add_option("--weld", a.weld,
+                   "merge vertices equal within EPS (position, normal, UV);\n"
+                   "0 merges exact duplicates")
+        ->check(rtgi::cli::nonNegative())
+        ->type_name("EPS")
+        ->group(conversion);
+    app.add_flag("--merge-meshes", a.mergeMeshes, "one mesh per material")->group(conversion);
+    app.add_flag("--drop-degenerate", a.dropDegenerate, "remove triangles with a repeated corner or zero area")
+        ->group(conversion);
+    app.add_flag("--copy-textures", a.copyTextures,
+                 "copy found textures beside OUT and name them there (OBJ);\n"
+                 "otherwise they are referenced relative to OUT's folder")
+        ->group(conversion);
+    app.add_flag("--ascii", a.ascii, "text PLY and STL (default binary; OFF is always text)")->group(conversion);
+    app.add_flag("--strict", a.strict,
+                 "fail (exit 1, nothing written) when OUT's format cannot hold\n"
+                 "something of the model; otherwise a warning lists what is dropped")
+        ->group(conversion);
+    app.add_flag("--force", a.force, "replace existing output files")->group(conversion);
+    app.add_flag("--fsync", a.fsync,
+                 "flush outputs to disk before renaming them into place (also\n"
+                 "safe against a power cut; slower)")
+        ->group(conversion);
+    app.add_flag("-q,--quiet", a.quiet,
+                 "no progress bar and no warnings (the progress bar shows only\n"
+                 "on a terminal, after a second)")
+        ->group(conversion);
+
+    // What needs IN, OUT and the options together.
+    auto check = [&] {
+        using rtgi::cli::usageError;
+        if (info) {
+            if (files.size() != 1) usageError("--info takes one file");
+            a.mode = Args::Mode::Info;
+            a.input = files[0];
+            return;
+        }
+        if (files.empty()) usageError("nothing to do");
+        if (files.size() != 2) usageError("expected IN OUT (or --info FILE)");
+        a.mode = Args::Mode::Convert;
+        a.input = files[0];
+        a.output = files[1];
+        const auto target = rtgi::outputFormatFor(a.output);
+        if (!target)
+            usageError("cannot write '" + a.output + "': output extension must be .obj, .ply, .off, .stl, .om or .json");
+        if (a.json) usageError("--json goes with --info");
+        const bool scene = *target == rtgi::OutputFormat::Json;
+        if (a.fromUp && !a.up && !scene) usageError("--from-up needs --up");
+        if (scene && (a.allFrames || (!a.animation.empty() && a.frame < 0)))
+            usageError("a scene JSON holds one frame: give --frame N (with --animation, its N-th frame)");
+    };
+    return rtgi::cli::parse(app, argc, argv, check);
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     Args a;
-    std::vector<std::string> positional;
-    bool help = false;
-    for (int i = 1; i < argc; ++i) {
-        std::string s = argv[i];
-        auto value = [&](const char* what) -> const char* {
-            if (i + 1 >= argc) return nullptr;
-            (void)what;
-            return argv[++i];
-        };
-        double num = 0;
-        if (s == "--help" || s == "-h") help = true;
-        else if (s == "--json") a.json = true;
-        else if (s == "--info") {
-            const char* v = value("file");
-            if (!v) return usage("--info needs a file");
-            if (a.mode == Args::Mode::Info) return usage("--info given twice");
-            a.mode = Args::Mode::Info;
-            a.input = v;
-        } else if (s == "--frame") {
-            const char* v = value("N");
-            if (!v || !parseNumber(v, num) || num < 0 || num != std::floor(num) || num > 1e9)
-                return usage("--frame needs a frame number >= 0");
-            a.frame = long(num);
-        } else if (s == "--all-frames") a.allFrames = true;
-        else if (s == "--animation") {
-            const char* v = value("NAME");
-            if (!v || !*v) return usage("--animation needs a name");
-            a.animation = v;
-        } else if (s == "--scale") {
-            const char* v = value("S");
-            if (!v || !parseNumber(v, num) || !(num > 0) || !std::isfinite(float(num)))
-                return usage("--scale needs a positive number");
-            a.scale = float(num);
-        } else if (s == "--up" || s == "--from-up") {
-            const char* v = value("axis");
-            std::string ax = v ? v : "";
-            if (ax != "y" && ax != "z" && ax != "Y" && ax != "Z") return usage(s + " needs y or z");
-            (s == "--up" ? a.up : a.fromUp) = char(std::tolower(static_cast<unsigned char>(ax[0])));
-        } else if (s == "--weld") {
-            const char* v = value("EPS");
-            if (!v || !parseNumber(v, num) || num < 0) return usage("--weld needs a tolerance >= 0");
-            a.weld = float(num);
-        } else if (s == "--recompute-normals") a.recomputeNormals = true;
-        else if (s == "--merge-meshes") a.mergeMeshes = true;
-        else if (s == "--drop-degenerate") a.dropDegenerate = true;
-        else if (s == "--copy-textures") a.copyTextures = true;
-        else if (s == "--ascii") a.ascii = true;
-        else if (s == "--strict") a.strict = true;
-        else if (s == "--force") a.force = true;
-        else if (s == "--fsync") a.fsync = true;
-        else if (s == "--quiet" || s == "-q") a.quiet = true;
-        else if (s.size() > 1 && s[0] == '-') return usage("unknown argument '" + s + "'");
-        else positional.push_back(s);
-    }
-    if (help) {
-        std::fputs(kHelp, stdout);
-        return kOk;
-    }
-    if (a.mode == Args::Mode::Info) {
-        if (!positional.empty()) return usage("--info takes one file");
-    } else if (positional.size() == 2) {
-        a.mode = Args::Mode::Convert;
-        a.input = positional[0];
-        a.output = positional[1];
-        if (!rtgi::outputFormatFor(a.output))
-            return usage("cannot write '" + a.output + "': output extension must be .obj, .ply, .off, .stl, .om or .json");
-        if (a.json) return usage("--json goes with --info");
-        if (a.allFrames && a.frame >= 0) return usage("--frame and --all-frames exclude each other");
-        const bool scene = *rtgi::outputFormatFor(a.output) == rtgi::OutputFormat::Json;
-        if (a.fromUp && !a.up && !scene) return usage("--from-up needs --up");
-        if (scene && (a.allFrames || (!a.animation.empty() && a.frame < 0)))
-            return usage("a scene JSON holds one frame: give --frame N (with --animation, its N-th frame)");
-    } else if (positional.empty()) {
-        return usage("nothing to do");
-    } else {
-        return usage("expected IN OUT (or --info FILE)");
-    }
+    if (auto exit = parseArgs(argc, argv, a)) return *exit;
     gQuiet = a.quiet;
     rtgi::ScopedLogSink sink(quietLog);
     try {

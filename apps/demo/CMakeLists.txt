@@ -5,6 +5,6 @@ target_link_libraries(rtgi_demo_scene PUBLIC rtgi_scene)
 rtgi_warnings(rtgi_demo_scene)
 
 add_executable(rtgi-demo main.cpp CApp.cpp CommandLine.cpp ReferenceView.cpp)
-target_link_libraries(rtgi-demo PRIVATE rtgi_app rtgi_backends rtgi_tradeoff rtgi_demo_scene)
+target_link_libraries(rtgi-demo PRIVATE rtgi_app rtgi_backends rtgi_tradeoff rtgi_demo_scene rtgi_cli)
 rtgi_warnings(rtgi-demo)
 install(TARGETS rtgi-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

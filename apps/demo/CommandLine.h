@@ -1,6 +1,6 @@
 #pragma once
-// rtgi-demo's command line. Unknown or malformed options are usage errors (exit 2) with a
-// message naming the option.
+// rtgi-demo's command line (CLI11, apps/cli/ProgramOptions.h). Unknown or malformed options
+// are usage errors (exit 2) with a message naming the option; --help lists every option.
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,11 +28,10 @@ struct DemoOptions {
     std::string animation;         // MD2 model file: what they play (empty: stand, or the first)
     bool cpuAnimation = false;     // MD2: AnimationPath::Cpu
     bool waitReference = false;    // --wait-reference: the frame after F9 waits for the reference AO
-    bool help = false;
 };
 
-// Throws rtgi::Error with a message for the user on a bad command line.
-DemoOptions parseCommandLine(int argc, char** argv);
-const char* usageText();
+// Fills `options`; std::nullopt when the demo should run, else the exit code to return
+// (0 after --help, 2 after a bad command line, its message and the help printed).
+std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& options);
 
 } // namespace rtgi::demo

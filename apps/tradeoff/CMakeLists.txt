@@ -8,7 +8,7 @@ target_link_libraries(rtgi_tradeoff PUBLIC rtgi_ao rtgi_reference rtgi_scene rtg
 rtgi_warnings(rtgi_tradeoff)
 
 add_executable(rtgi-tradeoff main.cpp)
-target_link_libraries(rtgi-tradeoff PRIVATE rtgi_tradeoff rtgi_backends rtgi_model nlohmann_json::nlohmann_json)
+target_link_libraries(rtgi-tradeoff PRIVATE rtgi_tradeoff rtgi_backends rtgi_model rtgi_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(rtgi-tradeoff PRIVATE
   RTGI_TRADEOFF_VIEWS="${CMAKE_CURRENT_SOURCE_DIR}/views.json"
   RTGI_DEFAULT_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")

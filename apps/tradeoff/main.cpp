@@ -27,6 +27,7 @@
 #include "BuiltinBackends.h"
 #include "OffscreenFrame.h"
 #include "Plot.h"
+#include "ProgramOptions.h"
 #include "ViewReference.h"
 #include "ao/CAORenderer.h"
 #include "core/CResourceManager.h"
@@ -61,83 +62,70 @@ struct Options {
     std::string command;
 };
 
-const char* kUsage =
-    "usage: rtgi-tradeoff --out DIR [options]\n"
-    "  Sweeps every AO method and setting over fixed views of Sponza, Sibenik and a Cornell\n"
-    "  box, timing each on the GPU and comparing it with a ray-traced reference.\n"
-    "  --out DIR          output folder (tradeoff.md/.json/.png, heatmaps/, cache/)\n"
-    "  --size WxH         render size (default 256x256; the reference costs per pixel)\n"
-    "  --scenes LIST      comma-separated: sponza,sibenik,cornell (default all)\n"
-    "  --views N          first N views of each scene (default all in the views file)\n"
-    "  --quick            middle radius only, a coarse parameter fit, fewer frames\n"
-    "  --threads N        reference threads (default 0 = all)\n"
-    "  --min-rays N       reference rays per batch (default 256)\n"
-    "  --max-rays N       reference rays at most per pixel (default 1024)\n"
-    "  --target-error E   reference per-pixel standard error goal (default 0.01)\n"
-    "  --warmup N         frames before timing (default 3)\n"
-    "  --frames N         timed frames, median reported (default 7)\n"
-    "  --views-file FILE  camera views (default apps/tradeoff/views.json)\n"
-    "  --scenes-dir DIR   scene folder (default $RTGI_SCENES or ../shared/scenes)\n"
-    "  --help             this text\n";
-
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-int toInt(const std::string& s, const std::string& what) {
-    try {
-        std::size_t n = 0;
-        const int v = std::stoi(s, &n);
-        if (n != s.size()) throw 0;
-        return v;
-    } catch (...) {
-        throw UsageError(what + " needs an integer, not '" + s + "'");
-    }
-}
-
-Options parse(int argc, char** argv) {
-    Options o;
+// Fills `o` from the command line; std::nullopt when there is work to do, else the exit
+// code (0 after --help, 2 after a bad command line, its message printed).
+std::optional<int> parse(int argc, char** argv, Options& o) {
     for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + std::string(argv[i]);
-    auto next = [&](int& i, const std::string& flag) -> std::string {
-        if (i + 1 >= argc) throw UsageError(flag + " needs a value");
-        return argv[++i];
+    CLI::App app{"Sweeps every AO method and setting over fixed views of Sponza, Sibenik and a Cornell\n"
+                 "box, timing each on the GPU and comparing it with a ray-traced reference.",
+                 "rtgi-tradeoff"};
+    cli::setUp(app);
+    app.footer("exit codes: 0 done, 1 failure, 2 bad command line");
+    app.add_option("--out", o.out, "output folder (tradeoff.md/.json/.png, heatmaps/, cache/)")
+        ->required()
+        ->type_name("DIR");
+    app.add_option_function<std::string>(
+           "--size",
+           [&](const std::string& s) {
+               const auto size = cli::toSize(s);
+               o.width = int(size.width), o.height = int(size.height);
+           },
+           "render size (default 256x256; the reference costs per pixel)")
+        ->check(cli::sizeWxH(8, 4096))
+        ->type_name("WxH");
+    app.add_option_function<std::string>(
+           "--scenes",
+           [&](const std::string& list) {
+               o.scenes.clear();
+               std::stringstream ss(list);
+               for (std::string s; std::getline(ss, s, ',');)
+                   if (!s.empty()) o.scenes.push_back(s);
+           },
+           "comma-separated: sponza,sibenik,cornell (default all)")
+        ->check(CLI::Validator(
+            [](std::string& list) { return list.find_first_not_of(',') == std::string::npos ? "is empty" : ""; }, "",
+            "scene list"))
+        ->type_name("LIST");
+    app.add_option("--views", o.views, "first N views of each scene (default all in the views file)")
+        ->check(cli::atLeast(1))
+        ->type_name("N");
+    app.add_flag("--quick", o.quick, "middle radius only, a coarse parameter fit, fewer frames");
+    app.add_option("--threads", o.threads, "reference threads (default 0 = all)")
+        ->check(cli::atLeast(0))
+        ->type_name("N");
+    app.add_option("--min-rays", o.minRays, "reference rays per batch (default 256)")->type_name("N");
+    app.add_option("--max-rays", o.maxRays, "reference rays at most per pixel (default 1024)")->type_name("N");
+    app.add_option("--target-error", o.targetError, "reference per-pixel standard error goal (default 0.01)")
+        ->check(cli::positive())
+        ->type_name("E");
+    app.add_option("--warmup", o.warmup, "frames before timing (default 3)")
+        ->check(cli::atLeast(0))
+        ->type_name("N");
+    app.add_option("--frames", o.frames, "timed frames, median reported (default 7)")
+        ->check(cli::atLeast(1))
+        ->type_name("N");
+    app.add_option("--views-file", o.viewsFile, "camera views (default apps/tradeoff/views.json)")->type_name("FILE");
+    app.add_option("--scenes-dir", o.scenesDir, "scene folder (default $RTGI_SCENES or ../shared/scenes)")
+        ->type_name("DIR");
+    auto check = [&] {
+        if (o.minRays < 1 || o.maxRays < o.minRays || o.maxRays > 65535)
+            cli::usageError("need 1 <= --min-rays <= --max-rays <= 65535");
     };
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--help" || a == "-h") {
-            std::cout << kUsage;
-            std::exit(0);
-        } else if (a == "--out") o.out = next(i, a);
-        else if (a == "--size") {
-            const std::string v = next(i, a);
-            const auto x = v.find('x');
-            if (x == std::string::npos) throw UsageError("--size wants WxH");
-            o.width = toInt(v.substr(0, x), a);
-            o.height = toInt(v.substr(x + 1), a);
-            if (o.width < 8 || o.height < 8 || o.width > 4096 || o.height > 4096) throw UsageError("--size out of range (8..4096)");
-        } else if (a == "--scenes") {
-            o.scenes.clear();
-            std::stringstream ss(next(i, a));
-            for (std::string s; std::getline(ss, s, ',');)
-                if (!s.empty()) o.scenes.push_back(s);
-            if (o.scenes.empty()) throw UsageError("--scenes is empty");
-        } else if (a == "--views") {
-            o.views = toInt(next(i, a), a);
-            if (o.views < 1) throw UsageError("--views must be at least 1");
-        } else if (a == "--quick") o.quick = true;
-        else if (a == "--threads") o.threads = toInt(next(i, a), a);
-        else if (a == "--min-rays") o.minRays = toInt(next(i, a), a);
-        else if (a == "--max-rays") o.maxRays = toInt(next(i, a), a);
-        else if (a == "--target-error") o.targetError = std::stof(next(i, a));
-        else if (a == "--warmup") o.warmup = toInt(next(i, a), a);
-        else if (a == "--frames") o.frames = toInt(next(i, a), a);
-        else if (a == "--views-file") o.viewsFile = next(i, a);
-        else if (a == "--scenes-dir") o.scenesDir = next(i, a);
-        else throw UsageError("unknown option '" + a + "'");
-    }
-    if (o.out.empty()) throw UsageError("--out DIR is required");
-    if (o.minRays < 1 || o.maxRays < o.minRays || o.maxRays > 65535) throw UsageError("need 1 <= --min-rays <= --max-rays <= 65535");
-    if (o.threads < 0 || o.warmup < 0 || o.frames < 1) throw UsageError("--threads/--warmup >= 0, --frames >= 1");
+    if (auto exit = cli::parse(app, argc, argv, check)) return exit;
     if (o.quick) {
         o.warmup = std::min(o.warmup, 2);
         o.frames = std::min(o.frames, 3);
@@ -146,7 +134,7 @@ Options parse(int argc, char** argv) {
         const char* env = std::getenv("RTGI_SCENES");
         o.scenesDir = env && *env ? fs::path(env) : fs::path(RTGI_DEFAULT_SCENES);
     }
-    return o;
+    return std::nullopt;
 }
 
 void progress(const std::string& s) { std::cerr << s << std::endl; }
@@ -695,11 +683,13 @@ int runAll(const Options& o) {
 } // namespace
 
 int main(int argc, char** argv) {
+    Options options;
+    if (auto exit = parse(argc, argv, options)) return *exit;
     try {
-        return runAll(parse(argc, argv));
+        return runAll(options);
     } catch (const UsageError& e) {
-        std::cerr << "rtgi-tradeoff: " << e.what() << "\n" << kUsage;
-        return 2;
+        std::cerr << "rtgi-tradeoff: " << e.what() << " (see rtgi-tradeoff --help)\n";
+        return cli::kUsageExit;
     } catch (const std::exception& e) {
         std::cerr << "rtgi-tradeoff: " << e.what() << "\n";
         return 1;

@@ -14,12 +14,14 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "BenchExtensions.h"
+#include "ProgramOptions.h"
 #include "frames/FrameRig.h"
 
 namespace rtgi::bench {
@@ -79,44 +81,39 @@ struct Options {
     std::string write;
 };
 
-bool parse(int argc, char** argv, Options& o) {
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-        if (a == "--thesis-table") continue;
-        if (a == "--frames") {
-            const char* v = next();
-            if (!v || (o.frames = std::atoi(v)) < 1) return false;
-        } else if (a == "--size") {
-            const char* v = next();
-            unsigned w = 0, h = 0;
-            if (!v || std::sscanf(v, "%ux%u", &w, &h) != 2 || !w || !h) return false;
-            o.w = w, o.h = h;
-        } else if (a == "--write") {
-            const char* v = next();
-            if (!v) return false;
-            o.write = v;
-        } else if (a == "--no-scaling") {
-            o.scaling = false;
-        } else if (a == "--no-extra") {
-            o.extra = false;
-        } else {
-            std::fprintf(stderr, "rtgi-bench --thesis-table: unknown option %s\n", a.c_str());
-            return false;
-        }
-    }
-    return true;
+// std::nullopt when the table should be made, else the exit code (0 after --help, 2 after
+// a bad command line, its message printed).
+std::optional<int> parse(int argc, char** argv, Options& o) {
+    CLI::App app{"The thesis's Figure 11 and the per-pass costs, scaling fits and targets beside it.",
+                 "rtgi-bench --thesis-table"};
+    cli::setUp(app);
+    bool table = false;
+    app.add_flag("--thesis-table", table, "make this report (instead of Google Benchmark's cases)")->required();
+    app.add_option("--frames", o.frames, "timed frames per cell, spread over the camera path")
+        ->check(cli::atLeast(1))
+        ->type_name("N");
+    app.add_option_function<std::string>(
+           "--size",
+           [&](const std::string& s) {
+               const auto size = cli::toSize(s);
+               o.w = size.width, o.h = size.height;
+           },
+           "frame size (default 512x512)")
+        ->check(cli::sizeWxH(1, 16384))
+        ->type_name("WxH");
+    app.add_flag_function("--no-scaling", [&](std::int64_t) { o.scaling = false; }, "leave out the scaling with triangles, pixels and samples");
+    app.add_flag_function("--no-extra", [&](std::int64_t) { o.extra = false; },
+                          "leave out the HAAO and 1280x720 tables");
+    app.add_option("--write", o.write, "also put the report into FILE, between its rtgi-bench markers")
+        ->type_name("FILE");
+    return cli::parse(app, argc, argv);
 }
 
 std::string verdict(bool ok) { return ok ? "**met**" : "**missed**"; }
 
 int runTable(int argc, char** argv) {
     Options o;
-    if (!parse(argc, argv, o)) {
-        std::fprintf(stderr, "usage: rtgi-bench --thesis-table [--frames N] [--size WxH] [--no-scaling] [--no-extra] "
-                             "[--write FILE]\n");
-        return 2;
-    }
+    if (auto exit = parse(argc, argv, o)) return *exit;
     FrameRig* rig = nullptr;
     try {
         rig = &FrameRig::get();
