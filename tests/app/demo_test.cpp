@@ -69,15 +69,61 @@ TEST(DemoTest, PrintsOneLineOfStatistics) {
 
 TEST(DemoTest, BadCommandLineIsAUsageError) {
     for (auto args : std::vector<std::vector<std::string>>{{"--frames"}, {"--frames", "x"}, {"--size", "0x5"},
-                                                            {"--context", "vulkan"}, {"--bogus"}}) {
+                                                            {"--context", "vulkan"}, {"--bogus"}, {"--method", "rtao"},
+                                                            {"--headless", "--camera", "1,2,3"}}) {
         auto r = runProgram(kDemo, args);
         EXPECT_EQ(r.exitCode, 2) << args[0] << ": " << r.output;
         EXPECT_NE(r.output.find("usage: rtgi-demo"), std::string::npos) << r.output;
+        // The message, on the first line, names the option at fault.
+        const std::string& named = args[0] == "--headless" ? args[1] : args[0];
+        const std::string message = r.output.substr(0, r.output.find('\n'));
+        EXPECT_EQ(message.rfind("rtgi-demo: ", 0), 0u) << message;
+        EXPECT_NE(message.find(named), std::string::npos) << named << ": " << message;
     }
+}
+
+TEST(DemoTest, EnumeratedValuesListWhatIsAccepted) {
+    auto method = runProgram(kDemo, {"--method", "rtao"});
+    EXPECT_EQ(method.exitCode, 2);
+    for (const char* name : {"none", "ssao", "haao", "haao-near", "haao-far"})
+        EXPECT_NE(method.output.find(name), std::string::npos) << name << " in " << method.output;
+    auto context = runProgram(kDemo, {"--context", "vulkan"});
+    EXPECT_NE(context.output.find("{egl,osmesa,glfw}"), std::string::npos) << context.output;
+    auto view = runProgram(kDemo, {"--view", "heat"});
+    EXPECT_EQ(view.exitCode, 2);
+    EXPECT_NE(view.output.find("{final,ao,normals,depth,albedo}"), std::string::npos) << view.output;
+}
+
+TEST(DemoTest, HelpListsEveryOption) {
     auto help = runProgram(kDemo, {"--help"});
     EXPECT_EQ(help.exitCode, 0);
-    for (const char* option : {"--headless", "--context", "--size", "--frames", "--screenshot"})
+    for (const char* option :
+         {"--help", "--headless", "--context", "--size", "--frames", "--fixed-step", "--screenshot", "--screenshot-dir",
+          "--verify-screenshot", "--script", "--overlay", "--no-overlay", "--print-camera", "--print-overlay-box",
+          "--print-paths", "--wait-reference", "--backend", "--quiet", "--scene", "--data", "--camera", "--instances",
+          "--animation", "--cpu-animation", "--method", "--samples", "--radius", "--falloff", "--epsilon", "--strength",
+          "--blur", "--no-blur", "--neighbourhood", "--precision", "--ao-resolution", "--ao-all-light", "--view",
+          "--ao-out", "keys (window"})
         EXPECT_NE(help.output.find(option), std::string::npos) << option;
+}
+
+TEST(DemoTest, OptionsComeInAnyOrder) {
+    // The same run with its options in two orders; the last of a repeated option counts.
+    auto a = runProgram(kDemo, {"--headless", "--size", "64x48", "--frames", "2", "--method", "haao", "--print-camera"});
+    auto b = runProgram(kDemo, {"--print-camera", "--frames", "9", "--method", "haao", "--frames", "2", "--size", "64x48",
+                                "--headless"});
+    ASSERT_EQ(a.exitCode, 0) << a.output;
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    for (const auto* r : {&a, &b}) {
+        EXPECT_NE(r->output.find("rtgi-demo: 2 frames 64x48"), std::string::npos) << r->output;
+        EXPECT_NE(r->output.find("ao haao 16 samples"), std::string::npos) << r->output;
+    }
+    const auto camera = [](const std::string& out) {
+        const auto at = out.find("camera eye");
+        return at == std::string::npos ? std::string() : out.substr(at, out.find('\n', at) - at);
+    };
+    EXPECT_FALSE(camera(a.output).empty()) << a.output;
+    EXPECT_EQ(camera(a.output), camera(b.output));
 }
 
 TEST(DemoTest, UnwritableScreenshotFailsCleanly) {

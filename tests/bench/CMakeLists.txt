@@ -15,3 +15,8 @@ add_test(NAME bench.thesis_table.quick
           --thesis-table --frames 2 --size 64x64 --no-scaling --no-extra
           --write ${CMAKE_CURRENT_BINARY_DIR}/benchmarks-quick.md)
 set_tests_properties(bench.thesis_table.quick PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# The --thesis-table command line (no GL device needed) and Google Benchmark's flags beside it.
+add_test(NAME bench.thesis_table.command_line
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/thesis_table_cli.sh $<TARGET_FILE:rtgi-bench>)
+set_tests_properties(bench.thesis_table.command_line PROPERTIES LABELS "bench" TIMEOUT 60)

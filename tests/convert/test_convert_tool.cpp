@@ -136,7 +136,7 @@ TEST(ConvertTool, HelpDocumentsEveryOption) {
     EXPECT_EQ(h.rc, 0);
     for (const char* o : {"--info", "--json", "--frame", "--all-frames", "--animation", "--scale", "--up", "--from-up",
                           "--recompute-normals", "--weld", "--merge-meshes", "--drop-degenerate", "--copy-textures",
-                          "--ascii", "--strict", "--force", "--fsync", "--quiet", "exit codes"})
+                          "--ascii", "--strict", "--force", "--fsync", "--quiet", "--help", "exit codes"})
         EXPECT_NE(h.err.find(o), std::string::npos) << o;
     EXPECT_EQ(run({}).rc, 2);
     EXPECT_EQ(run({"a.obj"}).rc, 2);
@@ -145,6 +145,41 @@ TEST(ConvertTool, HelpDocumentsEveryOption) {
     EXPECT_EQ(run({"a.obj", "b.obj", "--up", "x"}).rc, 2);
     EXPECT_EQ(run({"a.obj", "b.obj", "--frame"}).rc, 2);
     EXPECT_EQ(run({"a.obj", "b.obj", "--bogus"}).rc, 2);
+}
+
+TEST(ConvertTool, OptionsComeInAnyOrder) {
+    auto dir = freshDir("any-order");
+    writeFile(dir / "t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const std::string in = (dir / "t.obj").string();
+    for (auto args : std::vector<std::vector<std::string>>{
+             {"--info", "--json", in}, {"--json", "--info", in}, {in, "--json", "--info"}, {"--info", in, "--json"}}) {
+        auto r = run(args);
+        EXPECT_EQ(r.rc, 0) << args[0] << " " << args[1] << " " << args[2] << ": " << r.err;
+        EXPECT_NE(r.err.find("\"triangles\": 1"), std::string::npos) << r.err;
+    }
+    // Conversion options before, between and after IN and OUT.
+    auto r = run({"--scale", "2", in, "--up", "z", (dir / "out.ply").string(), "--ascii"});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_NE(slurp(dir / "out.ply").find("format ascii"), std::string::npos);
+    EXPECT_NEAR(load(dir / "out.ply").bounds().max[2], 2.0f, 1e-6f);   // scaled, and Y turned into Z
+}
+
+TEST(ConvertTool, UsageErrorsNameTheOptionAndWhatItAccepts) {
+    auto unknown = run({"--info", "--bogus", "a.obj"});
+    EXPECT_EQ(unknown.rc, 2);
+    EXPECT_NE(unknown.err.find("--bogus"), std::string::npos) << unknown.err;
+    auto axis = run({"a.obj", "b.obj", "--up", "x"});
+    EXPECT_EQ(axis.rc, 2);
+    EXPECT_NE(axis.err.find("--up"), std::string::npos) << axis.err;
+    EXPECT_NE(axis.err.find("{y,z}"), std::string::npos) << axis.err;
+    auto both = run({"a.md2", "b.obj", "--all-frames", "--frame", "2"});
+    EXPECT_EQ(both.rc, 2);
+    EXPECT_NE(both.err.find("--frame"), std::string::npos) << both.err;
+    EXPECT_NE(both.err.find("--all-frames"), std::string::npos) << both.err;
+    // A usage error is reported before any file is touched.
+    auto json = run({"a.obj", "b.obj", "--json"});
+    EXPECT_EQ(json.rc, 2);
+    EXPECT_NE(json.err.find("--json goes with --info"), std::string::npos) << json.err;
 }
 
 TEST(ConvertTool, Sibenik3dsToObjKeepsTrianglesBoundsAndMaterials) {

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# rtgi-bench's command line without a GL device: --thesis-table's help lists every option,
+# its errors name the option (exit 2) wherever --thesis-table stands, and other arguments
+# still go to Google Benchmark.
+#   thesis_table_cli.sh RTGI_BENCH
+set -uo pipefail
+bench="$1"
+fail() { echo "FAIL: $*"; exit 1; }
+
+help="$("$bench" --thesis-table --help 2>&1)" || fail "--thesis-table --help exited with $?"
+for option in --help --thesis-table --frames --size --no-scaling --no-extra --write; do
+  grep -qF -- "$option" <<<"$help" || fail "--help does not list $option"
+done
+
+expect_usage_error() {  # NAMED ARGS...: exit 2 and a message naming NAMED
+  local named="$1"
+  shift
+  local out rc
+  out="$("$bench" "$@" 2>&1)"
+  rc=$?
+  ((rc == 2)) || fail "$* exited with $rc, not 2"
+  grep -qF -- "rtgi-bench --thesis-table: $named" <<<"$out" || grep -qF -- "not expected: $named" <<<"$out" ||
+    fail "$*: the message does not name $named: $out"
+}
+expect_usage_error --bogus --thesis-table --bogus
+expect_usage_error --size --write unused.md --size 2 --thesis-table
+expect_usage_error --frames --frames 0 --thesis-table --no-extra
+
+list="$("$bench" --benchmark_list_tests=true --benchmark_filter='^Frame/Smoke/' 2>&1)" ||
+  fail "Google Benchmark's own flags were refused"
+grep -q "Frame/Smoke/" <<<"$list" || fail "--benchmark_list_tests shows no Frame/Smoke case: $list"
+echo PASS
