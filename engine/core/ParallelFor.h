@@ -12,6 +12,10 @@
 // finish, and the exception of the lowest-numbered failing piece is rethrown. Pieces are
 // handed out in order, so that piece always ran: the caller sees the same error a serial
 // loop would have thrown first.
+//
+// The loop that hands out the pieces can be replaced (setPieceLoop) by one with the same
+// contract; benchmarks/bench_parallel.cpp runs the engine's real loops on oneTBB that way
+// to compare the two. Without one, the engine's own loop below runs.
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
@@ -20,6 +24,7 @@
 #include <mutex>
 #include <system_error>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace rtgi {
@@ -33,12 +38,37 @@ inline unsigned parallelThreads() {
     return std::max(1u, std::thread::hardware_concurrency());
 }
 
+// One piece of a parallelFor, called by index; what a PieceLoop is given.
+struct PieceRef {
+    void* piece;
+    void (*run)(void* piece, std::size_t i);
+    void operator()(std::size_t i) const { run(piece, i); }
+};
+// Runs piece(0) ... piece(count - 1) on at most `threads` threads (2 or more) and returns
+// when all are done, with parallelFor's error contract.
+using PieceLoop = void (*)(std::size_t count, PieceRef piece, unsigned threads);
+
+namespace detail {
+inline std::atomic<PieceLoop> installedPieceLoop{nullptr};
+} // namespace detail
+
+// Replaces the loop every later parallelFor uses (nullptr: the engine's own); returns the
+// one it replaces. Set it while no parallelFor runs.
+inline PieceLoop setPieceLoop(PieceLoop loop) { return detail::installedPieceLoop.exchange(loop); }
+
 template <class Piece>
 void parallelFor(std::size_t count, Piece&& piece, unsigned maxThreads = 0) {
     const unsigned limit = maxThreads ? std::min(maxThreads, parallelThreads()) : parallelThreads();
     const std::size_t threads = std::min<std::size_t>(limit, count);
     if (threads <= 1) {
         for (std::size_t i = 0; i < count; ++i) piece(i);
+        return;
+    }
+    if (const PieceLoop loop = detail::installedPieceLoop.load(std::memory_order_relaxed)) {
+        using P = std::remove_reference_t<Piece>;
+        loop(count, PieceRef{const_cast<void*>(static_cast<const void*>(&piece)),
+                             [](void* p, std::size_t i) { (*static_cast<P*>(p))(i); }},
+             unsigned(threads));
         return;
     }
     std::atomic<std::size_t> next{0};

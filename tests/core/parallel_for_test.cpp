@@ -71,5 +71,28 @@ TEST(ParallelFor, OneThreadFromTheEnvironmentRunsInOrder) {
     else ::unsetenv("RTGI_THREADS");
 }
 
+// A replacement loop (how bench_parallel.cpp runs the engine's loops on oneTBB): every
+// parallelFor goes through it, until the engine's own is put back.
+std::atomic<int> gInstalledLoopCalls{0};
+void reverseSerialLoop(std::size_t count, PieceRef piece, unsigned threads) {
+    EXPECT_GE(threads, 2u);
+    gInstalledLoopCalls.fetch_add(1);
+    for (std::size_t i = count; i-- > 0;) piece(i);
+}
+
+TEST(ParallelFor, AnInstalledPieceLoopRunsEveryPiece) {
+    if (parallelThreads() < 2) GTEST_SKIP() << "this machine (or RTGI_THREADS) allows one thread: loops run inline";
+    EXPECT_EQ(setPieceLoop(reverseSerialLoop), nullptr);
+    std::vector<std::size_t> order;
+    parallelFor(4, [&](std::size_t i) { order.push_back(i); }, 2);   // no lock: the loop is serial
+    EXPECT_EQ(order, (std::vector<std::size_t>{3, 2, 1, 0}));
+    EXPECT_EQ(gInstalledLoopCalls.load(), 1);
+    EXPECT_EQ(setPieceLoop(nullptr), reverseSerialLoop);
+    std::vector<std::atomic<int>> runs(8);
+    parallelFor(8, [&](std::size_t i) { runs[i].fetch_add(1); }, 2);
+    EXPECT_EQ(gInstalledLoopCalls.load(), 1) << "the engine's own loop is back";
+    for (auto& r : runs) EXPECT_EQ(r.load(), 1);
+}
+
 } // namespace
 } // namespace rtgi
