@@ -1,3 +1,9 @@
+// Our own OBJ parser, kept because it beats the packaged ones while doing more (normals,
+// vertex dedupe, the render arrays, texture paths resolved): rtgi-bench
+// --benchmark_filter=Load (benchmarks/bench_loaders.cpp) loads the same file with it,
+// tinyobjloader and assimp in one run. Sponza, warm, best of 5 on two busy cores (the
+// ratios, taken in one run, are what counts): 181 ms against tinyobjloader's 313 ms
+// (x_tinyobj 1.7) and assimp's 458 ms (x_assimp 2.5). Replace it if a ratio falls below 1.
 #include "model/CObjModel.h"
 
 #include <algorithm>

@@ -1,6 +1,9 @@
 // PLY, OFF and STL straight from the C3DModel arrays (no halfedge mesh, no ostream per
 // value): Sponza OBJ -> PLY spent most of its writing time building OpenMesh's TriMesh
-// and in its PLY writer's per-value stream output.
+// and in its PLY writer's per-value stream output. Kept over the libraries because it
+// wins: rtgi-bench --benchmark_filter=Convert (benchmarks/bench_convert.cpp) runs
+// rtgi-convert and `assimp export` on the same input; Sponza OBJ -> PLY took 99 ms of CPU
+// against assimp's 437 ms (x_assimp_cpu 4.4). Replace it if that ratio falls below 1.
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
