@@ -126,6 +126,17 @@ TEST(DemoTest, OptionsComeInAnyOrder) {
     EXPECT_EQ(camera(a.output), camera(b.output));
 }
 
+TEST(DemoTest, RepeatedDataFoldersAreAllSearchedInOrder) {
+    // --data repeats (every one counts), unlike the other options (the last one counts).
+    auto r = runProgram(kDemo, {"--data", "/tmp/rtgi-data-a", "--headless", "--data", "/tmp/rtgi-data-b", "--frames", "1",
+                                "--size", "16x16", "--print-paths", "--quiet"});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto a = r.output.find("data /tmp/rtgi-data-a\n"), b = r.output.find("data /tmp/rtgi-data-b\n");
+    ASSERT_NE(a, std::string::npos) << r.output;
+    ASSERT_NE(b, std::string::npos) << r.output;
+    EXPECT_LT(a, b);
+}
+
 TEST(DemoTest, UnwritableScreenshotFailsCleanly) {
     auto r = runProgram(kDemo, {"--headless", "--size", "32x32", "--frames", "1", "--screenshot",
                                 "/nonexistent-folder/shot.png"});
