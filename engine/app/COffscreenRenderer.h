@@ -1,22 +1,24 @@
 #pragma once
 // Rendering without a window: a backend (by registry name, headless context), the
-// resources for shaders, a scene manager, a camera, the AO frame (CAORenderer) and a
-// colour target of its own size; and readbacks of what a frame produced as images, rows
+// resources for shaders, a scene manager, a camera, the AO frame (CAORenderer) and a frame
+// target (a CFBO) of its own size; and readbacks of what a frame produced as images, rows
 // top first (as files store them).
 //
-//     rtgi::registerBuiltinBackends();                         // backends/BuiltinBackends.h
+//     rtgi::registerBuiltinBackends();                             // backends/BuiltinBackends.h
 //     rtgi::COffscreenRenderer r({.width = 256, .height = 256});   // GL on EGL
-//     const Bounds b = r.add(loadModel("sponza.obj"));          // or r.add(makeBox({1, 1, 1}))
-//     const SceneFraming f = frameScene(b);                      // scene/SceneFraming.h
+//     const Bounds b = r.add(loadModel("sponza.obj"));             // model/ModelFactory.h
+//     const SceneFraming f = frameScene(b);                        // scene/SceneFraming.h
 //     r.camera().setPerspective(glm::radians(60.0f), f.nearPlane, f.farPlane);
-//     r.camera().lookAt(eye, target);
-//     r.scene().lights().push_back({.position = f.centre});
+//     r.camera().lookAt(f.centre + glm::vec3(0, 0, f.extent), f.centre);
+//     r.scene().lights().push_back({.position = f.centre + glm::vec3(0, f.size.y, 0), .range = 2 * f.extent});
 //     r.render({.method = ao::AOMethod::SSAO, .radius = f.aoRadius});
-//     r.writeFrame("frame.png");                                 // or frameImage(), aoImage()
+//     r.writeFrame("frame.png");          // or frameImage(), aoImage(), occlusion(), depth(), normals()
 //
-// Construction throws rtgi::Error naming the backend when it cannot be made (no EGL, an
-// unknown name). A renderer can also share another's device (several scenes or targets
-// in one process): COffscreenRenderer(device, options) owns no backend then.
+// Shapes built in code go in the same way: r.add(makeBox({1, 1, 1}), {0, 0.5f, 0}) puts a
+// node at the root (scene/MeshData.h). Construction throws rtgi::Error naming the backend
+// when it cannot be made (no EGL, an unknown name). A renderer can also share another's
+// device (several scenes or targets in one process): COffscreenRenderer(device, options)
+// owns no backend then.
 #include <cstdint>
 #include <filesystem>
 #include <memory>

@@ -7,6 +7,7 @@ rtgi_add_gtest(rtgi_ao_tests SOURCES
     golden_test.cpp
     golden_sensitivity_test.cpp
     cfbo_test.cpp
+    offscreen_renderer_test.cpp
   LIBS rtgi_app rtgi_backends rtgi_image_compare LABELS render CHECK_LOGGED_ERRORS)
 # Soak: the demo's default scene for 2,000 frames switching method, blur and resolution
 # (RTGI_SOAK_FRAMES=50000 for the long run); under a minute on two cores.
