@@ -1,4 +1,4 @@
-// libFuzzer harness for the MD2 parser (CMd2Model) on whole files: any bytes give a model
+// libFuzzer harness for the MD2 parser (CMd2Model, through its format row) on whole files: any bytes give a model
 // that passes validate() or an rtgi::Error. A model that loads has every frame decoded
 // (interpolateMd2 between neighbours, as the animation plays them) to finite positions
 // and normals, and animations that lie inside its frames.
@@ -7,13 +7,15 @@
 #include <vector>
 
 #include "FuzzSupport.h"
-#include "model/CMd2Model.h"
+#include "model/CMd2Model.h"      // interpolateMd2
+#include "model/LoadOptions.h"
+#include "model/ModelFormat.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     rtgi::fuzz::quietLog();
-    std::optional<rtgi::CMd2Model> m;
+    std::optional<rtgi::C3DModel> m;
     try {
-        m.emplace(rtgi::fuzz::bytes(data, size), "fuzz.md2");
+        m.emplace(rtgi::formatInfo(rtgi::ModelFormat::Md2).fromMemory(rtgi::fuzz::bytes(data, size), "fuzz.md2", {}));
     } catch (const rtgi::Error&) {
         return 0;
     }

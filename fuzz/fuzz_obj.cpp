@@ -1,4 +1,5 @@
-// libFuzzer harness for the OBJ parser, serial and chunked (CObjModel, detail/ObjChunks.h).
+// libFuzzer harness for the OBJ parser (CObjModel through its format row), serial and
+// chunked (detail/ObjChunks.h).
 // The input is an OBJ, optionally followed by a NUL and the MTL library every mtllib line
 // reads, so both parsers are reached. Each input is parsed twice: serially, and on the
 // chunked parallel path forced by LoadOptions::objChunkBytes with chunks of 1 to 64 bytes
@@ -13,7 +14,9 @@
 #include <optional>
 
 #include "FuzzSupport.h"
-#include "model/CObjModel.h"
+#include "model/C3DModel.h"
+#include "model/LoadOptions.h"
+#include "model/ModelFormat.h"
 
 namespace {
 
@@ -30,7 +33,7 @@ Parse parse(std::span<const std::byte> obj, std::span<const std::byte> mtl, std:
     };
     Parse p;
     try {
-        p.model.emplace(rtgi::CObjModel(obj, "fuzz.obj", opt));
+        p.model.emplace(rtgi::formatInfo(rtgi::ModelFormat::Obj).fromMemory(obj, "fuzz.obj", opt));
     } catch (const rtgi::Error& e) {
         p.error = e.what();
     }

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "model/export/JsonText.h"
+#include <nlohmann/json.hpp>
 
 namespace rtgi::convert {
 
@@ -26,7 +26,7 @@ std::string infoText(const C3DModel& m) {
     Bounds b = boundsOrZero(m);
     std::string s;
     s += "file:       " + m.sourceName + "\n";
-    s += "format:     " + m.format + "\n";
+    s += "format:     " + std::string(m.format ? toString(*m.format) : "") + "\n";
     s += "meshes:     " + std::to_string(m.meshes.size()) + "\n";
     s += "triangles:  " + std::to_string(m.triangleCount()) + "\n";
     s += "vertices:   " + std::to_string(m.vertexCount()) + "\n";
@@ -45,22 +45,21 @@ std::string infoText(const C3DModel& m) {
 }
 
 std::string infoJson(const C3DModel& m) {
-    Bounds b = boundsOrZero(m);
-    std::string s = "{";
-    s += "\"format\": " + jsonString(m.format);
-    s += ", \"meshes\": " + std::to_string(m.meshes.size());
-    s += ", \"triangles\": " + std::to_string(m.triangleCount());
-    s += ", \"vertices\": " + std::to_string(m.vertexCount());
-    s += ", \"materials\": " + std::to_string(m.materials.size());
-    s += ", \"frames\": " + std::to_string(m.frameCount());
-    s += ", \"animations\": [";
-    for (std::size_t i = 0; i < m.animations.size(); ++i) {
-        const auto& a = m.animations[i];
-        s += (i ? ", " : "") + std::string("{\"name\": ") + jsonString(a.name) +
-             ", \"first\": " + std::to_string(a.first) + ", \"count\": " + std::to_string(a.count) + "}";
-    }
-    s += "], \"bounds\": {\"min\": " + vec(b.min) + ", \"max\": " + vec(b.max) + "}}";
-    return s + "\n";
+    using Json = nlohmann::ordered_json;
+    const Bounds b = boundsOrZero(m);
+    auto point = [](const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); };
+    Json animations = Json::array();
+    for (const auto& a : m.animations) animations.push_back({{"name", a.name}, {"first", a.first}, {"count", a.count}});
+    const Json info = {{"format", m.format ? toString(*m.format) : ""},
+                       {"meshes", m.meshes.size()},
+                       {"triangles", m.triangleCount()},
+                       {"vertices", m.vertexCount()},
+                       {"materials", m.materials.size()},
+                       {"frames", m.frameCount()},
+                       {"animations", std::move(animations)},
+                       {"bounds", {{"min", point(b.min)}, {"max", point(b.max)}}}};
+    // Animation names come from the file in any encoding: bytes that are not UTF-8 become U+FFFD.
+    return info.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 } // namespace rtgi::convert

@@ -40,15 +40,17 @@ namespace {
 namespace fs = std::filesystem;
 constexpr int kOk = 0, kBadInput = 1, kUsage = 2;
 
-const char* kHelp =
+// The format lists come from the format registry (model/ModelFormat.h).
+const std::string kHelp = std::string(
     "usage: rtgi-convert --info FILE [--json]\n"
     "       rtgi-convert IN OUT [options]\n"
     "\n"
-    "Reads 3DS, OBJ (+MTL), MD2, and OFF, PLY, STL, OM (through OpenMesh).\n"
-    "Writes OBJ (+MTL, same name), PLY, OFF, STL, OM, chosen by OUT's extension, or\n"
-    "JSON: an rtgi-demo scene file with the geometry beside it as OUT.obj + OUT.mtl, the\n"
-    "first camera as the start pose (vertical fov from the lens on a 36x24 mm frame) and\n"
-    "the lights as point lights; the model is made Y-up (the demo's up) unless --up z.\n"
+    "Reads ") + rtgi::formatLabels() + " (OBJ with its MTL).\n"
+    "Writes " + rtgi::writtenLabels() + ", chosen by OUT's extension (OBJ with an MTL of the\n"
+    "same name), or JSON: an rtgi-demo scene file with the geometry beside it as\n"
+    "OUT.obj + OUT.mtl, the first camera as the start pose (vertical fov from the lens\n"
+    "on a 36x24 mm frame) and the lights as point lights; the model is made Y-up (the\n"
+    "demo's up) unless --up z.\n"
     "\n"
     "  --info FILE         print format, meshes, triangles, vertices, materials, frames,\n"
     "                      animations and bounds of a model\n"
@@ -102,7 +104,7 @@ struct Args {
 };
 
 int usage(const std::string& why) {
-    std::fprintf(stderr, "rtgi-convert: %s\n%s", why.c_str(), kHelp);
+    std::fprintf(stderr, "rtgi-convert: %s\n%s", why.c_str(), kHelp.c_str());
     return kUsage;
 }
 
@@ -155,7 +157,7 @@ private:
 };
 
 int runInfo(const Args& a) {
-    rtgi::C3DModel m = rtgi::loadAnyModel(a.input);
+    rtgi::C3DModel m = rtgi::loadModel(a.input);
     std::string out = a.json ? rtgi::convert::infoJson(m) : rtgi::convert::infoText(m);
     std::fwrite(out.data(), 1, out.size(), stdout);
     return kOk;
@@ -211,10 +213,10 @@ bool sameBytes(const fs::path& a, const fs::path& b) {
 
 int runConvert(const Args& a) {
     const fs::path in = a.input, out = a.output;
-    const auto target = rtgi::outputFormatFor(out);
+    const auto target = rtgi::outputTargetFor(out);
     // A scene JSON writes its geometry as OBJ + MTL beside it, under the JSON's name.
-    const bool scene = *target == rtgi::OutputFormat::Json;
-    const auto format = scene ? std::optional(rtgi::OutputFormat::Obj) : target;
+    const bool scene = target->scene;
+    const rtgi::ModelFormat format = target->format;
     fs::path geometry = out;
     if (scene) geometry.replace_extension(".obj");
     std::error_code ec;
@@ -228,7 +230,7 @@ int runConvert(const Args& a) {
     progress.phase("reading " + in.filename().string());
     rtgi::LoadOptions lo;
     lo.progress = &progress.fraction;
-    rtgi::C3DModel m = rtgi::loadAnyModel(in, lo);
+    rtgi::C3DModel m = rtgi::loadModel(in, lo);
     if (m.triangleCount() == 0) throw rtgi::Error(in.string(), "no triangles: nothing to convert");
 
     // Which frames to write.
@@ -264,7 +266,7 @@ int runConvert(const Args& a) {
     std::vector<fs::path> finals;
     for (std::size_t i = 0; i < frames.size(); ++i) finals.push_back(sequence ? sequencePath(geometry, i) : geometry);
     fs::path mtl;
-    if (*format == rtgi::OutputFormat::Obj) { mtl = geometry; mtl.replace_extension(".mtl"); }
+    if (format == rtgi::ModelFormat::Obj) { mtl = geometry; mtl.replace_extension(".mtl"); }
     std::vector<fs::path> all = finals;
     if (!mtl.empty()) all.push_back(mtl);
     if (scene) all.push_back(out);
@@ -299,7 +301,7 @@ int runConvert(const Args& a) {
         std::string list;
         for (const auto& d : dropped) list += "\n  - " + d;
         if (a.strict)
-            throw Refused(out.string(), std::string(rtgi::toString(*target)) +
+            throw Refused(out.string(), rtgi::toString(*target) +
                                             " cannot hold these (--strict, nothing written):" + list);
         warn(a, out.string() + ": " + rtgi::toString(*target) + " cannot hold these, dropped:" + list);
     }
@@ -308,7 +310,7 @@ int runConvert(const Args& a) {
 
     rtgi::AtomicOutput output;
     rtgi::ObjTextures tex;
-    if (*format == rtgi::OutputFormat::Obj) {
+    if (format == rtgi::ModelFormat::Obj) {
         tex = rtgi::planObjTextures(firstModel, geometry.parent_path(), a.copyTextures);
         for (const auto& n : tex.notFound) warn(a, in.string() + ": texture '" + n + "' not found; referenced as named");
         rtgi::writeMtl(firstModel, tex, output.add(mtl));
@@ -334,10 +336,10 @@ int runConvert(const Args& a) {
                        (frames.size() > 1 ? " (" + std::to_string(i + 1) + "/" + std::to_string(frames.size()) + ")" : ""));
         rtgi::C3DModel f = i == 0 ? std::move(firstModel) : process(frames[i]);
         const fs::path tmp = output.add(finals[i]);
-        if (*format == rtgi::OutputFormat::Obj)
+        if (format == rtgi::ModelFormat::Obj)
             rtgi::writeObj(f, mtl.filename().string(), tmp, &progress.fraction);
         else
-            rtgi::writeMeshFile(f, *format, !a.ascii, tmp, &progress.fraction);
+            rtgi::writeMeshFile(f, format, !a.ascii, tmp, &progress.fraction);
     }
     // Added last, so the scene is never in place without the OBJ it names.
     if (sceneText) {
@@ -416,7 +418,7 @@ int main(int argc, char** argv) {
         else positional.push_back(s);
     }
     if (help) {
-        std::fputs(kHelp, stdout);
+        std::fputs(kHelp.c_str(), stdout);
         return kOk;
     }
     if (a.mode == Args::Mode::Info) {
@@ -425,11 +427,11 @@ int main(int argc, char** argv) {
         a.mode = Args::Mode::Convert;
         a.input = positional[0];
         a.output = positional[1];
-        if (!rtgi::outputFormatFor(a.output))
-            return usage("cannot write '" + a.output + "': output extension must be .obj, .ply, .off, .stl, .om or .json");
+        if (!rtgi::outputTargetFor(a.output))
+            return usage("cannot write '" + a.output + "': output must be " + rtgi::writtenLabels(", ") + " or JSON, by extension");
         if (a.json) return usage("--json goes with --info");
         if (a.allFrames && a.frame >= 0) return usage("--frame and --all-frames exclude each other");
-        const bool scene = *rtgi::outputFormatFor(a.output) == rtgi::OutputFormat::Json;
+        const bool scene = rtgi::outputTargetFor(a.output)->scene;
         if (a.fromUp && !a.up && !scene) return usage("--from-up needs --up");
         if (scene && (a.allFrames || (!a.animation.empty() && a.frame < 0)))
             return usage("a scene JSON holds one frame: give --frame N (with --animation, its N-th frame)");

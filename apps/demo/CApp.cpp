@@ -179,7 +179,7 @@ Bounds CApp::addAnimatedInstances(const C3DModel& model, const fs::path& file) {
 
 void CApp::loadModelFile(const fs::path& file) {
     C3DModel model = loadModel(file);
-    const bool animated = model.format == "md2" && model.keyframes;
+    const bool animated = model.format == ModelFormat::Md2 && model.keyframes;
     if (!animated && (demo_.instances != 1 || !demo_.animation.empty()))
         throw Error(file.string(), "--instances and --animation need an MD2 model");
     Bounds b;
@@ -195,7 +195,7 @@ void CApp::loadModelFile(const fs::path& file) {
     if (!demo_.aoGiven.radius) aoSettings().radius = 0.03f * glm::length(size);
     camera().setPerspective(1.0471976f, extent * 1e-3f, extent * 10.0f);
     if (!model.cameras.empty()) camera().lookAt(model.cameras.front().position, model.cameras.front().target);
-    else placeCamera(centre, size, model.format == "md2");
+    else placeCamera(centre, size, model.format == ModelFormat::Md2);
     addDefaultLights(centre, size);
     scene().ambientStrength = 0.5f;
     moveSpeed_ = extent * 0.15f;
@@ -222,13 +222,13 @@ void CApp::loadJsonScene(const fs::path& file) {
             } catch (const std::exception& e) {
                 throw Error(file.string() + ": /models/" + std::to_string(i) + "/path", e.what());
             }
-            const bool keyframed = model.format == "md2" && model.keyframes;
+            const bool keyframed = model.format == ModelFormat::Md2 && model.keyframes;
             auto mesh = keyframed ? nullptr : CMesh::create(device(), model, m.path.filename().string());
             if (keyframed) animatedMeshes[m.path] = CAnimatedMesh::create(device(), model, m.path.filename().string());
             it = loaded.emplace(m.path, std::pair{mesh, std::move(model)}).first;
         }
         const C3DModel& model = it->second.second;
-        allCharacters = allCharacters && model.format == "md2";
+        allCharacters = allCharacters && model.format == ModelFormat::Md2;
         CSceneNode& node = scene().root().addChild(m.name);
         node.setTranslation(m.transform.translate);
         node.setRotation(m.transform.rotate);

@@ -163,7 +163,7 @@ void buildInterior(BenchScene& s, render::CRenderDevice& device, const std::file
     auto& node = s.manager->root().addChild("model");
     node.addEntity({.mesh = mesh});
     Bounds b = model.bounds();
-    if (model.format == "3ds") {
+    if (model.format == ModelFormat::ThreeDS) {
         // 3DS scenes are Z-up (Sibenik: z is its height); the camera's up is +Y. Turn the
         // model -90 degrees about X (y' = z, z' = -y) and take the turned bounds.
         node.setRotation(glm::angleAxis(-1.5707963f, glm::vec3(1, 0, 0)));

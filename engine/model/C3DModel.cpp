@@ -45,7 +45,7 @@ std::string C3DModel::summary() const {
     std::snprintf(buf, sizeof buf,
                   "%s: %zu meshes, %zu triangles, %zu vertices, %zu materials, %zu textures, "
                   "%zu frames, %zu animations, bounds [%.4f %.4f %.4f]..[%.4f %.4f %.4f]",
-                  format.c_str(), meshes.size(), triangleCount(), vertices.size(),
+                  format ? toString(*format) : "", meshes.size(), triangleCount(), vertices.size(),
                   materials.size(), textures.size(), frameCount(), animations.size(),
                   double(b.min.x), double(b.min.y), double(b.min.z), double(b.max.x),
                   double(b.max.y), double(b.max.z));

@@ -23,6 +23,8 @@
 
 #include <glm/glm.hpp>
 
+#include "model/ModelFormat.h"
+
 namespace rtgi {
 
 // Texture slots a material may fill. Count is the array size, not a role.
@@ -127,7 +129,7 @@ struct RenderArrays {
 
 class C3DModel {
 public:
-    std::string format;  // "3ds", "obj", "md2"
+    std::optional<ModelFormat> format;  // the file's (ModelFormat.h); nothing for a model built in code
     std::string sourceName;  // file path or buffer name, for messages
     std::vector<Vertex> vertices;
     std::vector<Mesh> meshes;

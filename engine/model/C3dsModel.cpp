@@ -506,7 +506,7 @@ private:
 } // namespace
 
 C3dsModel::C3dsModel(std::span<const std::byte> data, const std::string& name, const LoadOptions& options) {
-    format = "3ds";
+    format = ModelFormat::ThreeDS;
     sourceName = name;
     Parser(data, name, options, *this).run();
 }

@@ -13,7 +13,7 @@
 // Any other load runs the same way when it takes the options it is handed (their
 // progress and cancel are this loader's):
 //
-//     rtgi::CLoader loader([](const rtgi::LoadOptions& o) { return rtgi::loadAnyModel(path, o); });
+//     rtgi::CLoader loader([](const rtgi::LoadOptions& o) { return rtgi::loadModel(path, o); });
 #include <atomic>
 #include <filesystem>
 #include <functional>

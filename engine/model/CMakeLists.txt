@@ -1,4 +1,5 @@
-# rtgi_model: scene loading (3DS, OBJ/MTL, MD2), normals, textures, background loading.
+# rtgi_model: the model-format registry and its readers (3DS, OBJ/MTL, MD2; OFF, PLY, STL,
+# OM through OpenMesh), normals, textures, background loading.
 add_library(rtgi_model
   C3DModel.cpp
   C3dsModel.cpp
@@ -11,10 +12,13 @@ add_library(rtgi_model
   MeshProcessing.cpp
   Image.cpp
   TexturePaths.cpp
+  ModelFormat.cpp
   ModelFactory.cpp
+  OpenMeshReader.cpp
   CLoader.cpp
   detail/Text.cpp
   detail/ObjChunks.cpp
+  detail/OpenMeshErrors.cpp
 )
 target_link_libraries(rtgi_model PUBLIC rtgi_core PRIVATE OpenImageIO::OpenImageIO rtgi::openmesh)
 rtgi_warnings(rtgi_model)

@@ -49,7 +49,7 @@ std::string md2AnimationName(const std::string& frameName) {
 }
 
 CMd2Model::CMd2Model(std::span<const std::byte> data, const std::string& name, const LoadOptions& options) {
-    format = "md2";
+    format = ModelFormat::Md2;
     sourceName = name;
     ByteReader r(data, name);
     if (r.size() < 68) r.fail(0, "file too short for an MD2 header (68 bytes)");

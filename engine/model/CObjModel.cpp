@@ -404,7 +404,7 @@ private:
 } // namespace
 
 CObjModel::CObjModel(std::span<const std::byte> data, const std::string& name, const LoadOptions& options) {
-    format = "obj";
+    format = ModelFormat::Obj;
     sourceName = name;
     std::string storage;
     std::string_view text = detail::decodeText(data, storage);

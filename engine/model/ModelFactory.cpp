@@ -1,7 +1,5 @@
 #include "model/ModelFactory.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <memory>
 
@@ -10,41 +8,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "model/C3dsModel.h"
-#include "model/CMd2Model.h"
-#include "model/CObjModel.h"
 #include "model/TexturePaths.h"
 
 namespace rtgi {
-
-namespace {
-std::string lowerExtension(const std::string& name) {
-    std::string e = std::filesystem::path(name).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return e;
-}
-} // namespace
-
-const char* toString(ModelFormat f) {
-    switch (f) {
-    case ModelFormat::ThreeDS: return "3ds";
-    case ModelFormat::Obj: return "obj";
-    case ModelFormat::Md2: return "md2";
-    case ModelFormat::Unknown: break;
-    }
-    return "unknown";
-}
-
-ModelFormat detectFormat(std::span<const std::byte> head, const std::string& name) {
-    auto b = [&](std::size_t i) { return i < head.size() ? std::uint8_t(head[i]) : 0; };
-    if (head.size() >= 4 && b(0) == 'I' && b(1) == 'D' && b(2) == 'P' && b(3) == '2') return ModelFormat::Md2;
-    if (head.size() >= 2 && b(0) == 0x4D && b(1) == 0x4D) return ModelFormat::ThreeDS;
-    std::string e = lowerExtension(name);
-    if (e == ".obj") return ModelFormat::Obj;
-    if (e == ".3ds") return ModelFormat::ThreeDS;
-    if (e == ".md2") return ModelFormat::Md2;
-    return ModelFormat::Unknown;
-}
 
 std::vector<std::byte> readFileBytes(const std::filesystem::path& path) {
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.string().c_str(), "rb"), &std::fclose);
@@ -96,15 +62,28 @@ private:
 };
 } // namespace
 
+namespace {
+// Enough of the file for every format's magic bytes, without mapping all of it: a format
+// read by its own library (OpenMesh) opens the file itself.
+std::vector<std::byte> fileHead(const std::filesystem::path& path) {
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.string().c_str(), "rb"), &std::fclose);
+    if (!f) throw Error(path.string(), "cannot open file");
+    std::vector<std::byte> head(16);
+    head.resize(std::fread(head.data(), 1, head.size(), f.get()));
+    return head;
+}
+
+const ModelFormatInfo& formatOf(std::span<const std::byte> head, const std::string& name) {
+    const std::optional<ModelFormat> f = detectFormat(head, name);
+    if (!f) throw Error(where(name, 0), "unsupported format (expected " + formatLabels() + ")");
+    return formatInfo(*f);
+}
+} // namespace
+
 C3DModel loadModelFromMemory(std::span<const std::byte> data, const std::string& name, const LoadOptions& options) {
-    C3DModel m;
-    switch (detectFormat(data, name)) {
-    case ModelFormat::ThreeDS: m = C3dsModel(data, name, options); break;
-    case ModelFormat::Md2: m = CMd2Model(data, name, options); break;
-    case ModelFormat::Obj: m = CObjModel(data, name, options); break;
-    case ModelFormat::Unknown:
-        throw Error(where(name, 0), "unsupported format (expected 3DS, OBJ or MD2)");
-    }
+    const ModelFormatInfo& f = formatOf(data, name);
+    if (!f.fromMemory) throw Error(name, std::string(f.label) + " is read from files only, not from memory");
+    C3DModel m = f.fromMemory(data, name, options);
     m.validate();
     return m;
 }
@@ -117,8 +96,15 @@ C3DModel loadModel(const std::filesystem::path& path, LoadOptions options) {
             if (p.empty()) return std::nullopt;
             return readFileBytes(p);
         };
-    MappedFile file(path);
-    C3DModel m = loadModelFromMemory(file.bytes(), path.string(), options);
+    C3DModel m;
+    const ModelFormatInfo& f = formatOf(fileHead(path), path.string());
+    if (f.fromFile) {
+        m = f.fromFile(path, options);
+    } else {
+        MappedFile file(path);
+        m = f.fromMemory(file.bytes(), path.string(), options);
+    }
+    m.validate();
     resolveTexturePaths(m, dir);
     return m;
 }

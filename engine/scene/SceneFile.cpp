@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Error.h"
+#include "model/ModelFormat.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -143,6 +144,9 @@ public:
         if (!m.contains("path")) fail(ptr, "a model needs a 'path'");
         SceneModel out;
         out.path = path(m["path"], ptr + "/path");
+        if (!formatForExtension(out.path))
+            fail(ptr + "/path", "'" + out.path.filename().string() + "' is not a model format rtgi reads (" +
+                                    formatLabels() + ", by extension)");
         out.name = m.contains("name") ? string(m["name"], ptr + "/name") : out.path.filename().string();
         out.transform = transform(m, ptr);
         if (m.contains("selectable")) out.selectable = boolean(m["selectable"], ptr + "/selectable");

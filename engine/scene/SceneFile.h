@@ -24,7 +24,8 @@
 //       "ambient": 0.5
 //     }
 //
-// or {"builtin": "default"} for a scene made in code.
+// or {"builtin": "default"} for a scene made in code. A model is a file in any format the
+// model registry reads (model/ModelFormat.h: 3DS, OBJ, MD2, OFF, PLY, STL, OM), by extension.
 //
 // Relative paths resolve against the scene file's folder first, then along the data
 // search path given in SceneFileOptions. Every error names the file, the JSON path of the

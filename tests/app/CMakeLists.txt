@@ -1,10 +1,11 @@
 # Tests of the programs as a user runs them (separate processes).
 rtgi_add_gtest(rtgi_app_tests
-  SOURCES demo_test.cpp interactive_test.cpp reference_key_test.cpp RunProgram.cpp
+  SOURCES demo_test.cpp demo_formats_test.cpp interactive_test.cpp reference_key_test.cpp RunProgram.cpp
   LIBS rtgi_image_compare
   LABELS app)
-target_compile_definitions(rtgi_app_tests PRIVATE RTGI_DEMO_PATH="$<TARGET_FILE:rtgi-demo>")
-add_dependencies(rtgi_app_tests rtgi-demo)
+target_compile_definitions(rtgi_app_tests PRIVATE RTGI_DEMO_PATH="$<TARGET_FILE:rtgi-demo>"
+                                                  RTGI_CONVERT_PATH="$<TARGET_FILE:rtgi-convert>")
+add_dependencies(rtgi_app_tests rtgi-demo rtgi-convert)
 
 # The installer: `cmake --install` into a staging prefix, then the installed demo alone.
 add_test(NAME InstalledDemoRunsHeadless

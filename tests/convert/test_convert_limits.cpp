@@ -10,6 +10,7 @@
 
 #include "BoundedChild.h"
 #include "TestData.h"
+#include "model/ModelFactory.h"
 #include "model/export/ModelExport.h"
 
 using namespace rtgi;
@@ -38,7 +39,7 @@ struct Case {
 };
 
 test::BoundedResult loadBounded(const fs::path& p) {
-    return test::runBounded([&] { return std::to_string(loadOpenMeshModel(p).triangleCount()) + " triangles"; });
+    return test::runBounded([&] { return std::to_string(loadModel(p).triangleCount()) + " triangles"; });
 }
 
 } // namespace

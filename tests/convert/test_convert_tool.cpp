@@ -111,7 +111,7 @@ std::vector<std::string> temporaries(const fs::path& dir) {
 
 C3DModel load(const fs::path& p) {
     rtgi::ScopedLogSink quiet([](rtgi::LogLevel, std::string_view) {});
-    return rtgi::loadAnyModel(p);
+    return rtgi::loadModel(p);
 }
 
 void expectSameBounds(const C3DModel& a, const C3DModel& b) {

@@ -78,7 +78,7 @@ Run run(const std::vector<std::string>& args) {
 
 C3DModel load(const fs::path& p) {
     rtgi::ScopedLogSink quiet([](rtgi::LogLevel, std::string_view) {});
-    return rtgi::loadAnyModel(p);
+    return rtgi::loadModel(p);
 }
 
 bool hasTemporaries(const fs::path& dir) {
@@ -281,7 +281,7 @@ ReadBack readWithOpenMesh(const fs::path& p) {
 // coordinates whose shortest text is long.
 C3DModel trickyModel(bool withUv) {
     C3DModel m;
-    m.format = "obj";
+    m.format = rtgi::ModelFormat::Obj;
     m.sourceName = "tricky";
     const int n = 7;
     for (int y = 0; y < n; ++y)
@@ -310,10 +310,10 @@ C3DModel trickyModel(bool withUv) {
 }
 
 void compareWithOpenMesh(const C3DModel& m, const fs::path& dir, const std::string& tag) {
-    struct Case { rtgi::OutputFormat f; bool binary; const char* ext; };
-    const Case cases[] = {{rtgi::OutputFormat::Ply, true, ".ply"}, {rtgi::OutputFormat::Ply, false, ".ply"},
-                          {rtgi::OutputFormat::Off, false, ".off"}, {rtgi::OutputFormat::Stl, true, ".stl"},
-                          {rtgi::OutputFormat::Stl, false, ".stl"}};
+    struct Case { rtgi::ModelFormat f; bool binary; const char* ext; };
+    const Case cases[] = {{rtgi::ModelFormat::Ply, true, ".ply"}, {rtgi::ModelFormat::Ply, false, ".ply"},
+                          {rtgi::ModelFormat::Off, false, ".off"}, {rtgi::ModelFormat::Stl, true, ".stl"},
+                          {rtgi::ModelFormat::Stl, false, ".stl"}};
     bool anyUv = false;
     for (const auto& v : m.vertices) anyUv |= v.uv != glm::vec2(0.0f);
     const auto mb = m.bounds();
@@ -338,7 +338,7 @@ void compareWithOpenMesh(const C3DModel& m, const fs::path& dir, const std::stri
             EXPECT_NEAR(b.bounds.min[k], mb.min[k], tol) << what << " axis " << k;
             EXPECT_NEAR(b.bounds.max[k], mb.max[k], tol) << what << " axis " << k;
         }
-        if (c.f == rtgi::OutputFormat::Stl) {
+        if (c.f == rtgi::ModelFormat::Stl) {
             // STL has no indices: OpenMesh welds corners by position and drops the
             // zero-area triangle (two corners at one point).
             EXPECT_EQ(a.faces, m.triangleCount() - 1) << what;
@@ -389,12 +389,12 @@ TEST(ConvertWriters, OpenMeshReadsOurPlyOffStlLikeItsOwn) {
     compareWithOpenMesh(trickyModel(true), dir, "uv");
     compareWithOpenMesh(trickyModel(false), dir, "nouv");
     // The header says what the body holds.
-    rtgi::writeMeshFile(trickyModel(false), rtgi::OutputFormat::Ply, true, dir / "h.ply");
+    rtgi::writeMeshFile(trickyModel(false), rtgi::ModelFormat::Ply, true, dir / "h.ply");
     const std::string h = slurp(dir / "h.ply");
     EXPECT_EQ(h.find("property float s"), std::string::npos);
     EXPECT_NE(h.find("format binary_little_endian 1.0"), std::string::npos);
     EXPECT_NE(h.find("property list uchar int vertex_indices"), std::string::npos);
-    rtgi::writeMeshFile(trickyModel(true), rtgi::OutputFormat::Stl, true, dir / "h.stl");
+    rtgi::writeMeshFile(trickyModel(true), rtgi::ModelFormat::Stl, true, dir / "h.stl");
     const std::string stl = slurp(dir / "h.stl");
     EXPECT_NE(stl.compare(0, 5, "solid"), 0) << "a binary STL must not start like a text one";
     EXPECT_EQ(stl.size(), 84u + 50u * trickyModel(true).triangleCount());
@@ -404,15 +404,15 @@ TEST(ConvertWriters, SponzaThroughOurWritersReadsBackInOpenMesh) {
     RTGI_REQUIRE_SCENE(in, "sponza/sponza.obj");
     const C3DModel m = load(in);
     auto dir = freshDir("sponza-writers");
-    for (auto [f, binary, ext] : {std::tuple{rtgi::OutputFormat::Ply, true, ".ply"}, std::tuple{rtgi::OutputFormat::Off, false, ".off"},
-                                  std::tuple{rtgi::OutputFormat::Stl, true, ".stl"}}) {
+    for (auto [f, binary, ext] : {std::tuple{rtgi::ModelFormat::Ply, true, ".ply"}, std::tuple{rtgi::ModelFormat::Off, false, ".off"},
+                                  std::tuple{rtgi::ModelFormat::Stl, true, ".stl"}}) {
         const fs::path ours = dir / (std::string("ours") + ext), theirs = dir / (std::string("openmesh") + ext);
         rtgi::writeMeshFile(m, f, binary, ours);
         rtgi::writeOpenMesh(m, f, binary, theirs);
         ReadBack a = readWithOpenMesh(ours), b = readWithOpenMesh(theirs);
         ASSERT_TRUE(a.ok && b.ok) << ext;
         EXPECT_EQ(a.faces, b.faces) << ext;
-        if (f != rtgi::OutputFormat::Stl) {
+        if (f != rtgi::ModelFormat::Stl) {
             EXPECT_EQ(a.faces, m.triangleCount()) << ext;
         }
         // Ours exactly the model's; OpenMesh's (text OFF: 6 digits) to its precision.

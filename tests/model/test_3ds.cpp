@@ -34,7 +34,7 @@ TEST(ThreeDS, Synthetic) {
     auto b = make3ds();
     C3DModel m = C3dsModel(b, "t.3ds");
     m.validate();
-    EXPECT_EQ(m.format, "3ds");
+    EXPECT_EQ(m.format, rtgi::ModelFormat::ThreeDS);
     EXPECT_EQ(m.triangleCount(), 2u);
     ASSERT_EQ(m.materials.size(), 1u);
     EXPECT_EQ(m.materials[0].name, "red");

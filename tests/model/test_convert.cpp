@@ -1,10 +1,12 @@
-// rtgi-convert as a user runs it: exit codes and the JSON keys.
+// rtgi-convert as a user runs it: exit codes and the --info --json object.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "TestData.h"
 
@@ -33,11 +35,22 @@ TEST(ConvertTool, ExitCodesAndJson) {
     auto dir = rtgi::test::outputDir("convert");
     { std::ofstream f(dir / "t.obj"); f << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"; }
     { std::ofstream f(dir / "bad.obj"); f << "v 0 0 0\nf 1 2 3\n"; }
-    auto j = run("--info " + (dir / "t.obj").string() + " --json");
-    EXPECT_EQ(j.rc, 0) << j.out;
-    for (const char* k : {"\"format\": \"obj\"", "\"meshes\": 1", "\"triangles\": 1", "\"vertices\": 3", "\"materials\": 0",
-                          "\"frames\": 1", "\"animations\": []", "\"bounds\": {\"min\": [0, 0, 0], \"max\": [1, 1, 0]}"})
-        EXPECT_NE(j.out.find(k), std::string::npos) << k << " in " << j.out;
+    // Options in any order; stdout is one valid JSON object (stderr is empty here).
+    for (const std::string& args : {"--info " + (dir / "t.obj").string() + " --json",
+                                    "--json --info " + (dir / "t.obj").string()}) {
+        auto j = run(args);
+        ASSERT_EQ(j.rc, 0) << j.out;
+        const auto info = nlohmann::json::parse(j.out, nullptr, false);
+        ASSERT_TRUE(info.is_object()) << "not valid JSON: " << j.out;
+        EXPECT_EQ(info.value("format", ""), "obj") << j.out;
+        EXPECT_EQ(info.value("meshes", -1), 1) << j.out;
+        EXPECT_EQ(info.value("triangles", -1), 1) << j.out;
+        EXPECT_EQ(info.value("vertices", -1), 3) << j.out;
+        EXPECT_EQ(info.value("materials", -1), 0) << j.out;
+        EXPECT_EQ(info.value("frames", -1), 1) << j.out;
+        EXPECT_EQ(info["animations"], nlohmann::json::array()) << j.out;
+        EXPECT_EQ(info["bounds"], nlohmann::json::parse(R"({"min": [0, 0, 0], "max": [1, 1, 0]})")) << j.out;
+    }
     auto bad = run("--info " + (dir / "bad.obj").string());
     EXPECT_EQ(bad.rc, 1);
     EXPECT_NE(bad.out.find("bad.obj: line 2"), std::string::npos) << bad.out;

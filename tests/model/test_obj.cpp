@@ -36,7 +36,7 @@ const char* kQuad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
 TEST(Obj, TriangleAndQuad) {
     auto m = obj(std::string(kQuad) + "f 1 2 3\nf 1 2 3 4\n");
     EXPECT_EQ(m.triangleCount(), 3u);
-    EXPECT_EQ(m.format, "obj");
+    EXPECT_EQ(m.format, rtgi::ModelFormat::Obj);
     for (auto& v : m.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
 }
 

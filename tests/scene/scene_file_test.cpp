@@ -110,6 +110,19 @@ TEST(SceneFileTest, PathsResolveBesideTheFileThenAlongTheDataPath) {
     EXPECT_EQ(d.models[0].path, (dir / "data/models/far.obj").lexically_normal());
 }
 
+TEST(SceneFileTest, ModelsInEveryReadFormatParseAndOthersAreNamed) {
+    const fs::path dir = fixture();
+    for (const char* name : {"m.ply", "m.OFF", "m.stl", "m.om", "m.3ds", "m.md2", "m.xyz"}) std::ofstream(dir / name) << "x";
+    const SceneDescription d = parse(R"({"models": [{"path": "m.ply"}, {"path": "m.OFF"}, {"path": "m.stl"},
+                                                    {"path": "m.om"}, {"path": "m.3ds"}, {"path": "m.md2"}]})");
+    ASSERT_EQ(d.models.size(), 6u);
+    EXPECT_EQ(d.models[1].path.filename(), "m.OFF");
+    const std::string e = errorOf(R"({"models": [{"path": "box.obj"}, {"path": "m.xyz"}]})");
+    EXPECT_NE(e.find("test.json: /models/1/path: 'm.xyz' is not a model format rtgi reads (3DS, OBJ, MD2, OFF, PLY, STL, OM"),
+              std::string::npos)
+        << e;
+}
+
 TEST(SceneFileTest, SyntaxErrorGivesLineAndColumn) {
     const std::string e = errorOf("{\n  \"models\": [\n    {\"path\": \"box.obj\",}\n  ]\n}");
     EXPECT_NE(e.find("test.json"), std::string::npos) << e;

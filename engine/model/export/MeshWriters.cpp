@@ -287,17 +287,44 @@ void writeStl(const C3DModel& m, bool binary, const std::filesystem::path& path,
     w.close();
 }
 
+void writeOm(const C3DModel& m, bool, const std::filesystem::path& path, std::atomic<float>*) {
+    writeOpenMesh(m, ModelFormat::Om, true, path);
+}
+void writeOffText(const C3DModel& m, bool, const std::filesystem::path& path, std::atomic<float>* progress) {
+    writeOff(m, path, progress);
+}
+
+// One row per format writeMeshFile writes (3DS and MD2 are read only; OBJ is writeObj,
+// as it comes with its MTL).
+using MeshWriter = void (*)(const C3DModel&, bool binary, const std::filesystem::path&, std::atomic<float>*);
+struct MeshWriterRow {
+    ModelFormat format;
+    MeshWriter write;
+};
+constexpr MeshWriterRow kMeshWriters[] = {
+    {ModelFormat::Off, &writeOffText},
+    {ModelFormat::Ply, &writePly},
+    {ModelFormat::Stl, &writeStl},
+    {ModelFormat::Om, &writeOm},
+};
+
+MeshWriter writerOf(ModelFormat f) {
+    for (const auto& r : kMeshWriters)
+        if (r.format == f) return r.write;
+    return nullptr;
+}
+
 } // namespace
 
-void writeMeshFile(const C3DModel& m, OutputFormat format, bool binary, const std::filesystem::path& path,
+bool writes(ModelFormat f) {
+    return f == ModelFormat::Obj || writerOf(f) != nullptr;
+}
+
+void writeMeshFile(const C3DModel& m, ModelFormat format, bool binary, const std::filesystem::path& path,
                    std::atomic<float>* progress) {
-    switch (format) {
-    case OutputFormat::Ply: writePly(m, binary, path, progress); break;
-    case OutputFormat::Off: writeOff(m, path, progress); break;
-    case OutputFormat::Stl: writeStl(m, binary, path, progress); break;
-    case OutputFormat::Om: writeOpenMesh(m, format, true, path); break;
-    default: throw Error(path.string(), std::string("writeMeshFile cannot write ") + toString(format));
-    }
+    const MeshWriter write = writerOf(format);
+    if (!write) throw Error(path.string(), std::string("writeMeshFile cannot write ") + toString(format));
+    write(m, binary, path, progress);
     if (progress) progress->store(1.0f, std::memory_order_relaxed);
 }
 

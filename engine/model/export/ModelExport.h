@@ -1,8 +1,9 @@
 #pragma once
-// Writing a C3DModel to other formats, and reading OpenMesh's formats into one.
+// Writing a C3DModel to other formats (reading is ModelFactory.h's loadModel).
 //
-//     rtgi::C3DModel m = rtgi::loadAnyModel("in.ply");            // 3DS/OBJ/MD2 or OFF/PLY/STL/OM
-//     for (auto& what : rtgi::droppedBy(m, rtgi::OutputFormat::Stl)) warn(what);
+//     rtgi::C3DModel m = rtgi::loadModel("in.ply");
+//     auto target = rtgi::outputTargetFor("out/a.stl");             // {ModelFormat::Stl}
+//     for (auto& what : rtgi::droppedBy(m, *target)) warn(what);
 //     rtgi::AtomicOutput out;                                        // AtomicOutput.h
 //     rtgi::ObjTextures tex = rtgi::planObjTextures(m, "out/", false);
 //     rtgi::writeMtl(m, tex, out.add("out/a.mtl"));
@@ -15,7 +16,8 @@
 // Ns, d, illum and their map_Kd, map_Ka, map_Ks, map_bump, map_d references.
 // PLY, OFF and STL are our own writers too (MeshWriters.cpp), straight from the arrays:
 // all meshes as one, vertex normals and texture coordinates where the format holds them.
-// OM goes through OpenMesh IO (one TriMesh), as does reading OFF/PLY/STL/OM.
+// OM goes through OpenMesh IO (one TriMesh). What each format can hold is its row's
+// `holds` in the format registry (ModelFormat.h); droppedBy reads it.
 // JSON is a scene for rtgi-demo (SceneWriter.h): the geometry as OBJ + MTL beside it,
 // the first camera as the start pose and the lights as point lights.
 #include <atomic>
@@ -25,30 +27,29 @@
 #include <vector>
 
 #include "model/C3DModel.h"
-#include "model/LoadOptions.h"
+#include "model/ModelFormat.h"
 
 namespace rtgi {
 
-enum class OutputFormat { Obj, Ply, Off, Stl, Om, Json };
+// What rtgi-convert writes, chosen by the output's extension: a model file in a format
+// written here, or (.json) a scene for rtgi-demo whose geometry goes beside it as OBJ + MTL.
+struct OutputTarget {
+    ModelFormat format = ModelFormat::Obj;  // the file's format; OBJ for a scene's geometry
+    bool scene = false;
+    bool operator==(const OutputTarget&) const = default;
+};
 // By extension, case-insensitively; nothing for an extension we cannot write.
-std::optional<OutputFormat> outputFormatFor(const std::filesystem::path& path);
-const char* toString(OutputFormat f);
+std::optional<OutputTarget> outputTargetFor(const std::filesystem::path& path);
+// "json" for a scene, else the format's name.
+std::string toString(const OutputTarget& t);
+// Whether a writer here writes `f`: OBJ (writeObj), and each format writeMeshFile knows.
+bool writes(ModelFormat f);
+// The labels of the formats written, joined: "OBJ, OFF, PLY, STL, OM" (registry order).
+std::string writtenLabels(const char* separator = ", ");
 
-// .off .ply .stl .om, case-insensitively: the formats read through OpenMesh IO.
-bool isOpenMeshFormat(const std::filesystem::path& path);
-
-// OFF, PLY, STL or OM through OpenMesh: one mesh, no material, vertex normals from the
-// file or computed (angle-weighted, smooth), texture coordinates when the file has them.
-// The header's counts are checked against the file size before OpenMesh sees the file
-// (OpenMesh reserves whatever a header asks for). rtgi::Error names the file and, where
-// OpenMesh said why, its reason. An empty mesh is an error.
-C3DModel loadOpenMeshModel(const std::filesystem::path& path);
-// loadModel (ModelFactory.h) for 3DS/OBJ/MD2, loadOpenMeshModel for the others.
-C3DModel loadAnyModel(const std::filesystem::path& path, const LoadOptions& options = {});
-
-// What `format` cannot hold of `m`, one human line each ("3 materials (brick, glass,
+// What `target` cannot hold of `m`, one human line each ("3 materials (brick, glass,
 // wood)", "texture coordinates", ...). Empty: nothing is lost.
-std::vector<std::string> droppedBy(const C3DModel& m, OutputFormat format);
+std::vector<std::string> droppedBy(const C3DModel& m, const OutputTarget& target);
 
 // How each texture of a model is named in the MTL, and which files to copy where.
 struct ObjTextures {
@@ -67,7 +68,7 @@ void writeMtl(const C3DModel& m, const ObjTextures& textures, const std::filesys
 // `mtlName` is the mtllib line's file name; empty writes no mtllib.
 void writeObj(const C3DModel& m, const std::string& mtlName, const std::filesystem::path& path,
               std::atomic<float>* progress = nullptr);
-// PLY, OFF, STL ourselves, OM through writeOpenMesh. `binary`: PLY and STL binary (PLY
+// PLY, OFF, STL ourselves, OM through writeOpenMesh (one table row each, MeshWriters.cpp). `binary`: PLY and STL binary (PLY
 // binary_little_endian; STL with facet normals); OFF is always text, OM always binary.
 //   PLY  vertex x y z nx ny nz [s t] (float; s t when any vertex has a texture
 //        coordinate), face list uchar int vertex_indices
@@ -76,12 +77,12 @@ void writeObj(const C3DModel& m, const std::string& mtlName, const std::filesyst
 // Floats in text are the shortest form that reads back bit-identical. A triangle with a
 // repeated corner is written on copies of its vertices (PLY, OFF), as OpenMesh's readers
 // drop a face with a repeated vertex.
-void writeMeshFile(const C3DModel& m, OutputFormat format, bool binary, const std::filesystem::path& path,
+void writeMeshFile(const C3DModel& m, ModelFormat format, bool binary, const std::filesystem::path& path,
                    std::atomic<float>* progress = nullptr);
 // Through OpenMesh IO (one TriMesh): used for OM, and by tests as the reference for the
 // others. `binary`: PLY, STL and OFF binary (OM always). The extension of `path` picks
 // OpenMesh's writer, so it must be the format's own.
-void writeOpenMesh(const C3DModel& m, OutputFormat format, bool binary, const std::filesystem::path& path);
+void writeOpenMesh(const C3DModel& m, ModelFormat format, bool binary, const std::filesystem::path& path);
 
 // Test hook: RTGI_CONVERT_SLOW_WRITE=1 makes writeObj write in small chunks with a pause
 // after each, so a test can kill the process mid-write.

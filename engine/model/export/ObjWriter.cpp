@@ -1,4 +1,4 @@
-// OBJ + MTL writer, output format table and what each format drops.
+// OBJ + MTL writer.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -17,11 +17,6 @@
 namespace rtgi {
 namespace {
 
-std::string lower(std::string s) {
-    for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
 // Names go on one line: line breaks would start a new statement.
 std::string oneLine(const std::string& s) {
     std::string o = s;
@@ -34,87 +29,6 @@ std::string oneLine(const std::string& s) {
 bool slowWriteRequested() {
     const char* e = std::getenv("RTGI_CONVERT_SLOW_WRITE");
     return e && *e && std::strcmp(e, "0") != 0;
-}
-
-std::optional<OutputFormat> outputFormatFor(const std::filesystem::path& path) {
-    const std::string e = lower(path.extension().string());
-    if (e == ".obj") return OutputFormat::Obj;
-    if (e == ".ply") return OutputFormat::Ply;
-    if (e == ".off") return OutputFormat::Off;
-    if (e == ".stl") return OutputFormat::Stl;
-    if (e == ".om") return OutputFormat::Om;
-    if (e == ".json") return OutputFormat::Json;
-    return std::nullopt;
-}
-
-const char* toString(OutputFormat f) {
-    switch (f) {
-    case OutputFormat::Obj: return "obj";
-    case OutputFormat::Ply: return "ply";
-    case OutputFormat::Off: return "off";
-    case OutputFormat::Stl: return "stl";
-    case OutputFormat::Om: return "om";
-    case OutputFormat::Json: return "json";
-    }
-    return "?";
-}
-
-bool isOpenMeshFormat(const std::filesystem::path& path) {
-    const std::string e = lower(path.extension().string());
-    return e == ".off" || e == ".ply" || e == ".stl" || e == ".om";
-}
-
-std::vector<std::string> droppedBy(const C3DModel& m, OutputFormat format) {
-    std::vector<std::string> out;
-    auto list = [](const std::vector<std::string>& names) {
-        std::string s;
-        for (std::size_t i = 0; i < names.size(); ++i) {
-            if (i) s += ", ";
-            if (i == 8) { s += "... " + std::to_string(names.size() - 8) + " more"; break; }
-            s += names[i];
-        }
-        return s;
-    };
-    const bool objLike = format == OutputFormat::Obj || format == OutputFormat::Json;
-    if (!objLike) {
-        std::vector<std::string> names;
-        for (const auto& mat : m.materials) names.push_back(mat.name.empty() ? "(unnamed)" : mat.name);
-        if (!names.empty())
-            out.push_back(std::to_string(names.size()) + " material" + (names.size() == 1 ? "" : "s") + " (" +
-                          list(names) + ")");
-        if (!m.textures.empty())
-            out.push_back(std::to_string(m.textures.size()) + " texture reference" + (m.textures.size() == 1 ? "" : "s"));
-        std::size_t nonEmpty = 0;
-        for (const auto& mesh : m.meshes) nonEmpty += mesh.indices.empty() ? 0 : 1;
-        if (nonEmpty > 1)
-            out.push_back("mesh grouping (" + std::to_string(nonEmpty) + " meshes merged into one)");
-    }
-    if (format == OutputFormat::Stl) {
-        bool uv = false;
-        for (const auto& v : m.vertices) if (v.uv != glm::vec2(0.0f)) { uv = true; break; }
-        if (uv) out.push_back("texture coordinates");
-        out.push_back("vertex normals (STL keeps one normal per face)");
-    }
-    if (format == OutputFormat::Json) {
-        // The scene holds one start pose (the first camera that has one) and every light.
-        std::vector<std::string> names;
-        bool taken = false, roll = false;
-        for (const auto& c : m.cameras) {
-            if (!taken && c.position != c.target) { taken = true; roll = c.roll != 0.0f; continue; }
-            names.push_back(c.name.empty() ? "(unnamed)" : c.name);
-        }
-        if (!names.empty())
-            out.push_back(std::to_string(names.size()) + " camera" + (names.size() == 1 ? "" : "s") + " (" + list(names) +
-                          "; the scene holds one start pose)");
-        if (roll) out.push_back("camera roll (the demo's camera stays upright)");
-    } else {
-        if (!m.cameras.empty()) out.push_back(std::to_string(m.cameras.size()) + " camera" + (m.cameras.size() == 1 ? "" : "s"));
-        if (!m.lights.empty()) out.push_back(std::to_string(m.lights.size()) + " light" + (m.lights.size() == 1 ? "" : "s"));
-    }
-    if (m.keyframes && m.keyframes->frames.size() > 1)
-        out.push_back(std::to_string(m.keyframes->frames.size() - 1) +
-                      " animation frames after frame 0 (use --frame N or --all-frames)");
-    return out;
 }
 
 ObjTextures planObjTextures(const C3DModel& m, const std::filesystem::path& outputDir, bool copyTextures) {

@@ -11,8 +11,8 @@
 
 namespace rtgi {
 
-Axis conventionalUp(const std::string& format) {
-    return (format == "3ds" || format == "md2" || format == "stl") ? Axis::Z : Axis::Y;
+Axis conventionalUp(std::optional<ModelFormat> format) {
+    return format && formatInfo(*format).zUp ? Axis::Z : Axis::Y;
 }
 
 void scaleModel(C3DModel& m, float s) {

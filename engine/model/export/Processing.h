@@ -8,15 +8,16 @@
 //     rtgi::mergeMeshesByMaterial(m);
 //     rtgi::C3DModel f = rtgi::md2Frame(m, 10);             // frame 10 decoded on the CPU
 #include <cstddef>
+#include <optional>
 
 #include "model/C3DModel.h"
 
 namespace rtgi {
 
 enum class Axis { Y, Z };
-// The up axis a format's files are authored in: Z for 3DS, MD2 (Quake) and STL, Y for
-// OBJ, OFF, PLY and OM.
-Axis conventionalUp(const std::string& format);
+// The up axis a format's files are authored in (its registry row, ModelFormat.h): Z for
+// 3DS, MD2 (Quake) and STL, Y for OBJ, OFF, PLY, OM and a model built in code.
+Axis conventionalUp(std::optional<ModelFormat> format);
 
 // Positions times s (s > 0: a negative factor would mirror the model). Keyframes too.
 void scaleModel(C3DModel& m, float s);

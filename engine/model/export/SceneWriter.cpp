@@ -1,28 +1,30 @@
 #include "model/export/SceneWriter.h"
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
-#include "model/export/JsonText.h"
+#include <nlohmann/json.hpp>
+
 #include "model/export/RawWriter.h"
 
 namespace rtgi {
 namespace {
 
+using Json = nlohmann::ordered_json;  // keys in the order written, as a person reads them
 
-// JSON readers (nlohmann) parse a number as a double and the scene parser narrows it to
-// float: the float's shortest text could in principle round differently that way, so it
-// is checked, and the double's shortest text (exact) written where it would.
-std::string number(float f) {
+// The scene parser reads a number as a double (nlohmann) and narrows it to float. The
+// double stored is the one the float's shortest text reads as, so the shortest text of
+// that double (what nlohmann writes) is short and narrows back to the same float; in the
+// rare case where that double would round to another float, the float's own value is stored.
+double number(float f) {
     char b[64];
-    char* e = std::to_chars(b, b + sizeof b, f).ptr;
-    *e = '\0';
-    if (float(std::strtod(b, nullptr)) != f) e = std::to_chars(b, b + sizeof b, double(f)).ptr;
-    return std::string(b, e);
+    *std::to_chars(b, b + sizeof b - 1, f).ptr = '\0';
+    const double d = std::strtod(b, nullptr);
+    return float(d) == f ? d : double(f);
 }
 
-std::string vec(const glm::vec3& v) { return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]"; }
+Json vec(const glm::vec3& v) { return Json::array({number(v.x), number(v.y), number(v.z)}); }
 
 } // namespace
 
@@ -33,39 +35,42 @@ float verticalFovFromLens(float lensMm) {
 std::string sceneJson(const C3DModel& m, const SceneJsonOptions& o) {
     // Model frame to world: Z-up models rotate -90 degrees about X.
     auto world = [&o](const glm::vec3& p) { return o.modelZUp ? glm::vec3(p.x, p.z, -p.y) : p; };
-    std::string s = "{\n";
-    s += "  \"comment\": " + jsonString("converted by rtgi-convert from " + m.sourceName) + ",\n";
-    s += "  \"models\": [\n    {\"path\": " + jsonString(o.modelPath) + ", \"name\": " + jsonString(o.modelName);
-    if (o.modelZUp) s += ", \"rotate\": [-90, 0, 0]";
-    s += ", \"selectable\": false}\n  ]";
+    Json scene;
+    scene["comment"] = "converted by rtgi-convert from " + m.sourceName;
+    Json model = {{"path", o.modelPath}, {"name", o.modelName}};
+    if (o.modelZUp) model["rotate"] = {-90, 0, 0};
+    model["selectable"] = false;
+    scene["models"] = Json::array({model});
     if (!m.lights.empty()) {
         const Bounds b = m.bounds();
         float range = b.empty() ? 0.0f : glm::length(b.max - b.min);
         if (!(range > 0.0f) || !std::isfinite(range)) range = 50.0f;  // the scene format's default
-        s += ",\n  \"lights\": [";
+        Json lights = Json::array();
         for (std::size_t i = 0; i < m.lights.size(); ++i) {
             const Light& l = m.lights[i];
             glm::vec3 colour = glm::max(l.color, glm::vec3(0.0f));
             for (int k = 0; k < 3; ++k) if (!std::isfinite(colour[k])) colour[k] = 1.0f;
-            s += i ? ",\n" : "\n";
-            s += "    {\"type\": \"point\", \"name\": " + jsonString(l.name.empty() ? "light " + std::to_string(i) : l.name) +
-                 ", \"colour\": " + vec(colour) + ", \"intensity\": 1, \"position\": " + vec(world(l.position)) +
-                 ", \"range\": " + number(range) + "}";
+            lights.push_back({{"type", "point"},
+                              {"name", l.name.empty() ? "light " + std::to_string(i) : l.name},
+                              {"colour", vec(colour)},
+                              {"intensity", 1},
+                              {"position", vec(world(l.position))},
+                              {"range", number(range)}});
         }
-        s += "\n  ]";
+        scene["lights"] = std::move(lights);
     }
     for (const Camera& c : m.cameras) {
         if (c.position == c.target) continue;  // no direction: droppedBy lists it
-        s += ",\n  \"camera\": {\"eye\": " + vec(world(c.position)) + ", \"target\": " + vec(world(c.target));
+        Json camera = {{"eye", vec(world(c.position))}, {"target", vec(world(c.target))}};
         if (c.lensMm > 0.0f && std::isfinite(c.lensMm)) {
             const float fov = verticalFovFromLens(c.lensMm);
-            if (fov > 0.0f && fov < 180.0f) s += ", \"fov\": " + number(fov);
+            if (fov > 0.0f && fov < 180.0f) camera["fov"] = number(fov);
         }
-        s += "}";
+        scene["camera"] = std::move(camera);
         break;
     }
-    s += "\n}\n";
-    return s;
+    // Names come from model files in any encoding: bytes that are not UTF-8 become U+FFFD.
+    return scene.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 void writeSceneJson(const C3DModel& m, const SceneJsonOptions& options, const std::filesystem::path& path) {

@@ -24,8 +24,8 @@
 // range; the diagonal reaches the whole model). No cameras: no "camera" (the demo frames
 // the model); no lights: no "lights" (the demo adds its default lights).
 //
-// Numbers are the shortest text that reads back to the same float, whichever way a
-// reader rounds (checked; otherwise the double's shortest text is written).
+// Written by nlohmann-json, two-space indented. Numbers are the shortest text that reads
+// back, as a double narrowed to float (the scene parser's way), to the same float.
 #include <filesystem>
 #include <string>
 

@@ -1,101 +1,24 @@
-// OFF, PLY, STL and OM through OpenMesh IO, both ways.
+#include "model/OpenMeshReader.h"
+
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
-#include <cstring>
+#include <cmath>
 #include <fstream>
-#include <iostream>
-#include <mutex>
 #include <sstream>
 
 #include "core/Error.h"
-#include "model/ModelFactory.h"
+#include "model/ModelFormat.h"
 #include "model/Normals.h"
-#include "model/export/ModelExport.h"
+#include "model/detail/OpenMeshErrors.h"
 
 namespace rtgi {
 namespace {
 
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+using detail::CaptureOpenMeshErrors;
 namespace fs = std::filesystem;
-
-std::string lowerExt(const fs::path& p) {
-    std::string e = p.extension().string();
-    for (auto& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return e;
-}
-
-// Where omerr() writes: std::cerr, or the text of the CaptureOpenMeshErrors in force.
-// OpenMesh's multiplexer allocates a target on every connect() and drops it without freeing
-// on disconnect() (OpenMesh 9.0, mostream.hh), so this stream is connected once, for the
-// life of the process, in place of std::cerr, and only the destination it forwards to changes.
-class OmerrRouter : public std::streambuf {
-public:
-    static OmerrRouter& instance() {
-        static OmerrRouter* router = [] {
-            auto* r = new OmerrRouter;   // lives as long as omerr(), which holds it
-            omerr().disconnect(std::cerr);
-            omerr().connect(r->stream_);
-            return r;
-        }();
-        return *router;
-    }
-    // Sends what OpenMesh says to `capture` (nullptr: std::cerr again); returns the previous one.
-    std::ostringstream* route(std::ostringstream* capture) {
-        std::lock_guard lock(mutex_);
-        std::swap(capture, capture_);
-        return capture;
-    }
-
-private:
-    OmerrRouter() : stream_(this) {}
-    int overflow(int c) override {
-        if (c == traits_type::eof()) return traits_type::not_eof(c);
-        const char ch = traits_type::to_char_type(c);
-        return xsputn(&ch, 1) == 1 ? c : traits_type::eof();
-    }
-    std::streamsize xsputn(const char* s, std::streamsize n) override {
-        std::lock_guard lock(mutex_);
-        if (capture_) capture_->write(s, n);
-        else std::cerr.write(s, n);
-        return n;
-    }
-
-    std::mutex mutex_;
-    std::ostringstream* capture_ = nullptr;
-    std::ostream stream_;
-};
-
-// OpenMesh reports on omerr(); while it works for us, its words go into `text`, so the
-// error we throw can say why.
-class CaptureOpenMeshErrors {
-public:
-    CaptureOpenMeshErrors() : previous_(OmerrRouter::instance().route(&text)) {
-        omlog().disable();
-        omout().disable();
-    }
-    ~CaptureOpenMeshErrors() {
-        omerr().flush();
-        OmerrRouter::instance().route(previous_);
-        omlog().enable();
-        omout().enable();
-    }
-    CaptureOpenMeshErrors(const CaptureOpenMeshErrors&) = delete;
-    CaptureOpenMeshErrors& operator=(const CaptureOpenMeshErrors&) = delete;
-    std::string said() {
-        omerr().flush();
-        std::string s = text.str();
-        while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-        for (auto& c : s) if (c == '\n') c = ';';
-        return s;
-    }
-    std::ostringstream text;
-
-private:
-    std::ostringstream* previous_;
-};
 
 // The first bytes of the file, enough for any header we check.
 std::string head(const fs::path& path, std::size_t n) {
@@ -150,17 +73,16 @@ std::uint32_t le32(const std::string& s, std::size_t at) {
 
 // OpenMesh's readers reserve what a header announces; a count the file cannot hold is an
 // allocation bomb (assimp's invalid/OutOfMemory.off announces 3.5e12 vertices).
-void checkHeader(const fs::path& path, std::uint64_t size) {
+void checkHeader(const fs::path& path, ModelFormat format, std::uint64_t size) {
     const std::string name = path.string();
     if (size == 0) throw Error(where(name, 0), "empty file");
-    const std::string ext = lowerExt(path);
     const std::string h = head(path, 1 << 16);
     auto fits = [&](std::uint64_t count, std::uint64_t minBytes, const std::string& what, std::uint64_t at) {
         if (count > size / minBytes)
             throw Error(where(name, at), what + " count " + std::to_string(count) + " cannot fit in a file of " +
                                              std::to_string(size) + " bytes");
     };
-    if (ext == ".off") {
+    if (format == ModelFormat::Off) {
         auto t = tokens(h, 5);
         if (t.empty() || t[0].find("OFF") == std::string::npos)
             throw Error(where(name, 0), "not an OFF file (no OFF keyword)");
@@ -186,7 +108,7 @@ void checkHeader(const fs::path& path, std::uint64_t size) {
             throw Error(where(name, 0), "OFF header: expected vertex and face counts");
         fits(nv, 6, "vertex", 0);  // "0 0 0\n" is the shortest vertex line
         fits(nf, 4, "face", 0);
-    } else if (ext == ".ply") {
+    } else if (format == ModelFormat::Ply) {
         if (h.compare(0, 3, "ply") != 0) throw Error(where(name, 0), "not a PLY file (no ply magic)");
         const std::size_t end = h.find("end_header");
         if (end == std::string::npos) throw Error(where(name, 0), "PLY header without end_header in the first 64 KiB");
@@ -224,7 +146,7 @@ void checkHeader(const fs::path& path, std::uint64_t size) {
             at += line.size() + 1;
         }
         endElement();
-    } else if (ext == ".stl") {
+    } else if (format == ModelFormat::Stl) {
         const bool ascii = h.compare(0, 5, "solid") == 0 && h.find("facet") != std::string::npos;
         if (!ascii) {
             if (size < 84) throw Error(where(name, 0), "binary STL shorter than its 84-byte header");
@@ -233,7 +155,7 @@ void checkHeader(const fs::path& path, std::uint64_t size) {
                 throw Error(where(name, 80), "binary STL announces " + std::to_string(n) +
                                                  " triangles, more than its " + std::to_string(size) + " bytes hold");
         }
-    } else if (ext == ".om") {
+    } else if (format == ModelFormat::Om) {
         if (size < 16 || h.compare(0, 2, "OM") != 0) throw Error(where(name, 0), "not an OM file (no OM magic)");
         fits(le32(h, 4), 12, "vertex", 4);
         fits(le32(h, 8), 1, "face", 8);
@@ -245,13 +167,18 @@ glm::vec3 toGlm(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
 } // namespace
 
-C3DModel loadOpenMeshModel(const fs::path& path) {
+C3DModel readOpenMeshFile(const fs::path& path, const LoadOptions& options) {
     const std::string name = path.string();
+    const std::optional<ModelFormat> found = formatForExtension(path);
+    if (!found || formatInfo(*found).fromFile != &readOpenMeshFile)
+        throw Error(name, "not an OFF, PLY, STL or OM file name");
+    const ModelFormat format = *found;
+    options.checkCancel(name);
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) throw Error(name, fs::exists(path, ec) ? "not a regular file" : "cannot open file");
     const std::uint64_t size = fs::file_size(path, ec);
     if (ec) throw Error(name, "cannot tell size: " + ec.message());
-    checkHeader(path, size);
+    checkHeader(path, format, size);
 
     TriMesh mesh;
     mesh.request_vertex_normals();
@@ -275,7 +202,7 @@ C3DModel loadOpenMeshModel(const fs::path& path) {
     if (mesh.n_faces() == 0) throw Error(name, "no faces: nothing to convert");
 
     C3DModel m;
-    m.format = lowerExt(path).substr(1);
+    m.format = format;
     m.sourceName = name;
     m.vertices.resize(mesh.n_vertices());
     const bool hasN = opt.check(OpenMesh::IO::Options::VertexNormal);
@@ -304,77 +231,9 @@ C3DModel loadOpenMeshModel(const fs::path& path) {
         computeCornerNormals(positions, idx, groups, SmoothingMode::GroupId, corner);
         for (std::size_t c = 0; c < idx.size(); ++c) m.vertices[idx[c]].normal = corner[c];
     }
+    options.report(1.0f);
     m.validate();
     return m;
-}
-
-C3DModel loadAnyModel(const fs::path& path, const LoadOptions& options) {
-    if (isOpenMeshFormat(path)) return loadOpenMeshModel(path);
-    return loadModel(path, options);
-}
-
-void writeOpenMesh(const C3DModel& m, OutputFormat format, bool binary, const fs::path& path) {
-    TriMesh mesh;
-    const bool keepAttributes = format != OutputFormat::Stl;
-    if (keepAttributes) {
-        mesh.request_vertex_normals();
-        mesh.request_vertex_texcoords2D();
-    }
-    bool anyUv = false;
-    for (const auto& v : m.vertices) if (v.uv != glm::vec2(0.0f)) { anyUv = true; break; }
-    std::size_t triangles = 0;
-    for (const auto& me : m.meshes) triangles += me.triangleCount();
-    mesh.reserve(m.vertices.size(), triangles * 3, triangles);
-    auto addVertex = [&](const Vertex& v) {
-        auto h = mesh.add_vertex(TriMesh::Point(v.position.x, v.position.y, v.position.z));
-        if (keepAttributes) {
-            mesh.set_normal(h, TriMesh::Normal(v.normal.x, v.normal.y, v.normal.z));
-            mesh.set_texcoord2D(h, TriMesh::TexCoord2D(v.uv.x, v.uv.y));
-        }
-        return h;
-    };
-    for (const auto& v : m.vertices) addVertex(v);
-    {
-        CaptureOpenMeshErrors quiet;  // "complex edge" complaints: handled below
-        for (const auto& me : m.meshes)
-            for (std::size_t t = 0; t + 2 < me.indices.size(); t += 3) {
-                const std::uint32_t* i = &me.indices[t];
-                TriMesh::FaceHandle f;
-                if (i[0] != i[1] && i[1] != i[2] && i[0] != i[2])
-                    f = mesh.add_face(mesh.vertex_handle(int(i[0])), mesh.vertex_handle(int(i[1])),
-                                      mesh.vertex_handle(int(i[2])));
-                if (!f.is_valid()) {
-                    // Non-manifold or repeated corner: the halfedge structure refuses it, so
-                    // the face goes on copies of its vertices and no triangle is lost.
-                    auto a = addVertex(m.vertices[i[0]]), b = addVertex(m.vertices[i[1]]), c = addVertex(m.vertices[i[2]]);
-                    mesh.add_face(a, b, c);
-                }
-            }
-    }
-    if (mesh.n_faces() != triangles)
-        throw Error(path.string(), "OpenMesh kept " + std::to_string(mesh.n_faces()) + " of " +
-                                       std::to_string(triangles) + " triangles");
-    OpenMesh::IO::Options opt;
-    if (binary || format == OutputFormat::Om) opt += OpenMesh::IO::Options::Binary;
-    if (keepAttributes) {
-        opt += OpenMesh::IO::Options::VertexNormal;
-        if (anyUv) opt += OpenMesh::IO::Options::VertexTexCoord;
-    } else {
-        mesh.request_face_normals();
-        mesh.update_face_normals();
-        opt += OpenMesh::IO::Options::FaceNormal;
-    }
-    CaptureOpenMeshErrors capture;
-    bool ok = false;
-    try {
-        ok = OpenMesh::IO::write_mesh(mesh, path.string(), opt);
-    } catch (const std::exception& e) {
-        throw Error(path.string(), std::string("OpenMesh: ") + e.what());
-    }
-    if (!ok) {
-        std::string why = capture.said();
-        throw Error(path.string(), "OpenMesh could not write the file" + (why.empty() ? std::string() : ": " + why));
-    }
 }
 
 } // namespace rtgi
