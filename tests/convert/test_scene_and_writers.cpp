@@ -384,6 +384,35 @@ void compareWithOpenMesh(const C3DModel& m, const fs::path& dir, const std::stri
 
 } // namespace
 
+TEST(ConvertWriters, OutputsComeFromTheFormatRegistry) {
+    using rtgi::ModelFormat;
+    EXPECT_EQ(rtgi::outputTargetFor("a/b.PLY"), rtgi::OutputTarget{.format = ModelFormat::Ply});
+    EXPECT_EQ(rtgi::outputTargetFor("b.om"), rtgi::OutputTarget{.format = ModelFormat::Om});
+    EXPECT_EQ(rtgi::outputTargetFor("scene.Json"), (rtgi::OutputTarget{.format = ModelFormat::Obj, .scene = true}));
+    EXPECT_FALSE(rtgi::outputTargetFor("read-only.3ds"));   // 3DS and MD2 are read, not written
+    EXPECT_FALSE(rtgi::outputTargetFor("frames.md2"));
+    EXPECT_FALSE(rtgi::outputTargetFor("unknown.xyz"));
+    EXPECT_EQ(rtgi::writtenLabels(), "OBJ, OFF, PLY, STL, OM");
+    EXPECT_EQ(rtgi::toString(*rtgi::outputTargetFor("s.json")), "json");
+    EXPECT_EQ(rtgi::toString(*rtgi::outputTargetFor("s.stl")), "stl");
+    // What a target drops follows its row's holds: PLY keeps normals but no materials,
+    // STL neither; OBJ keeps both.
+    C3DModel m;
+    m.vertices.resize(3);
+    m.meshes.push_back({.name = "m", .material = 0, .indices = {0, 1, 2}});
+    m.materials.push_back({.name = "brick"});
+    auto has = [](const std::vector<std::string>& lines, const std::string& what) {
+        for (const auto& l : lines)
+            if (l.find(what) != std::string::npos) return true;
+        return false;
+    };
+    const auto ply = rtgi::droppedBy(m, {.format = ModelFormat::Ply});
+    EXPECT_TRUE(has(ply, "1 material (brick)"));
+    EXPECT_FALSE(has(ply, "vertex normals"));
+    EXPECT_TRUE(has(rtgi::droppedBy(m, {.format = ModelFormat::Stl}), "vertex normals (STL keeps one normal per face)"));
+    EXPECT_TRUE(rtgi::droppedBy(m, {.format = ModelFormat::Obj}).empty());
+}
+
 TEST(ConvertWriters, OpenMeshReadsOurPlyOffStlLikeItsOwn) {
     auto dir = freshDir("writers");
     compareWithOpenMesh(trickyModel(true), dir, "uv");
