@@ -158,7 +158,7 @@ void buildInterior(BenchScene& s, render::CRenderDevice& device, const std::file
     auto& node = s.manager->root().addChild("model");
     node.addEntity({.mesh = mesh});
     Bounds b = model.bounds();
-    if (model.format == "3ds") {
+    if (model.format == ModelFormat::ThreeDS) {
         // 3DS scenes are Z-up (Sibenik: z is its height); the camera's up is +Y.
         node.setRotation(zUpToYUp());
         b = turnZUpToYUp(b);

@@ -16,7 +16,7 @@ SceneFraming frameScene(const Bounds& b) {
     return f;
 }
 
-bool isZUpFormat(std::string_view format) { return format == "3ds" || format == "md2"; }
+bool isZUpFormat(std::optional<ModelFormat> format) { return format && formatInfo(*format).zUp; }
 
 glm::quat zUpToYUp() { return glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0)); }
 

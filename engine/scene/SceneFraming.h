@@ -8,12 +8,14 @@
 //     camera.setPerspective(glm::radians(60.0f), f.nearPlane, f.farPlane);
 //     settings.radius = f.aoRadius;
 //     if (isZUpFormat(model.format)) node.setRotation(zUpToYUp()), b = turnZUpToYUp(b);
-#include <string_view>
+
+#include <optional>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "model/C3DModel.h"
+#include "model/ModelFormat.h"
 
 namespace rtgi {
 
@@ -31,8 +33,9 @@ inline constexpr float kAORadiusOfDiagonal = 0.03f;
 
 SceneFraming frameScene(const Bounds& bounds);
 
-// 3DS and MD2 files are Z-up (Sibenik's z is its height, an MD2 character stands on z).
-bool isZUpFormat(std::string_view format);
+// Whether files of this format are authored Z-up (3DS: Sibenik's z is its height; an MD2
+// character stands on z; STL), from the format registry. A model built in code is Y-up.
+bool isZUpFormat(std::optional<ModelFormat> format);
 // -90 degrees about +X: (x, y, z) -> (x, z, -y).
 glm::quat zUpToYUp();
 // The bounds of a Z-up box once turned by zUpToYUp(), exactly (no rotation rounding).

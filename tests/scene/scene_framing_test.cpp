@@ -34,9 +34,10 @@ TEST(SceneFraming, AFlatOrEmptyBoxStillHasPositivePlanes) {
 }
 
 TEST(SceneFraming, ZUpTurnsUprightAndTheTurnedBoundsAreExact) {
-    EXPECT_TRUE(isZUpFormat("3ds"));
-    EXPECT_TRUE(isZUpFormat("md2"));
-    EXPECT_FALSE(isZUpFormat("obj"));
+    EXPECT_TRUE(isZUpFormat(ModelFormat::ThreeDS));
+    EXPECT_TRUE(isZUpFormat(ModelFormat::Md2));
+    EXPECT_FALSE(isZUpFormat(ModelFormat::Obj));
+    EXPECT_FALSE(isZUpFormat(std::nullopt)) << "a model built in code is Y-up";
     // +Z (up in the file) becomes +Y (up for the camera); +Y goes to -Z.
     const glm::vec3 up = zUpToYUp() * glm::vec3(0, 0, 1), ahead = zUpToYUp() * glm::vec3(0, 1, 0);
     EXPECT_NEAR(up.y, 1.0f, 1e-6f);
