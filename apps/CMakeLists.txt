@@ -1,5 +1,3 @@
 foreach(app demo convert tradeoff)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/CMakeLists.txt)
-    add_subdirectory(${app})
-  endif()
+  add_subdirectory(${app})
 endforeach()

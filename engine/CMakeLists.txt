@@ -1,6 +1,4 @@
 # Libraries in dependency order: core <- render <- model/scene/ao.
 foreach(part core render model scene ao reference app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()

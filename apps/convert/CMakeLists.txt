@@ -1,9 +1,4 @@
 # rtgi-convert: model information and format conversion (see main.cpp).
-# rtgi_export lives in engine/model/export; it is added from here so the engine's own
-# CMakeLists stays as it is (another target may have added it first).
-if(NOT TARGET rtgi_export)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/engine/model/export ${CMAKE_BINARY_DIR}/engine/model/export)
-endif()
 add_executable(rtgi-convert main.cpp ModelInfo.cpp)
 target_link_libraries(rtgi-convert PRIVATE rtgi_model rtgi_export)
 rtgi_warnings(rtgi-convert)

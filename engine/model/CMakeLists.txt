@@ -18,3 +18,6 @@ add_library(rtgi_model
 )
 target_link_libraries(rtgi_model PUBLIC rtgi_core PRIVATE OpenImageIO::OpenImageIO rtgi::openmesh)
 rtgi_warnings(rtgi_model)
+
+# The writers and OpenMesh readers rtgi-convert uses (model/export/).
+add_subdirectory(export)

@@ -1,7 +1,6 @@
 # rtgi_export: writing models (OBJ+MTL, PLY, OFF, STL and rtgi-demo scene JSON ourselves;
 # OM through OpenMesh IO), reading OpenMesh's formats, the clean-up steps a converter
-# offers, and all-or-nothing output files. Used by rtgi-convert; built from apps/convert/CMakeLists.txt so that
-# engine/model/CMakeLists.txt stays untouched.
+# offers, and all-or-nothing output files. Used by rtgi-convert.
 add_library(rtgi_export
   AtomicOutput.cpp
   JsonText.cpp
