@@ -58,6 +58,7 @@ endif()
 if(RTGI_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+include(cmake/Package.cmake)
 
 install(DIRECTORY shaders/ DESTINATION ${RTGI_DATA_INSTALL_DIR}/shaders)
 install(DIRECTORY scenes/ DESTINATION ${RTGI_DATA_INSTALL_DIR}/scenes)

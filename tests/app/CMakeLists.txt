@@ -13,3 +13,17 @@ set_tests_properties(InstalledDemoRunsHeadless PROPERTIES LABELS app SKIP_RETURN
 
 # The input script parser alone (no program, no GL).
 rtgi_add_gtest(rtgi_input_script_tests SOURCES input_script_test.cpp LIBS rtgi_app)
+
+# examples/minimal built against a fresh install, as another project builds it, and its
+# picture checked (minimal_example_test.sh).
+add_executable(rtgi-minimal-check minimal_example_check.cpp)
+target_link_libraries(rtgi-minimal-check PRIVATE rtgi_app)
+rtgi_warnings(rtgi-minimal-check)
+add_test(NAME MinimalExampleAgainstInstall
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/minimal_example_test.sh ${CMAKE_BINARY_DIR}
+    ${CMAKE_BINARY_DIR}/test-output/minimal-example $<TARGET_FILE:rtgi-minimal-check>)
+set_tests_properties(MinimalExampleAgainstInstall PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME ReadmeShowsMinimalExample
+  COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/minimal
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_example_test.cmake)
+set_tests_properties(ReadmeShowsMinimalExample PROPERTIES LABELS app)

@@ -7,16 +7,11 @@
 set -euo pipefail
 build="$1"
 prefix="$2"
-for exe in apps/demo/rtgi-demo apps/convert/rtgi-convert benchmarks/rtgi-bench; do
-  if [[ ! -x "$build/$exe" ]]; then
-    echo "SKIP: $build/$exe not built (cmake --install needs every installed program)"
-    exit 77
-  fi
-done
-rm -rf "$prefix"
-cmake --install "$build" --prefix "$prefix" > "$prefix.install.log"
+source "$(dirname "$0")/install_build.sh"
+install_build "$build" "$prefix" "$prefix.install.log"
 for f in bin/rtgi-demo bin/rtgi-convert bin/rtgi-bench share/rtgi/shaders/gbuffer.vert share/rtgi/shaders/text.frag \
-         share/rtgi/scenes/default.json share/rtgi/scenes/sponza.json; do
+         share/rtgi/scenes/default.json share/rtgi/scenes/sponza.json lib/cmake/rtgi/rtgiConfig.cmake \
+         lib/cmake/rtgi/rtgiConfigVersion.cmake lib/cmake/rtgi/rtgiTargets.cmake include/rtgi/render/CRenderDevice.h; do
   [[ -e "$prefix/$f" ]] || { echo "FAIL: $prefix/$f not installed"; exit 1; }
 done
 out="$(cd / && RTGI_NO_SOURCE_TREE=1 "$prefix/bin/rtgi-demo" --headless --frames 2 --size 64x48 --overlay \
