@@ -1,4 +1,4 @@
-// Frame-rate benchmarks (issue 8): the thesis's Figure 11 scenes (Park, Sponza, Sibenik)
+// Frame-rate benchmarks: the thesis's Figure 11 scenes (Park, Sponza, Sibenik)
 // x SSAO 8/16/32/32 blurred and HAAO near/far/combined, at 512x512 (the thesis's buffer)
 // and 1280x720, along each scene's fixed camera path with a moving object and light.
 //

@@ -1,4 +1,4 @@
-# rtgi-tradeoff: AO error versus GPU time against the ray-traced reference (issue 5).
+# rtgi-tradeoff: AO error versus GPU time against the ray-traced reference.
 # rtgi_tradeoff is the reusable part (a frame's reference: ViewReference.h, the plot, the
 # off-screen renderer the tool and its tests share: OffscreenFrame.h).
 find_package(nlohmann_json 3 REQUIRED)

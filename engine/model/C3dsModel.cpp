@@ -117,7 +117,7 @@ void dedupe(const RawMesh& m, const glm::vec3* normals, BuildScratch& s, std::ve
             v = std::uint32_t(vertices.size());
             next[v] = head[p];
             head[p] = v;
-            // Filled in place: a Vertex built on the stack and copied in was read back
+            // Filled in place: a Vertex built on the stack and copied in would be read back
             // with one wide load after narrow stores, which stalls (store forwarding).
             Vertex& vx = vertices.emplace_back();
             vx.position = m.positions[p];

@@ -1,4 +1,4 @@
-# AO tests (issue 4): frame-graph allocations on the null backend; numerical stability,
+# AO tests: frame-graph allocations on the null backend; numerical stability,
 # invariants, golden images and GPU timing through the GL backend on EGL.
 rtgi_add_gtest(rtgi_ao_tests SOURCES
     framegraph_test.cpp

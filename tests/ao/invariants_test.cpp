@@ -35,7 +35,7 @@ AORig* AOInvariants::rig_ = nullptr;
 // A plane 20 km across, seen from heights 0.05 to 200 at pitches from straight down to
 // grazing (5 degrees below the horizon: the plane's pixels there are seen at 85 degrees
 // and more from its normal, out to 89.99 at the horizon). The invariant is on the maximum
-// over every covered pixel, as the issue states it (no percentile): a flat plane cannot
+// over every covered pixel (no percentile): a flat plane cannot
 // occlude itself anywhere, and a single pixel above 0.02 is the self-occlusion artefact
 // the shaders are written to avoid.
 TEST_P(AOInvariants, UnoccludedPlaneShowsNoOcclusionAtAnyDistanceOrAngle) {

@@ -1,5 +1,5 @@
-// Numerical stability at the extremes (issue 4): every AO method, with and without blur,
-// fp16/fp32 normals, full/half resolution, over the issue's list of extremes. Each render
+// Numerical stability at the extremes: every AO method, with and without blur,
+// fp16/fp32 normals, full/half resolution, over the set-ups in extremes() below. Each render
 // must leave no NaN or Inf in the ND-buffer (normal, depth, HAAO's coarse buffer) or the
 // occlusion buffer, occlusion must lie in [0, 1], and nothing may fail validation or log
 // an error. (The blur's intermediate ao.blurH is not read: the unblurred ao.raw is read by

@@ -31,8 +31,8 @@ TEST(InputScript, EventsSortedByFrameInFileOrderWithin) {
     EXPECT_EQ(s.lastFrame(), 5u);
 }
 
-// Found by fuzz/fuzz_script.cpp: two motions of 1e308 pixels each were accepted and drove
-// the replayed cursor to infinity (and the camera with it).
+// Motions beyond the bound are refused: two of 1e308 pixels each would drive the replayed
+// cursor to infinity (and the camera with it); fuzz/fuzz_script.cpp reaches them.
 TEST(InputScript, MotionBeyondTheBoundIsRefused) {
     EXPECT_EQ(errorOf("0 mouse 1e6 -1e6\n"), "");
     EXPECT_EQ(errorOf("0 mouse 1 2\n1 mouse 1e308 0\n"), "s.txt: line 2: motion of 1e308 pixels is beyond +-1e6");

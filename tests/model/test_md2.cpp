@@ -125,8 +125,8 @@ TEST(Md2, HeaderChecks) {
     EXPECT_EQ(errorMd2(makeMd2(s)), "");  // zero triangles is odd but valid
 }
 
-// Found by fuzz/fuzz_md2.cpp: a frame after the first (only frame 0 is decoded at load)
-// whose scale made its positions overflow to infinity; it must be refused at load.
+// A frame after the first (only frame 0 is decoded at load) whose scale makes its
+// positions overflow to infinity must be refused at load (fuzz/fuzz_md2.cpp reaches it).
 TEST(Md2, FrameScaleThatOverflowsIsRefused) {
     const auto base = makeMd2();
     const std::size_t frame1 = 68 + 64 + 4 * 3 + 12 + (40 + 4 * 3);

@@ -1,4 +1,4 @@
-// The real scenes: triangle counts of the issue, textures resolving, summaries.
+// The real scenes: their known triangle counts, textures resolving, summaries.
 #include <gtest/gtest.h>
 
 #include "TestData.h"
@@ -42,11 +42,10 @@ TEST(Scenes, Sibenik3ds) {
     EXPECT_EQ(m.materials.size(), 18u);
     EXPECT_EQ(m.meshes.size(), 18u);
     EXPECT_EQ(m.cameras.size(), 1u);
-    // Stable summary, for tools and regression. (117143 with the old hash-table dedupe;
-    // the per-3DS-vertex chains compare normal bits exactly and share one more vertex:
-    // after a hash-key collision the old table could not find a vertex it had made.
-    // 117142 while each corner summed its star in its own order: corners with equal
-    // smoothing sets got normals a rounding apart, so the exact compare kept both.)
+    // Stable summary, for tools and regression. The vertex count pins the dedupe: the
+    // per-3DS-vertex chains compare normal bits exactly, so every corner must sum its star
+    // in one order (corners with equal smoothing sets then get bit-equal normals and share
+    // a vertex) and a lookup must find every vertex it made; either slip adds vertices.
     EXPECT_EQ(m.summary().substr(0, 80), "3ds: 18 meshes, 80479 triangles, 102912 vertices, 18 materials, 3 textures, 1 fr");
 }
 

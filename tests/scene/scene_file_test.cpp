@@ -167,8 +167,9 @@ TEST(SceneFileTest, OtherMistakesAreNamed) {
               std::string::npos);
 }
 
-// Found by fuzz/fuzz_scene.cpp: a number beyond float's range became an infinite position,
-// and one beyond double's escaped as nlohmann's out_of_range instead of an rtgi::Error.
+// A number beyond float's range must not become an infinite position, nor one beyond
+// double's escape as nlohmann's out_of_range instead of an rtgi::Error (fuzz/fuzz_scene.cpp
+// reaches both).
 TEST(SceneFileTest, NumbersBeyondRangeAreErrors) {
     const std::string big = errorOf(R"({"builtin": "default", "lights": [{"position": [0, 1e39, 0]}]})");
     EXPECT_NE(big.find("test.json: /lights/0/position/1: out of range for a float, got 1e+39"), std::string::npos) << big;

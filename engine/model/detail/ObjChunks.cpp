@@ -288,7 +288,7 @@ void join(std::vector<Chunk>& chunks, ObjArrays& out) {
 }
 
 // What the join settles: a chunk's slots and leading smoothing groups, and its polygons
-// that use positions of earlier chunks (all in place now). False: a triangulation came
+// that use positions of earlier chunks (all in place by the join). False: a triangulation came
 // out with other than n - 2 triangles (it cannot; the slots for them must be filled).
 bool finish(const Chunk& c, ObjArrays& out) {
     std::uint32_t* triSlot = out.triSlot.data() + c.baseTri;
