@@ -32,6 +32,7 @@ COffscreenRenderer::COffscreenRenderer(CRenderDevice& device, const OffscreenOpt
 
 void COffscreenRenderer::init(const OffscreenOptions& options) {
     label_ = options.label;
+    if (!options.dataDir.empty()) resources_.addFolder(ResourceKind::Shader, options.dataDir / "shaders");
     ao_ = std::make_unique<ao::CAORenderer>(device(), resources_);
     scene_ = std::make_unique<CDefaultSceneManager>(device());
     camera_.setPerspective(glm::radians(60.0f), 0.1f, 100.0f);

@@ -50,6 +50,10 @@ struct OffscreenOptions {
     std::uint32_t width = 256, height = 256;   // the frame target (resize() changes it)
     bool debug = true;                // backend debug checks (KHR_debug); off for timing
     std::string label = "offscreen.frame";
+    // The folder that holds shaders/, for a program outside this build and its install
+    // (one built against the installed package passes RTGI_DATA_DIR); empty: the usual
+    // search (beside the program, then the source tree).
+    std::filesystem::path dataDir;
 };
 
 // The headless backend COffscreenRenderer(options) makes; throws rtgi::Error naming the

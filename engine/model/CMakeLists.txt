@@ -22,3 +22,6 @@ add_library(rtgi_model
 )
 target_link_libraries(rtgi_model PUBLIC rtgi_core PRIVATE OpenImageIO::OpenImageIO rtgi::openmesh)
 rtgi_warnings(rtgi_model)
+
+# The writers rtgi-convert uses (model/export/).
+add_subdirectory(export)
