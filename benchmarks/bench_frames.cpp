@@ -17,26 +17,24 @@
 #include <string>
 #include <vector>
 
+#include "ao/techniques/TechniqueRegistry.h"
 #include "frames/FrameRig.h"
 
 namespace rtgi::bench {
 namespace {
 
 struct MethodCase {
-    const char* name;
+    std::string name;
     ao::AOSettings settings;
 };
 
+// Each technique's benchmark rows (ao/techniques/TechniqueRegistry.h).
 const std::vector<MethodCase>& methods() {
-    static const std::vector<MethodCase> m = {
-        {"SSAO8", {.method = ao::AOMethod::SSAO, .samples = 8}},
-        {"SSAO16", {.method = ao::AOMethod::SSAO, .samples = 16}},
-        {"SSAO32", {.method = ao::AOMethod::SSAO, .samples = 32}},
-        {"SSAO32blur", {.method = ao::AOMethod::SSAO, .samples = 32, .blur = true}},
-        {"HAAONear", {.method = ao::AOMethod::HAAONear, .samples = 16}},
-        {"HAAOFar", {.method = ao::AOMethod::HAAOFar, .samples = 16}},
-        {"HAAOCombined", {.method = ao::AOMethod::HAAOCombined, .samples = 16}},
-    };
+    static const std::vector<MethodCase> m = [] {
+        std::vector<MethodCase> out;
+        for (const ao::BenchmarkRow& r : ao::benchmarkRows()) out.push_back({r.name, r.settings});
+        return out;
+    }();
     return m;
 }
 

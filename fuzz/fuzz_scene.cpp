@@ -1,8 +1,9 @@
-// libFuzzer harness for scene description files (parseSceneText): any text gives a
+// libFuzzer harness for scene description files (parseSceneText, then the "ao" section
+// through ao::readAOSection, as an application reads it): any text gives a
 // SceneDescription or an rtgi::Error, never a crash or another exception type (nlohmann's
 // own exceptions must not escape). A description that parses holds what SceneFile.h
 // promises: finite numbers, models that name existing files, camera keyframes in
-// increasing time order.
+// increasing time order; its AO settings are in their ranges.
 //
 // The scene "file" lies in a folder of this process's own with a few files in it
 // (model.obj, crowd.md2, resources.txt), so relative paths can resolve.
@@ -13,6 +14,8 @@
 #include <unistd.h>
 
 #include "FuzzSupport.h"
+#include "ao/AOOverrides.h"
+#include "ao/techniques/TechniqueRegistry.h"
 #include "scene/SceneFile.h"
 
 namespace {
@@ -72,6 +75,22 @@ void checkDescription(const rtgi::SceneDescription& d) {
     if (d.resources) check(fs::is_regular_file(*d.resources), "resources path is not a file");
 }
 
+void checkAO(const rtgi::ao::AOOverrides& o) {
+    using rtgi::fuzz::check;
+    namespace ao = rtgi::ao;
+    ao::AOSettings s;
+    o.applyTo(s);
+    for (const auto& [key, value] : s.parameters) {
+        const ao::ParameterSpec* p = ao::findParameter(key);
+        check(p != nullptr, "an AO parameter no technique declares: " + key);
+        check(p->kind == ao::ParameterKind::Choice ? value >= 0 && value < float(p->choiceCount())
+                                                   : ao::parameterError(*p, double(value)).empty(),
+              "AO parameter " + key + " accepted out of its range");
+    }
+    check(!o.samples || (*o.samples >= 1 && *o.samples <= 256), "AO samples out of 1..256");
+    check(!o.radius || (std::isfinite(*o.radius) && *o.radius > 0), "AO radius not positive");
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -84,5 +103,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     }
     checkDescription(d);
+    try {
+        checkAO(rtgi::ao::readAOSection(d.ao, d.file));
+    } catch (const rtgi::Error&) {
+    }
     return 0;
 }

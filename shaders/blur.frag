@@ -4,6 +4,11 @@
 // beyond the sharpness) gets no weight, so occlusion does not bleed across silhouettes.
 #include "include/aoparams.glsl"
 
+// C++ mirror: BlurConstants in engine/ao/AOConstants.h.
+layout(std140) uniform Blur {
+    vec4 blurDirection;           // xy = texel step of this pass, z = depth sharpness
+};
+
 uniform sampler2D aoMap;
 uniform sampler2D depthMap;
 

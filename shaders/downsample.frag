@@ -4,6 +4,7 @@
 // are not averaged away; its own position, not the block centre's, so a slanted plane
 // stays on its plane and does not occlude itself). w = linear depth, 0 = no surface.
 #include "include/aoparams.glsl"
+#include "include/haaoparams.glsl"
 
 uniform sampler2D normalMap;
 uniform sampler2D depthMap;
@@ -12,7 +13,7 @@ in vec2 uv;
 out vec4 positionDepth;
 
 void main() {
-    int f = max(1, int(params1.y));
+    int f = max(1, int(haao.coarseFactor));
     ivec2 base = ivec2(gl_FragCoord.xy) * f;
     ivec2 gsize = ivec2(gbufferSize.xy);
     float best = 0.0;

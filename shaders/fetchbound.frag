@@ -8,6 +8,7 @@
 // pass's time divided by this pass's time says how far the AO math is above the cost of
 // its memory traffic.
 #include "include/aoparams.glsl"
+#include "include/ssaoparams.glsl"
 
 uniform sampler2D normalMap;
 uniform sampler2D depthMap;
@@ -30,8 +31,8 @@ void main() {
     if (!(depth > 0.0)) { occlusion = 0.0; return; }   // SSAO skips the background too
     float acc = texelFetch(normalMap, g, 0).x + texelFetch(noiseMap, g & 3, 0).x;
     // The AO sphere's radius in G-buffer pixels at this depth (SSAO's projected spread).
-    float rpx = params0.x / max(pixelFootprint(depth), 1e-12);
-    int samples = clamp(iparams.x, 1, 256);
+    float rpx = ssao.radius / max(pixelFootprint(depth), 1e-12);
+    int samples = clamp(ssao.samples, 1, 256);
     uint seed = uint(g.x) * 1973u + uint(g.y) * 9277u;
     for (int i = 0; i < samples; ++i) {
         uint h = hash(seed + uint(i) * 26699u);

@@ -19,6 +19,7 @@
 //  - a gathered pixel off the screen counts as unoccluded, not as the border pixel
 //    (offScreen below), and the near square's grid is jittered per pixel (no bands).
 #include "include/aoparams.glsl"
+#include "include/haaoparams.glsl"
 
 uniform sampler2D normalMap;
 uniform sampler2D depthMap;
@@ -63,12 +64,12 @@ bool offScreen(ivec2 q, ivec2 size) { return any(lessThan(q, ivec2(0))) || any(g
 // gathered sphere stands for stride^2 of them (its A_psi is weighted so), which keeps the
 // sum an estimate of the thesis's sum over all pixels within r_far.
 float nearOcclusion(vec3 P, vec3 N, ivec2 g, float depth, vec3 rnd) {
-    float rFar = params0.x;
+    float rFar = haao.radius;
     ivec2 gsize = ivec2(gbufferSize.xy);
     float windowPx = clamp(rFar / pixelFootprint(depth), 1.0, 256.0);
-    int samples = clamp(iparams.x, 1, 256);
+    int samples = clamp(haao.samples, 1, 256);
     float sum = 0.0;
-    if (iparams.y == 0) {
+    if (haao.neighbourhood == 0) {
         // Square window of side 2 * windowPx on a grid of about `samples` points.
         int side = max(1, int(sqrt(float(samples))));
         float stride = max(1.0, 2.0 * windowPx / float(side));
@@ -113,16 +114,16 @@ float nearOcclusion(vec3 P, vec3 N, ivec2 g, float depth, vec3 rnd) {
 
 // Distant occluders from the coarse buffer: each coarse texel a sphere of its (larger)
 // footprint, counted when P lies within its d_far; the gather window is d_far projected
-// (d'_far), capped at params1.z coarse pixels. P's own block is skipped: it is P's own
+// (d'_far), capped at haao.maxFarPixels coarse pixels. P's own block is skipped: it is P's own
 // surface, and P inside it would otherwise count as fully occluded.
 float farOcclusion(vec3 P, vec3 N, vec2 puv, float depth) {
-    float factor = params1.y;
+    float factor = haao.coarseFactor;
     ivec2 csize = textureSize(coarseMap, 0);
-    float eps = clamp(params1.x, 1e-4, 2.0 * PI);
+    float eps = clamp(haao.epsilon, 1e-4, 2.0 * PI);
     float farRatio = 1.0 / sin(acos(1.0 - eps / (2.0 * PI)));   // d_far / r
     // d'_far in coarse pixels for a sphere at P's depth: farRatio * r / footprint.
-    float windowPx = clamp(farRatio / sqrt(PI), 1.0, params1.z);
-    int samples = clamp(iparams.x, 1, 256);
+    float windowPx = clamp(farRatio / sqrt(PI), 1.0, haao.maxFarPixels);
+    int samples = clamp(haao.samples, 1, 256);
     int side = max(1, int(sqrt(float(samples))));
     float stride = max(1.0, 2.0 * windowPx / float(side));
     float weight = stride * stride;
@@ -154,7 +155,7 @@ void main() {
     N = dot(N, N) > 1e-12 ? normalize(N) : vec3(0.0, 0.0, 1.0);
     vec3 rnd = texelFetch(noiseMap, g & 3, 0).xyz * 2.0 - 1.0;
     float a = 0.0;
-    if (iparams.z == 0 || iparams.z == 2) a += nearOcclusion(P, N, g, depth, rnd);
-    if (iparams.z == 1 || iparams.z == 2) a += farOcclusion(P, N, puv, depth);
-    occlusion = clamp(params0.z * a, 0.0, 1.0);
+    if (haao.mode == 0 || haao.mode == 2) a += nearOcclusion(P, N, g, depth, rnd);
+    if (haao.mode == 1 || haao.mode == 2) a += farOcclusion(P, N, puv, depth);
+    occlusion = clamp(haao.strength * a, 0.0, 1.0);
 }

@@ -12,6 +12,7 @@
 //    artefact), and an unoccluded plane reads 0;
 //  - samples that project behind the camera or off the screen count as unoccluded.
 #include "include/aoparams.glsl"
+#include "include/ssaoparams.glsl"
 
 uniform sampler2D normalMap;
 uniform sampler2D depthMap;
@@ -32,11 +33,11 @@ void main() {
     vec3 rnd = texelFetch(noiseMap, g & 3, 0).xyz * 2.0 - 1.0;
     rnd = dot(rnd, rnd) > 1e-6 ? normalize(rnd) : vec3(0.0, 0.0, 1.0);
 
-    float radius = params0.x;
-    float k = params0.y;
+    float radius = ssao.radius;
+    float k = ssao.falloff;
     // A bias proportional to the radius and to float resolution at this depth.
-    float bias = max(params0.w * radius, 4e-7 * depth);
-    int samples = clamp(iparams.x, 1, 256);
+    float bias = max(ssao.bias * radius, 4e-7 * depth);
+    int samples = clamp(ssao.samples, 1, 256);
     // Loop invariants hoisted for speed (the loop is the whole cost of the pass):
     // CCamera's projections are symmetric, so a view point Q lands on pixel
     //   px = Q.xy * (P00, P11) / w * size / 2 + size / 2,  w = -Q.z (perspective) or 1 (ortho),
@@ -47,7 +48,7 @@ void main() {
     vec3 base = P + N * bias;
     float sum = 0.0;
     for (int i = 0; i < samples; ++i) {
-        vec3 s = reflect(kernel[i].xyz, rnd) * radius;
+        vec3 s = reflect(ssao.kernel[i].xyz, rnd) * radius;
         if (dot(s, N) < 0.0) s = -s;
         vec3 Q = base + s;
         float w = ortho ? 1.0 : -Q.z;
@@ -63,5 +64,5 @@ void main() {
         float z = zd / radius;
         sum += 1.0 / (1.0 + z * z * k);
     }
-    occlusion = clamp(params0.z * sum / float(samples), 0.0, 1.0);
+    occlusion = clamp(ssao.strength * sum / float(samples), 0.0, 1.0);
 }

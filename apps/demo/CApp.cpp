@@ -10,6 +10,7 @@
 #include <map>
 
 #include "DefaultScene.h"
+#include "ao/techniques/TechniqueRegistry.h"
 #include "app/ImageFile.h"
 #include "core/Error.h"
 #include "core/ImageRows.h"
@@ -203,6 +204,7 @@ void CApp::loadModelFile(const fs::path& file) {
 
 void CApp::loadJsonScene(const fs::path& file) {
     const SceneDescription d = parseSceneFile(file, {.dataPath = dataPath()});
+    const ao::AOOverrides sceneAO = ao::readAOSection(d.ao, d.file);   // checked before anything loads
     if (d.resources) resources().load(*d.resources);
     if (d.builtin == "default") buildDefaultScene(device(), scene(), camera());
 
@@ -288,7 +290,7 @@ void CApp::loadJsonScene(const fs::path& file) {
         const CameraKeyframe k = cam.poseAt(0);
         camera().lookAt(k.eye, k.target);
     }
-    d.ao.applyTo(aoSettings());
+    sceneAO.applyTo(aoSettings());
 }
 
 void CApp::collectSelectables() {
@@ -401,28 +403,27 @@ void CApp::hotKeys() {
     ao::AOSettings& s = aoSettings();
     if (in.pressed(Key::F1)) help_ = !help_;
     if (in.pressed(Key::F2)) overlay_ = !overlay_;
-    if (in.pressed(Key::F3)) {
-        using M = ao::AOMethod;
-        const M order[] = {M::None, M::SSAO, M::HAAONear, M::HAAOFar, M::HAAOCombined};
+    if (in.pressed(Key::F3)) {   // none, then the techniques in registry order
+        const auto techniques = ao::techniques();
         std::size_t i = 0;
-        while (i < std::size(order) && order[i] != s.method) ++i;
-        s.method = order[(i + 1) % std::size(order)];
+        while (i < techniques.size() && techniques[i].method != s.method) ++i;
+        s.method = s.method == ao::AOMethod::None ? techniques.front().method
+                   : i + 1 < techniques.size()    ? techniques[i + 1].method
+                                                  : ao::AOMethod::None;
     }
     if (in.pressed(Key::Plus)) s.samples = std::min(256, s.samples * 2);
     if (in.pressed(Key::Minus)) s.samples = std::max(1, s.samples / 2);
     if (in.pressed(Key::RightBracket)) s.radius *= 1.25f;
     if (in.pressed(Key::LeftBracket)) s.radius /= 1.25f;
-    if (in.pressed(Key::Period)) s.falloff = s.falloff > 0 ? s.falloff * 1.25f : 0.25f;
-    if (in.pressed(Key::Comma)) s.falloff = s.falloff < 0.01f ? 0.0f : s.falloff / 1.25f;
-    if (in.pressed(Key::H)) s.epsilon = std::min(1.0f, s.epsilon * 1.25f);
-    if (in.pressed(Key::G)) s.epsilon = std::max(1e-4f, s.epsilon / 1.25f);
+    for (const ao::ParameterSpec* p : ao::parameterTable())   // each technique's own hot keys
+        for (bool up : {true, false})
+            if (const Key k = up ? p->up : p->down; k != Key::Unknown && in.pressed(k))
+                s.set(p->key, ao::stepParameter(*p, s.parameter(p->key), up));
     if (in.pressed(Key::B)) s.strength *= 1.25f;
     if (in.pressed(Key::V)) s.strength /= 1.25f;
     if (in.pressed(Key::F4)) s.blur = !s.blur;
     if (in.pressed(Key::F5)) s.fp32 = !s.fp32;
     if (in.pressed(Key::F6)) s.halfResolution = !s.halfResolution;
-    if (in.pressed(Key::F7))
-        s.neighbourhood = s.neighbourhood == ao::Neighbourhood::Square ? ao::Neighbourhood::Random : ao::Neighbourhood::Square;
     if (in.pressed(Key::F8)) s.aoOnAllLight = !s.aoOnAllLight;
     const Key views[] = {Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5};
     for (int v = 0; v < 5; ++v)
@@ -523,12 +524,19 @@ void CApp::drawOverlay(render::CRenderContext& ctx) {
     double total = 0;
     for (const auto& p : aoRenderer().passTimesMs()) passes += "  " + p.pass + fmt(" %.2f", p.ms), total += p.ms;
     lines.push_back(aoRenderer().passTimesMs().empty() ? "GPU ms: (waiting for timers)" : passes + fmt("  = %.2f", total));
+    // The techniques' parameters that have hot keys: numbers on the method's line, choices
+    // (by value name) on the switches' line.
+    std::string numbers, choices;
+    for (const ao::ParameterSpec* p : ao::parameterTable()) {
+        if (p->up == Key::Unknown && p->down == Key::Unknown) continue;
+        const std::string value = ao::formatParameter(*p, s.parameter(p->key));
+        if (p->kind == ao::ParameterKind::Choice) choices += "  " + value;
+        else numbers += "  " + std::string(p->key) + " " + value;
+    }
     lines.push_back("AO " + std::string(ao::toString(s.method)) + "  samples " + std::to_string(s.samples) +
-                    fmt("  radius %.3g", s.radius) + fmt("  falloff %.3g", s.falloff) + fmt("  epsilon %.3g", s.epsilon) +
-                    fmt("  strength %.3g", s.strength));
+                    fmt("  radius %.3g", s.radius) + numbers + fmt("  strength %.3g", s.strength));
     lines.push_back(std::string("blur ") + (s.blur ? "on" : "off") + (s.fp32 ? "  fp32" : "  fp16") +
-                    (s.halfResolution ? "  half res" : "  full res") +
-                    (s.neighbourhood == ao::Neighbourhood::Square ? "  square" : "  random") +
+                    (s.halfResolution ? "  half res" : "  full res") + choices +
                     (s.aoOnAllLight ? "  AO on all light" : "  AO on ambient") + "  view " + currentViewName());
     lines.push_back(selectionText());
     lines.push_back(help_ ? "" : "F1 help  F2 overlay");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "ao/techniques/TechniqueRegistry.h"
 #include "core/Error.h"
 
 namespace rtgi::demo {
@@ -18,10 +19,22 @@ T number(std::string_view option, std::string_view text) {
     return value;
 }
 
+// The AO techniques' own options, one line each from their parameter tables.
+std::string techniqueOptionsText() {
+    std::string out;
+    for (const ao::ParameterSpec* p : ao::parameterTable()) {
+        std::string option = "  --" + std::string(p->key) + " " +
+                             (p->kind == ao::ParameterKind::Choice ? ao::choiceList(*p, "|", "|") : std::string("X"));
+        option.resize(std::max<std::size_t>(option.size() + 1, 25), ' ');
+        out += option + std::string(p->help) + "\n";
+    }
+    return out;
+}
+
 } // namespace
 
 const char* usageText() {
-    return "usage: rtgi-demo [options]\n"
+    static const std::string text = std::string("usage: rtgi-demo [options]\n"
            "\n"
            "Real-time ambient occlusion demo (after Zigo 2008). With a display it opens a window;\n"
            "without one (or with --headless) it renders off-screen, writes a screenshot and\n"
@@ -53,14 +66,12 @@ const char* usageText() {
            "  --camera EX,EY,EZ,TX,TY,TZ   eye and target (default: the file's camera, or a view from its bounds)\n"
            "\n"
            "ambient occlusion (all also change at run time):\n"
-           "  --method M             none | ssao (default) | haao (combined) | haao-near | haao-far\n"
+           "  --method M             ") + ao::methodNameList(" | ") + " (default ssao)\n" +
            "  --samples N            samples (SSAO) or gathered pixels (HAAO), 1..256 (default 16)\n"
            "  --radius R             AO radius in scene units (default 1, or 3% of a loaded scene's size)\n"
-           "  --falloff K            SSAO falloff k in 1/(1 + zd^2 k), zd in radii (default 1)\n"
-           "  --epsilon E            HAAO far: smallest occlusion that counts (default 0.05)\n"
            "  --strength S           occlusion multiplier (default 1)\n"
-           "  --blur | --no-blur     two-pass depth-aware Gaussian blur of the AO (default on)\n"
-           "  --neighbourhood N      HAAO near: square (default) or random\n"
+           "  --blur | --no-blur     two-pass depth-aware Gaussian blur of the AO (default on)\n" +
+           techniqueOptionsText() +
            "  --precision P          G-buffer normals fp16 (default) or fp32\n"
            "  --ao-resolution R      full (default) or half\n"
            "  --ao-all-light         AO attenuates direct light too, not only ambient\n"
@@ -81,13 +92,14 @@ const char* usageText() {
            "  F8 AO on all light, 1-5 view (final, ao, normals, depth, albedo)\n"
            "  F9 reference AO of this view in the background (again: cancel), 6 7 view (reference, error)\n"
            "  F1 help, F2 overlay, F12 or P save the frame\n";
+    return text.c_str();
 }
 
 DemoOptions parseCommandLine(int argc, char** argv) {
     DemoOptions o;
     o.app.title = "rtgi-demo";
     o.app.ao.blur = true;
-    AOOverrides& g = o.aoGiven;
+    ao::AOOverrides& g = o.aoGiven;
     for (int i = 1; i < argc; ++i) {
         std::string_view a = argv[i];
         auto value = [&]() -> std::string_view {
@@ -148,7 +160,7 @@ DemoOptions parseCommandLine(int argc, char** argv) {
             o.target = glm::vec3(f[3], f[4], f[5]);
         } else if (a == "--method") {
             auto m = ao::methodFromName(value());
-            if (!m) throw Error("--method: expected none, ssao, haao, haao-near or haao-far");
+            if (!m) throw Error("--method: expected one of " + ao::methodNameList());
             g.method = *m;
         } else if (a == "--samples") {
             g.samples = number<int>("--samples", value());
@@ -156,23 +168,13 @@ DemoOptions parseCommandLine(int argc, char** argv) {
         } else if (a == "--radius") {
             g.radius = number<float>("--radius", value());
             if (!(*g.radius > 0) || !std::isfinite(*g.radius)) throw Error("--radius: must be positive");
-        } else if (a == "--falloff") {
-            g.falloff = number<float>("--falloff", value());
-            if (!(*g.falloff >= 0) || !std::isfinite(*g.falloff)) throw Error("--falloff: must be >= 0");
-        } else if (a == "--epsilon") {
-            g.epsilon = number<float>("--epsilon", value());
-            if (!(*g.epsilon > 0 && *g.epsilon <= 1)) throw Error("--epsilon: must be in (0, 1]");
         } else if (a == "--strength") {
             g.strength = number<float>("--strength", value());
             if (!(*g.strength >= 0) || !std::isfinite(*g.strength)) throw Error("--strength: must be >= 0");
         } else if (a == "--blur") g.blur = true;
         else if (a == "--no-blur") g.blur = false;
         else if (a == "--ao-all-light") g.aoOnAllLight = true;
-        else if (a == "--neighbourhood") {
-            std::string_view v = value();
-            if (v != "square" && v != "random") throw Error("--neighbourhood: expected square or random");
-            g.neighbourhood = v == "square" ? ao::Neighbourhood::Square : ao::Neighbourhood::Random;
-        } else if (a == "--precision") {
+        else if (a == "--precision") {
             std::string_view v = value();
             if (v != "fp16" && v != "fp32") throw Error("--precision: expected fp16 or fp32");
             g.fp32 = v == "fp32";
@@ -190,6 +192,8 @@ DemoOptions parseCommandLine(int argc, char** argv) {
                 if (v == name) g.view = view, found = true;
             if (!found) throw Error("--view: expected final, ao, normals, depth or albedo");
         }
+        else if (const ao::ParameterSpec* p = a.starts_with("--") ? ao::findParameter(a.substr(2)) : nullptr)
+            g.setParameter(*p, value(), std::string(a));   // a technique's own (techniques/)
         else throw Error("unknown option '" + std::string(a) + "' (see --help)");
     }
     g.applyTo(o.app.ao);

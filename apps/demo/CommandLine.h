@@ -8,7 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "app/CBasicApplication.h"
-#include "scene/SceneFile.h"
+#include "ao/AOOverrides.h"
 
 namespace rtgi::demo {
 
@@ -18,7 +18,7 @@ struct DemoOptions {
     std::vector<std::string> dataDirs;   // --data, searched before RTGI_DATA and the defaults
     std::string aoOut;             // write the occlusion buffer alone (EXR float, PNG 16-bit)
     std::optional<glm::vec3> eye, target;   // --camera
-    AOOverrides aoGiven;           // the AO options given on the command line (win over a scene file's)
+    ao::AOOverrides aoGiven;           // the AO options given on the command line (win over a scene file's)
     std::optional<bool> overlay;   // --overlay / --no-overlay; default: on in a window, off headless
     std::string screenshotDir = ".";   // where F12 / P put rtgi-YYYYMMDD-HHMMSS-mmm.png
     bool printCamera = false;      // print the final camera pose

@@ -29,6 +29,7 @@
 #include "Plot.h"
 #include "ViewReference.h"
 #include "ao/CAORenderer.h"
+#include "ao/techniques/TechniqueRegistry.h"
 #include "core/CResourceManager.h"
 #include "core/Error.h"
 #include "model/ModelFactory.h"
@@ -153,37 +154,54 @@ void progress(const std::string& s) { std::cerr << s << std::endl; }
 
 // ---- what is swept ------------------------------------------------------------------
 
-// A method as compared: its own free parameters are fitted once (on the fit view).
+// A method as compared (the registry's cases, ao/techniques/TechniqueRegistry.h): its own
+// free parameters are fitted once (on the fit view), strength for every method and each
+// technique parameter with a fit grid.
 struct Family {
     std::string key;           // ssao, haao-near-square, ...
-    AOMethod method;
-    ao::Neighbourhood neighbourhood = ao::Neighbourhood::Square;
+    AOSettings base;           // the method and the parameter the case fixes
     std::vector<int> samples;
-    std::vector<float> falloffGrid, strengthGrid, epsilonGrid;   // the fit's grid (empty: not fitted)
+    std::vector<float> strengthGrid;
+    std::vector<const ao::ParameterSpec*> fitted;   // technique parameters searched ...
+    std::vector<std::vector<float>> grids;          // ... over these grids
 };
 
 std::vector<Family> families(bool quick) {
     const std::vector<float> strength = quick ? std::vector<float>{0.5f, 1.0f, 2.0f}
                                               : std::vector<float>{0.0625f, 0.09f, 0.125f, 0.18f, 0.25f, 0.35f, 0.5f, 0.7f,
                                                                    1.0f, 1.4f, 2.0f, 2.8f, 4.0f};
-    const std::vector<float> falloff = quick ? std::vector<float>{0.5f, 2.0f}
-                                             : std::vector<float>{0.25f, 0.5f, 1.0f, 2.0f, 4.0f, 8.0f};
-    const std::vector<float> epsilon = quick ? std::vector<float>{0.05f}
-                                             : std::vector<float>{0.0025f, 0.005f, 0.01f, 0.02f, 0.05f, 0.1f};
-    return {
-        {"ssao", AOMethod::SSAO, ao::Neighbourhood::Square, {8, 16, 32}, falloff, strength, {}},
-        {"haao-near-square", AOMethod::HAAONear, ao::Neighbourhood::Square, {36}, {}, strength, {}},
-        {"haao-near-random", AOMethod::HAAONear, ao::Neighbourhood::Random, {32}, {}, strength, {}},
-        {"haao-far", AOMethod::HAAOFar, ao::Neighbourhood::Square, {36}, {}, strength, epsilon},
-        {"haao-combined", AOMethod::HAAOCombined, ao::Neighbourhood::Square, {36}, {}, strength, epsilon},
-    };
+    std::vector<Family> out;
+    for (const ao::TechniqueCase& c : ao::techniqueCases()) {
+        Family f{c.key, c.settings, c.tradeoffSamples, strength, c.fitted, {}};
+        for (const ao::ParameterSpec* p : c.fitted) {
+            const auto g = quick ? p->quickFitGrid : p->fitGrid;
+            f.grids.emplace_back(g.begin(), g.end());
+        }
+        out.push_back(std::move(f));
+    }
+    return out;
 }
 
 struct Fitted {
-    float falloff = 1.0f, strength = 1.0f, epsilon = 0.05f;
+    AOSettings settings;       // strength and the fitted parameters
     double psnr = 0;
     int evaluations = 0;
 };
+
+// Every combination of the family's parameter grids (the first parameter outermost).
+std::vector<std::vector<float>> gridPoints(const Family& f) {
+    std::vector<std::vector<float>> points{{}};
+    for (const auto& grid : f.grids) {
+        std::vector<std::vector<float>> next;
+        for (const auto& p : points)
+            for (float v : grid) {
+                next.push_back(p);
+                next.back().push_back(v);
+            }
+        points = std::move(next);
+    }
+    return points;
+}
 
 struct Config {
     std::size_t family = 0;
@@ -345,7 +363,8 @@ int runAll(const Options& o) {
     fs::create_directories(o.out / "cache");
     fs::create_directories(o.out / "heatmaps");
     const std::vector<Family> fams = families(o.quick);
-    std::vector<Fitted> fitted(fams.size());
+    std::vector<Fitted> fitted;   // until the fit: each family at its defaults
+    for (const Family& f : fams) fitted.push_back({f.base, 0, 0});
     bool fitDone = false;
     json fitJson;
     std::vector<Result> results;
@@ -456,32 +475,33 @@ int runAll(const Options& o) {
                            {"criterion", "max PSNR of sRGB visibility"}, {"methods", json::object()}};
                 for (std::size_t fi = 0; fi < fams.size(); ++fi) {
                     const Family& f = fams[fi];
-                    Fitted best;
-                    best.psnr = -INFINITY;
-                    const std::vector<float> ks = f.falloffGrid.empty() ? std::vector<float>{1.0f} : f.falloffGrid;
-                    const std::vector<float> es = f.epsilonGrid.empty() ? std::vector<float>{0.05f} : f.epsilonGrid;
+                    Fitted best{f.base, -INFINITY, 0};
                     int evals = 0;
-                    for (float k : ks)
-                        for (float e : es)
-                            for (float st : f.strengthGrid) {
-                                AOSettings s{.method = f.method, .samples = f.samples[f.samples.size() / 2], .radius = radii[std::size_t(midRadius)],
-                                             .falloff = k, .epsilon = e, .strength = st};
-                                s.neighbourhood = f.neighbourhood;
-                                auto [t, m] = evaluate(s, midRadius, 1, 1, nullptr);
-                                ++evals;
-                                if (m.psnrSrgbVisibility > best.psnr) best = {k, st, e, m.psnrSrgbVisibility, 0};
-                            }
+                    for (const std::vector<float>& point : gridPoints(f))
+                        for (float st : f.strengthGrid) {
+                            AOSettings s = f.base;
+                            s.samples = f.samples[f.samples.size() / 2];
+                            s.radius = radii[std::size_t(midRadius)];
+                            s.strength = st;
+                            for (std::size_t p = 0; p < f.fitted.size(); ++p) s.set(f.fitted[p]->key, point[p]);
+                            auto [t, m] = evaluate(s, midRadius, 1, 1, nullptr);
+                            ++evals;
+                            if (m.psnrSrgbVisibility > best.psnr) best = {s, m.psnrSrgbVisibility, 0};
+                        }
                     best.evaluations = evals;
                     fitted[fi] = best;
                     json mj = {{"samples", f.samples[f.samples.size() / 2]}, {"blur", false}, {"strengthGrid", f.strengthGrid},
-                               {"strength", best.strength}, {"psnrSrgbVisibility", best.psnr}, {"evaluations", evals}};
-                    if (!f.falloffGrid.empty()) mj["falloffGrid"] = f.falloffGrid, mj["falloff"] = best.falloff;
-                    if (!f.epsilonGrid.empty()) mj["epsilonGrid"] = f.epsilonGrid, mj["epsilon"] = best.epsilon;
+                               {"strength", best.settings.strength}, {"psnrSrgbVisibility", best.psnr}, {"evaluations", evals}};
+                    std::string found;
+                    for (std::size_t p = 0; p < f.fitted.size(); ++p) {
+                        const std::string key(f.fitted[p]->key);
+                        mj[key + "Grid"] = f.grids[p];
+                        mj[key] = best.settings.parameter(key);
+                        found += ", " + key + " " + fmt(best.settings.parameter(key), 3);
+                    }
                     fitJson["methods"][f.key] = mj;
-                    progress("[" + tag + "] fit " + f.key + ": strength " + fmt(best.strength) +
-                             (f.falloffGrid.empty() ? "" : ", falloff " + fmt(best.falloff)) +
-                             (f.epsilonGrid.empty() ? "" : ", epsilon " + fmt(best.epsilon, 3)) + " -> " + fmt(best.psnr) +
-                             " dB (" + std::to_string(evals) + " evaluations)");
+                    progress("[" + tag + "] fit " + f.key + ": strength " + fmt(best.settings.strength) + found + " -> " +
+                             fmt(best.psnr) + " dB (" + std::to_string(evals) + " evaluations)");
                 }
                 fitDone = true;
             }
@@ -498,10 +518,12 @@ int runAll(const Options& o) {
                                 Config c;
                                 c.family = fi;
                                 c.radiusIndex = ri;
-                                c.s = {.method = fams[fi].method, .samples = spl, .radius = radii[std::size_t(ri)],
-                                       .falloff = fitted[fi].falloff, .epsilon = fitted[fi].epsilon, .strength = fitted[fi].strength,
-                                       .blur = blur, .fp32 = fp32, .halfResolution = half};
-                                c.s.neighbourhood = fams[fi].neighbourhood;
+                                c.s = fitted[fi].settings;
+                                c.s.samples = spl;
+                                c.s.radius = radii[std::size_t(ri)];
+                                c.s.blur = blur;
+                                c.s.fp32 = fp32;
+                                c.s.halfResolution = half;
                                 configs.push_back(c);
                             }
             std::vector<double> bestPsnr(fams.size(), -INFINITY);
@@ -588,7 +610,7 @@ int runAll(const Options& o) {
         jr.push_back({{"scene", r.scene}, {"view", r.view}, {"method", r.family}, {"settings", r.settings},
                       {"samples", r.config.s.samples}, {"blur", r.config.s.blur}, {"fp32", r.config.s.fp32},
                       {"halfResolution", r.config.s.halfResolution}, {"radiusIndex", r.config.radiusIndex}, {"radius", r.radius},
-                      {"falloff", r.config.s.falloff}, {"strength", r.config.s.strength}, {"epsilon", r.config.s.epsilon},
+                      {"strength", r.config.s.strength}, {"parameters", r.config.s.parameters},
                       {"gpuMs", std::isfinite(r.ms) ? json(r.ms) : json(nullptr)},
                       {"aoMs", std::isfinite(r.aoMs) ? json(r.aoMs) : json(nullptr)}, {"wallMs", r.wallMs},
                       {"metrics", metricsJson(r.m)}});
@@ -644,9 +666,12 @@ int runAll(const Options& o) {
             }
             return s + "}";
         };
-        std::string searched = "strength " + grid(f.strengthGrid), got = "strength " + fmt(fitted[fi].strength, 4);
-        if (!f.falloffGrid.empty()) searched += " x falloff k " + grid(f.falloffGrid), got += ", k " + fmt(fitted[fi].falloff);
-        if (!f.epsilonGrid.empty()) searched += " x epsilon " + grid(f.epsilonGrid), got += ", epsilon " + fmt(fitted[fi].epsilon, 4);
+        std::string searched = "strength " + grid(f.strengthGrid), got = "strength " + fmt(fitted[fi].settings.strength, 4);
+        for (std::size_t p = 0; p < f.fitted.size(); ++p) {
+            const std::string key(f.fitted[p]->key);
+            searched += " x " + key + " " + grid(f.grids[p]);
+            got += ", " + key + " " + fmt(fitted[fi].settings.parameter(key), 4);
+        }
         md << "| " << f.key << " | " << f.samples[f.samples.size() / 2] << " | " << searched << " | " << got << " | "
            << fmt(fitted[fi].psnr) << " |\n";
     }

@@ -12,6 +12,7 @@
 
 #include "BuiltinBackends.h"
 #include "ao/AOConstants.h"
+#include "ao/techniques/SSAOTechnique.h"
 #include "core/Error.h"
 #include "model/ModelFactory.h"
 #include "render/CRenderContext.h"
@@ -236,7 +237,8 @@ FrameRig::FrameRig() {
     backend_ = createBackend("gl", {.context = "egl", .width = 64, .height = 64, .debug = false});
     ao_ = std::make_unique<ao::CAORenderer>(device(), resources_);
     ProgramDesc d = loadProgramSources(resources_, "fullscreen.vert", "fetchbound.frag");
-    d.uniformBlocks[0] = {"AOParams", 2};
+    d.uniformBlocks[0] = {"AOView", ao::kViewBlock};
+    d.uniformBlocks[1] = {"SSAOParams", ao::kPassBlock};
     d.textures[0] = {"normalMap", 0};
     d.textures[1] = {"depthMap", 1};
     d.textures[2] = {"noiseMap", 2};
@@ -247,7 +249,9 @@ FrameRig::FrameRig() {
     p.depth.test = Toggle::Off;
     p.depth.write = Toggle::Off;
     fetchPipeline_ = device().createPipeline(p);
-    fetchConstants_ = device().createBuffer({.size = sizeof(ao::AOConstants), .usage = BufferUsage::Dynamic,
+    fetchView_ = device().createBuffer({.size = sizeof(ao::AOViewConstants), .usage = BufferUsage::Dynamic,
+                                        .bind = Bind::Uniform, .label = "fetchbound.view"});
+    fetchConstants_ = device().createBuffer({.size = sizeof(ao::SSAOConstants), .usage = BufferUsage::Dynamic,
                                              .bind = Bind::Uniform, .label = "fetchbound.params"});
     std::uint8_t noise[64];
     for (int i = 0; i < 64; ++i) noise[i] = std::uint8_t(37 * i + 11);
@@ -332,20 +336,21 @@ double FrameRig::fetchBoundPass(std::uint32_t w, std::uint32_t h) {
     auto depth = device().createShaderResourceView({.texture = g.depth});
     const CViewport vp{0, 0, w, h, &camera_};
     const glm::mat4 proj = camera_.projection(vp.aspect());
-    ao::AOConstants a;
+    ao::AOViewConstants a;
     a.projection = proj;
     a.projectionScale = {proj[0][0], proj[1][1], 0.0f, 0.0f};
     a.gbufferSize = a.targetSize = {float(w), float(h), 1.0f / float(w), 1.0f / float(h)};
-    a.params0 = {current_.radius, current_.falloff, current_.strength, current_.bias};
-    a.iparams = {current_.samples, 0, 0, 0};
+    const ao::SSAOConstants k = ao::ssaoConstants(current_);
     auto& ctx = device().context();
-    ctx.updateBuffer(fetchConstants_, &a, offsetof(ao::AOConstants, kernel));
+    ctx.updateBuffer(fetchView_, &a, sizeof a);
+    ctx.updateBuffer(fetchConstants_, &k, sizeof k);
     ctx.finish();
     ctx.beginTimer(fetchTimer_);
     ctx.setRenderTargets({target(w, h).fetchRtv});
     ctx.setViewport({});
     ctx.setPipeline(fetchPipeline_);
-    ctx.setUniformBuffer(2, fetchConstants_);
+    ctx.setUniformBuffer(ao::kViewBlock, fetchView_);
+    ctx.setUniformBuffer(ao::kPassBlock, fetchConstants_);
     ctx.setShaderResource(0, normal, point_);
     ctx.setShaderResource(1, depth, point_);
     ctx.setShaderResource(2, noiseView_, point_);

@@ -122,7 +122,7 @@ private:
     // The fetch-bound reference pass (shaders/fetchbound.frag).
     render::ProgramHandle fetchProgram_;
     render::PipelineHandle fetchPipeline_;
-    render::BufferHandle fetchConstants_;
+    render::BufferHandle fetchView_, fetchConstants_;
     render::TextureHandle noise_;
     render::ShaderResourceViewHandle noiseView_;
     render::SamplerHandle point_;

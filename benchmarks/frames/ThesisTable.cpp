@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "BenchExtensions.h"
+#include "ao/techniques/TechniqueRegistry.h"
 #include "frames/FrameRig.h"
 
 namespace rtgi::bench {
@@ -211,11 +212,11 @@ int runTable(int argc, char** argv) {
 
     // ---- HAAO and 1280x720 --------------------------------------------------------------
     if (o.extra) {
-        struct M { const char* name; ao::AOSettings s; };
-        const M ms[] = {{"SSAO 8", column(0)}, {"SSAO 16", column(1)}, {"SSAO 32", column(2)}, {"SSAO 32 blurred", column(3)},
-                        {"HAAO near", {.method = ao::AOMethod::HAAONear, .samples = 16}},
-                        {"HAAO far", {.method = ao::AOMethod::HAAOFar, .samples = 16}},
-                        {"HAAO combined", {.method = ao::AOMethod::HAAOCombined, .samples = 16}}};
+        struct M { std::string name; ao::AOSettings s; };
+        // The thesis's four SSAO columns, then every other technique at 16 samples (the registry's order).
+        std::vector<M> ms = {{"SSAO 8", column(0)}, {"SSAO 16", column(1)}, {"SSAO 32", column(2)}, {"SSAO 32 blurred", column(3)}};
+        for (const ao::TechniqueInfo& t : ao::techniques())
+            if (t.method != ao::AOMethod::SSAO) ms.push_back({std::string(t.label), {.method = t.method, .samples = 16}});
         const std::pair<std::uint32_t, std::uint32_t> sizes[] = {{o.w, o.h}, {1280, 720}};
         md << "### Every method at " << size << " and 1280×720 (fps, median frame ms; HAAO gathers 16 pixels; "
            << "AO pass GPU ms in brackets)\n\n| scene | size |";
@@ -235,7 +236,9 @@ int runTable(int argc, char** argv) {
                         progress(s->name + " " + ms[i].name + " " + std::to_string(w) + "x" + std::to_string(h));
                         st = rig->run(*s, ms[i].s, w, h, {.warmup = 5, .frames = o.frames, .stride = stride});
                     }
-                    const double aoMs = st.pass("ssao") + st.pass("haao") + st.pass("haao.coarse");
+                    double aoMs = 0;   // the technique's own passes
+                    for (const auto& [pass, ms] : st.passMs)
+                        if (ao::isTechniquePass(pass)) aoMs += ms;
                     md << " " << fmt("%.0f", 1000.0 / std::max(st.medianMs, 1e-9)) << " / " << fmt("%.1f ms", st.medianMs)
                        << " [" << fmt("%.1f", aoMs) << "] |";
                 }

@@ -1,23 +1,31 @@
 #pragma once
-// C++ mirrors of shaders/include/aoparams.glsl's AOParams and composite.frag's Composite.
+// C++ mirrors of the uniform blocks every AO pass shares: shaders/include/aoparams.glsl's
+// AOView, blur.frag's Blur and composite.frag's Composite. A technique's own block (its
+// parameters) is declared in its module (techniques/).
+#include <cstdint>
+
 #include <glm/glm.hpp>
 
 #include "scene/SceneConstants.h"
 
 namespace rtgi::ao {
 
-struct AOConstants {
+// Uniform slots of the AO passes, after the scene's (SceneConstants.h).
+inline constexpr std::uint32_t kViewBlock = 2;        // AOView
+inline constexpr std::uint32_t kCompositeBlock = 3;   // Composite
+inline constexpr std::uint32_t kPassBlock = 4;        // the pass's own block: a technique's, Blur
+
+struct AOViewConstants {
     glm::mat4 projection{1.0f};
-    glm::vec4 projectionScale{1.0f};
-    glm::vec4 gbufferSize{0.0f};
-    glm::vec4 targetSize{0.0f};
-    glm::vec4 params0{0.0f};
-    glm::vec4 params1{0.0f};
-    glm::ivec4 iparams{0};
-    glm::vec4 blurDirection{0.0f};
-    glm::vec4 kernel[256]{};
+    glm::vec4 projectionScale{1.0f};   // x = P[0][0], y = P[1][1], z = 1 for ortho
+    glm::vec4 gbufferSize{0.0f};       // w, h, 1/w, 1/h
+    glm::vec4 targetSize{0.0f};        // of the pass's target
 };
-static_assert(sizeof(AOConstants) == 64 + 7 * 16 + 256 * 16);
+static_assert(sizeof(AOViewConstants) == 64 + 3 * 16);
+
+struct BlurConstants {
+    glm::vec4 direction{0.0f};   // xy = texel step, z = depth sharpness
+};
 
 struct CompositeConstants {
     glm::vec4 lightPositionRange[kMaxLights]{};

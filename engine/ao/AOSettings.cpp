@@ -3,46 +3,50 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ao/techniques/TechniqueRegistry.h"
+#include "core/Error.h"
+
 namespace rtgi::ao {
 namespace {
 float finiteOr(float v, float fallback) { return std::isfinite(v) ? v : fallback; }
+
+const ParameterSpec& spec(std::string_view key) {
+    const ParameterSpec* p = findParameter(key);
+    if (!p) throw Error("AO parameter '" + std::string(key) + "'", "no technique declares it (techniques/TechniqueRegistry.h)");
+    return *p;
+}
 } // namespace
+
+float AOSettings::parameter(std::string_view key) const {
+    const ParameterSpec& p = spec(key);
+    auto it = parameters.find(p.key);
+    return it == parameters.end() ? p.defaultValue : it->second;
+}
+
+AOSettings& AOSettings::set(std::string_view key, float value) {
+    parameters[std::string(spec(key).key)] = value;
+    return *this;
+}
 
 AOSettings AOSettings::sanitised() const {
     AOSettings s = *this;
     s.samples = std::clamp(s.samples, 1, 256);
     s.radius = std::clamp(finiteOr(s.radius, 1.0f), 1e-6f, 1e7f);
-    s.falloff = std::clamp(finiteOr(s.falloff, 1.0f), 0.0f, 1e6f);
-    s.epsilon = std::clamp(finiteOr(s.epsilon, 0.05f), 1e-4f, 1.0f);
     s.strength = std::clamp(finiteOr(s.strength, 1.0f), 0.0f, 100.0f);
-    s.bias = std::clamp(finiteOr(s.bias, 0.02f), 0.0f, 1.0f);
-    s.coarseFactor = std::clamp(s.coarseFactor, 2, 16);
+    for (auto& [key, value] : s.parameters) {
+        const ParameterSpec& p = spec(key);
+        value = std::clamp(finiteOr(value, p.defaultValue), p.clampLo, p.hi);
+        if (p.kind != ParameterKind::Number) value = std::round(value);
+        if (p.kind == ParameterKind::Choice) value = std::min(value, float(p.choiceCount() - 1));
+    }
     return s;
 }
 
 bool AOSettings::needsRebuild(const AOSettings& o) const {
-    return method != o.method || blur != o.blur || fp32 != o.fp32 || halfResolution != o.halfResolution ||
-           coarseFactor != o.coarseFactor;
-}
-
-std::string_view toString(AOMethod m) {
-    switch (m) {
-    case AOMethod::None: return "none";
-    case AOMethod::SSAO: return "ssao";
-    case AOMethod::HAAONear: return "haao-near";
-    case AOMethod::HAAOFar: return "haao-far";
-    case AOMethod::HAAOCombined: return "haao";
-    }
-    return "?";
-}
-
-std::optional<AOMethod> methodFromName(std::string_view n) {
-    if (n == "none") return AOMethod::None;
-    if (n == "ssao") return AOMethod::SSAO;
-    if (n == "haao" || n == "haao-combined") return AOMethod::HAAOCombined;
-    if (n == "haao-near") return AOMethod::HAAONear;
-    if (n == "haao-far") return AOMethod::HAAOFar;
-    return std::nullopt;
+    if (method != o.method || blur != o.blur || fp32 != o.fp32 || halfResolution != o.halfResolution) return true;
+    for (const ParameterSpec* p : parameterTable())
+        if (p->rebuilds && parameter(p->key) != o.parameter(p->key)) return true;
+    return false;
 }
 
 } // namespace rtgi::ao

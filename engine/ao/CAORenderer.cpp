@@ -3,8 +3,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "ao/FullscreenPass.h"
+#include "ao/techniques/TechniqueRegistry.h"
 #include "core/Error.h"
-#include "render/CShaderSource.h"
 #include "scene/CAnimatedMesh.h"
 #include "scene/CMesh.h"
 
@@ -13,83 +14,30 @@ using namespace render;
 
 namespace {
 
-// Slots of the AO passes, beyond the scene's (SceneConstants.h).
-constexpr std::uint32_t kAOBlock = 2, kCompositeBlock = 3;
+glm::vec4 sizeOf(std::uint32_t x, std::uint32_t y) { return {float(x), float(y), 1.0f / float(x), 1.0f / float(y)}; }
 
-float halton(std::uint32_t index, std::uint32_t base) {
-    float f = 1.0f, r = 0.0f;
-    for (; index > 0; index /= base) {
-        f /= float(base);
-        r += f * float(index % base);
-    }
-    return r;
-}
-
-// SSAO sample points in the unit ball: a Halton sequence, so any prefix of n samples is
-// well spread (n = 8 and n = 256 read the same kernel). Radii 0.1..1 weighted towards
-// the centre put more samples where occlusion is strongest (inside and on the sphere,
-// thesis 3.1.4); every eighth sample lies on the sphere itself.
-void fillKernel(glm::vec4 (&kernel)[256]) {
-    for (std::uint32_t i = 0; i < 256; ++i) {
-        const float z = 1.0f - 2.0f * halton(i + 1, 2), phi = 6.2831853f * halton(i + 1, 3);
-        const float s = std::sqrt(std::max(0.0f, 1.0f - z * z));
-        float r = i % 8 == 7 ? 1.0f : 0.1f + 0.9f * halton(i + 1, 5) * halton(i + 1, 5);
-        kernel[i] = glm::vec4(s * std::cos(phi) * r, s * std::sin(phi) * r, z * r, 0.0f);
-    }
-}
-
-ProgramHandle buildProgram(CRenderDevice& device, const CResourceManager& res, const char* vs, const char* fs,
-                           std::initializer_list<const char*> textures) {
-    ProgramDesc d = loadProgramSources(res, vs, fs);
-    d.uniformBlocks[0] = {"Frame", Slot::FrameBlock};
-    d.uniformBlocks[1] = {"Object", Slot::ObjectBlock};
-    d.uniformBlocks[2] = {"AOParams", kAOBlock};
-    d.uniformBlocks[3] = {"Composite", kCompositeBlock};
-    std::uint32_t slot = 0;
-    for (const char* t : textures) d.textures[slot] = {t, slot}, ++slot;
-    ProgramHandle p = device.createProgram(d);
-    if (!p) throw Error(std::string(vs) + " + " + fs, "shader program failed to build (see the log)");
-    return p;
-}
-
-PipelineDesc fullscreenPipeline(ProgramHandle p, const char* label) {
-    PipelineDesc d{.program = p, .label = label};
-    d.raster.cull = CullMode::None;
-    d.depth.test = Toggle::Off;
-    d.depth.write = Toggle::Off;
-    return d;
-}
+// The AO buffer's size: the G-buffer's, or half of it.
+std::uint32_t aoSide(std::uint32_t side, bool half) { return half ? std::max(1u, side / 2) : side; }
 
 } // namespace
 
 CAORenderer::CAORenderer(CRenderDevice& device, const CResourceManager& res) : device_(device), graph_(device) {
     gbufferProgram_ = buildProgram(device, res, "gbuffer.vert", "gbuffer.frag", {"diffuseMap"});
-    ssaoProgram_ = buildProgram(device, res, "fullscreen.vert", "ssao.frag", {"normalMap", "depthMap", "noiseMap"});
-    haaoProgram_ = buildProgram(device, res, "fullscreen.vert", "haao.frag", {"normalMap", "depthMap", "noiseMap", "coarseMap"});
-    downsampleProgram_ = buildProgram(device, res, "fullscreen.vert", "downsample.frag", {"normalMap", "depthMap"});
-    blurProgram_ = buildProgram(device, res, "fullscreen.vert", "blur.frag", {"aoMap", "depthMap"});
-    compositeProgram_ = buildProgram(device, res, "fullscreen.vert", "composite.frag",
-                                     {"albedoMap", "normalMap", "depthMap", "aoMap"});
+    blurProgram_ = buildFullscreenProgram(device, res, "blur.frag", {"aoMap", "depthMap"}, "Blur");
+    compositeProgram_ = buildFullscreenProgram(device, res, "composite.frag", {"albedoMap", "normalMap", "depthMap", "aoMap"});
     gbufferPipeline_ = device.createPipeline({.program = gbufferProgram_, .layout = staticMeshLayout(), .label = "gbuffer"});
     // MD2 models: keyframes interpolated in the vertex shader, instanced (CAnimatedMesh.h).
     gbufferMd2Program_ = buildProgram(device, res, "gbuffer_md2.vert", "gbuffer.frag",
                                       {kMd2TextureNames[0], kMd2TextureNames[1], kMd2TextureNames[2], kMd2TextureNames[3]});
     gbufferMd2Pipeline_ = device.createPipeline({.program = gbufferMd2Program_, .layout = animatedMeshLayout(), .label = "gbuffer.md2"});
-    ssaoPipeline_ = device.createPipeline(fullscreenPipeline(ssaoProgram_, "ssao"));
-    haaoPipeline_ = device.createPipeline(fullscreenPipeline(haaoProgram_, "haao"));
-    downsamplePipeline_ = device.createPipeline(fullscreenPipeline(downsampleProgram_, "downsample"));
     blurPipeline_ = device.createPipeline(fullscreenPipeline(blurProgram_, "blur"));
     compositePipeline_ = device.createPipeline(fullscreenPipeline(compositeProgram_, "composite"));
 
-    auto ubo = [&](std::size_t size, const char* label) {
-        return device.createBuffer({.size = size, .usage = BufferUsage::Dynamic, .bind = Bind::Uniform, .label = label});
-    };
-    frameConstants_ = ubo(sizeof(FrameConstants), "ao.frame");
-    aoConstants_ = ubo(sizeof(AOConstants), "ao.params");
-    coarseConstants_ = ubo(sizeof(AOConstants), "ao.params.coarse");
-    blurHConstants_ = ubo(sizeof(AOConstants), "ao.params.blurH");
-    blurVConstants_ = ubo(sizeof(AOConstants), "ao.params.blurV");
-    compositeConstants_ = ubo(sizeof(CompositeConstants), "ao.composite");
+    frameConstants_ = createConstantBuffer(device, sizeof(FrameConstants), "ao.frame");
+    viewConstants_ = createConstantBuffer(device, sizeof(AOViewConstants), "ao.view");
+    blurHConstants_ = createConstantBuffer(device, sizeof(BlurConstants), "ao.blurH");
+    blurVConstants_ = createConstantBuffer(device, sizeof(BlurConstants), "ao.blurV");
+    compositeConstants_ = createConstantBuffer(device, sizeof(CompositeConstants), "ao.composite");
 
     // 4x4 random unit vectors for the random reflection trick (fixed seed: repeatable).
     std::uint8_t noise[16 * 4];
@@ -112,23 +60,23 @@ CAORenderer::CAORenderer(CRenderDevice& device, const CResourceManager& res) : d
                                           .label = "point"});
     linearSampler_ = device.createSampler({.addressU = AddressMode::ClampToEdge, .addressV = AddressMode::ClampToEdge,
                                            .label = "linear"});
-    fillKernel(aoData_.kernel);
+    const TechniqueServices services{device, res, noiseView_, pointSampler_, linearSampler_, viewConstants_};
+    for (const TechniqueModule* m : techniqueModules()) techniques_.push_back(m->create(services));
 }
 
 CAORenderer::~CAORenderer() {
     graph_.clear();
+    techniques_.clear();
     for (auto& t : timers_)
         for (auto q : t.query) device_.destroyTimerQuery(q);
-    for (auto b : {frameConstants_, aoConstants_, coarseConstants_, blurHConstants_, blurVConstants_, compositeConstants_})
+    for (auto b : {frameConstants_, viewConstants_, blurHConstants_, blurVConstants_, compositeConstants_})
         device_.destroyBuffer(b);
     device_.destroyShaderResourceView(noiseView_);
     device_.destroyTexture(noise_);
     device_.destroySampler(pointSampler_);
     device_.destroySampler(linearSampler_);
-    for (auto p : {gbufferPipeline_, gbufferMd2Pipeline_, ssaoPipeline_, haaoPipeline_, downsamplePipeline_, blurPipeline_, compositePipeline_})
-        device_.destroyPipeline(p);
-    for (auto p : {gbufferProgram_, gbufferMd2Program_, ssaoProgram_, haaoProgram_, downsampleProgram_, blurProgram_, compositeProgram_})
-        device_.destroyProgram(p);
+    for (auto p : {gbufferPipeline_, gbufferMd2Pipeline_, blurPipeline_, compositePipeline_}) device_.destroyPipeline(p);
+    for (auto p : {gbufferProgram_, gbufferMd2Program_, blurProgram_, compositeProgram_}) device_.destroyProgram(p);
 }
 
 void CAORenderer::setSettings(const AOSettings& in) {
@@ -140,7 +88,10 @@ void CAORenderer::setSettings(const AOSettings& in) {
 TextureHandle CAORenderer::occlusionTexture() const { return graph_.texture(r_.occlusion); }
 
 CAORenderer::GBufferTextures CAORenderer::gbufferTextures() const {
-    return {graph_.texture(r_.normal), graph_.texture(r_.depth), graph_.texture(r_.albedo), graph_.texture(r_.coarse)};
+    GBufferTextures g{graph_.texture(r_.normal), graph_.texture(r_.depth), graph_.texture(r_.albedo), {}};
+    if (active_)
+        if (auto extra = active_->intermediates(); !extra.empty()) g.coarse = graph_.texture(extra.front());
+    return g;
 }
 
 void CAORenderer::addTimedPass(const std::string& name, std::function<void(FGBuilder&)> setup,
@@ -169,26 +120,8 @@ void CAORenderer::collectTimes() {
     if (!out.empty()) times_ = std::move(out);
 }
 
-void CAORenderer::fullscreen(FGContext& c, PipelineHandle pipeline, BufferHandle constants, RenderTargetViewHandle target) {
-    c.ctx.setRenderTargets({target});
-    c.ctx.setViewport({});
-    c.ctx.setPipeline(pipeline);
-    c.ctx.setUniformBuffer(kAOBlock, constants);
-    c.ctx.draw(3);
-}
-
-void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& frame) {
-    graph_.clear();
-    for (auto& t : timers_)
-        for (auto q : t.query) device_.destroyTimerQuery(q);
-    timers_.clear();
-    times_.clear();
-    r_ = {};
-    const AOSettings s = settings_;
-    const Format normalFormat = s.fp32 ? Format::RGBA32F : Format::RGBA16F;
-    const std::uint32_t aw = s.halfResolution ? std::max(1u, w / 2) : w, ah = s.halfResolution ? std::max(1u, h / 2) : h;
-
-    r_.out = graph_.importTarget("frame", frame.texture, frame.rtv, {}, w, h);
+void CAORenderer::addGBufferPass(std::uint32_t w, std::uint32_t h) {
+    const Format normalFormat = settings_.fp32 ? Format::RGBA32F : Format::RGBA16F;
     addTimedPass("gbuffer",
         [&](FGBuilder& b) {
             r_.normal = b.create({"gbuffer.normal", w, h, normalFormat});
@@ -211,56 +144,26 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
             auto animated = scene_->collectAnimated(Pass::Geometry);
             scene_->drawAnimated(c.ctx, animated, &view_, gbufferMd2Pipeline_, gbufferPipeline_);
         });
+}
 
-    const bool haao = s.method == AOMethod::HAAONear || s.method == AOMethod::HAAOFar || s.method == AOMethod::HAAOCombined;
-    const bool far = s.method == AOMethod::HAAOFar || s.method == AOMethod::HAAOCombined;
-    if (far) {
-        const auto f = std::uint32_t(s.coarseFactor);
-        const std::uint32_t cw = std::max(1u, (w + f - 1) / f), ch = std::max(1u, (h + f - 1) / f);
-        addTimedPass("haao.coarse",
-            [&](FGBuilder& b) { b.read(r_.normal); b.read(r_.depth); r_.coarse = b.create({"haao.coarse", cw, ch, Format::RGBA32F}); },
-            [this](FGContext& c) {
-                const Resources& r = r_;
-                c.ctx.setShaderResource(0, c.srv(r.normal), pointSampler_);
-                c.ctx.setShaderResource(1, c.srv(r.depth), pointSampler_);
-                fullscreen(c, downsamplePipeline_, coarseConstants_, c.rtv(r.coarse));
+// The separable blur: horizontal into blurH, then vertical into blurV.
+void CAORenderer::addBlurPasses(std::uint32_t aw, std::uint32_t ah) {
+    auto blurPass = [&](const char* pass, const char* label, FGResource Resources::*in, FGResource Resources::*out,
+                        BufferHandle constants) {
+        addTimedPass(pass,
+            [&, label, in, out](FGBuilder& b) { b.read(r_.*in); b.read(r_.depth); r_.*out = b.create({label, aw, ah, Format::R16F}); },
+            [this, in, out, constants](FGContext& c) {
+                c.ctx.setShaderResource(0, c.srv(r_.*in), pointSampler_);
+                c.ctx.setShaderResource(1, c.srv(r_.depth), pointSampler_);
+                drawFullscreen(c, blurPipeline_, c.rtv(r_.*out), viewConstants_, constants);
             });
-    }
-    if (s.method == AOMethod::SSAO || haao) {
-        const char* name = s.method == AOMethod::SSAO ? "ssao" : "haao";
-        addTimedPass(name,
-            [&](FGBuilder& b) {
-                b.read(r_.normal);
-                b.read(r_.depth);
-                if (far) b.read(r_.coarse);
-                r_.raw = r_.occlusion = b.create({"ao.raw", aw, ah, Format::R16F});
-            },
-            [this, far, haao](FGContext& c) {
-                const Resources& r = r_;
-                c.ctx.setShaderResource(0, c.srv(r.normal), pointSampler_);
-                c.ctx.setShaderResource(1, c.srv(r.depth), pointSampler_);
-                c.ctx.setShaderResource(2, noiseView_, pointSampler_);
-                c.ctx.setShaderResource(3, far ? c.srv(r.coarse) : ShaderResourceViewHandle{}, pointSampler_);
-                fullscreen(c, haao ? haaoPipeline_ : ssaoPipeline_, aoConstants_, c.rtv(r.raw));
-                c.ctx.setShaderResource(3, {});
-            });
-        if (s.blur) {
-            // The separable blur: horizontal into blurH, then vertical into blurV.
-            auto blurPass = [&](const char* pass, const char* label, FGResource Resources::*in,
-                                FGResource Resources::*out, BufferHandle constants) {
-                addTimedPass(pass,
-                    [&, label, in, out](FGBuilder& b) { b.read(r_.*in); b.read(r_.depth); r_.*out = b.create({label, aw, ah, Format::R16F}); },
-                    [this, in, out, constants](FGContext& c) {
-                        c.ctx.setShaderResource(0, c.srv(r_.*in), pointSampler_);
-                        c.ctx.setShaderResource(1, c.srv(r_.depth), pointSampler_);
-                        fullscreen(c, blurPipeline_, constants, c.rtv(r_.*out));
-                    });
-            };
-            blurPass("blur.h", "ao.blurH", &Resources::raw, &Resources::blurH, blurHConstants_);
-            blurPass("blur.v", "ao.blurred", &Resources::blurH, &Resources::blurV, blurVConstants_);
-            r_.occlusion = r_.blurV;
-        }
-    }
+    };
+    blurPass("blur.h", "ao.blurH", &Resources::occlusion, &Resources::blurH, blurHConstants_);
+    blurPass("blur.v", "ao.blurred", &Resources::blurH, &Resources::blurV, blurVConstants_);
+    r_.occlusion = r_.blurV;
+}
+
+void CAORenderer::addCompositePass() {
     addTimedPass("composite",
         [&](FGBuilder& b) {
             b.read(r_.albedo);
@@ -276,15 +179,58 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
             c.ctx.setShaderResource(2, c.srv(r.depth), pointSampler_);
             c.ctx.setShaderResource(3, r.occlusion.valid() ? c.srv(r.occlusion) : ShaderResourceViewHandle{}, linearSampler_);
             c.ctx.setUniformBuffer(kCompositeBlock, compositeConstants_);
-            fullscreen(c, compositePipeline_, aoConstants_, c.rtv(r.out));
+            drawFullscreen(c, compositePipeline_, c.rtv(r.out), viewConstants_);
             for (std::uint32_t i = 0; i < 4; ++i) c.ctx.setShaderResource(i, {});
         });
+}
+
+void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& frame) {
+    graph_.clear();
+    for (auto& t : timers_)
+        for (auto q : t.query) device_.destroyTimerQuery(q);
+    timers_.clear();
+    times_.clear();
+    r_ = {};
+    active_ = nullptr;
+    const AOSettings& s = settings_;
+    const std::uint32_t aw = aoSide(w, s.halfResolution), ah = aoSide(h, s.halfResolution);
+
+    r_.out = graph_.importTarget("frame", frame.texture, frame.rtv, {}, w, h);
+    addGBufferPass(w, h);
+    if (const TechniqueInfo* t = findTechnique(s.method)) {
+        const auto modules = techniqueModules();
+        const std::size_t m = std::size_t(std::find(modules.begin(), modules.end(), &t->module) - modules.begin());
+        active_ = techniques_.at(m).get();
+        variant_ = t->variant;
+        AddPass add = [this](const std::string& name, std::function<void(FGBuilder&)> setup,
+                             std::function<void(FGContext&)> execute) { addTimedPass(name, std::move(setup), std::move(execute)); };
+        r_.occlusion = active_->addPasses({s, variant_, r_.normal, r_.depth, w, h, aw, ah, std::move(add)});
+        if (s.blur) addBlurPasses(aw, ah);
+    }
+    addCompositePass();
     graph_.markOutput(r_.out);
     graph_.compile();
     builtWidth_ = w;
     builtHeight_ = h;
     builtFrame_ = frame;
     dirty_ = false;
+}
+
+void CAORenderer::updateComposite(CRenderContext& ctx, CBasicSceneManager& scene) {
+    CompositeConstants cc;
+    const auto& lights = scene.lights();
+    const int n = std::min<int>(int(lights.size()), kMaxLights);
+    cc.lightCount = {n, 0, 0, 0};
+    for (int i = 0; i < n; ++i) {
+        const auto& l = lights[std::size_t(i)];
+        const glm::dvec4 p = view_ * glm::dvec4(glm::dvec3(l.position), 1.0);
+        cc.lightPositionRange[i] = glm::vec4(glm::vec3(p), l.range);
+        cc.lightColor[i] = glm::vec4(l.color * l.intensity, 1.0f);
+    }
+    cc.ambient = glm::vec4(scene.ambient, scene.ambientStrength);
+    cc.flags = {occlusionTexture().valid() ? 1 : 0, settings_.aoOnAllLight ? 1 : 0, int(settings_.view), 0};
+    cc.background = {background.r, background.g, background.b, background.a};
+    ctx.updateBuffer(compositeConstants_, &cc, sizeof cc);
 }
 
 void CAORenderer::render(CRenderContext& ctx, CBasicSceneManager& scene, const CCamera& camera, const CViewport& viewport,
@@ -301,45 +247,17 @@ void CAORenderer::render(CRenderContext& ctx, CBasicSceneManager& scene, const C
     ctx.updateBuffer(frameConstants_, &f, sizeof f);
 
     const glm::mat4 proj = f.projection;
-    const std::uint32_t aw = s.halfResolution ? std::max(1u, w / 2) : w, ah = s.halfResolution ? std::max(1u, h / 2) : h;
-    auto size = [](std::uint32_t x, std::uint32_t y) { return glm::vec4(float(x), float(y), 1.0f / float(x), 1.0f / float(y)); };
-    AOConstants& a = aoData_;
-    a.projection = proj;
-    a.projectionScale = {proj[0][0], proj[1][1], camera.mode() == CCamera::Mode::Ortho ? 1.0f : 0.0f, 0.0f};
-    a.gbufferSize = size(w, h);
-    a.targetSize = size(aw, ah);
-    a.params0 = {s.radius, s.falloff, s.strength, s.bias};
-    a.params1 = {s.epsilon, float(s.coarseFactor), 64.0f, 0.0f};
-    const int mode = s.method == AOMethod::HAAOFar ? 1 : s.method == AOMethod::HAAOCombined ? 2 : 0;
-    a.iparams = {s.samples, s.neighbourhood == Neighbourhood::Random ? 1 : 0, mode, int(frameIndex_ & 0x7fffffff)};
-    a.blurDirection = {0, 0, 8.0f, 0};
-    ctx.updateBuffer(aoConstants_, &a, sizeof a);
-    // The other passes read only the header; upload just that much of their copies.
-    const std::size_t header = offsetof(AOConstants, kernel);
-    AOConstants b = a;
-    const auto f2 = std::uint32_t(s.coarseFactor);
-    b.targetSize = size(std::max(1u, (w + f2 - 1) / f2), std::max(1u, (h + f2 - 1) / f2));
-    ctx.updateBuffer(coarseConstants_, &b, header);
-    b = a;
-    b.blurDirection = {1, 0, 8.0f, 0};
-    ctx.updateBuffer(blurHConstants_, &b, header);
-    b.blurDirection = {0, 1, 8.0f, 0};
-    ctx.updateBuffer(blurVConstants_, &b, header);
-
-    CompositeConstants cc;
-    const auto& lights = scene.lights();
-    const int n = std::min<int>(int(lights.size()), kMaxLights);
-    cc.lightCount = {n, 0, 0, 0};
-    for (int i = 0; i < n; ++i) {
-        const auto& l = lights[std::size_t(i)];
-        const glm::dvec4 p = view_ * glm::dvec4(glm::dvec3(l.position), 1.0);
-        cc.lightPositionRange[i] = glm::vec4(glm::vec3(p), l.range);
-        cc.lightColor[i] = glm::vec4(l.color * l.intensity, 1.0f);
-    }
-    cc.ambient = glm::vec4(scene.ambient, scene.ambientStrength);
-    cc.flags = {occlusionTexture().valid() ? 1 : 0, s.aoOnAllLight ? 1 : 0, int(s.view), 0};
-    cc.background = {background.r, background.g, background.b, background.a};
-    ctx.updateBuffer(compositeConstants_, &cc, sizeof cc);
+    AOViewConstants v;
+    v.projection = proj;
+    v.projectionScale = {proj[0][0], proj[1][1], camera.mode() == CCamera::Mode::Ortho ? 1.0f : 0.0f, 0.0f};
+    v.gbufferSize = sizeOf(w, h);
+    v.targetSize = sizeOf(aoSide(w, s.halfResolution), aoSide(h, s.halfResolution));
+    ctx.updateBuffer(viewConstants_, &v, sizeof v);
+    if (active_) active_->update(ctx, {s, variant_, v, frameIndex_});
+    const BlurConstants blurH{{1, 0, 8.0f, 0}}, blurV{{0, 1, 8.0f, 0}};
+    ctx.updateBuffer(blurHConstants_, &blurH, sizeof blurH);
+    ctx.updateBuffer(blurVConstants_, &blurV, sizeof blurV);
+    updateComposite(ctx, scene);
 
     graph_.execute(ctx);
     collectTimes();

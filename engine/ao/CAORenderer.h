@@ -1,7 +1,7 @@
 #pragma once
-// The multipass ambient-occlusion frame (thesis 4.3): G-buffer → AO (SSAO or HAAO) →
-// optional depth-aware blur → Phong composite, built as a frame graph so each setting
-// allocates only what it needs:
+// The multipass ambient-occlusion frame (thesis 4.3): G-buffer → AO (the method's
+// technique, techniques/TechniqueRegistry.h) → optional depth-aware blur → Phong
+// composite, built as a frame graph so each setting allocates only what it needs:
 //
 //     CAORenderer ao(device, resources);
 //     ao.setSettings({.method = AOMethod::SSAO, .samples = 16, .radius = 0.5f, .blur = true});
@@ -19,6 +19,7 @@
 #include "ao/AOConstants.h"
 #include "ao/AOSettings.h"
 #include "ao/CFrameGraph.h"
+#include "ao/techniques/AOTechnique.h"
 #include "core/CResourceManager.h"
 #include "scene/CBasicSceneManager.h"
 #include "scene/CCamera.h"
@@ -55,7 +56,8 @@ public:
     render::TextureHandle occlusionTexture() const;
     // Read-only access to the ND-buffer targets of the last compiled graph, for tests and
     // debug tools that check them (no NaN, no Inf); a handle is invalid where its resource
-    // was culled or the method does not make it (coarse: HAAO far/combined only). Valid
+    // was culled or the method does not make it (coarse: the technique's first
+    // intermediate buffer, HAAO far/combined's coarse ND-buffer). Valid
     // until the next rebuild; read them after render(), before settings change.
     struct GBufferTextures {
         render::TextureHandle normal, depth, albedo, coarse;
@@ -71,8 +73,10 @@ private:
     void build(std::uint32_t width, std::uint32_t height, const FrameTarget& frame);
     void addTimedPass(const std::string& name, std::function<void(FGBuilder&)> setup,
                       std::function<void(FGContext&)> execute);
-    void fullscreen(FGContext& c, render::PipelineHandle pipeline, render::BufferHandle constants,
-                    render::RenderTargetViewHandle target);
+    void addGBufferPass(std::uint32_t width, std::uint32_t height);
+    void addBlurPasses(std::uint32_t aoWidth, std::uint32_t aoHeight);
+    void addCompositePass();
+    void updateComposite(render::CRenderContext& ctx, CBasicSceneManager& scene);
     void collectTimes();
 
     render::CRenderDevice& device_;
@@ -86,17 +90,20 @@ private:
     CBasicSceneManager* scene_ = nullptr;
     glm::dmat4 view_{1.0};
 
-    render::ProgramHandle gbufferProgram_, ssaoProgram_, haaoProgram_, downsampleProgram_, blurProgram_, compositeProgram_;
-    render::ProgramHandle gbufferMd2Program_;
-    render::PipelineHandle gbufferMd2Pipeline_;
-    render::PipelineHandle gbufferPipeline_, ssaoPipeline_, haaoPipeline_, downsamplePipeline_, blurPipeline_, compositePipeline_;
-    render::BufferHandle frameConstants_, aoConstants_, coarseConstants_, blurHConstants_, blurVConstants_, compositeConstants_;
+    render::ProgramHandle gbufferProgram_, gbufferMd2Program_, blurProgram_, compositeProgram_;
+    render::PipelineHandle gbufferPipeline_, gbufferMd2Pipeline_, blurPipeline_, compositePipeline_;
+    render::BufferHandle frameConstants_, viewConstants_, blurHConstants_, blurVConstants_, compositeConstants_;
     render::TextureHandle noise_;
     render::ShaderResourceViewHandle noiseView_;
     render::SamplerHandle pointSampler_, linearSampler_;
+    // One instance of every technique module (techniqueModules() order); the method's row
+    // picks the active one and its variant.
+    std::vector<std::unique_ptr<AOTechnique>> techniques_;
+    AOTechnique* active_ = nullptr;
+    int variant_ = 0;
     // The graph's resources; pass lambdas read them when they run (after setup filled them).
     struct Resources {
-        FGResource out, normal, depth, albedo, zbuffer, coarse, raw, blurH, blurV, occlusion;
+        FGResource out, normal, depth, albedo, zbuffer, blurH, blurV, occlusion;
     } r_;
 
     struct Timer {
@@ -107,7 +114,6 @@ private:
     std::vector<Timer> timers_;
     std::size_t frameIndex_ = 0;
     std::vector<PassTime> times_;
-    AOConstants aoData_;
 };
 
 } // namespace rtgi::ao

@@ -14,4 +14,4 @@ rtgi_warnings(rtgi_scene)
 # Scene description files (JSON).
 find_package(nlohmann_json 3 REQUIRED)
 target_sources(rtgi_scene PRIVATE SceneFile.cpp)
-target_link_libraries(rtgi_scene PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(rtgi_scene PUBLIC nlohmann_json::nlohmann_json)

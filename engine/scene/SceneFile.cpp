@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Error.h"
+#include "scene/JsonReader.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -18,69 +19,10 @@ using nlohmann::json;
 namespace rtgi {
 namespace {
 
-class Reader {
+class Reader : public JsonReader {
 public:
-    Reader(fs::path file, const SceneFileOptions& options) : file_(std::move(file)), options_(options) {}
+    Reader(fs::path file, const SceneFileOptions& options) : JsonReader(std::move(file)), options_(options) {}
 
-    [[noreturn]] void fail(const std::string& ptr, const std::string& what) const {
-        throw Error(file_.string() + ": " + (ptr.empty() ? "/" : ptr), what);
-    }
-
-    const json& object(const json& j, const std::string& ptr, std::initializer_list<const char*> allowed) const {
-        if (!j.is_object()) fail(ptr, std::string("expected an object, got ") + j.type_name());
-        for (auto it = j.begin(); it != j.end(); ++it) {
-            if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return it.key() == a; }) != allowed.end())
-                continue;
-            std::string list;
-            for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-            fail(ptr + "/" + it.key(), "unknown key '" + it.key() + "' (expected one of: " + list + ")");
-        }
-        return j;
-    }
-
-    double number(const json& j, const std::string& ptr) const {
-        if (!j.is_number()) fail(ptr, std::string("expected a number, got ") + j.type_name());
-        double v = j.get<double>();
-        if (!std::isfinite(v)) fail(ptr, "expected a finite number");
-        return v;
-    }
-    // A number kept as a float: a finite double beyond float's range would become infinity.
-    float single(const json& j, const std::string& ptr) const {
-        const double v = number(j, ptr);
-        if (std::fabs(v) > double(std::numeric_limits<float>::max())) fail(ptr, "out of range for a float, got " + j.dump());
-        return float(v);
-    }
-    float numberIn(const json& j, const std::string& ptr, double lo, double hi, bool loOpen, const char* range) const {
-        double v = number(j, ptr);
-        if (v < lo || (loOpen && v == lo) || v > hi) fail(ptr, std::string("must be ") + range + ", got " + j.dump());
-        return float(v);
-    }
-    int integer(const json& j, const std::string& ptr) const {
-        if (!j.is_number_integer()) {
-            if (j.is_number()) fail(ptr, "expected a whole number, got " + j.dump());
-            fail(ptr, std::string("expected a whole number, got ") + j.type_name());
-        }
-        // Far outside any valid range either way; clamped so the range check reports it.
-        return int(std::clamp(j.get<long long>(), -1'000'000'000LL, 1'000'000'000LL));
-    }
-    bool boolean(const json& j, const std::string& ptr) const {
-        if (!j.is_boolean()) fail(ptr, std::string("expected true or false, got ") + j.type_name());
-        return j.get<bool>();
-    }
-    std::string string(const json& j, const std::string& ptr) const {
-        if (!j.is_string()) fail(ptr, std::string("expected a string, got ") + j.type_name());
-        return j.get<std::string>();
-    }
-    template <class T>
-    T choice(const json& j, const std::string& ptr, std::initializer_list<std::pair<const char*, T>> options) const {
-        const std::string s = string(j, ptr);
-        std::string list;
-        for (auto& [name, value] : options) {
-            if (s == name) return value;
-            list += std::string(list.empty() ? "" : ", ") + name;
-        }
-        fail(ptr, "unknown value '" + s + "' (expected one of: " + list + ")");
-    }
     glm::vec3 vec3(const json& j, const std::string& ptr) const {
         if (!j.is_array() || j.size() != 3) fail(ptr, std::string("expected an array of 3 numbers, got ") + (j.is_array() ? "an array of " + std::to_string(j.size()) : j.type_name()));
         return {single(j[0], ptr + "/0"), single(j[1], ptr + "/1"), single(j[2], ptr + "/2")};
@@ -228,43 +170,6 @@ public:
         return out;
     }
 
-    AOOverrides ao(const json& a, const std::string& ptr) const {
-        object(a, ptr, {"method", "samples", "radius", "falloff", "epsilon", "strength", "bias", "blur", "precision",
-                        "resolution", "neighbourhood", "neighborhood", "aoOnAllLight", "view"});
-        AOOverrides o;
-        using ao::AOMethod;
-        if (a.contains("method"))
-            o.method = choice<AOMethod>(a["method"], ptr + "/method",
-                                        {{"none", AOMethod::None}, {"ssao", AOMethod::SSAO}, {"haao", AOMethod::HAAOCombined},
-                                         {"haao-near", AOMethod::HAAONear}, {"haao-far", AOMethod::HAAOFar}});
-        if (a.contains("samples")) {
-            int s = integer(a["samples"], ptr + "/samples");
-            if (s < 1 || s > 256) fail(ptr + "/samples", "must be 1 to 256, got " + a["samples"].dump());
-            o.samples = s;
-        }
-        if (a.contains("radius")) o.radius = numberIn(a["radius"], ptr + "/radius", 0, 1e9, true, "positive");
-        if (a.contains("falloff")) o.falloff = numberIn(a["falloff"], ptr + "/falloff", 0, 1e6, false, ">= 0");
-        if (a.contains("epsilon")) o.epsilon = numberIn(a["epsilon"], ptr + "/epsilon", 0, 1, true, "in (0, 1]");
-        if (a.contains("strength")) o.strength = numberIn(a["strength"], ptr + "/strength", 0, 1e3, false, ">= 0");
-        if (a.contains("bias")) o.bias = numberIn(a["bias"], ptr + "/bias", 0, 1, false, "in [0, 1]");
-        if (a.contains("blur")) o.blur = boolean(a["blur"], ptr + "/blur");
-        if (a.contains("aoOnAllLight")) o.aoOnAllLight = boolean(a["aoOnAllLight"], ptr + "/aoOnAllLight");
-        if (a.contains("precision"))
-            o.fp32 = choice<bool>(a["precision"], ptr + "/precision", {{"fp16", false}, {"fp32", true}});
-        if (a.contains("resolution"))
-            o.halfResolution = choice<bool>(a["resolution"], ptr + "/resolution", {{"full", false}, {"half", true}});
-        for (const char* key : {"neighbourhood", "neighborhood"})
-            if (a.contains(key))
-                o.neighbourhood = choice<ao::Neighbourhood>(a[key], ptr + "/" + key,
-                                                            {{"square", ao::Neighbourhood::Square}, {"random", ao::Neighbourhood::Random}});
-        if (a.contains("view"))
-            o.view = choice<ao::DebugView>(a["view"], ptr + "/view",
-                                           {{"final", ao::DebugView::Final}, {"ao", ao::DebugView::AOOnly},
-                                            {"normals", ao::DebugView::Normals}, {"depth", ao::DebugView::Depth},
-                                            {"albedo", ao::DebugView::Albedo}});
-        return o;
-    }
-
     SceneDescription scene(const json& root) const {
         object(root, "", {"builtin", "models", "lights", "camera", "ao", "ambient", "resources", "comment"});
         SceneDescription d;
@@ -282,14 +187,17 @@ public:
             for (std::size_t i = 0; i < l.size(); ++i) d.lights.push_back(light(l[i], "/lights/" + std::to_string(i), i));
         }
         if (root.contains("camera")) d.camera = camera(root["camera"], "/camera");
-        if (root.contains("ao")) d.ao = ao(root["ao"], "/ao");
+        if (root.contains("ao")) {
+            // Read by the AO library (ao/AOOverrides.h), which knows the techniques' keys.
+            if (!root["ao"].is_object()) fail("/ao", std::string("expected an object, got ") + root["ao"].type_name());
+            d.ao = root["ao"];
+        }
         if (root.contains("ambient")) d.ambient = numberIn(root["ambient"], "/ambient", 0, 100, false, ">= 0");
         if (root.contains("resources")) d.resources = path(root["resources"], "/resources");
         return d;
     }
 
 private:
-    fs::path file_;
     const SceneFileOptions& options_;
 };
 
@@ -304,22 +212,6 @@ CameraKeyframe SceneCamera::poseAt(double t) const {
     const CameraKeyframe& b = *next;
     const float f = float((t - a.time) / (b.time - a.time));
     return {t, glm::mix(a.eye, b.eye, f), glm::mix(a.target, b.target, f)};
-}
-
-void AOOverrides::applyTo(ao::AOSettings& s) const {
-    if (method) s.method = *method;
-    if (samples) s.samples = *samples;
-    if (radius) s.radius = *radius;
-    if (falloff) s.falloff = *falloff;
-    if (epsilon) s.epsilon = *epsilon;
-    if (strength) s.strength = *strength;
-    if (bias) s.bias = *bias;
-    if (blur) s.blur = *blur;
-    if (fp32) s.fp32 = *fp32;
-    if (halfResolution) s.halfResolution = *halfResolution;
-    if (aoOnAllLight) s.aoOnAllLight = *aoOnAllLight;
-    if (neighbourhood) s.neighbourhood = *neighbourhood;
-    if (view) s.view = *view;
 }
 
 SceneDescription parseSceneText(const std::string& text, const fs::path& file, const SceneFileOptions& options) {

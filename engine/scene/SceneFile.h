@@ -21,6 +21,7 @@
 //                  "path": [{"time": 0, "eye": [...], "target": [...]}, ...]},
 //       "ao": {"method": "ssao", "samples": 16, "radius": 0.5, "blur": true, "precision": "fp16",
 //              "resolution": "full", "neighbourhood": "square", "aoOnAllLight": false, ...},
+//                                                              // kept as JSON: ao::readAOSection reads it
 //       "ambient": 0.5
 //     }
 //
@@ -40,7 +41,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "ao/AOSettings.h"   // the enums only: the scene library does not link rtgi_ao
+#include <nlohmann/json.hpp>
 
 namespace rtgi {
 
@@ -95,24 +96,16 @@ struct SceneCamera {
     CameraKeyframe poseAt(double t) const;
 };
 
-// AO fields the file sets; the others keep the application's values.
-struct AOOverrides {
-    std::optional<ao::AOMethod> method;
-    std::optional<int> samples;
-    std::optional<float> radius, falloff, epsilon, strength, bias;
-    std::optional<bool> blur, fp32, halfResolution, aoOnAllLight;
-    std::optional<ao::Neighbourhood> neighbourhood;
-    std::optional<ao::DebugView> view;
-    void applyTo(ao::AOSettings& settings) const;
-};
-
 struct SceneDescription {
     std::filesystem::path file;             // the scene file itself
     std::string builtin;                    // "default": the built-in scene (models may add to it)
     std::vector<SceneModel> models;
     std::vector<SceneLight> lights;
     SceneCamera camera;
-    AOOverrides ao;
+    // The "ao" section as written (an object, or null when absent): the AO library reads
+    // and checks it (ao::readAOSection in ao/AOOverrides.h), since the keys are its
+    // techniques' parameters.
+    nlohmann::json ao;
     std::optional<float> ambient;
     std::optional<std::filesystem::path> resources;   // resolved resource file
 };

@@ -1,14 +1,10 @@
-// Constants of the AO passes (std140; C++ mirror: AOConstants in engine/ao/AOConstants.h).
-layout(std140) uniform AOParams {
+// The view every AO pass shares (std140; C++ mirror: AOViewConstants in engine/ao/AOConstants.h).
+// A pass's own constants are a block of its own (SSAOParams, HAAOParams, Blur).
+layout(std140) uniform AOView {
     mat4 projection;              // the camera's, for projecting sample points
     vec4 projectionScale;         // x = P[0][0], y = P[1][1], z = 1 for ortho, w = 0
     vec4 gbufferSize;             // w, h, 1/w, 1/h of the G-buffer
     vec4 targetSize;              // w, h, 1/w, 1/h of this pass's target
-    vec4 params0;                 // x = radius (scene units), y = falloff k, z = strength, w = bias scale
-    vec4 params1;                 // x = epsilon (HAAO), y = coarse factor, z = max far radius (px), w = 0
-    ivec4 iparams;                // x = samples, y = neighbourhood (0 square, 1 random), z = mode, w = frame
-    vec4 blurDirection;           // xy = texel step of this blur pass, z = depth sharpness
-    vec4 kernel[256];             // SSAO sample offsets in the unit ball
 };
 
 // View-space position of a G-buffer pixel from its linear depth.

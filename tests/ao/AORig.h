@@ -26,6 +26,7 @@
 #include "ImageCompare.h"
 #include "TestData.h"
 #include "ao/CAORenderer.h"
+#include "ao/techniques/TechniqueRegistry.h"
 #include "core/CResourceManager.h"
 #include "core/Error.h"
 #include "core/Log.h"
@@ -180,18 +181,30 @@ inline glm::quat rotationX(float degrees) { return glm::angleAxis(glm::radians(d
 inline glm::quat rotationY(float degrees) { return glm::angleAxis(glm::radians(degrees), glm::vec3(0, 1, 0)); }
 inline glm::quat rotationZ(float degrees) { return glm::angleAxis(glm::radians(degrees), glm::vec3(0, 0, 1)); }
 
-// Every AO method variant the tests sweep.
+// One AO method variant the tests sweep (the registry's cases, techniques/TechniqueRegistry.h).
 struct MethodCase {
     const char* name;
-    ao::AOMethod method;
-    ao::Neighbourhood neighbourhood;
+    ao::AOSettings settings;   // the method and the parameter the case fixes
+    // `s` with this case's method and parameter.
+    ao::AOSettings applied(ao::AOSettings s) const {
+        s.method = settings.method;
+        for (const auto& [key, value] : settings.parameters) s.set(key, value);
+        return s;
+    }
 };
-inline const MethodCase kMethods[] = {
-    {"SSAO", ao::AOMethod::SSAO, ao::Neighbourhood::Square},
-    {"HAAONearSquare", ao::AOMethod::HAAONear, ao::Neighbourhood::Square},
-    {"HAAONearRandom", ao::AOMethod::HAAONear, ao::Neighbourhood::Random},
-    {"HAAOFar", ao::AOMethod::HAAOFar, ao::Neighbourhood::Square},
-    {"HAAOCombined", ao::AOMethod::HAAOCombined, ao::Neighbourhood::Square},
-};
+inline const std::vector<MethodCase>& methodCases() {
+    static const std::vector<ao::TechniqueCase> cases = ao::techniqueCases();
+    static const std::vector<MethodCase> out = [] {
+        std::vector<MethodCase> v;
+        for (const auto& c : cases) v.push_back({c.name.c_str(), c.settings});
+        return v;
+    }();
+    return out;
+}
+inline MethodCase methodCase(std::string_view name) {
+    for (const MethodCase& m : methodCases())
+        if (m.name == name) return m;
+    throw Error("test", "no technique case " + std::string(name));
+}
 
 } // namespace rtgi::test

@@ -7,6 +7,8 @@ rtgi_add_gtest(rtgi_ao_tests SOURCES
     golden_test.cpp
     golden_sensitivity_test.cpp
   LIBS rtgi_ao rtgi_backends rtgi_image_compare LABELS render CHECK_LOGGED_ERRORS)
+# The technique registry (techniques/TechniqueRegistry.h): names, parameter tables, scene-file keys; CPU only.
+rtgi_add_gtest(rtgi_technique_registry_tests SOURCES technique_registry_test.cpp LIBS rtgi_ao)
 # Soak: the demo's default scene for 2,000 frames switching method, blur and resolution
 # (RTGI_SOAK_FRAMES=50000 for the long run); under a minute on two cores.
 rtgi_add_gtest(rtgi_soak_tests SOURCES soak_test.cpp

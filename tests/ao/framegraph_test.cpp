@@ -131,7 +131,7 @@ TEST_F(FrameGraphAllocations, HAAOFarAddsACoarseBufferRoundedUp) {
     expectExactly({.method = AOMethod::HAAOCombined}, plus(gbuffer(), coarse),
                   {"gbuffer", "haao.coarse", "haao", "composite"});
     const std::uint32_t c3w = (W + 2) / 3, c3h = (H + 2) / 3;   // coarse factor 3: 34 x 20
-    expectExactly({.method = AOMethod::HAAOFar, .coarseFactor = 3},
+    expectExactly(AOSettings{.method = AOMethod::HAAOFar}.set("coarseFactor", 3),
                   plus(gbuffer(), {{"haao.coarse", c3w, c3h, Format::RGBA32F, std::size_t(c3w) * c3h * 16},
                                    {"ao.raw", W, H, Format::R16F, kPx * 2}}),
                   {"gbuffer", "haao.coarse", "haao", "composite"});

@@ -25,8 +25,7 @@ protected:
         }
     }
     AOSettings settings(int samples = 16) const {
-        return {.method = GetParam().method, .samples = samples, .radius = 0.5f,
-                .neighbourhood = GetParam().neighbourhood};
+        return GetParam().applied({.samples = samples, .radius = 0.5f});
     }
     static AORig* rig_;
 };
@@ -106,7 +105,7 @@ TEST_P(AOInvariants, InsideCornerIsClearlyDarkerThanAnOpenFace) {
                 corner, openMean, open);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, AOInvariants, ::testing::ValuesIn(kMethods),
+INSTANTIATE_TEST_SUITE_P(AllMethods, AOInvariants, ::testing::ValuesIn(methodCases()),
                          [](const auto& i) { return std::string(i.param.name); });
 
 // Doubling the samples brings each estimate closer to the 256-sample one (mean absolute
@@ -122,7 +121,7 @@ TEST_P(AOConvergence, DoublingSamplesApproachesTheHighSampleResult) {
     rig.add(makeSphere(0.5f, 24, 12), {1.4f, 0.5f, 1.0f});
     rig.add(makeBox({0.6f, 0.6f, 0.6f}), {0.9f, 0.3f, 2.0f});
     auto run = [&](int n) {
-        rig.render({.method = GetParam().method, .samples = n, .radius = 0.5f, .neighbourhood = GetParam().neighbourhood});
+        rig.render(GetParam().applied({.samples = n, .radius = 0.5f}));
         return rig.occlusion();
     };
     const std::vector<float> ref = run(256), d = rig.depth();
@@ -145,8 +144,7 @@ TEST_P(AOConvergence, DoublingSamplesApproachesTheHighSampleResult) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SamplingMethods, AOConvergence,
-                         ::testing::Values(MethodCase{"SSAO", AOMethod::SSAO, Neighbourhood::Square},
-                                           MethodCase{"HAAONearRandom", AOMethod::HAAONear, Neighbourhood::Random}),
+                         ::testing::Values(methodCase("SSAO"), methodCase("HAAONearRandom")),
                          [](const auto& i) { return std::string(i.param.name); });
 
 // GL timer queries: after a few frames every executed pass has a time, named, >= 0.

@@ -57,15 +57,15 @@ struct Configuration {
 // Twelve configurations that change method, blur and resolution from each one to the
 // next: every method (and no AO) twice, once with each blur setting and each resolution.
 std::vector<Configuration> configurations() {
-    std::vector<MethodCase> methods{{"None", AOMethod::None, Neighbourhood::Square}};
-    methods.insert(methods.end(), std::begin(kMethods), std::end(kMethods));
+    std::vector<MethodCase> methods{{"None", AOSettings{.method = AOMethod::None}}};
+    methods.insert(methods.end(), methodCases().begin(), methodCases().end());
     const std::size_t n = methods.size();
     std::vector<Configuration> out;
     for (std::size_t i = 0; i < 2 * n; ++i) {
         const MethodCase& m = methods[i % n];
         const bool blur = (i + i / n) % 2 == 1;
         const bool half = (i / 2) % 2 == 1;
-        AOSettings s{.method = m.method, .blur = blur, .halfResolution = half, .neighbourhood = m.neighbourhood};
+        AOSettings s = m.applied({.blur = blur, .halfResolution = half});
         out.push_back({std::string(m.name) + (blur ? " blur" : "") + (half ? " half" : " full"), s});
     }
     return out;

@@ -141,8 +141,7 @@ TEST_P(AOStability, NoNaNInfOrUnboundedValuesAtTheExtremes) {
     for (int config = 0; config < 8; ++config) {
         const bool blur = config & 1, fp32 = config & 2, half = config & 4;
         for (const Extreme& e : extremes()) {
-            AOSettings s{.method = m.method, .samples = 16, .radius = 0.5f, .blur = blur, .fp32 = fp32,
-                         .halfResolution = half, .neighbourhood = m.neighbourhood};
+            AOSettings s = m.applied({.samples = 16, .radius = 0.5f, .blur = blur, .fp32 = fp32, .halfResolution = half});
             rig_->resize(64, 64);
             e.setup(*rig_, s);
             rig_->render(s);
@@ -158,7 +157,7 @@ TEST_P(AOStability, NoNaNInfOrUnboundedValuesAtTheExtremes) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, AOStability, ::testing::ValuesIn(kMethods),
+INSTANTIATE_TEST_SUITE_P(AllMethods, AOStability, ::testing::ValuesIn(methodCases()),
                          [](const auto& i) { return std::string(i.param.name); });
 
 // The largest viewport, for one method (SSAO, fp16, blurred): finite, bounded, and within
@@ -186,16 +185,17 @@ TEST(AOStabilityLarge, Viewport4096x4096) {
 
 // Settings outside their ranges are clamped, not passed to the shaders.
 TEST(AOStabilitySettings, OutOfRangeSettingsAreSanitised) {
-    AOSettings s{.samples = 100000, .radius = NAN, .falloff = -1, .epsilon = INFINITY, .strength = 1e9f, .bias = -3,
-                 .coarseFactor = 0};
+    AOSettings s{.samples = 100000, .radius = NAN, .strength = 1e9f};
+    s.set("falloff", -1).set("epsilon", INFINITY).set("bias", -3).set("coarseFactor", 0).set("neighbourhood", 7.6f);
     s = s.sanitised();
     EXPECT_EQ(s.samples, 256);
     EXPECT_EQ(s.radius, 1.0f);
-    EXPECT_EQ(s.falloff, 0.0f);
-    EXPECT_EQ(s.epsilon, 0.05f);
+    EXPECT_EQ(s.parameter("falloff"), 0.0f);
+    EXPECT_EQ(s.parameter("epsilon"), 0.05f);
     EXPECT_EQ(s.strength, 100.0f);
-    EXPECT_EQ(s.bias, 0.0f);
-    EXPECT_EQ(s.coarseFactor, 2);
+    EXPECT_EQ(s.parameter("bias"), 0.0f);
+    EXPECT_EQ(s.parameter("coarseFactor"), 2.0f);
+    EXPECT_EQ(s.parameter("neighbourhood"), 1.0f) << "a choice is clamped to its last value";
     EXPECT_EQ(AOSettings{.samples = 0}.sanitised().samples, 1);
 }
 

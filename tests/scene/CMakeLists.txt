@@ -1,4 +1,5 @@
-# Scene description files (engine/scene/SceneFile): the shipped scenes and every kind of bad file.
+# Scene description files (engine/scene/SceneFile, and their "ao" section through
+# ao/AOOverrides): the shipped scenes and every kind of bad file.
 rtgi_add_gtest(rtgi_scene_tests
   SOURCES scene_file_test.cpp
-  LIBS rtgi_scene)
+  LIBS rtgi_scene rtgi_ao)

@@ -1,11 +1,13 @@
 // SceneFile: the shipped scenes parse; each kind of bad file gives an error that names the
-// file, the JSON path and what is wrong.
+// file, the JSON path and what is wrong. The "ao" section is read as an application reads
+// it, by the AO library (ao::readAOSection).
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "TestData.h"
 #include "core/Error.h"
+#include "ao/AOOverrides.h"
 #include "scene/SceneFile.h"
 
 namespace rtgi::test {
@@ -26,10 +28,12 @@ SceneDescription parse(const std::string& text, const SceneFileOptions& options 
     return parseSceneText(text, fixture() / "test.json", options);
 }
 
-// The message parseSceneText throws for `text`, or "" when it parses.
+// The message parseSceneText (or reading its "ao" section) throws for `text`, or "" when
+// it parses.
 std::string errorOf(const std::string& text) {
     try {
-        parse(text);
+        const SceneDescription d = parse(text);
+        ao::readAOSection(d.ao, d.file);
     } catch (const Error& e) {
         return e.what();
     }
@@ -77,17 +81,17 @@ TEST(SceneFileTest, ReadsEveryField) {
     EXPECT_EQ(d.camera.poseAt(-5).eye, glm::vec3(0)) << "clamped before the first key";
     EXPECT_EQ(d.camera.poseAt(99).eye, glm::vec3(2, 0, 0)) << "clamped after the last key";
     ao::AOSettings s;
-    d.ao.applyTo(s);
+    ao::readAOSection(d.ao, d.file).applyTo(s);
     EXPECT_EQ(s.method, ao::AOMethod::HAAONear);
     EXPECT_EQ(s.samples, 64);
     EXPECT_FLOAT_EQ(s.radius, 0.5f);
-    EXPECT_FLOAT_EQ(s.falloff, 2);
-    EXPECT_FLOAT_EQ(s.epsilon, 0.1f);
+    EXPECT_FLOAT_EQ(s.parameter("falloff"), 2);
+    EXPECT_FLOAT_EQ(s.parameter("epsilon"), 0.1f);
     EXPECT_FLOAT_EQ(s.strength, 1.5f);
     EXPECT_FALSE(s.blur);
     EXPECT_TRUE(s.fp32);
     EXPECT_TRUE(s.halfResolution);
-    EXPECT_EQ(s.neighbourhood, ao::Neighbourhood::Random);
+    EXPECT_EQ(s.parameter("neighbourhood"), 1.0f) << "random";
     EXPECT_TRUE(s.aoOnAllLight);
     EXPECT_EQ(s.view, ao::DebugView::Normals);
     EXPECT_FLOAT_EQ(*d.ambient, 0.3f);
@@ -98,7 +102,7 @@ TEST(SceneFileTest, UnsetAOFieldsKeepTheApplicationsValues) {
     ao::AOSettings s;
     s.blur = true;
     s.radius = 7;
-    d.ao.applyTo(s);
+    ao::readAOSection(d.ao, d.file).applyTo(s);
     EXPECT_EQ(s.samples, 8);
     EXPECT_TRUE(s.blur);
     EXPECT_FLOAT_EQ(s.radius, 7);
@@ -144,7 +148,7 @@ TEST(SceneFileTest, NegativeSampleCountIsOutOfRange) {
 
 TEST(SceneFileTest, UnknownMethodListsTheKnownOnes) {
     const std::string e = errorOf(R"({"builtin": "default", "ao": {"method": "hbao"}})");
-    EXPECT_NE(e.find("/ao/method: unknown value 'hbao' (expected one of: none, ssao, haao, haao-near, haao-far)"),
+    EXPECT_NE(e.find("/ao/method: unknown value 'hbao' (expected one of: none, ssao, haao-near, haao-far, haao)"),
               std::string::npos)
         << e;
 }
@@ -204,6 +208,7 @@ TEST(SceneFileTest, ShippedScenesParse) {
         try {
             const SceneDescription d = parseSceneFile(file, {.dataPath = {scenesDir()}});
             EXPECT_TRUE(!d.models.empty() || d.builtin == "default") << name;
+            EXPECT_NO_THROW(ao::readAOSection(d.ao, d.file)) << name;
         } catch (const Error& e) {
             const std::string what = e.what();
             EXPECT_NE(what.find("not found"), std::string::npos) << what;

@@ -1,0 +1,125 @@
+#include "ao/techniques/SSAOTechnique.h"
+
+#include <cmath>
+
+#include "ao/FullscreenPass.h"
+#include "ao/techniques/AOTechnique.h"
+
+namespace rtgi::ao {
+using namespace render;
+
+namespace {
+
+constexpr float kFalloffGrid[] = {0.25f, 0.5f, 1.0f, 2.0f, 4.0f, 8.0f};
+constexpr float kFalloffQuickGrid[] = {0.5f, 2.0f};
+
+constexpr ParameterSpec kParameters[] = {
+    {.key = "falloff", .help = "SSAO falloff k in 1/(1 + zd^2 k), zd in radii (default 1)", .defaultValue = 1.0f,
+     .lo = 0.0f, .hi = 1e6f, .rangeText = ">= 0", .clampLo = 0.0f, .up = Key::Period, .down = Key::Comma,
+     .fromZero = 0.25f, .snapBelow = 0.01f, .fitGrid = kFalloffGrid, .quickFitGrid = kFalloffQuickGrid},
+    {.key = "bias", .help = "SSAO offset along the normal, in radii (default 0.02)", .defaultValue = 0.02f,
+     .lo = 0.0f, .hi = 1.0f, .rangeText = "in [0, 1]", .clampLo = 0.0f},
+};
+const ParameterSpec& kFalloff = kParameters[0];
+const ParameterSpec& kBias = kParameters[1];
+
+constexpr std::string_view kPasses[] = {"ssao"};
+constexpr SweepCase kSweeps[] = {{.variant = 0, .key = "ssao", .name = "SSAO", .tradeoffSamples = {8, 16, 32}}};
+constexpr BenchmarkCase kBenchmarks[] = {
+    {0, "SSAO8", 8}, {0, "SSAO16", 16}, {0, "SSAO32", 32}, {0, "SSAO32blur", 32, true}};
+
+float halton(std::uint32_t index, std::uint32_t base) {
+    float f = 1.0f, r = 0.0f;
+    for (; index > 0; index /= base) {
+        f /= float(base);
+        r += f * float(index % base);
+    }
+    return r;
+}
+
+// Sample points in the unit ball: a Halton sequence, so any prefix of n samples is well
+// spread (n = 8 and n = 256 read the same kernel). Radii 0.1..1 weighted towards the
+// centre put more samples where occlusion is strongest (inside and on the sphere, thesis
+// 3.1.4); every eighth sample lies on the sphere itself.
+void fillKernel(glm::vec4 (&kernel)[256]) {
+    for (std::uint32_t i = 0; i < 256; ++i) {
+        const float z = 1.0f - 2.0f * halton(i + 1, 2), phi = 6.2831853f * halton(i + 1, 3);
+        const float s = std::sqrt(std::max(0.0f, 1.0f - z * z));
+        float r = i % 8 == 7 ? 1.0f : 0.1f + 0.9f * halton(i + 1, 5) * halton(i + 1, 5);
+        kernel[i] = glm::vec4(s * std::cos(phi) * r, s * std::sin(phi) * r, z * r, 0.0f);
+    }
+}
+
+void setScalars(SSAOConstants& k, const AOSettings& s) {
+    k.radius = s.radius;
+    k.falloff = s.parameter(kFalloff.key);
+    k.strength = s.strength;
+    k.bias = s.parameter(kBias.key);
+    k.samples = s.samples;
+}
+
+class SSAOTechnique final : public AOTechnique {
+public:
+    explicit SSAOTechnique(const TechniqueServices& s) : s_(s) {
+        program_ = buildFullscreenProgram(s.device, s.resources, "ssao.frag", {"normalMap", "depthMap", "noiseMap"}, "SSAOParams");
+        pipeline_ = s.device.createPipeline(fullscreenPipeline(program_, "ssao"));
+        constants_ = createConstantBuffer(s.device, sizeof(SSAOConstants), "ao.ssao");
+        fillKernel(data_.kernel);
+    }
+    ~SSAOTechnique() override {
+        s_.device.destroyBuffer(constants_);
+        s_.device.destroyPipeline(pipeline_);
+        s_.device.destroyProgram(program_);
+    }
+
+    FGResource addPasses(const TechniqueGraph& g) override {
+        g.addPass("ssao",
+            [&](FGBuilder& b) {
+                b.read(g.normal);
+                b.read(g.depth);
+                normal_ = g.normal, depth_ = g.depth;
+                raw_ = b.create({"ao.raw", g.aoWidth, g.aoHeight, Format::R16F});
+            },
+            [this](FGContext& c) {
+                c.ctx.setShaderResource(0, c.srv(normal_), s_.pointSampler);
+                c.ctx.setShaderResource(1, c.srv(depth_), s_.pointSampler);
+                c.ctx.setShaderResource(2, s_.noise, s_.pointSampler);
+                drawFullscreen(c, pipeline_, c.rtv(raw_), s_.view, constants_);
+            });
+        return raw_;
+    }
+
+    void update(CRenderContext& ctx, const TechniqueFrame& f) override {
+        setScalars(data_, f.settings);
+        ctx.updateBuffer(constants_, &data_, sizeof data_);
+    }
+
+private:
+    TechniqueServices s_;
+    ProgramHandle program_;
+    PipelineHandle pipeline_;
+    BufferHandle constants_;
+    SSAOConstants data_;
+    FGResource normal_, depth_, raw_;
+};
+
+} // namespace
+
+SSAOConstants ssaoConstants(const AOSettings& s) {
+    SSAOConstants k;
+    setScalars(k, s);
+    fillKernel(k.kernel);
+    return k;
+}
+
+extern const TechniqueModule kModule_ssao;
+const TechniqueModule kModule_ssao = {
+    .name = "ssao",
+    .parameters = kParameters,
+    .passes = kPasses,
+    .sweeps = kSweeps,
+    .benchmarks = kBenchmarks,
+    .create = createTechnique<SSAOTechnique>,
+};
+
+} // namespace rtgi::ao

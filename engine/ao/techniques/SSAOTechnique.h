@@ -1,0 +1,27 @@
+#pragma once
+// SSAO (thesis 3.1.4): one pass, shaders/ssao.frag, sample points in a sphere of the AO
+// radius compared against the depth buffer. Its parameters: falloff (the k of
+// 1 / (1 + zd^2 k)) and bias (offset along the normal, in radii).
+#include <glm/glm.hpp>
+
+#include "ao/AOSettings.h"
+
+namespace rtgi::ao {
+
+// C++ mirror of ssao.frag's SSAOParams block (std140).
+struct SSAOConstants {
+    float radius = 1.0f;     // scene units
+    float falloff = 1.0f;
+    float strength = 1.0f;
+    float bias = 0.02f;      // in radii
+    int samples = 16;
+    int pad[3]{};
+    glm::vec4 kernel[256]{};   // sample offsets in the unit ball
+};
+static_assert(sizeof(SSAOConstants) == 32 + 256 * 16);
+
+// The block as the SSAO pass fills it for these settings (shaders that read SSAO's
+// constants, such as the benchmarks' fetch-bound pass, use it too).
+SSAOConstants ssaoConstants(const AOSettings& settings);
+
+} // namespace rtgi::ao

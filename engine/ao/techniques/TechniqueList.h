@@ -1,0 +1,17 @@
+#pragma once
+// The AO techniques, one row each: the only place a method's name is written.
+//
+//     X(enumerator, name, label, module, variant, help)
+//
+// enumerator: its AOMethod; name: what --method, scene files ("ao": {"method": ...}) and
+// rtgi-tradeoff call it; label: how tables and the overlay title it; module: the
+// technique module that draws it (rows may share one, told apart by variant); help: one
+// line for --help. Row order is the F3 order (after "none") and the order of every list.
+//
+// Adding a technique: write its module (techniques/<Name>Technique.{h,cpp} defining
+// kModule_<module>), its shaders and tests, then add its row here.
+#define RTGI_AO_TECHNIQUES(X)                                                                          \
+    X(SSAO, "ssao", "SSAO", ssao, 0, "screen-space AO: samples in a sphere (thesis 3.1.4)")             \
+    X(HAAONear, "haao-near", "HAAO near", haao, 0, "HAAO near occluders, image-space pixels (3.1.5)")   \
+    X(HAAOFar, "haao-far", "HAAO far", haao, 1, "HAAO distant occluders from a coarse buffer (3.1.5)") \
+    X(HAAOCombined, "haao", "HAAO combined", haao, 2, "HAAO near and far, added (3.1.5)")

@@ -1,0 +1,10 @@
+// SSAO's own constants (std140). Needs include/aoparams.glsl first.
+// C++ mirror: SSAOConstants in engine/ao/techniques/SSAOTechnique.h.
+layout(std140) uniform SSAOParams {
+    float radius;                 // scene units
+    float falloff;                // k
+    float strength;
+    float bias;                   // in radii
+    int samples;
+    vec4 kernel[256];             // sample offsets in the unit ball
+} ssao;
