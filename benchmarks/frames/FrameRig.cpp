@@ -12,6 +12,7 @@
 
 #include "BuiltinBackends.h"
 #include "ao/AOConstants.h"
+#include "ao/techniques/SSAOTechnique.h"
 #include "core/Error.h"
 #include "model/ModelFactory.h"
 #include "render/CRenderContext.h"
@@ -244,7 +245,9 @@ FrameRig::FrameRig() {
     p.depth.test = Toggle::Off;
     p.depth.write = Toggle::Off;
     fetchPipeline_ = device().createPipeline(p);
-    fetchConstants_ = device().createBuffer({.size = sizeof(ao::AOConstants), .usage = BufferUsage::Dynamic,
+    fetchView_ = device().createBuffer({.size = sizeof(ao::AOViewConstants), .usage = BufferUsage::Dynamic,
+                                        .bind = Bind::Uniform, .label = "fetchbound.view"});
+    fetchConstants_ = device().createBuffer({.size = sizeof(ao::SSAOConstants), .usage = BufferUsage::Dynamic,
                                              .bind = Bind::Uniform, .label = "fetchbound.params"});
     std::uint8_t noise[64];
     // Byte i belongs to texel i / 4 counted from the bottom row; the data goes up top row first.
@@ -330,19 +333,20 @@ double FrameRig::fetchBoundPass(std::uint32_t w, std::uint32_t h) {
     auto depth = device().createShaderResourceView({.texture = g.depth});
     const CViewport vp{0, 0, w, h, &camera_};
     const glm::mat4 proj = camera_.projection(vp.aspect());
-    ao::AOConstants a;
+    ao::AOViewConstants a;
     a.projection = proj;
     a.projectionScale = {proj[0][0], proj[1][1], 0.0f, 0.0f};
     a.gbufferSize = a.targetSize = {float(w), float(h), 1.0f / float(w), 1.0f / float(h)};
-    a.params0 = {current_.radius, current_.falloff, current_.strength, current_.bias};
-    a.iparams = {current_.samples, 0, 0, 0};
+    const ao::SSAOConstants k = ao::ssaoConstants(current_);
     auto& ctx = device().context();
-    ctx.updateBuffer(fetchConstants_, &a, offsetof(ao::AOConstants, kernel));
+    ctx.updateBuffer(fetchView_, &a, sizeof a);
+    ctx.updateBuffer(fetchConstants_, &k, sizeof k);
     ctx.finish();
     ctx.beginTimer(fetchTimer_);
     ctx.beginRenderPass({.colors = {{.view = target(w, h).fetchRtv}}});
     ctx.setPipeline(fetchPipeline_);
-    ctx.setUniformBuffer(RTGI_BLOCK_AO_PARAMS, fetchConstants_);
+    ctx.setUniformBuffer(RTGI_BLOCK_AO_VIEW, fetchView_);
+    ctx.setUniformBuffer(RTGI_BLOCK_SSAO_PARAMS, fetchConstants_);
     ctx.setShaderResource(RTGI_TEX_AO_NORMAL, normal, point_);
     ctx.setShaderResource(RTGI_TEX_AO_DEPTH, depth, point_);
     ctx.setShaderResource(RTGI_TEX_AO_NOISE, noiseView_, point_);

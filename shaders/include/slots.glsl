@@ -2,7 +2,7 @@
 //
 // Both languages read this file: the shaders #include it and write
 // `layout(binding = RTGI_...)`, and the C++ that binds resources includes it
-// (engine/scene/SceneConstants.h, CAnimatedMesh.h, CAORenderer, CFont) and passes the
+// (engine/scene/SceneConstants.h, CAnimatedMesh.h, the AO passes, CFont) and passes the
 // same names to CRenderContext::setUniformBuffer/setShaderResource. So it may hold
 // only #define lines and // comments, which GLSL and C++ both accept.
 //
@@ -12,12 +12,18 @@
 #ifndef RTGI_SLOTS_GLSL
 #define RTGI_SLOTS_GLSL
 
-// Uniform blocks. Scene passes (gbuffer*, md2_debug): Frame and Object; the AO passes add
-// AOParams, the composite pass Composite (include/frame.glsl, include/aoparams.glsl).
+// Uniform blocks. Scene passes (gbuffer*, md2_debug): Frame and Object (include/frame.glsl).
+// Every AO pass adds AOView (include/aoparams.glsl) and its own block at RTGI_BLOCK_AO_PASS:
+// a technique's constants (include/ssaoparams.glsl, include/haaoparams.glsl) or blur.frag's
+// Blur; the composite pass adds Composite.
 #define RTGI_BLOCK_FRAME 0
 #define RTGI_BLOCK_OBJECT 1
-#define RTGI_BLOCK_AO_PARAMS 2
+#define RTGI_BLOCK_AO_VIEW 2
 #define RTGI_BLOCK_COMPOSITE 3
+#define RTGI_BLOCK_AO_PASS 4
+#define RTGI_BLOCK_SSAO_PARAMS RTGI_BLOCK_AO_PASS
+#define RTGI_BLOCK_HAAO_PARAMS RTGI_BLOCK_AO_PASS
+#define RTGI_BLOCK_BLUR RTGI_BLOCK_AO_PASS
 // text.vert
 #define RTGI_BLOCK_TEXT 0
 

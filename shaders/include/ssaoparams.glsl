@@ -1,0 +1,11 @@
+// SSAO's own constants (std140). Needs include/aoparams.glsl first.
+// C++ mirror: SSAOConstants in engine/ao/techniques/SSAOTechnique.h.
+#include "slots.glsl"
+layout(std140, binding = RTGI_BLOCK_SSAO_PARAMS) uniform SSAOParams {
+    float radius;                 // scene units
+    float falloff;                // k
+    float strength;
+    float bias;                   // in radii
+    int samples;
+    vec4 kernel[256];             // sample offsets in the unit ball
+} ssao;
