@@ -5,6 +5,11 @@
 // beyond the sharpness) gets no weight, so occlusion does not bleed across silhouettes.
 #include "include/aoparams.glsl"
 
+// C++ mirror: BlurConstants in engine/ao/AOConstants.h.
+layout(std140, binding = RTGI_BLOCK_BLUR) uniform Blur {
+    vec4 blurDirection;           // xy = texel step of this pass, z = depth sharpness
+};
+
 layout(binding = RTGI_TEX_BLUR_INPUT) uniform sampler2D aoMap;
 layout(binding = RTGI_TEX_BLUR_DEPTH) uniform sampler2D depthMap;
 

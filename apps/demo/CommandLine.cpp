@@ -4,6 +4,8 @@
 #include <string_view>
 
 #include "ProgramOptions.h"
+#include "ao/techniques/TechniqueRegistry.h"
+#include "core/Error.h"
 #include "gl/GLBackend.h"
 
 namespace rtgi::demo {
@@ -25,12 +27,9 @@ const char* kKeys =
     "  F9 reference AO of this view in the background (again: cancel), 6 7 view (reference, error)\n"
     "  F1 help, F2 overlay, F12 or P save the frame\n";
 
-// --method: the AO techniques by name. Names and the list in the message come from
-// methodFromName / toString, so a technique added there is accepted here.
+// --method: the AO techniques by name, from the technique registry.
 CLI::Option* addMethodOption(CLI::App& app, std::optional<ao::AOMethod>& method) {
-    std::string names;
-    for (int m = 0; m <= int(ao::AOMethod::HAAOCombined); ++m)
-        names += (names.empty() ? "" : ", ") + std::string(ao::toString(ao::AOMethod(m)));
+    const std::string names = ao::methodNameList();
     const CLI::Validator known(
         [names](std::string& name) -> std::string {
             return ao::methodFromName(name) ? std::string() : "'" + name + "' is not one of " + names;
@@ -42,6 +41,33 @@ CLI::Option* addMethodOption(CLI::App& app, std::optional<ao::AOMethod>& method)
             "AO technique: " + names + " (default ssao)")
         ->check(known)
         ->type_name("M");
+}
+
+// One option per technique parameter (--falloff, --epsilon, ...), from the registry's
+// parameter table: a new technique's parameters reach the command line with no edit here.
+void addTechniqueOptions(CLI::App& app, ao::AOOverrides& given, const std::string& group) {
+    for (const ao::ParameterSpec* p : ao::parameterTable()) {
+        std::string names = "--" + std::string(p->key);
+        if (!p->alias.empty()) names += ",--" + std::string(p->alias);
+        const std::string option = "--" + std::string(p->key);
+        const CLI::Validator accepted(
+            [p, option](std::string& text) -> std::string {
+                ao::AOOverrides scratch;
+                try {
+                    scratch.setParameter(*p, text, option);
+                } catch (const Error& e) {
+                    return e.what();
+                }
+                return {};
+            },
+            "", std::string(p->key));
+        app.add_option_function<std::string>(
+               names, [&given, p, option](const std::string& text) { given.setParameter(*p, text, option); },
+               std::string(p->help))
+            ->check(accepted)
+            ->type_name(p->kind == ao::ParameterKind::Choice ? ao::choiceList(*p, "|", "|") : std::string("X"))
+            ->group(group);
+    }
 }
 
 // "EX,EY,EZ,TX,TY,TZ": six finite numbers.
@@ -56,12 +82,24 @@ std::optional<std::pair<glm::vec3, glm::vec3>> cameraPose(std::string_view v) {
     return std::pair{glm::vec3(f[0], f[1], f[2]), glm::vec3(f[3], f[4], f[5])};
 }
 
+// The AO techniques' own options, one line each from their parameter tables.
+std::string techniqueOptionsText() {
+    std::string out;
+    for (const ao::ParameterSpec* p : ao::parameterTable()) {
+        std::string option = "  --" + std::string(p->key) + " " +
+                             (p->kind == ao::ParameterKind::Choice ? ao::choiceList(*p, "|", "|") : std::string("X"));
+        option.resize(std::max<std::size_t>(option.size() + 1, 25), ' ');
+        out += option + std::string(p->help) + "\n";
+    }
+    return out;
+}
+
 } // namespace
 
 std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
     o.app.title = "rtgi-demo";
     o.ao.blur = true;
-    AOOverrides& g = o.aoGiven;
+    ao::AOOverrides& g = o.aoGiven;
 
     CLI::App app{kDescription, "rtgi-demo"};
     cli::setUp(app);
@@ -152,14 +190,6 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
         ->check(cli::positive())
         ->type_name("R")
         ->group(aoGroup);
-    cli::addOptional(app, "--falloff", g.falloff, "SSAO falloff k in 1/(1 + zd^2 k), zd in radii (default 1)")
-        ->check(cli::nonNegative())
-        ->type_name("K")
-        ->group(aoGroup);
-    cli::addOptional(app, "--epsilon", g.epsilon, "HAAO far: smallest occlusion that counts, in (0, 1] (default 0.05)")
-        ->check(cli::number([](double v) { return v > 0 && v <= 1; }, "in (0, 1]"))
-        ->type_name("E")
-        ->group(aoGroup);
     cli::addOptional(app, "--strength", g.strength, "occlusion multiplier (default 1)")
         ->check(cli::nonNegative())
         ->type_name("S")
@@ -169,11 +199,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
            "two-pass depth-aware Gaussian blur of the AO (default on)")
         ->take_last()
         ->group(aoGroup);
-    cli::addChoice<ao::Neighbourhood>(app, "--neighbourhood",
-                                      {{"square", ao::Neighbourhood::Square}, {"random", ao::Neighbourhood::Random}},
-                                      [&](ao::Neighbourhood n) { g.neighbourhood = n; }, "HAAO near: square (default) or random")
-        ->type_name("N")
-        ->group(aoGroup);
+    addTechniqueOptions(app, g, aoGroup);
     cli::addChoice<bool>(app, "--precision", {{"fp16", false}, {"fp32", true}}, [&](bool fp32) { g.fp32 = fp32; },
                          "G-buffer normals fp16 (default) or fp32")
         ->type_name("P")

@@ -38,7 +38,6 @@ static_assert(sizeof(ObjectConstants) == 2 * 64 + 3 * 16);
 namespace Slot {
 inline constexpr std::uint32_t FrameBlock = RTGI_BLOCK_FRAME;
 inline constexpr std::uint32_t ObjectBlock = RTGI_BLOCK_OBJECT;
-inline constexpr std::uint32_t PassBlock = RTGI_BLOCK_AO_PARAMS;
 inline constexpr std::uint32_t DiffuseMap = RTGI_TEX_DIFFUSE;
 } // namespace Slot
 

@@ -1,0 +1,34 @@
+#pragma once
+// What every full-screen AO pass does the same way: its program (the shaders bind their
+// blocks and samplers to the slots of shaders/include/slots.glsl themselves), a pipeline
+// without depth or culling, and one triangle over the target in a render pass of its own.
+//
+//     ProgramHandle p = buildFullscreenProgram(device, res, "ssao.frag");
+//     PipelineHandle pipe = device.createPipeline(fullscreenPipeline(p, "ssao"));
+//     c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(depth), pointSampler);
+//     drawFullscreen(c, pipe, c.rtv(target), viewConstants, ssaoConstants);
+#include <string>
+
+#include "framegraph/CFrameGraph.h"
+#include "core/CResourceManager.h"
+#include "render/CRenderDevice.h"
+
+namespace rtgi::ao {
+
+// Throws rtgi::Error naming the shaders when the program does not build.
+render::ProgramHandle buildProgram(render::CRenderDevice& device, const CResourceManager& resources, const char* vs,
+                                   const char* fs);
+render::ProgramHandle buildFullscreenProgram(render::CRenderDevice& device, const CResourceManager& resources,
+                                             const char* fs);
+render::PipelineDesc fullscreenPipeline(render::ProgramHandle program, const char* label);
+
+// Draws into `target` (its contents kept: the triangle covers it) with AOView (`view`) at
+// kViewBlock and the pass's own block (`own`, if valid) at kPassBlock. The pass's samplers
+// are set before.
+void drawFullscreen(FGContext& c, render::PipelineHandle pipeline, render::RenderTargetViewHandle target,
+                    render::BufferHandle view, render::BufferHandle own = {});
+
+// A dynamic uniform buffer of `size` bytes.
+render::BufferHandle createConstantBuffer(render::CRenderDevice& device, std::size_t size, const char* label);
+
+} // namespace rtgi::ao
