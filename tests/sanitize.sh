@@ -56,7 +56,7 @@ asan_part() {
   configure "$build" -DRTGI_SANITIZE=ON || { status=1; return; }
   local replay=()
   mapfile -t replay < <(cmake --build "$build" --target help | sed -n 's/^\.\.\. \(rtgi_fuzz_replay_[a-z0-9_]*\).*/\1/p')
-  build_targets "$build" rtgi_core_tests rtgi_model_tests rtgi_scene_tests rtgi_reference_tests \
+  build_targets "$build" rtgi_core_tests rtgi_model_tests rtgi_md2_loader_tests rtgi_technique_registry_tests rtgi_scene_tests rtgi_reference_tests \
     rtgi_convert_tests rtgi-convert rtgi_image_compare_tests rtgi_input_script_tests rtgi_backend_tests \
     "${replay[@]}" || { status=1; return; }
   # Leaks are reported (detect_leaks=1); lsan.supp names the few that are not ours, each with its reason.
@@ -66,6 +66,8 @@ asan_part() {
   say "ASan + UBSan + LeakSanitizer"
   run_binary "$build" tests/core/rtgi_core_tests
   run_binary "$build" tests/model/rtgi_model_tests
+  run_binary "$build" tests/md2/rtgi_md2_loader_tests
+  run_binary "$build" tests/ao/rtgi_technique_registry_tests
   run_binary "$build" tests/scene/rtgi_scene_tests
   run_binary "$build" tests/reference/rtgi_reference_tests
   run_binary "$build" tests/convert/rtgi_convert_tests

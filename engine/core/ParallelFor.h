@@ -16,6 +16,12 @@
 // The loop that hands out the pieces can be replaced (setPieceLoop) by one with the same
 // contract; benchmarks/bench_parallel.cpp runs the engine's real loops on oneTBB that way
 // to compare the two. Without one, the engine's own loop below runs.
+//
+// Our own loop, kept because oneTBB is not faster on every loader: `rtgi-bench
+// --benchmark_filter=Parallel` on 2 cores (load 0.6, 5 repetitions of 2 s) gave TBB's time
+// over ours 0.91 for Sponza's chunked OBJ parse but 1.09 (spread 1.3 %) for Sibenik's 3DS
+// mesh build; TBB's call itself is cheaper (0.14), which no loader feels at a handful of
+// calls a load. Switch when TBB is no slower on both loaders.
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
