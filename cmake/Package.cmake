@@ -58,7 +58,8 @@ foreach(t IN LISTS RTGI_ENGINE_LIBRARIES)
 endforeach()
 list(REMOVE_DUPLICATES RTGI_HEADER_FOLDERS)
 foreach(d IN LISTS RTGI_HEADER_FOLDERS)
-  install(DIRECTORY ${d}/ DESTINATION ${RTGI_INCLUDE_INSTALL_DIR} FILES_MATCHING PATTERN "*.h")
+  # slots.glsl: the binding slots the C++ headers and the shaders share (shaders/include).
+  install(DIRECTORY ${d}/ DESTINATION ${RTGI_INCLUDE_INSTALL_DIR} FILES_MATCHING PATTERN "*.h" PATTERN "slots.glsl")
 endforeach()
 
 add_library(rtgi_package INTERFACE)

@@ -82,18 +82,6 @@ std::optional<std::pair<glm::vec3, glm::vec3>> cameraPose(std::string_view v) {
     return std::pair{glm::vec3(f[0], f[1], f[2]), glm::vec3(f[3], f[4], f[5])};
 }
 
-// The AO techniques' own options, one line each from their parameter tables.
-std::string techniqueOptionsText() {
-    std::string out;
-    for (const ao::ParameterSpec* p : ao::parameterTable()) {
-        std::string option = "  --" + std::string(p->key) + " " +
-                             (p->kind == ao::ParameterKind::Choice ? ao::choiceList(*p, "|", "|") : std::string("X"));
-        option.resize(std::max<std::size_t>(option.size() + 1, 25), ' ');
-        out += option + std::string(p->help) + "\n";
-    }
-    return out;
-}
-
 } // namespace
 
 std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {

@@ -27,32 +27,23 @@ bool haveDisplay() {
 CBasicApplication::CBasicApplication() = default;
 
 CBasicApplication::~CBasicApplication() {
-    if (backend_.device) destroyFrameTargets();
+    frame_.reset();   // before the device it lives on
 }
 
 void CBasicApplication::createFrameTargets(std::uint32_t w, std::uint32_t h) {
-    frameColor_ = device().createTexture({.width = w, .height = h, .format = Format::RGBA8,
-                                          .bind = Bind::RenderTarget | Bind::ShaderResource, .label = "frame.color"});
-    frameRtv_ = device().createRenderTargetView({.texture = frameColor_});
-    if (!frameRtv_) throw Error("cannot create the " + std::to_string(w) + "x" + std::to_string(h) + " frame target");
-}
-
-void CBasicApplication::destroyFrameTargets() {
-    if (frameRtv_) device().destroyRenderTargetView(frameRtv_);
-    if (frameColor_) device().destroyTexture(frameColor_);
-    frameRtv_ = {};
-    frameColor_ = {};
+    frame_ = std::make_unique<CFBO>(device(), FBODesc{.width = w, .height = h, .label = "frame"});
+    frame_->setCamera(&camera_);
 }
 
 void CBasicApplication::renderFrame(CRenderContext& ctx) {
-    ctx.beginRenderPass({.colors = {{.view = frameRtv_, .load = LoadAction::Clear, .clear = background}}});
+    frame_->beginPass(ctx, background);
     ctx.endRenderPass();
 }
 
 void CBasicApplication::saveScreenshot(const std::string& path) {
     CImage frame;
     try {
-        frame = readRGBA8Image(device(), frameColor_);
+        frame = readRGBA8Image(device(), frameColor());
     } catch (const Error&) {
         throw Error(path, "cannot read the frame back for the screenshot");
     }
@@ -75,7 +66,7 @@ void CBasicApplication::saveAndVerify(const std::string& path) {
     const bool windowed = window_->windowed() && ctx.insideFrame();
     const SwapChainRecord screen = device().swapChainSize(swapChain);
     const std::uint32_t w = windowed ? screen.width : viewport_.width, h = windowed ? screen.height : viewport_.height;
-    if (windowed ? !ctx.readSwapChain(swapChain, px) : !ctx.readPixels(frameColor_, px, ReadFormat::RGBA8))
+    if (windowed ? !ctx.readSwapChain(swapChain, px) : !ctx.readPixels(frameColor(), px, ReadFormat::RGBA8))
         throw Error(path, "cannot read the framebuffer back to verify the screenshot");
     if (std::uint32_t(fw) != w || std::uint32_t(fh) != h)
         throw Error(path, "saved " + std::to_string(fw) + "x" + std::to_string(fh) + " but the framebuffer is " +
@@ -167,7 +158,7 @@ int CBasicApplication::run(const ApplicationOptions& opts) {
             scene_->update(timer_.timeSeconds());
             ctx.beginFrame(swapChain);
             renderFrame(ctx);
-            if (window_->windowed()) ctx.blitToSwapChain(swapChain, frameColor_);
+            if (window_->windowed()) ctx.blitToSwapChain(swapChain, frameColor());
             // Saved before present: the back buffer still holds this frame to verify against.
             if (options_.frames && timer_.frame() == options_.frames && !options_.screenshot.empty()) {
                 pendingShots_.push_back(options_.screenshot);

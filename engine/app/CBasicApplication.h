@@ -40,6 +40,7 @@
 #include "render/BackendRegistry.h"
 #include "scene/CBasicSceneManager.h"
 #include "scene/CCamera.h"
+#include "scene/CFBO.h"
 #include "scene/CViewport.h"
 
 namespace rtgi {
@@ -96,9 +97,12 @@ protected:
     CResourceManager& resources() { return resources_; }
     CRenderWindow& window() { return *window_; }
     const ApplicationOptions& options() const { return options_; }
-    render::TextureHandle frameColor() const { return frameColor_; }
+    // The frame: an off-screen buffer of the window's size that camera() renders into,
+    // shown in the window (or saved) after renderFrame.
+    CFBO& frame() { return *frame_; }
+    render::TextureHandle frameColor() const { return frame_->colour(0); }
     // The frame's render target: draw overlays into it after the AO frame (renderFrame).
-    render::RenderTargetViewHandle frameRenderTarget() const { return frameRtv_; }
+    render::RenderTargetViewHandle frameRenderTarget() const { return frame_->renderTarget(0); }
     void requestQuit() { quit_ = true; }
     render::ClearColor background{0.62f, 0.72f, 0.85f, 1.0f};
 
@@ -109,7 +113,6 @@ protected:
 
 private:
     void createFrameTargets(std::uint32_t width, std::uint32_t height);
-    void destroyFrameTargets();
     void printStatistics(const std::vector<double>& frameMs);
     void saveAndVerify(const std::string& path);
 
@@ -122,8 +125,7 @@ private:
     CInputManager input_;
     CTimer timer_;
     CResourceManager resources_;
-    render::TextureHandle frameColor_;
-    render::RenderTargetViewHandle frameRtv_;
+    std::unique_ptr<CFBO> frame_;
     FrameStatistics stats_;
     std::optional<CInputScript> script_;
     std::vector<std::string> pendingShots_;

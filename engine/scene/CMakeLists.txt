@@ -19,4 +19,4 @@ target_sources(rtgi_scene PRIVATE SceneFile.cpp)
 target_link_libraries(rtgi_scene PUBLIC nlohmann_json::nlohmann_json)
 
 # The binding slots shared by the shaders and the C++ that binds them (slots.glsl).
-target_include_directories(rtgi_scene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders/include>)
+target_include_directories(rtgi_scene PUBLIC ${PROJECT_SOURCE_DIR}/shaders/include)

@@ -1,6 +1,7 @@
 // rtgi-convert as a user runs it: round trips, every output format read back, bad input,
 // refusals, and what a killed conversion leaves behind.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -155,7 +156,9 @@ TEST(ConvertTool, OptionsComeInAnyOrder) {
              {"--info", "--json", in}, {"--json", "--info", in}, {in, "--json", "--info"}, {"--info", in, "--json"}}) {
         auto r = run(args);
         EXPECT_EQ(r.rc, 0) << args[0] << " " << args[1] << " " << args[2] << ": " << r.err;
-        EXPECT_NE(r.err.find("\"triangles\": 1"), std::string::npos) << r.err;
+        const auto json = r.err.find('{');
+        ASSERT_NE(json, std::string::npos) << r.err;
+        EXPECT_EQ(nlohmann::json::parse(r.err.substr(json), nullptr, false).value("triangles", -1), 1) << r.err;
     }
     // Conversion options before, between and after IN and OUT.
     auto r = run({"--scale", "2", in, "--up", "z", (dir / "out.ply").string(), "--ascii"});
