@@ -2,6 +2,7 @@
 // What the AO tests share beside the renderer (TestRenderer.h): the method variants they
 // sweep, rotations for building scenes, and world positions from the G-buffer's depth.
 #include <cmath>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,6 +58,8 @@ struct MethodCase {
         return s;
     }
 };
+// Test names and failure messages print the case's name, not its bytes.
+inline void PrintTo(const MethodCase& m, std::ostream* os) { *os << m.name; }
 inline const std::vector<MethodCase>& methodCases() {
     static const std::vector<ao::TechniqueCase> cases = ao::techniqueCases();
     static const std::vector<MethodCase> out = [] {
