@@ -51,12 +51,9 @@ constexpr bool rowsInEnumOrder() {
 }
 static_assert(rowsInEnumOrder(), "kFormats needs one row per ModelFormat, in enum order");
 
-constexpr bool oneReaderEach() {
-    for (const auto& f : kFormats)
-        if ((f.fromMemory == nullptr) == (f.fromFile == nullptr)) return false;
-    return true;
-}
-static_assert(oneReaderEach(), "every format reads from memory or from a file, not both or neither");
+// Every row has exactly one reader, from memory or from a file: a test checks it
+// (ModelFormats.EveryRowHasExactlyOneReader), since a static_assert comparing function
+// addresses is not a constant expression under GCC's sanitizers.
 
 std::string lower(std::string s) {
     std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });

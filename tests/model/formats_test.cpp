@@ -114,5 +114,10 @@ TEST(ModelFormats, UnknownFormatAndMemoryReadsOfFileFormatsAreNamedErrors) {
     }
 }
 
+TEST(ModelFormats, EveryRowHasExactlyOneReader) {
+    for (const ModelFormatInfo& f : modelFormats())
+        EXPECT_NE(f.fromMemory == nullptr, f.fromFile == nullptr) << f.name << ": from memory or from a file, not both or neither";
+}
+
 } // namespace
 } // namespace rtgi
