@@ -4,7 +4,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(rtgi_tradeoff ViewReference.cpp Plot.cpp)
 target_include_directories(rtgi_tradeoff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rtgi_tradeoff PUBLIC rtgi_ao rtgi_reference rtgi_scene rtgi_render rtgi_backends)
+target_link_libraries(rtgi_tradeoff PUBLIC rtgi_app rtgi_ao rtgi_reference rtgi_scene rtgi_render rtgi_backends)
 rtgi_warnings(rtgi_tradeoff)
 
 add_executable(rtgi-tradeoff main.cpp)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "app/TextureReadback.h"
 #include "core/Error.h"
 #include "render/CRenderContext.h"
 #include "scene/CMesh.h"
@@ -33,11 +34,14 @@ namespace {
 // The reference counts pixel rows upwards, as clip space does; readbacks come top row first.
 std::vector<float> readChannels(render::CRenderDevice& device, render::TextureHandle t, render::ReadFormat format,
                                 const char* what) {
-    std::vector<std::byte> px;
-    const auto* rec = device.texture(t);
-    if (!rec || !device.context().readPixels(t, px, format)) throw Error("tradeoff", std::string("cannot read back ") + what);
     const int channels = format == render::ReadFormat::R32F ? 1 : 4;
-    return flipRowsAs<float>(px, int(rec->width), int(rec->height), channels);
+    FloatImage img;
+    try {
+        img = readFloatImage(device, t, channels);
+    } catch (const Error&) {
+    }
+    if (img.pixels.empty()) throw Error("tradeoff", std::string("cannot read back ") + what);
+    return flipRows(img.pixels, img.width, img.height, channels);
 }
 
 } // namespace

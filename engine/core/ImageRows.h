@@ -22,12 +22,4 @@ std::vector<T> flipRows(const std::vector<T>& rows, int width, int height, int c
     return out;
 }
 
-// From a readback's bytes, reinterpreted as T (RGBA8 bytes, R32F floats).
-template <class T>
-std::vector<T> flipRowsAs(const std::vector<std::byte>& bytes, int width, int height, int channels = 1) {
-    std::vector<T> typed(bytes.size() / sizeof(T));
-    std::copy_n(bytes.data(), typed.size() * sizeof(T), reinterpret_cast<std::byte*>(typed.data()));
-    return flipRows(typed, width, height, channels);
-}
-
 } // namespace rtgi
