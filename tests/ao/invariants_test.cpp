@@ -31,20 +31,23 @@ protected:
 };
 TestRenderer* AOInvariants::rig_ = nullptr;
 
-// A plane 20 km across, seen from heights 0.05 to 200 at pitches from straight down to
+// A plane 20 km across, seen from heights 0.05 to 200 at every 5 degrees of pitch from
 // grazing (5 degrees below the horizon: the plane's pixels there are seen at 85 degrees
-// and more from its normal, out to 89.99 at the horizon). The invariant is on the maximum
-// over every covered pixel (no percentile): a flat plane cannot
-// occlude itself anywhere, and a single pixel above 0.02 is the self-occlusion artefact
+// and more from its normal, out to 89.99 at the horizon) to straight down. The invariant
+// is on the maximum over every covered pixel (no percentile): a flat plane cannot
+// occlude itself anywhere, and a single pixel above 0.01 is the self-occlusion artefact
 // the shaders are written to avoid.
 TEST_P(AOInvariants, UnoccludedPlaneShowsNoOcclusionAtAnyDistanceOrAngle) {
     RTGI_REQUIRE_RENDERER(*rig_);
     (*rig_)->resetScene();
     (*rig_)->add(makePlane(2e4f, 2e4f, 8));
+    std::vector<float> pitches;   // degrees; -89, not -90, where the yaw is still defined
+    for (int p = 5; p < 90; p += 5) pitches.push_back(-float(p));
+    pitches.push_back(-89.0f);
     float worstOfAll = 0.0f;
     for (const bool fp32 : {false, true})
         for (const float height : {0.05f, 2.0f, 20.0f, 200.0f})
-            for (const float pitch : {-89.0f, -60.0f, -30.0f, -10.0f, -5.0f}) {
+            for (const float pitch : pitches) {
                 (*rig_)->camera().setPerspective(glm::radians(60.0f), height * 0.01f, 3e4f);
                 (*rig_)->camera().setPosition({0.0f, height, 0.0f});
                 (*rig_)->camera().setYawPitch(glm::radians(30.0f), glm::radians(pitch));
@@ -61,7 +64,7 @@ TEST_P(AOInvariants, UnoccludedPlaneShowsNoOcclusionAtAnyDistanceOrAngle) {
                 }
                 worstOfAll = std::max(worstOfAll, worst);
                 ASSERT_GT(covered, a.size() / 4) << "the plane should fill much of the view";
-                EXPECT_LE(worst, 0.02f) << GetParam().name << (fp32 ? " fp32" : " fp16") << " height " << height
+                EXPECT_LE(worst, 0.01f) << GetParam().name << (fp32 ? " fp32" : " fp16") << " height " << height
                                         << " pitch " << pitch << ": max occlusion " << worst << " at pixel ("
                                         << at % (*rig_)->width() << ", " << at / (*rig_)->width() << "), depth " << d[at];
             }

@@ -1,0 +1,99 @@
+// Every registry method against ground truth on the Cornell box: its occlusion at its
+// default settings, compared with the ray-traced reference of the same pixels (the
+// geometric normals and eye-space positions rtgi-tradeoff uses: apps/tradeoff/ViewReference.h)
+// as PSNR of linear occlusion (engine/reference/Metrics.h). Each sweep case has a floor a
+// little below what it measures, so that a regression fails; a case without one fails and
+// prints what it measured, so that a new method cannot go unmeasured.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "AOTestCases.h"
+#include "TestData.h"
+#include "ViewReference.h"
+#include "model/ModelFactory.h"
+#include "reference/Metrics.h"
+#include "scene/SceneFraming.h"
+
+namespace rtgi::test {
+namespace {
+using namespace rtgi::ao;
+
+// PSNR floors (dB, linear occlusion) by sweep case name (TechniqueCase::name), each 0.5 dB
+// below the value measured on this view with Mesa llvmpipe, given in the comment.
+const std::map<std::string, double, std::less<>> kFloors = {
+    {"SSAO", 21.7},             // measured 22.21
+    {"HAAONearSquare", 21.1},   // measured 21.67
+    {"HAAONearRandom", 21.0},   // measured 21.57
+    {"HAAOFar", 20.2},          // measured 20.71
+    {"HAAOCombined", 16.9},     // measured 17.42
+};
+constexpr double kFloorMargin = 0.5;
+
+constexpr std::uint32_t kSize = 256;
+// Frames rendered before reading back: a method that accumulates over frames settles.
+constexpr int kFrames = 8;
+// rtgi-tradeoff's middle radius (apps/tradeoff/views.json): 5% of the scene's diagonal.
+constexpr float kRadiusOfDiagonal = 0.05f;
+
+TEST(CornellPSNR, EveryMethodStaysAboveItsFloor) {
+    RTGI_REQUIRE_SCENE(path, "cornell-box/CornellBox-Original.obj");
+    TestRenderer made("gl", kSize, kSize);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
+    const SceneFraming framing = frameScene(rig.add(loadModel(path)));
+    const float radius = kRadiusOfDiagonal * framing.diagonal;
+    // From above the open front, looking down past the tall box to the short one.
+    rig.camera().setPerspective(glm::radians(60.0f), framing.nearPlane, framing.farPlane);
+    rig.camera().lookAt({0.6f, 1.6f, 2.0f}, {-0.4f, 0.5f, 0.0f});
+
+    const auto t0 = std::chrono::steady_clock::now();
+    rig.render({.method = AOMethod::SSAO, .radius = radius});
+    reference::ReferenceOptions o;
+    o.radius = radius;
+    const tradeoff::ViewReference v =
+        tradeoff::computeViewReference(rig.device(), rig.ao(), rig.scene(), rig.camera(), int(kSize), int(kSize), o);
+    const double referenceSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ASSERT_GT(v.stats.covered, std::size_t(kSize) * kSize / 2) << "the box should fill most of the view";
+    EXPECT_EQ(v.result.invalidPixels, 0u);
+    std::printf("[ info     ] reference: radius %.4f, %zu pixels, %.2f s\n", double(radius), v.stats.covered, referenceSeconds);
+
+    for (const MethodCase& m : methodCases()) {
+        const auto t = std::chrono::steady_clock::now();
+        rig.render(m.applied({.radius = radius}), 0.0, kFrames);
+        const std::vector<float> ao = tradeoff::readOcclusion(rig.device(), rig.ao(), int(kSize), int(kSize));
+        const reference::AoMetrics metrics = reference::compareAO(ao, v.result.ao, v.samples.covered, int(kSize), int(kSize));
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+        std::printf("[ info     ] %-16s PSNR %.2f dB linear, bias %+.4f (%.2f s)\n", m.name, metrics.psnrLinear, metrics.bias,
+                    seconds);
+        RecordProperty(std::string("psnr_") + m.name, std::to_string(metrics.psnrLinear));
+        EXPECT_EQ(metrics.nanPixels, 0u) << m.name;
+        const auto entry = kFloors.find(m.name);
+        if (entry == kFloors.end()) {
+            char line[160];
+            std::snprintf(line, sizeof line, "{\"%s\", %.1f},  // measured %.2f", m.name,
+                          std::floor((metrics.psnrLinear - kFloorMargin) * 10.0) / 10.0, metrics.psnrLinear);
+            ADD_FAILURE() << m.name << " has no PSNR floor: add " << line << " to kFloors in " << __FILE__;
+            continue;
+        }
+        EXPECT_GE(metrics.psnrLinear, entry->second) << m.name << " on the Cornell box: " << metrics.psnrLinear
+                                                     << " dB linear, below its floor " << entry->second;
+    }
+    EXPECT_EQ(rig.device().validation().count(), 0u);
+}
+
+// A floor whose case is gone (renamed, removed) would guard nothing.
+TEST(CornellPSNR, EveryFloorNamesASweepCase) {
+    for (const auto& [name, floor] : kFloors) {
+        bool found = false;
+        for (const MethodCase& m : methodCases()) found = found || name == m.name;
+        EXPECT_TRUE(found) << name << " (floor " << floor << " dB) is no sweep case of the technique registry";
+    }
+}
+
+} // namespace
+} // namespace rtgi::test
