@@ -1,9 +1,10 @@
 // Every registry method against ground truth on the Cornell box: its occlusion at its
-// default settings, compared with the ray-traced reference of the same pixels (the
-// geometric normals and eye-space positions rtgi-tradeoff uses: apps/tradeoff/ViewReference.h)
-// as PSNR of linear occlusion (engine/reference/Metrics.h). Each sweep case has a floor a
-// little below what it measures, so that a regression fails; a case without one fails and
-// prints what it measured, so that a new method cannot go unmeasured.
+// default settings and kSamples samples, compared with the ray-traced reference of the same
+// pixels (the geometric normals and eye-space positions rtgi-tradeoff uses:
+// apps/tradeoff/ViewReference.h) as PSNR of linear occlusion (engine/reference/Metrics.h).
+// Each sweep case has a floor a little below what it measures, so that a regression fails;
+// a case without one fails and prints what it measured, so that a new method cannot go
+// unmeasured.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -35,6 +36,7 @@ const std::map<std::string, double, std::less<>> kFloors = {
 constexpr double kFloorMargin = 0.5;
 
 constexpr std::uint32_t kSize = 256;
+constexpr int kSamples = 16;   // each method's sample count (AOSettings::samples)
 // Frames rendered before reading back: a method that accumulates over frames settles.
 constexpr int kFrames = 8;
 // rtgi-tradeoff's middle radius (apps/tradeoff/views.json): 5% of the scene's diagonal.
@@ -64,7 +66,7 @@ TEST(CornellPSNR, EveryMethodStaysAboveItsFloor) {
 
     for (const MethodCase& m : methodCases()) {
         const auto t = std::chrono::steady_clock::now();
-        rig.render(m.applied({.radius = radius}), 0.0, kFrames);
+        rig.render(m.applied({.samples = kSamples, .radius = radius}), 0.0, kFrames);
         const std::vector<float> ao = tradeoff::readOcclusion(rig.device(), rig.ao(), int(kSize), int(kSize));
         const reference::AoMetrics metrics = reference::compareAO(ao, v.result.ao, v.samples.covered, int(kSize), int(kSize));
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();

@@ -37,6 +37,7 @@ constexpr double kProfileTolerance = 0.02;
 
 constexpr float kRadius = 1.0f;
 constexpr std::uint32_t kSize = 128;
+constexpr int kSamples = 16;   // each method's sample count (AOSettings::samples)
 // Frames rendered before reading back: a method that accumulates over frames settles.
 constexpr int kFrames = 8;
 // Bands of d: [kFirst, kLast) in steps of kBand (in units of R), past R where it is 0.
@@ -150,7 +151,7 @@ TEST_P(WallProfile, MethodFollowsTheClosedForm) {
     COffscreenRenderer& rig = *made;
     const MethodCase m = GetParam();
     wallScene(rig);
-    rig.render(m.applied({.radius = kRadius}), 0.0, kFrames);
+    rig.render(m.applied({.samples = kSamples, .radius = kRadius}), 0.0, kFrames);
     const FloatImage ao = rig.occlusion();
     ASSERT_EQ(ao.pixels.size(), std::size_t(kSize) * kSize) << m.name << ": the occlusion buffer is not full size";
     const ProfileError e = profileError(worldPositions(rig), ao.pixels);
