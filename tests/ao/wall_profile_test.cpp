@@ -11,7 +11,8 @@
 // band's mean occlusion is compared with the mean of the closed form over the same pixels
 // (so a band's width adds no error). The ray-traced reference must agree within its own
 // noise: that checks the geometry, the bands and the ground truth. Each registry method is
-// then measured; the ones in kProfileRequired must be within kProfileTolerance.
+// then measured at its defaults (logged), and the ones in kProfileRequired, at the settings
+// given there, must be within kProfileTolerance.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "AOTestCases.h"
@@ -30,9 +32,16 @@ namespace rtgi::test {
 namespace {
 using namespace rtgi::ao;
 
-// The methods (by --method name) that must follow the profile within kProfileTolerance.
-// Every other registry method is measured and its error only logged.
-const std::vector<std::string_view> kProfileRequired = {};
+// The methods (by --method name) that must follow the profile within kProfileTolerance,
+// each with a sample count and the parameters that make it model what the closed form does
+// (rays cut off at R, occluders infinitely thick) where its defaults do not. Every registry
+// method is also measured at its defaults with kSamples samples, and that error logged.
+struct ProfileRequirement {
+    std::string_view method;
+    int samples;
+    std::vector<std::pair<std::string_view, float>> parameters;
+};
+const std::vector<ProfileRequirement> kProfileRequired = {};
 constexpr double kProfileTolerance = 0.02;
 
 constexpr float kRadius = 1.0f;
@@ -145,24 +154,44 @@ TEST(WallProfileReference, RayTracedReferenceFollowsTheClosedForm) {
     RecordProperty("max_band_error", std::to_string(e.worst));
 }
 
+// The profile error of one render of the wall scene with `settings`.
+ProfileError renderedProfileError(COffscreenRenderer& rig, const AOSettings& settings) {
+    wallScene(rig);
+    rig.render(settings, 0.0, kFrames);
+    const FloatImage ao = rig.occlusion();
+    EXPECT_EQ(ao.pixels.size(), std::size_t(kSize) * kSize) << "the occlusion buffer is not full size";
+    if (ao.pixels.size() != std::size_t(kSize) * kSize) return {};
+    const ProfileError e = profileError(worldPositions(rig), ao.pixels);
+    expectBandsFilled(e);
+    return e;
+}
+
 TEST_P(WallProfile, MethodFollowsTheClosedForm) {
     TestRenderer made("gl", kSize, kSize);
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
     const MethodCase m = GetParam();
-    wallScene(rig);
-    rig.render(m.applied({.samples = kSamples, .radius = kRadius}), 0.0, kFrames);
-    const FloatImage ao = rig.occlusion();
-    ASSERT_EQ(ao.pixels.size(), std::size_t(kSize) * kSize) << m.name << ": the occlusion buffer is not full size";
-    const ProfileError e = profileError(worldPositions(rig), ao.pixels);
-    expectBandsFilled(e);
+    const AOSettings defaults = m.applied({.samples = kSamples, .radius = kRadius});
+    const ProfileError e = renderedProfileError(rig, defaults);
+    printProfile((std::string(m.name) + " defaults").c_str(), e);
+    RecordProperty("max_band_error_defaults", std::to_string(e.worst));
     const std::string_view method = toString(m.settings.method);
-    const bool required = std::find(kProfileRequired.begin(), kProfileRequired.end(), method) != kProfileRequired.end();
-    printProfile((std::string(m.name) + (required ? " (required)" : " (report only)")).c_str(), e);
-    RecordProperty("max_band_error", std::to_string(e.worst));
-    if (required) {
-        EXPECT_LE(e.worst, kProfileTolerance) << m.name << ": the occlusion of a floor near a wall is " << e.worst
-                                              << " off the closed form at d/R " << e.worstD;
+    for (const ProfileRequirement& r : kProfileRequired) {
+        if (r.method != method) continue;
+        AOSettings s = defaults;
+        s.samples = r.samples;
+        std::string label = std::string(m.name) + " required, samples " + std::to_string(r.samples);
+        for (const auto& [key, value] : r.parameters) {
+            s.set(key, value);
+            char v[32];
+            std::snprintf(v, sizeof v, " %s %g", std::string(key).c_str(), double(value));
+            label += v;
+        }
+        const ProfileError required = renderedProfileError(rig, s);
+        printProfile(label.c_str(), required);
+        RecordProperty("max_band_error", std::to_string(required.worst));
+        EXPECT_LE(required.worst, kProfileTolerance) << label << ": the occlusion of a floor near a wall is "
+                                                     << required.worst << " off the closed form at d/R " << required.worstD;
     }
     EXPECT_EQ(rig.device().validation().count(), 0u);
 }
@@ -171,7 +200,10 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, WallProfile, ::testing::ValuesIn(methodCase
                          [](const auto& i) { return std::string(i.param.name); });
 
 TEST(WallProfileList, RequiredMethodsAreRegistryMethods) {
-    for (std::string_view name : kProfileRequired) EXPECT_TRUE(methodFromName(name)) << name << " is no --method name";
+    for (const ProfileRequirement& r : kProfileRequired) {
+        EXPECT_TRUE(methodFromName(r.method)) << r.method << " is no --method name";
+        for (const auto& [key, value] : r.parameters) EXPECT_TRUE(findParameter(key)) << r.method << ": no parameter " << key;
+    }
 }
 
 } // namespace
