@@ -11,7 +11,7 @@ layout(std140, binding = RTGI_BLOCK_COMPOSITE) uniform Composite {
     vec4 lightColor[MAX_LIGHTS];          // rgb * intensity
     ivec4 lightCount;                     // x
     vec4 ambient;                         // rgb, a = strength
-    ivec4 flags;                          // x = AO present, y = AO on all light, z = view mode
+    ivec4 flags;                          // x = AO present, y = AO on all light, z = view mode, w = multi-bounce
     vec4 background;
 };
 
@@ -22,6 +22,13 @@ layout(binding = RTGI_TEX_COMPOSITE_AO) uniform sampler2D aoMap;
 
 in vec2 uv;
 out vec4 fragColor;
+
+// GTAO's fit (Jimenez et al. 2016) of the visibility with interreflections between
+// surfaces of this albedo to the visibility without.
+vec3 multiBounce(float visibility, vec3 albedo) {
+    vec3 a = 2.0404 * albedo - 0.3324, b = -4.7951 * albedo + 0.6417, c = 2.7552 * albedo + 0.6903;
+    return max(vec3(visibility), ((visibility * a + b) * visibility + c) * visibility);
+}
 
 void main() {
     ivec2 g = ivec2(gl_FragCoord.xy);
@@ -40,7 +47,7 @@ void main() {
     vec3 P = reconstructPosition((vec2(g) + 0.5) * gbufferSize.zw, depth);
     vec3 V = normalize(-P);
     float shininess = max(nm.w * 1000.0, 1.0);
-    float visibility = 1.0 - ao;
+    vec3 visibility = flags.w != 0 ? multiBounce(1.0 - ao, albedo.rgb) : vec3(1.0 - ao);
     vec3 color = ambient.rgb * ambient.a * albedo.rgb * visibility;
     vec3 direct = vec3(0.0);
     for (int i = 0; i < lightCount.x && i < MAX_LIGHTS; ++i) {

@@ -38,6 +38,9 @@ struct AOSettings {
     bool fp32 = false;             // G-buffer normals in RGBA32F instead of RGBA16F
     bool halfResolution = false;   // AO (and its blur) at half width and height
     bool aoOnAllLight = false;     // AO attenuates direct light too, not only ambient
+    // The composite brightens visibility by GTAO's multi-bounce fit to the albedo (light
+    // that bounces off occluders); the AO buffer and the AO-only view stay unchanged.
+    bool multiBounce = false;
     DebugView view = DebugView::Final;
     // The techniques' own parameters by key; absent keys hold their defaults.
     std::map<std::string, float, std::less<>> parameters;

@@ -192,6 +192,9 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
         for (auto q : t.query) device_.destroyTimerQuery(q);
     timers_.clear();
     times_.clear();
+    // Techniques that rotate their samples per frame start their sequence again, so a
+    // picture depends on the frames since the settings changed, not on what ran before.
+    frameIndex_ = 0;
     r_ = {};
     active_ = nullptr;
     const AOSettings& s = settings_;
@@ -230,7 +233,8 @@ void CAORenderer::updateComposite(CRenderContext& ctx, CBasicSceneManager& scene
         cc.lightColor[i] = glm::vec4(l.color * l.intensity, 1.0f);
     }
     cc.ambient = glm::vec4(scene.ambient, scene.ambientStrength);
-    cc.flags = {occlusionTexture().valid() ? 1 : 0, settings_.aoOnAllLight ? 1 : 0, int(settings_.view), 0};
+    cc.flags = {occlusionTexture().valid() ? 1 : 0, settings_.aoOnAllLight ? 1 : 0, int(settings_.view),
+                settings_.multiBounce ? 1 : 0};
     cc.background = {background.r, background.g, background.b, background.a};
     ctx.updateBuffer(compositeConstants_, &cc, sizeof cc);
 }

@@ -14,7 +14,8 @@
 
 // Uniform blocks. Scene passes (gbuffer*, md2_debug): Frame and Object (include/frame.glsl).
 // Every AO pass adds AOView (include/aoparams.glsl) and its own block at RTGI_BLOCK_AO_PASS:
-// a technique's constants (include/ssaoparams.glsl, include/haaoparams.glsl) or blur.frag's
+// a technique's constants (include/ssaoparams.glsl, include/haaoparams.glsl,
+// include/horizonparams.glsl) or blur.frag's
 // Blur; the composite pass adds Composite.
 #define RTGI_BLOCK_FRAME 0
 #define RTGI_BLOCK_OBJECT 1
@@ -23,6 +24,7 @@
 #define RTGI_BLOCK_AO_PASS 4
 #define RTGI_BLOCK_SSAO_PARAMS RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_HAAO_PARAMS RTGI_BLOCK_AO_PASS
+#define RTGI_BLOCK_HORIZON_PARAMS RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_BLUR RTGI_BLOCK_AO_PASS
 // text.vert
 #define RTGI_BLOCK_TEXT 0
@@ -34,11 +36,19 @@
 #define RTGI_TEX_MD2_FRAME_PARAMS 2
 #define RTGI_TEX_MD2_NORMALS 3
 
-// ssao.frag, haao.frag, downsample.frag, fetchbound.frag
+// ssao.frag, haao.frag, downsample.frag, fetchbound.frag, horizon.frag
 #define RTGI_TEX_AO_NORMAL 0
 #define RTGI_TEX_AO_DEPTH 1
 #define RTGI_TEX_AO_NOISE 2
 #define RTGI_TEX_AO_COARSE 3
+// horizon.frag: levels 1..4 of the depth MIP chain (level 0 is RTGI_TEX_AO_DEPTH)
+#define RTGI_TEX_AO_DEPTH_LEVEL1 4
+#define RTGI_TEX_AO_DEPTH_LEVEL2 5
+#define RTGI_TEX_AO_DEPTH_LEVEL3 6
+#define RTGI_TEX_AO_DEPTH_LEVEL4 7
+
+// depthmip.frag
+#define RTGI_TEX_DEPTH_MIP_SOURCE 0
 
 // blur.frag
 #define RTGI_TEX_BLUR_INPUT 0

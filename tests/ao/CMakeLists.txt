@@ -6,6 +6,7 @@ rtgi_add_gtest(rtgi_ao_tests SOURCES
     invariants_test.cpp
     golden_test.cpp
     golden_sensitivity_test.cpp
+    horizon_test.cpp
     cfbo_test.cpp
     offscreen_renderer_test.cpp
   LIBS rtgi_app rtgi_backends rtgi_image_compare LABELS render CHECK_LOGGED_ERRORS)

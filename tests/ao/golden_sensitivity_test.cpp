@@ -16,7 +16,7 @@ namespace rtgi::test {
 namespace {
 
 const char* const kScenes[] = {"cornell", "sponza"};
-const char* const kMethods[] = {"ssao", "ssao-blur", "haao-near", "haao-far", "haao"};
+const char* const kMethods[] = {"ssao", "ssao-blur", "haao-near", "haao-far", "haao", "gtao", "bitmask"};
 
 Image loadGolden(const std::string& relative) {
     Image img;

@@ -27,6 +27,8 @@ std::vector<GoldenMethod> methods(float radius) {
         {"haao-near", {.method = AOMethod::HAAONear, .samples = 64, .radius = radius}},
         {"haao-far", {.method = AOMethod::HAAOFar, .samples = 64, .radius = radius}},
         {"haao", {.method = AOMethod::HAAOCombined, .samples = 64, .radius = radius}},
+        {"gtao", {.method = AOMethod::GTAO, .samples = 16, .radius = radius}},
+        {"bitmask", {.method = AOMethod::Bitmask, .samples = 16, .radius = radius}},
     };
 }
 

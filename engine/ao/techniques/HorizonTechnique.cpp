@@ -1,0 +1,147 @@
+#include "ao/techniques/HorizonTechnique.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "ao/DepthMipChain.h"
+#include "ao/FullscreenPass.h"
+#include "ao/techniques/AOTechnique.h"
+
+namespace rtgi::ao {
+using namespace render;
+
+namespace {
+
+constexpr std::uint8_t kGTAO = 1u << 0, kBitmask = 1u << 1;
+
+constexpr float kSlicesGrid[] = {1, 2, 4};
+constexpr float kSlicesQuickGrid[] = {2};
+constexpr float kFalloffRangeGrid[] = {0.0f, 0.3f, 0.6f};
+constexpr float kFalloffRangeQuickGrid[] = {0.3f};
+constexpr float kThinOccluderGrid[] = {0.0f, 0.25f, 0.5f};
+constexpr float kThinOccluderQuickGrid[] = {0.0f};
+constexpr float kThicknessGrid[] = {0.1f, 0.2f, 0.4f, 0.8f, 1.6f};
+constexpr float kThicknessQuickGrid[] = {0.4f};
+constexpr float kFinalPowerGrid[] = {1.0f, 1.5f, 2.2f};
+constexpr float kFinalPowerQuickGrid[] = {1.0f};
+
+constexpr ParameterSpec kParameters[] = {
+    {.key = "slices", .help = "GTAO/bitmask: screen-space directions per pixel, 1..16 (default 2)",
+     .kind = ParameterKind::Integer, .defaultValue = 2.0f, .lo = 1.0f, .hi = 16.0f, .rangeText = "a whole number 1 to 16",
+     .clampLo = 1.0f, .up = Key::U, .down = Key::Y, .step = 2.0f, .fromZero = 1.0f, .variants = kGTAO | kBitmask,
+     .fitGrid = kSlicesGrid, .quickFitGrid = kSlicesQuickGrid},
+    {.key = "falloffRange", .help = "GTAO: outer fraction of the radius over which occluders fade out (default 0.3)",
+     .defaultValue = 0.3f, .lo = 0.0f, .hi = 1.0f, .rangeText = "in [0, 1]", .clampLo = 0.0f, .up = Key::X,
+     .down = Key::Z, .fromZero = 0.05f, .snapBelow = 0.01f, .variants = kGTAO, .fitGrid = kFalloffRangeGrid,
+     .quickFitGrid = kFalloffRangeQuickGrid},
+    {.key = "thinOccluder", .help = "GTAO: how fast the horizon falls back behind an occluder, 0 (infinitely thick) to 1 (default 0)",
+     .defaultValue = 0.0f, .lo = 0.0f, .hi = 1.0f, .rangeText = "in [0, 1]", .clampLo = 0.0f, .up = Key::Num9,
+     .down = Key::Num8, .fromZero = 0.05f, .snapBelow = 0.06f, .variants = kGTAO, .fitGrid = kThinOccluderGrid,
+     .quickFitGrid = kThinOccluderQuickGrid},
+    {.key = "thickness", .help = "bitmask: thickness of every depth sample as an occluder, in radii (default 0.4)",
+     .defaultValue = 0.4f, .lo = 0.0f, .hi = 100.0f, .rangeText = "in [0, 100]", .clampLo = 0.0f, .up = Key::T,
+     .down = Key::F, .fromZero = 0.05f, .snapBelow = 0.01f, .variants = kBitmask, .fitGrid = kThicknessGrid,
+     .quickFitGrid = kThicknessQuickGrid},
+    {.key = "radiusMultiplier", .help = "GTAO/bitmask: scales the AO radius (default 1: the radius the reference's rays have)",
+     .defaultValue = 1.0f, .lo = 0.0f, .hi = 10.0f, .loOpen = true, .rangeText = "in (0, 10]", .clampLo = 0.01f,
+     .up = Key::O, .down = Key::N, .variants = kGTAO | kBitmask},
+    {.key = "finalPower", .help = "GTAO/bitmask: visibility raised to this power (default 1: the cosine-weighted value)",
+     .defaultValue = 1.0f, .lo = 0.0f, .hi = 10.0f, .loOpen = true, .rangeText = "in (0, 10]", .clampLo = 0.01f,
+     .up = Key::Num0, .down = Key::End, .variants = kGTAO | kBitmask, .fitGrid = kFinalPowerGrid,
+     .quickFitGrid = kFinalPowerQuickGrid},
+};
+const ParameterSpec& kSlices = kParameters[0];
+const ParameterSpec& kFalloffRange = kParameters[1];
+const ParameterSpec& kThinOccluder = kParameters[2];
+const ParameterSpec& kThickness = kParameters[3];
+const ParameterSpec& kRadiusMultiplier = kParameters[4];
+const ParameterSpec& kFinalPower = kParameters[5];
+
+constexpr std::string_view kPasses[] = {CDepthMipChain::kPasses[0], CDepthMipChain::kPasses[1], CDepthMipChain::kPasses[2],
+                                        CDepthMipChain::kPasses[3], "horizon"};
+constexpr SweepCase kSweeps[] = {
+    {.variant = 0, .key = "gtao", .name = "GTAO", .tradeoffSamples = {8, 16, 32}},
+    {.variant = 1, .key = "bitmask", .name = "Bitmask", .tradeoffSamples = {8, 16, 32}},
+};
+constexpr BenchmarkCase kBenchmarks[] = {{0, "GTAO16", 16}, {0, "GTAO32", 32}, {1, "Bitmask16", 16}, {1, "Bitmask32", 32}};
+
+// Level 0 and levels 1..4 of the depth chain, as horizon.frag reads them.
+constexpr std::uint32_t kDepthSlots[] = {RTGI_TEX_AO_DEPTH, RTGI_TEX_AO_DEPTH_LEVEL1, RTGI_TEX_AO_DEPTH_LEVEL2,
+                                         RTGI_TEX_AO_DEPTH_LEVEL3, RTGI_TEX_AO_DEPTH_LEVEL4};
+static_assert(std::size(kDepthSlots) == CDepthMipChain::kMaxLevels);
+
+class HorizonTechnique final : public AOTechnique {
+public:
+    explicit HorizonTechnique(const TechniqueServices& s) : s_(s), mips_(s.device, s.resources, s.view) {
+        program_ = buildFullscreenProgram(s.device, s.resources, "horizon.frag");
+        pipeline_ = s.device.createPipeline(fullscreenPipeline(program_, "horizon"));
+        constants_ = createConstantBuffer(s.device, sizeof(HorizonConstants), "ao.horizon");
+    }
+    ~HorizonTechnique() override {
+        s_.device.destroyBuffer(constants_);
+        s_.device.destroyPipeline(pipeline_);
+        s_.device.destroyProgram(program_);
+    }
+
+    FGResource addPasses(const TechniqueGraph& g) override {
+        normal_ = g.normal;
+        levels_ = mips_.addPasses(g.addPass, g.depth, g.width, g.height);
+        g.addPass("horizon",
+            [&](FGBuilder& b) {
+                b.read(normal_);
+                for (FGResource l : levels_) b.read(l);
+                raw_ = b.create({"ao.raw", g.aoWidth, g.aoHeight, Format::R16F});
+            },
+            [this](FGContext& c) {
+                c.ctx.setShaderResource(RTGI_TEX_AO_NORMAL, c.srv(normal_), s_.pointSampler);
+                mips_.bind(c, levels_, kDepthSlots, s_.pointSampler);
+                drawFullscreen(c, pipeline_, c.rtv(raw_), s_.view, constants_);
+                CDepthMipChain::unbind(c, std::span(kDepthSlots).subspan(1));
+            });
+        return raw_;
+    }
+
+    void update(CRenderContext& ctx, const TechniqueFrame& f) override {
+        const HorizonConstants k = horizonConstants(f.settings, f.variant, f.frameIndex, int(levels_.size()));
+        ctx.updateBuffer(constants_, &k, sizeof k);
+    }
+
+private:
+    TechniqueServices s_;
+    CDepthMipChain mips_;
+    ProgramHandle program_;
+    PipelineHandle pipeline_;
+    BufferHandle constants_;
+    FGResource normal_, raw_;
+    std::vector<FGResource> levels_;
+};
+
+} // namespace
+
+HorizonConstants horizonConstants(const AOSettings& s, int variant, std::uint64_t frameIndex, int depthLevels) {
+    HorizonConstants k;
+    k.radius = s.radius * s.parameter(kRadiusMultiplier.key);
+    k.strength = s.strength;
+    k.falloffRange = s.parameter(kFalloffRange.key);
+    k.thinOccluder = s.parameter(kThinOccluder.key);
+    k.thickness = s.parameter(kThickness.key);
+    k.finalPower = s.parameter(kFinalPower.key);
+    k.slices = int(s.parameter(kSlices.key));
+    k.steps = std::max(1, s.samples / (2 * k.slices));
+    k.mode = variant;
+    k.depthLevels = std::clamp(depthLevels, 1, CDepthMipChain::kMaxLevels);
+    k.frame = std::uint32_t(frameIndex % 1024u);
+    return k;
+}
+
+extern const TechniqueModule kModule_horizon;
+const TechniqueModule kModule_horizon = {
+    .name = "horizon",
+    .parameters = kParameters,
+    .passes = kPasses,
+    .sweeps = kSweeps,
+    .benchmarks = kBenchmarks,
+    .create = createTechnique<HorizonTechnique>,
+};
+
+} // namespace rtgi::ao

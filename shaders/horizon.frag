@@ -1,0 +1,179 @@
+#version 450 core
+#include "include/slots.glsl"
+// Horizon-based AO in screen-space slices, two ways (horizon.mode):
+//  0 GTAO (Jimenez et al. 2016): per slice the highest occluder on each side (the horizon),
+//    and the analytic cosine-weighted visibility of the arc between the two horizons
+//    against the normal projected into the slice;
+//  1 visibility bitmask (Therrien, Levesque & Gilet 2023): per slice 32 angular sectors;
+//    each depth sample is an occluder of constant thickness that covers the sectors from
+//    its front to its back, so a thin object occludes only what it covers, not everything
+//    behind it.
+// Both walk the same slices: `slices` screen-space directions, rotated per pixel and per
+// frame, `steps` jittered samples on each side out to the AO radius, each read from the
+// depth MIP level its pixel distance allows.
+//
+// The slice integrand is cos(theta - n) |sin theta| (theta from the view vector, n the
+// projected normal's angle); its integral over the unoccluded half-circle is
+// cos n + n sin n, which is 1 only for n = 0, so a pixel's occlusion is the ratio of the
+// occluded to the unoccluded integral summed over its slices (each weighted by the
+// projected normal's length). An unoccluded surface so reads exactly 0 with any number of
+// slices, and the ratio tends to the cosine-weighted occluded fraction as slices grow.
+#include "include/aoparams.glsl"
+#include "include/depthmip.glsl"
+#include "include/horizonparams.glsl"
+
+layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
+layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthLevel0;
+layout(binding = RTGI_TEX_AO_DEPTH_LEVEL1) uniform sampler2D depthLevel1;
+layout(binding = RTGI_TEX_AO_DEPTH_LEVEL2) uniform sampler2D depthLevel2;
+layout(binding = RTGI_TEX_AO_DEPTH_LEVEL3) uniform sampler2D depthLevel3;
+layout(binding = RTGI_TEX_AO_DEPTH_LEVEL4) uniform sampler2D depthLevel4;
+
+in vec2 uv;
+out float occlusion;
+
+const float PI = 3.14159265;
+const float HALF_PI = 1.57079633;
+const int SECTORS = 32;
+// A step reads the level whose texels are about 1/8 of its distance from the pixel.
+const float LEVEL_OFFSET = 3.0;
+const float STEP_POWER = 1.0;
+
+float levelDepth(int level, ivec2 t) {
+    switch (level) {
+    case 1: return texelFetch(depthLevel1, t, 0).r;
+    case 2: return texelFetch(depthLevel2, t, 0).r;
+    case 3: return texelFetch(depthLevel3, t, 0).r;
+    case 4: return texelFetch(depthLevel4, t, 0).r;
+    default: return texelFetch(depthLevel0, t, 0).r;
+    }
+}
+
+// Interleaved gradient noise (Jimenez 2014): well spread over neighbouring pixels.
+float interleavedGradient(vec2 p) { return fract(52.9829189 * fract(dot(p, vec2(0.06711056, 0.00583715)))); }
+
+// The integral of cos(t - n) |sin t| from 0 to theta, signed as theta.
+float sliceIntegral(float theta, float n) {
+    float g = 0.25 * (-cos(2.0 * theta - n) + cos(n) + 2.0 * theta * sin(n));
+    return theta < 0.0 ? -g : g;
+}
+
+// The cosine weight of the sectors set in `mask` (sector k spans lo + k pi / 32 ..).
+float coveredWeight(uint mask, float lo, float n) {
+    float sum = 0.0;
+    while (mask != 0u) {
+        int first = findLSB(mask);
+        uint rest = ~mask & ~((1u << first) - 1u);   // free sectors at or after `first`
+        int end = rest == 0u ? SECTORS : findLSB(rest);
+        sum += sliceIntegral(lo + float(end) * (PI / float(SECTORS)), n) -
+               sliceIntegral(lo + float(first) * (PI / float(SECTORS)), n);
+        mask = end >= SECTORS ? 0u : mask & ~((1u << end) - 1u);
+    }
+    return sum;
+}
+
+// Sectors [a, b) of the half-circle lo .. lo + pi, from angles (either order).
+uint sectorsBetween(float a, float b, float lo) {
+    float t0 = clamp((min(a, b) - lo) / PI, 0.0, 1.0), t1 = clamp((max(a, b) - lo) / PI, 0.0, 1.0);
+    // Rounded, not widened to whole sectors: an occluder covers sectors by their centres,
+    // so the count is unbiased.
+    int first = int(round(t0 * float(SECTORS))), end = int(round(t1 * float(SECTORS)));
+    first = min(first, SECTORS);
+    int count = end - first;
+    if (count <= 0) return 0u;
+    uint bits = count >= SECTORS ? 0xffffffffu : (1u << count) - 1u;
+    return bits << first;
+}
+
+void main() {
+    ivec2 gsize = ivec2(gbufferSize.xy);
+    ivec2 g = clamp(ivec2(gl_FragCoord.xy * gbufferSize.xy * targetSize.zw), ivec2(0), gsize - 1);
+    float depth = texelFetch(depthLevel0, g, 0).r;
+    if (!(depth > 0.0)) { occlusion = 0.0; return; }   // background, or NaN guard
+    vec3 P = reconstructPosition((vec2(g) + 0.5) * gbufferSize.zw, depth);
+    vec3 N = texelFetch(normalMap, g, 0).xyz;
+    N = dot(N, N) > 1e-12 ? normalize(N) : vec3(0.0, 0.0, 1.0);
+    bool ortho = projectionScale.z > 0.5;
+    vec3 V = ortho ? vec3(0.0, 0.0, 1.0) : normalize(-P);
+
+    float radius = horizon.radius;
+    float radiusPixels = radius / pixelFootprint(depth);
+    if (!(radiusPixels >= 1.0)) { occlusion = 0.0; return; }   // no other pixel within the radius
+    int slices = clamp(horizon.slices, 1, 64), steps = clamp(horizon.steps, 1, 128);
+    int levels = clamp(horizon.depthLevels, 1, 5);
+    bool bitmask = horizon.mode == 1;
+    float falloff = max(horizon.falloffRange, 0.0) * radius;
+    float thin = clamp(horizon.thinOccluder, 0.0, 1.0);
+    float thickness = max(horizon.thickness, 0.0);
+
+    // This frame's rotation of the slices and offset of the steps, per pixel of the target.
+    vec2 pixel = floor(gl_FragCoord.xy);
+    float f = float(horizon.frame % 1024u);
+    float rotation = fract(interleavedGradient(pixel) + 0.61803399 * f);
+    float jitter = fract(interleavedGradient(pixel + vec2(37.0, 11.0)) + 0.75487767 * f);
+
+    vec2 centre = vec2(g) + 0.5;
+    float occluded = 0.0, unoccluded = 0.0;
+    for (int i = 0; i < slices; ++i) {
+        float phi = (float(i) + rotation) * (PI / float(slices));
+        vec2 dir = vec2(cos(phi), sin(phi));   // on screen, in pixels; the slice plane holds V and (dir, 0)
+        vec3 dirV = vec3(dir, 0.0);
+        vec3 across = normalize(dirV - dot(dirV, V) * V);   // in the slice, perpendicular to V, towards side +1
+        vec3 axis = cross(across, V);
+        vec3 projected = N - axis * dot(N, axis);
+        float projectedLength = length(projected);
+        if (projectedLength < 1e-6) continue;
+        float cosN = clamp(dot(projected, V) / projectedLength, 0.0, 1.0);
+        float n = (dot(projected, across) < 0.0 ? -1.0 : 1.0) * acos(cosN);
+        // The half-circle the surface sees: theta from n - pi/2 (side -1) to n + pi/2 (side +1).
+        float lo = n - HALF_PI;
+        float whole = sliceIntegral(n + HALF_PI, n) - sliceIntegral(lo, n);
+        uint mask = 0u;
+        float sliceOccluded = 0.0;
+        for (int side = -1; side <= 1; side += 2) {
+            float s = float(side);
+            float limitCos = cos(n + s * HALF_PI);   // the tangent direction: nothing below it occludes
+            float horizonCos = limitCos;
+            for (int j = 0; j < steps; ++j) {
+                float t = (float(j) + jitter) / float(steps);
+                float offset = max(pow(t, STEP_POWER) * radiusPixels, 1.0);   // denser near the pixel, where occluders weigh most
+                vec2 at = centre + s * dir * offset;
+                if (any(lessThan(at, vec2(0.0))) || any(greaterThanEqual(at, gbufferSize.xy))) break;
+                int level = clamp(int(log2(offset) - LEVEL_OFFSET), 0, levels - 1);
+                ivec2 size = depthLevelSize(level, gsize);
+                ivec2 texel = min(ivec2(at) >> level, size - 1);
+                float sampleDepth = levelDepth(level, texel);
+                if (!(sampleDepth > 0.0)) continue;
+                ivec2 source = depthLevelSourcePixel(level, texel, gsize);
+                vec3 d = reconstructPosition((vec2(source) + 0.5) * gbufferSize.zw, sampleDepth) - P;
+                float dist = length(d);
+                // On or below the tangent plane (within normal and depth precision): a flat
+                // surface cannot occlude itself, however grazing the view.
+                bool above = dot(d, N) > 2e-3 * dist + 1e-6 * depth && dist < radius;
+                if (bitmask) {
+                    if (!above) continue;
+                    vec3 back = d - V * (thickness * radius);
+                    float front = s * acos(clamp(dot(d, V) / dist, -1.0, 1.0));
+                    float behind = s * acos(clamp(dot(back, V) / max(length(back), 1e-20), -1.0, 1.0));
+                    mask |= sectorsBetween(front, behind, lo);
+                } else {
+                    float weight = falloff > 0.0 ? clamp((radius - dist) / falloff, 0.0, 1.0) : 1.0;
+                    float c = above ? mix(limitCos, dot(d, V) / dist, weight) : limitCos;
+                    horizonCos = c > horizonCos ? c : mix(horizonCos, c, thin);
+                }
+            }
+            if (!bitmask) {
+                float h = s * acos(clamp(horizonCos, -1.0, 1.0));
+                h = n + clamp(h - n, -HALF_PI, HALF_PI);
+                sliceOccluded += side > 0 ? sliceIntegral(n + HALF_PI, n) - sliceIntegral(h, n)
+                                          : sliceIntegral(h, n) - sliceIntegral(lo, n);
+            }
+        }
+        if (bitmask) sliceOccluded = coveredWeight(mask, lo, n);
+        occluded += projectedLength * clamp(sliceOccluded, 0.0, whole);
+        unoccluded += projectedLength * whole;
+    }
+    float fraction = unoccluded > 1e-6 ? clamp(occluded / unoccluded, 0.0, 1.0) : 0.0;
+    float visibility = pow(1.0 - fraction, max(horizon.finalPower, 1e-3));
+    occlusion = clamp(horizon.strength * (1.0 - visibility), 0.0, 1.0);
+}
