@@ -170,7 +170,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
 
     const char* aoGroup = "ambient occlusion (all also change at run time)";
     addMethodOption(app, g.method)->group(aoGroup);
-    cli::addOptional(app, "--samples", g.samples, "samples (SSAO) or gathered pixels (HAAO), 1..256 (default 16)")
+    cli::addOptional(app, "--samples", g.samples, "samples (SSAO), gathered pixels (HAAO) or depth samples (GTAO, bitmask: slices x 2 sides x steps), 1..256 (default 16)")
         ->check(CLI::Range(1, 256))
         ->type_name("N")
         ->group(aoGroup);
@@ -198,6 +198,9 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
         ->group(aoGroup);
     app.add_flag_function("--ao-all-light", [&](std::int64_t) { g.aoOnAllLight = true; },
                           "AO attenuates direct light too, not only ambient")
+        ->group(aoGroup);
+    app.add_flag_function("--multi-bounce", [&](std::int64_t) { g.multiBounce = true; },
+                          "the composite brightens AO by GTAO's multi-bounce fit to the albedo")
         ->group(aoGroup);
     cli::addChoice<ao::DebugView>(app, "--view",
                                   {{"final", ao::DebugView::Final},

@@ -16,7 +16,7 @@ constexpr std::pair<const char*, DebugView> kViews[] = {{"final", DebugView::Fin
 
 // The section's own keys, before the technique parameters'.
 constexpr const char* kSharedKeys[] = {"method", "samples", "radius", "strength", "blur", "precision", "resolution",
-                                       "aoOnAllLight", "view"};
+                                       "aoOnAllLight", "multiBounce", "view"};
 
 } // namespace
 
@@ -35,6 +35,7 @@ void AOOverrides::applyTo(AOSettings& s) const {
     if (fp32) s.fp32 = *fp32;
     if (halfResolution) s.halfResolution = *halfResolution;
     if (aoOnAllLight) s.aoOnAllLight = *aoOnAllLight;
+    if (multiBounce) s.multiBounce = *multiBounce;
     if (view) s.view = *view;
     for (const auto& [key, value] : parameters) s.set(key, value);
 }
@@ -78,6 +79,7 @@ AOOverrides readAOSection(const nlohmann::json& a, const std::filesystem::path& 
     if (a.contains("strength")) o.strength = r.numberIn(a["strength"], ptr + "/strength", 0, 1e3, false, ">= 0");
     if (a.contains("blur")) o.blur = r.boolean(a["blur"], ptr + "/blur");
     if (a.contains("aoOnAllLight")) o.aoOnAllLight = r.boolean(a["aoOnAllLight"], ptr + "/aoOnAllLight");
+    if (a.contains("multiBounce")) o.multiBounce = r.boolean(a["multiBounce"], ptr + "/multiBounce");
     if (a.contains("precision")) o.fp32 = r.choice<bool>(a["precision"], ptr + "/precision", {{"fp16", false}, {"fp32", true}});
     if (a.contains("resolution"))
         o.halfResolution = r.choice<bool>(a["resolution"], ptr + "/resolution", {{"full", false}, {"half", true}});

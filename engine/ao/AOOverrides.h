@@ -6,7 +6,7 @@
 //     ao::readAOSection(d.ao, d.file).applyTo(settings);   // throws naming file and key
 //
 // The section's keys are AOSettings' shared fields (method, samples, radius, strength,
-// blur, precision, resolution, aoOnAllLight, view) and every technique parameter's key
+// blur, precision, resolution, aoOnAllLight, multiBounce, view) and every technique parameter's key
 // (techniques/TechniqueRegistry.h parameterTable()).
 #include <filesystem>
 #include <map>
@@ -25,7 +25,7 @@ struct AOOverrides {
     std::optional<AOMethod> method;
     std::optional<int> samples;
     std::optional<float> radius, strength;
-    std::optional<bool> blur, fp32, halfResolution, aoOnAllLight;
+    std::optional<bool> blur, fp32, halfResolution, aoOnAllLight, multiBounce;
     std::optional<DebugView> view;
     std::map<std::string, float, std::less<>> parameters;   // technique parameters by key
     void applyTo(AOSettings& settings) const;

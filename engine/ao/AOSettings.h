@@ -31,7 +31,8 @@ enum class DebugView : std::uint8_t { Final = 0, AOOnly = 1, Normals = 2, Depth 
 
 struct AOSettings {
     AOMethod method = AOMethod::SSAO;
-    int samples = 16;              // 1..256: SSAO samples, HAAO gathered pixels
+    int samples = 16;              // 1..256: SSAO samples, HAAO gathered pixels, GTAO/bitmask depth samples
+                                   // (slices x 2 sides x steps: steps = samples / (2 slices), at least 1)
     float radius = 1.0f;           // scene units: SSAO sphere, HAAO r_far
     float strength = 1.0f;         // multiplies the occlusion before clamping to [0, 1]
     bool blur = false;             // two-pass separable depth-aware Gaussian

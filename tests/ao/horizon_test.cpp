@@ -5,10 +5,13 @@
 // (a cosine-weighted direction is a uniform point of the unit disk; the wall blocks the
 // part of the disk beyond a). A horizon method whose occluders are infinitely thick sees
 // exactly that wall, so GTAO (no falloff) and the bitmask with thick occluders must follow
-// it; the bitmask with thin occluders must see less of it.
+// it. And the halo a horizon method leaves around a thin pole in front of a wall: the
+// bitmask with thin occluders must leave much less of it than GTAO, whose occluders are
+// infinitely thick.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "AOTestCases.h"
 
@@ -82,6 +85,78 @@ TEST(HorizonAnalytic, ThickBitmaskOccludersFollowTheWallsProfile) {
     AOSettings s{.method = AOMethod::Bitmask};
     s.set("thickness", 100.0f);
     expectWallProfile("Bitmask", s, 0.02);
+}
+
+// A pole 0.06 square and 3 high, half a radius in front of a wall; the mean occlusion of
+// the wall's pixels beside the pole on screen (what a pole that thin barely occludes: each
+// of them sees it within a narrow strip of directions, a few percent of the hemisphere).
+double haloBesidePole(COffscreenRenderer& rig, const AOSettings& s) {
+    rig.resetScene();
+    rig.add(makePlane(40, 20, 4), {0, 10, 0}, rotationX(90.0f));
+    rig.add(makeBox({0.06f, 3.0f, 0.06f}), {0, 1.5f, 0.5f});
+    rig.camera().setPerspective(glm::radians(40.0f), 0.05f, 100.0f);
+    rig.camera().lookAt({0.0f, 1.5f, 4.0f}, {0.0f, 1.5f, 0.0f});
+    rig.render(s);
+    const std::vector<glm::vec3> p = worldPositions(rig);
+    double sum = 0;
+    std::size_t count = 0;
+    for (int f = 0; f < kFrames; ++f) {
+        rig.renderFrame();
+        const std::vector<float> a = rig.occlusion().pixels;
+        for (std::size_t i = 0; i < a.size() && i < p.size(); ++i)
+            if (!std::isnan(p[i].x) && std::abs(p[i].z) < 1e-3f && std::abs(p[i].x) < 0.3f && std::abs(p[i].y - 1.5f) < 0.5f)
+                sum += a[i], ++count;
+    }
+    EXPECT_GT(count, std::size_t(100 * kFrames));
+    return sum / double(std::max<std::size_t>(count, 1));
+}
+
+TEST(HorizonAnalytic, ThinBitmaskOccludersLeaveNoHaloBehindAPole) {
+    TestRenderer made("gl", 128, 128);
+    RTGI_REQUIRE_RENDERER(made);
+    AOSettings gtao{.method = AOMethod::GTAO, .samples = 64, .radius = kRadius};
+    gtao.set("falloffRange", 0.0f).set("slices", 4);
+    AOSettings bitmask = gtao;
+    bitmask.method = AOMethod::Bitmask;
+    bitmask.set("thickness", 0.1f);
+    const double horizonHalo = haloBesidePole(*made, gtao), bitmaskHalo = haloBesidePole(*made, bitmask);
+    std::printf("[ info     ] wall beside a thin pole: GTAO %.4f, bitmask (thickness 0.1) %.4f\n", horizonHalo, bitmaskHalo);
+    EXPECT_GT(horizonHalo, 0.1) << "the scene should show GTAO's halo";
+    EXPECT_LT(bitmaskHalo, 0.5 * horizonHalo);
+    EXPECT_LT(bitmaskHalo, 0.06);
+    EXPECT_EQ((*made).device().validation().count(), 0u);
+}
+
+// GTAO's multi-bounce fit brightens the lit frame where there is occlusion, never darkens
+// it, and leaves the AO buffer that metrics read as it was. Each render is a fresh rig's
+// first frame, so both have the same slice rotations.
+TEST(HorizonMultiBounce, BrightensTheFrameAndLeavesTheAOBufferAlone) {
+    struct Result {
+        std::vector<float> ao;
+        CImage frame;
+    };
+    auto render = [](COffscreenRenderer& rig, bool multiBounce) {
+        wallScene(rig);
+        rig.scene().lights().push_back({.name = "key", .position = {0.0f, 3.0f, 3.0f}, .intensity = 0.3f, .range = 10.0f});
+        rig.scene().ambientStrength = 0.8f;
+        rig.render({.method = AOMethod::GTAO, .radius = kRadius, .multiBounce = multiBounce});
+        EXPECT_EQ(rig.device().validation().count(), 0u);
+        return Result{rig.occlusion().pixels, rig.frameImage()};
+    };
+    TestRenderer first("gl", 96, 96), second("gl", 96, 96);
+    RTGI_REQUIRE_RENDERER(first);
+    RTGI_REQUIRE_RENDERER(second);
+    const std::optional<Result> plain = render(*first, false), bounced = render(*second, true);
+    EXPECT_EQ(bounced->ao, plain->ao) << "the AO buffer is the technique's, whatever the composite does";
+    ASSERT_EQ(bounced->frame.pixels.size(), plain->frame.pixels.size());
+    std::size_t brighter = 0, darker = 0;
+    for (std::size_t i = 0; i < plain->frame.pixels.size(); ++i) {
+        if (i % 4 == 3) continue;
+        if (bounced->frame.pixels[i] < plain->frame.pixels[i]) ++darker;
+        if (bounced->frame.pixels[i] > plain->frame.pixels[i] + 1) ++brighter;
+    }
+    EXPECT_EQ(darker, 0u);
+    EXPECT_GT(brighter, 100u) << "occluded pixels near the wall should brighten";
 }
 
 } // namespace
