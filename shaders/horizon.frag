@@ -19,15 +19,11 @@
 // projected normal's length). An unoccluded surface so reads exactly 0 with any number of
 // slices, and the ratio tends to the cosine-weighted occluded fraction as slices grow.
 #include "include/aoparams.glsl"
-#include "include/depthmip.glsl"
 #include "include/horizonparams.glsl"
 
 layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
 layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthLevel0;
-layout(binding = RTGI_TEX_AO_DEPTH_LEVEL1) uniform sampler2D depthLevel1;
-layout(binding = RTGI_TEX_AO_DEPTH_LEVEL2) uniform sampler2D depthLevel2;
-layout(binding = RTGI_TEX_AO_DEPTH_LEVEL3) uniform sampler2D depthLevel3;
-layout(binding = RTGI_TEX_AO_DEPTH_LEVEL4) uniform sampler2D depthLevel4;
+layout(binding = RTGI_TEX_AO_DEPTH_CHAIN) uniform sampler2D depthChain;   // levels 1..4 (DepthMipChain.h)
 
 in vec2 uv;
 out float occlusion;
@@ -39,14 +35,10 @@ const int SECTORS = 32;
 const float LEVEL_OFFSET = 3.0;
 const float STEP_POWER = 1.0;
 
-float levelDepth(int level, ivec2 t) {
-    switch (level) {
-    case 1: return texelFetch(depthLevel1, t, 0).r;
-    case 2: return texelFetch(depthLevel2, t, 0).r;
-    case 3: return texelFetch(depthLevel3, t, 0).r;
-    case 4: return texelFetch(depthLevel4, t, 0).r;
-    default: return texelFetch(depthLevel0, t, 0).r;
-    }
+// Texel t of a level: (depth, the full-resolution pixel it is). Levels 1.. lie in the
+// chain's atlas from row `row`; level 0 is the G-buffer's.
+vec3 levelTexel(int level, ivec2 t, int row) {
+    return level == 0 ? vec3(texelFetch(depthLevel0, t, 0).r, vec2(t)) : texelFetch(depthChain, t + ivec2(0, row), 0).xyz;
 }
 
 // Interleaved gradient noise (Jimenez 2014): well spread over neighbouring pixels.
@@ -101,6 +93,13 @@ void main() {
     if (!(radiusPixels >= 1.0)) { occlusion = 0.0; return; }   // no other pixel within the radius
     int slices = clamp(horizon.slices, 1, 64), steps = clamp(horizon.steps, 1, 128);
     int levels = clamp(horizon.depthLevels, 1, 5);
+    ivec2 levelSize[5];
+    int levelRow[5];
+    levelSize[0] = gsize;
+    levelRow[0] = 0;
+    levelRow[1] = 0;
+    for (int l = 1; l < 5; ++l) levelSize[l] = max(levelSize[l - 1] / 2, ivec2(1));
+    for (int l = 2; l < 5; ++l) levelRow[l] = levelRow[l - 1] + levelSize[l - 1].y;
     bool bitmask = horizon.mode == 1;
     float falloff = max(horizon.falloffRange, 0.0) * radius;
     float thin = clamp(horizon.thinOccluder, 0.0, 1.0);
@@ -140,12 +139,10 @@ void main() {
                 vec2 at = centre + s * dir * offset;
                 if (any(lessThan(at, vec2(0.0))) || any(greaterThanEqual(at, gbufferSize.xy))) break;
                 int level = clamp(int(log2(offset) - LEVEL_OFFSET), 0, levels - 1);
-                ivec2 size = depthLevelSize(level, gsize);
-                ivec2 texel = min(ivec2(at) >> level, size - 1);
-                float sampleDepth = levelDepth(level, texel);
+                vec3 found = levelTexel(level, min(ivec2(at) >> level, levelSize[level] - 1), levelRow[level]);
+                float sampleDepth = found.x;
                 if (!(sampleDepth > 0.0)) continue;
-                ivec2 source = depthLevelSourcePixel(level, texel, gsize);
-                vec3 d = reconstructPosition((vec2(source) + 0.5) * gbufferSize.zw, sampleDepth) - P;
+                vec3 d = reconstructPosition((found.yz + 0.5) * gbufferSize.zw, sampleDepth) - P;
                 float dist = length(d);
                 // On or below the tangent plane (within normal and depth precision): a flat
                 // surface cannot occlude itself, however grazing the view.

@@ -19,39 +19,34 @@ CDepthMipChain::~CDepthMipChain() {
     device_.destroyProgram(program_);
 }
 
-int CDepthMipChain::levelCount(std::uint32_t width, std::uint32_t height) {
-    int n = 1;
-    for (std::uint32_t side = std::min(width, height); side >= 2 && n < kMaxLevels; side /= 2) ++n;
-    return n;
-}
-
-std::vector<FGResource> CDepthMipChain::addPasses(const AddPass& add, FGResource depth, std::uint32_t w, std::uint32_t h) {
-    levels_.assign(1, depth);
-    const int n = levelCount(w, h);
-    for (int l = 1; l < n; ++l) {
+CDepthMipChain::Layout CDepthMipChain::layout(std::uint32_t w, std::uint32_t h) {
+    Layout out;
+    out.width[0] = w, out.height[0] = h;
+    while (out.levels < kMaxLevels && std::min(w, h) >= 2) {
         w = std::max(1u, w / 2), h = std::max(1u, h / 2);
-        add(std::string(kPasses[std::size_t(l - 1)]),
-            [&, l](FGBuilder& b) {
-                b.read(levels_[std::size_t(l - 1)]);
-                levels_.push_back(b.create({"ao.depth" + std::to_string(l), w, h, Format::R32F}));
-            },
-            [this, l](FGContext& c) {
-                c.ctx.setShaderResource(RTGI_TEX_DEPTH_MIP_SOURCE, c.srv(levels_[std::size_t(l - 1)]), {});
-                drawFullscreen(c, pipeline_, c.rtv(levels_[std::size_t(l)]), view_);
-                c.ctx.setShaderResource(RTGI_TEX_DEPTH_MIP_SOURCE, {});
-            });
+        out.width[std::size_t(out.levels)] = w, out.height[std::size_t(out.levels)] = h;
+        out.atlasWidth = std::max(out.atlasWidth, w);
+        out.atlasHeight += h;
+        ++out.levels;
     }
-    return levels_;
+    return out;
 }
 
-void CDepthMipChain::bind(FGContext& c, std::span<const FGResource> levels, std::span<const std::uint32_t> slots,
-                          SamplerHandle sampler) const {
-    for (std::size_t i = 0; i < slots.size(); ++i)
-        c.ctx.setShaderResource(slots[i], c.srv(levels[std::min(i, levels.size() - 1)]), sampler);
-}
-
-void CDepthMipChain::unbind(FGContext& c, std::span<const std::uint32_t> slots) {
-    for (std::uint32_t s : slots) c.ctx.setShaderResource(s, {});
+FGResource CDepthMipChain::addPass(const AddPass& add, FGResource depth, std::uint32_t w, std::uint32_t h) {
+    depth_ = depth;
+    const Layout l = layout(w, h);
+    if (l.levels == 1) return depth;
+    add(std::string(kPass),
+        [&](FGBuilder& b) {
+            b.read(depth_);
+            atlas_ = b.create({"ao.depthChain", l.atlasWidth, l.atlasHeight, Format::RGBA32F});
+        },
+        [this](FGContext& c) {
+            c.ctx.setShaderResource(RTGI_TEX_DEPTH_MIP_SOURCE, c.srv(depth_));
+            drawFullscreen(c, pipeline_, c.rtv(atlas_), view_);
+            c.ctx.setShaderResource(RTGI_TEX_DEPTH_MIP_SOURCE, {});
+        });
+    return atlas_;
 }
 
 } // namespace rtgi::ao

@@ -41,11 +41,8 @@
 #define RTGI_TEX_AO_DEPTH 1
 #define RTGI_TEX_AO_NOISE 2
 #define RTGI_TEX_AO_COARSE 3
-// horizon.frag: levels 1..4 of the depth MIP chain (level 0 is RTGI_TEX_AO_DEPTH)
-#define RTGI_TEX_AO_DEPTH_LEVEL1 4
-#define RTGI_TEX_AO_DEPTH_LEVEL2 5
-#define RTGI_TEX_AO_DEPTH_LEVEL3 6
-#define RTGI_TEX_AO_DEPTH_LEVEL4 7
+// horizon.frag: the depth MIP chain's atlas of levels 1.. (level 0 is RTGI_TEX_AO_DEPTH)
+#define RTGI_TEX_AO_DEPTH_CHAIN 4
 
 // depthmip.frag
 #define RTGI_TEX_DEPTH_MIP_SOURCE 0

@@ -137,6 +137,20 @@ TEST_F(FrameGraphAllocations, HAAOFarAddsACoarseBufferRoundedUp) {
                   {"gbuffer", "haao.coarse", "haao", "composite"});
 }
 
+// GTAO and the bitmask read a depth MIP chain (ao/DepthMipChain.h): four halvings of the
+// G-buffer's depth, rounded down (50x30, 25x15, 12x7, 6x3), stacked in one RGBA32F atlas
+// 50 wide and 30 + 15 + 7 + 3 high, whatever the AO target's size.
+TEST_F(FrameGraphAllocations, HorizonMethodsAddTheDepthChain) {
+    const std::vector<Alloc> chain = {{"ao.depthChain", 50, 55, Format::RGBA32F, std::size_t(50) * 55 * 16}};
+    const std::vector<std::string> passes = {"gbuffer", "depth.mip", "horizon", "composite"};
+    for (AOMethod m : {AOMethod::GTAO, AOMethod::Bitmask}) {
+        SCOPED_TRACE(std::string(toString(m)));
+        expectExactly({.method = m}, plus(plus(gbuffer(), chain), {{"ao.raw", W, H, Format::R16F, kPx * 2}}), passes);
+        expectExactly({.method = m, .halfResolution = true},
+                      plus(plus(gbuffer(), chain), {{"ao.raw", W / 2, H / 2, Format::R16F, kPx / 2}}), passes);
+    }
+}
+
 TEST_F(FrameGraphAllocations, SwitchingAtRunTimeRebuildsToTheNewExactSet) {
     const auto ssaoBlur = plus(gbuffer(), {{"ao.raw+ao.blurred", W, H, Format::R16F, kPx * 2},
                                            {"ao.blurH", W, H, Format::R16F, kPx * 2}});

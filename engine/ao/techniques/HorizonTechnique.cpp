@@ -57,18 +57,12 @@ const ParameterSpec& kThickness = kParameters[3];
 const ParameterSpec& kRadiusMultiplier = kParameters[4];
 const ParameterSpec& kFinalPower = kParameters[5];
 
-constexpr std::string_view kPasses[] = {CDepthMipChain::kPasses[0], CDepthMipChain::kPasses[1], CDepthMipChain::kPasses[2],
-                                        CDepthMipChain::kPasses[3], "horizon"};
+constexpr std::string_view kPasses[] = {CDepthMipChain::kPass, "horizon"};
 constexpr SweepCase kSweeps[] = {
     {.variant = 0, .key = "gtao", .name = "GTAO", .tradeoffSamples = {8, 16, 32}},
     {.variant = 1, .key = "bitmask", .name = "Bitmask", .tradeoffSamples = {8, 16, 32}},
 };
 constexpr BenchmarkCase kBenchmarks[] = {{0, "GTAO16", 16}, {0, "GTAO32", 32}, {1, "Bitmask16", 16}, {1, "Bitmask32", 32}};
-
-// Level 0 and levels 1..4 of the depth chain, as horizon.frag reads them.
-constexpr std::uint32_t kDepthSlots[] = {RTGI_TEX_AO_DEPTH, RTGI_TEX_AO_DEPTH_LEVEL1, RTGI_TEX_AO_DEPTH_LEVEL2,
-                                         RTGI_TEX_AO_DEPTH_LEVEL3, RTGI_TEX_AO_DEPTH_LEVEL4};
-static_assert(std::size(kDepthSlots) == CDepthMipChain::kMaxLevels);
 
 class HorizonTechnique final : public AOTechnique {
 public:
@@ -84,25 +78,28 @@ public:
     }
 
     FGResource addPasses(const TechniqueGraph& g) override {
-        normal_ = g.normal;
-        levels_ = mips_.addPasses(g.addPass, g.depth, g.width, g.height);
+        normal_ = g.normal, depth_ = g.depth;
+        levels_ = CDepthMipChain::layout(g.width, g.height).levels;
+        chain_ = mips_.addPass(g.addPass, g.depth, g.width, g.height);
         g.addPass("horizon",
             [&](FGBuilder& b) {
                 b.read(normal_);
-                for (FGResource l : levels_) b.read(l);
+                b.read(depth_);
+                if (chain_.index != depth_.index) b.read(chain_);
                 raw_ = b.create({"ao.raw", g.aoWidth, g.aoHeight, Format::R16F});
             },
             [this](FGContext& c) {
                 c.ctx.setShaderResource(RTGI_TEX_AO_NORMAL, c.srv(normal_), s_.pointSampler);
-                mips_.bind(c, levels_, kDepthSlots, s_.pointSampler);
+                c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(depth_), s_.pointSampler);
+                c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH_CHAIN, c.srv(chain_), s_.pointSampler);
                 drawFullscreen(c, pipeline_, c.rtv(raw_), s_.view, constants_);
-                CDepthMipChain::unbind(c, std::span(kDepthSlots).subspan(1));
+                c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH_CHAIN, {});
             });
         return raw_;
     }
 
     void update(CRenderContext& ctx, const TechniqueFrame& f) override {
-        const HorizonConstants k = horizonConstants(f.settings, f.variant, f.frameIndex, int(levels_.size()));
+        const HorizonConstants k = horizonConstants(f.settings, f.variant, f.frameIndex, levels_);
         ctx.updateBuffer(constants_, &k, sizeof k);
     }
 
@@ -112,8 +109,8 @@ private:
     ProgramHandle program_;
     PipelineHandle pipeline_;
     BufferHandle constants_;
-    FGResource normal_, raw_;
-    std::vector<FGResource> levels_;
+    FGResource normal_, depth_, chain_, raw_;
+    int levels_ = 1;
 };
 
 } // namespace
