@@ -44,21 +44,21 @@ vec3 levelTexel(int level, ivec2 t, int row) {
 // Interleaved gradient noise (Jimenez 2014): well spread over neighbouring pixels.
 float interleavedGradient(vec2 p) { return fract(52.9829189 * fract(dot(p, vec2(0.06711056, 0.00583715)))); }
 
-// The integral of cos(t - n) |sin t| from 0 to theta, signed as theta.
-float sliceIntegral(float theta, float n) {
-    float g = 0.25 * (-cos(2.0 * theta - n) + cos(n) + 2.0 * theta * sin(n));
+// The integral of cos(t - n) |sin t| from 0 to theta, signed as theta (cs: cos n, sin n).
+float sliceIntegral(float theta, float n, vec2 cs) {
+    float g = 0.25 * (-cos(2.0 * theta - n) + cs.x + 2.0 * theta * cs.y);
     return theta < 0.0 ? -g : g;
 }
 
 // The cosine weight of the sectors set in `mask` (sector k spans lo + k pi / 32 ..).
-float coveredWeight(uint mask, float lo, float n) {
+float coveredWeight(uint mask, float lo, float n, vec2 cs) {
     float sum = 0.0;
     while (mask != 0u) {
         int first = findLSB(mask);
         uint rest = ~mask & ~((1u << first) - 1u);   // free sectors at or after `first`
         int end = rest == 0u ? SECTORS : findLSB(rest);
-        sum += sliceIntegral(lo + float(end) * (PI / float(SECTORS)), n) -
-               sliceIntegral(lo + float(first) * (PI / float(SECTORS)), n);
+        sum += sliceIntegral(lo + float(end) * (PI / float(SECTORS)), n, cs) -
+               sliceIntegral(lo + float(first) * (PI / float(SECTORS)), n, cs);
         mask = end >= SECTORS ? 0u : mask & ~((1u << end) - 1u);
     }
     return sum;
@@ -126,12 +126,16 @@ void main() {
         float n = (dot(projected, across) < 0.0 ? -1.0 : 1.0) * acos(cosN);
         // The half-circle the surface sees: theta from n - pi/2 (side -1) to n + pi/2 (side +1).
         float lo = n - HALF_PI;
-        float whole = sliceIntegral(n + HALF_PI, n) - sliceIntegral(lo, n);
+        vec2 cs = vec2(cosN, sin(n));
+        // The integral at the half-circle's ends, n + pi/2 (>= 0) and n - pi/2 (<= 0), in
+        // closed form; their difference is cos n + n sin n.
+        float atHi = 0.25 * (2.0 * cs.x + (2.0 * n + PI) * cs.y), atLo = -0.25 * (2.0 * cs.x + (2.0 * n - PI) * cs.y);
+        float whole = atHi - atLo;
         uint mask = 0u;
         float sliceOccluded = 0.0;
         for (int side = -1; side <= 1; side += 2) {
             float s = float(side);
-            float limitCos = cos(n + s * HALF_PI);   // the tangent direction: nothing below it occludes
+            float limitCos = -s * cs.y;   // cos(n + s pi/2), the tangent direction: nothing below it occludes
             float horizonCos = limitCos;
             for (int j = 0; j < steps; ++j) {
                 float t = (float(j) + jitter) / float(steps);
@@ -159,14 +163,13 @@ void main() {
                     horizonCos = c > horizonCos ? c : mix(horizonCos, c, thin);
                 }
             }
-            if (!bitmask) {
+            if (!bitmask && horizonCos > limitCos) {   // a side nothing rose above adds exactly 0
                 float h = s * acos(clamp(horizonCos, -1.0, 1.0));
                 h = n + clamp(h - n, -HALF_PI, HALF_PI);
-                sliceOccluded += side > 0 ? sliceIntegral(n + HALF_PI, n) - sliceIntegral(h, n)
-                                          : sliceIntegral(h, n) - sliceIntegral(lo, n);
+                sliceOccluded += side > 0 ? atHi - sliceIntegral(h, n, cs) : sliceIntegral(h, n, cs) - atLo;
             }
         }
-        if (bitmask) sliceOccluded = coveredWeight(mask, lo, n);
+        if (bitmask) sliceOccluded = coveredWeight(mask, lo, n, cs);
         occluded += projectedLength * clamp(sliceOccluded, 0.0, whole);
         unoccluded += projectedLength * whole;
     }
