@@ -31,13 +31,17 @@ enum class DebugView : std::uint8_t { Final = 0, AOOnly = 1, Normals = 2, Depth 
 
 struct AOSettings {
     AOMethod method = AOMethod::SSAO;
-    int samples = 16;              // 1..256: SSAO samples, HAAO gathered pixels
+    int samples = 16;              // 1..256: SSAO samples, HAAO gathered pixels, GTAO/bitmask depth samples
+                                   // (slices x 2 sides x steps: steps = samples / (2 slices), at least 1)
     float radius = 1.0f;           // scene units: SSAO sphere, HAAO r_far
     float strength = 1.0f;         // multiplies the occlusion before clamping to [0, 1]
     bool blur = false;             // two-pass separable depth-aware Gaussian
     bool fp32 = false;             // G-buffer normals in RGBA32F instead of RGBA16F
     bool halfResolution = false;   // AO (and its blur) at half width and height
     bool aoOnAllLight = false;     // AO attenuates direct light too, not only ambient
+    // The composite brightens visibility by GTAO's multi-bounce fit to the albedo (light
+    // that bounces off occluders); the AO buffer and the AO-only view stay unchanged.
+    bool multiBounce = false;
     DebugView view = DebugView::Final;
     // The techniques' own parameters by key; absent keys hold their defaults.
     std::map<std::string, float, std::less<>> parameters;
