@@ -91,6 +91,10 @@ void main() {
     float radius = horizon.radius;
     float radiusPixels = radius / pixelFootprint(depth);
     if (!(radiusPixels >= 1.0)) { occlusion = 0.0; return; }   // no other pixel within the radius
+    // A point within the radius but nearer the camera than P lies further out on screen than
+    // the radius at P's depth: the walk reaches out to the radius at the nearest depth such
+    // a point can have (at most twice as far), and dist < radius below keeps the cut in 3D.
+    float walkPixels = ortho ? radiusPixels : radius / pixelFootprint(max(depth - radius, 0.5 * depth));
     int slices = clamp(horizon.slices, 1, 64), steps = clamp(horizon.steps, 1, 128);
     int levels = clamp(horizon.depthLevels, 1, 5);
     ivec2 levelSize[5];
@@ -139,7 +143,7 @@ void main() {
             float horizonCos = limitCos;
             for (int j = 0; j < steps; ++j) {
                 float t = (float(j) + jitter) / float(steps);
-                float offset = max(pow(t, STEP_POWER) * radiusPixels, 1.0);   // denser near the pixel, where occluders weigh most
+                float offset = max(pow(t, STEP_POWER) * walkPixels, 1.0);   // denser near the pixel, where occluders weigh most
                 vec2 at = centre + s * dir * offset;
                 if (any(lessThan(at, vec2(0.0))) || any(greaterThanEqual(at, gbufferSize.xy))) break;
                 int level = clamp(int(log2(offset) - LEVEL_OFFSET), 0, levels - 1);

@@ -32,6 +32,8 @@ const std::map<std::string, double, std::less<>> kFloors = {
     {"HAAONearRandom", 21.0},   // measured 21.57
     {"HAAOFar", 20.2},          // measured 20.71
     {"HAAOCombined", 16.9},     // measured 17.42
+    {"GTAO", 23.1},             // measured 23.63
+    {"Bitmask", 23.8},          // measured 24.33
 };
 constexpr double kFloorMargin = 0.5;
 

@@ -41,7 +41,10 @@ struct ProfileRequirement {
     int samples;
     std::vector<std::pair<std::string_view, float>> parameters;
 };
-const std::vector<ProfileRequirement> kProfileRequired = {};
+const std::vector<ProfileRequirement> kProfileRequired = {
+    {"gtao", 256, {{"slices", 8.0f}, {"falloffRange", 0.0f}}},
+    {"bitmask", 256, {{"slices", 8.0f}, {"thickness", 100.0f}}},
+};
 constexpr double kProfileTolerance = 0.02;
 
 constexpr float kRadius = 1.0f;
