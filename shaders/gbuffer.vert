@@ -11,6 +11,9 @@ layout(location = 2) in vec2 uv;
 out vec3 viewPosition;
 out vec3 viewNormal;
 out vec2 texcoord;
+out vec4 currentClip;
+out vec4 previousClip;
+out float previousDepth;
 
 void main() {
     vec4 vp = model * vec4(position, 1.0);
@@ -18,4 +21,8 @@ void main() {
     viewNormal = mat3(normalMatrix) * normal;
     texcoord = uv;
     gl_Position = projection * vp;
+    currentClip = gl_Position;
+    vec4 before = previousModel * vec4(position, 1.0);
+    previousClip = previousProjection * before;
+    previousDepth = -before.z;
 }

@@ -12,10 +12,15 @@ layout(location = 8) in vec4 instanceNormal0;
 layout(location = 9) in vec4 instanceNormal1;
 layout(location = 10) in vec4 instanceNormal2;
 layout(location = 11) in vec4 instanceFrames;        // frameA, frameB, blend
+layout(location = 12) in mat4 instancePreviousModelView;   // locations 12..15: the last frame's
+layout(location = 3) in vec4 instancePreviousFrames;
 
 out vec3 viewPosition;
 out vec3 viewNormal;
 out vec2 texcoord;
+out vec4 currentClip;
+out vec4 previousClip;
+out float previousDepth;
 
 void main() {
     vec3 p, n;
@@ -25,4 +30,14 @@ void main() {
     viewNormal = mat3(instanceNormal0.xyz, instanceNormal1.xyz, instanceNormal2.xyz) * n;
     texcoord = uv;
     gl_Position = projection * vp;
+    currentClip = gl_Position;
+    // The last frame's pose: its keyframes interpolated, through its model-view.
+    vec3 pp = p;
+    if (instancePreviousFrames != instanceFrames) {
+        vec3 pn;
+        md2Interpolate(sourceVertex, uint(flags.y), instancePreviousFrames, pp, pn);
+    }
+    vec4 before = instancePreviousModelView * vec4(pp, 1.0);
+    previousClip = previousProjection * before;
+    previousDepth = -before.z;
 }

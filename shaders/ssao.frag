@@ -31,7 +31,8 @@ void main() {
     vec3 P = reconstructPosition(puv, depth);
     vec3 N = texelFetch(normalMap, g, 0).xyz;
     N = dot(N, N) > 1e-12 ? normalize(N) : vec3(0.0, 0.0, 1.0);
-    vec3 rnd = texelFetch(noiseMap, g & 3, 0).xyz * 2.0 - 1.0;
+    ivec2 shift = ivec2(ssao.noiseOffset & 3, (ssao.noiseOffset >> 2) & 3);
+    vec3 rnd = texelFetch(noiseMap, (g + shift) & 3, 0).xyz * 2.0 - 1.0;
     rnd = dot(rnd, rnd) > 1e-6 ? normalize(rnd) : vec3(0.0, 0.0, 1.0);
 
     float radius = ssao.radius;

@@ -61,7 +61,7 @@ const char* const kHelp[] = {
     "F3  AO method      - / +  samples /2 x2      [ / ]  radius /1.25 x1.25",
     ", / .  falloff     G / H  epsilon     V / B  strength",
     "F4  blur           F5  fp16 / fp32    F6  full / half resolution",
-    "F7  neighbourhood  F8  AO on all light",
+    "F7  neighbourhood  F8  AO on all light   F10  denoise   F11  temporal",
     "1-5  view: final, AO only, normals, depth, albedo",
     "F9  reference AO of this view (again: cancel)   6 / 7  view: reference, error",
     "F1  this help      F2  overlay        F12 / P  save the frame      Esc  quit",
@@ -419,6 +419,9 @@ void CApp::hotKeys() {
     if (in.pressed(Key::B)) s.strength *= 1.25f;
     if (in.pressed(Key::V)) s.strength /= 1.25f;
     if (in.pressed(Key::F4)) s.blur = !s.blur;
+    // Pressed, the method's default becomes an explicit value, flipped.
+    if (in.pressed(Key::F10)) s.denoise = !s.denoiseOn();
+    if (in.pressed(Key::F11)) s.temporal = !s.temporalOn();
     if (in.pressed(Key::F5)) s.fp32 = !s.fp32;
     if (in.pressed(Key::F6)) s.halfResolution = !s.halfResolution;
     if (in.pressed(Key::F8)) s.aoOnAllLight = !s.aoOnAllLight;
@@ -538,7 +541,8 @@ void CApp::drawOverlay(render::CRenderContext& ctx) {
     }
     lines.push_back("AO " + std::string(ao::toString(s.method)) + "  samples " + std::to_string(s.samples) +
                     fmt("  radius %.3g", s.radius) + numbers + fmt("  strength %.3g", s.strength));
-    lines.push_back(std::string("blur ") + (s.blur ? "on" : "off") + (s.fp32 ? "  fp32" : "  fp16") +
+    lines.push_back(std::string("blur ") + (s.blur ? "on" : "off") + "  denoise " + (s.denoiseOn() ? "on" : "off") +
+                    "  temporal " + (s.temporalOn() ? "on" : "off") + (s.fp32 ? "  fp32" : "  fp16") +
                     (s.halfResolution ? "  half res" : "  full res") + choices +
                     (s.aoOnAllLight ? "  AO on all light" : "  AO on ambient") + "  view " + currentViewName());
     lines.push_back(selectionText());
@@ -602,7 +606,8 @@ void CApp::shutdown() {
 std::string CApp::statisticsSuffix() const {
     const auto& s = const_cast<CApp*>(this)->aoSettings();
     std::string out = ", ao " + std::string(ao::toString(s.method));
-    if (s.method != ao::AOMethod::None) out += " " + std::to_string(s.samples) + " samples" + (s.blur ? " blurred" : "");
+    if (s.method != ao::AOMethod::None) out += " " + std::to_string(s.samples) + " samples" + (s.blur ? " blurred" : "") +
+                                                     (s.denoiseOn() ? " denoised" : "") + (s.temporalOn() ? " temporal" : "");
     out += fmt(", radius %.4g", s.radius) + ", view " + currentViewName();
     return out;
 }

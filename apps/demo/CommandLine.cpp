@@ -23,7 +23,7 @@ const char* kKeys =
     "  Tab select the next object or light; arrows or I J K L move it, PageUp/PageDown up/down\n"
     "  F3 AO method, -/+ samples /2 x2, [ ] radius /1.25 x1.25, , . falloff, G H epsilon,\n"
     "  V B strength, F4 blur, F5 fp16/fp32, F6 full/half resolution, F7 neighbourhood,\n"
-    "  F8 AO on all light, 1-5 view (final, ao, normals, depth, albedo)\n"
+    "  F8 AO on all light, F10 denoise, F11 temporal, 1-5 view (final, ao, normals, depth, albedo)\n"
     "  F9 reference AO of this view in the background (again: cancel), 6 7 view (reference, error)\n"
     "  F1 help, F2 overlay, F12 or P save the frame\n";
 
@@ -186,6 +186,14 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
            "--blur,!--no-blur", [&](std::int64_t n) { g.blur = n > 0; },
            "two-pass depth-aware Gaussian blur of the AO (default on)")
         ->take_last()
+        ->group(aoGroup);
+    cli::addChoice<bool>(app, "--denoise", {{"on", true}, {"off", false}}, [&](bool on) { g.denoise = on; },
+                         "edge-aware denoise of the AO: on or off (default: the method's)")
+        ->type_name("on|off")
+        ->group(aoGroup);
+    cli::addChoice<bool>(app, "--temporal", {{"on", true}, {"off", false}}, [&](bool on) { g.temporal = on; },
+                         "temporal accumulation of the AO over frames: on or off (default: the method's)")
+        ->type_name("on|off")
         ->group(aoGroup);
     addTechniqueOptions(app, g, aoGroup);
     cli::addChoice<bool>(app, "--precision", {{"fp16", false}, {"fp32", true}}, [&](bool fp32) { g.fp32 = fp32; },

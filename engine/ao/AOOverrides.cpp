@@ -15,8 +15,8 @@ constexpr std::pair<const char*, DebugView> kViews[] = {{"final", DebugView::Fin
                                                         {"albedo", DebugView::Albedo}};
 
 // The section's own keys, before the technique parameters'.
-constexpr const char* kSharedKeys[] = {"method", "samples", "radius", "strength", "blur", "precision", "resolution",
-                                       "aoOnAllLight", "view"};
+constexpr const char* kSharedKeys[] = {"method", "samples", "radius", "strength", "blur", "denoise", "temporal",
+                                       "precision", "resolution", "aoOnAllLight", "view"};
 
 } // namespace
 
@@ -32,6 +32,8 @@ void AOOverrides::applyTo(AOSettings& s) const {
     if (radius) s.radius = *radius;
     if (strength) s.strength = *strength;
     if (blur) s.blur = *blur;
+    if (denoise) s.denoise = *denoise;
+    if (temporal) s.temporal = *temporal;
     if (fp32) s.fp32 = *fp32;
     if (halfResolution) s.halfResolution = *halfResolution;
     if (aoOnAllLight) s.aoOnAllLight = *aoOnAllLight;
@@ -77,6 +79,8 @@ AOOverrides readAOSection(const nlohmann::json& a, const std::filesystem::path& 
     if (a.contains("radius")) o.radius = r.numberIn(a["radius"], ptr + "/radius", 0, 1e9, true, "positive");
     if (a.contains("strength")) o.strength = r.numberIn(a["strength"], ptr + "/strength", 0, 1e3, false, ">= 0");
     if (a.contains("blur")) o.blur = r.boolean(a["blur"], ptr + "/blur");
+    if (a.contains("denoise")) o.denoise = r.boolean(a["denoise"], ptr + "/denoise");
+    if (a.contains("temporal")) o.temporal = r.boolean(a["temporal"], ptr + "/temporal");
     if (a.contains("aoOnAllLight")) o.aoOnAllLight = r.boolean(a["aoOnAllLight"], ptr + "/aoOnAllLight");
     if (a.contains("precision")) o.fp32 = r.choice<bool>(a["precision"], ptr + "/precision", {{"fp16", false}, {"fp32", true}});
     if (a.contains("resolution"))

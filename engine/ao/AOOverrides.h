@@ -6,7 +6,8 @@
 //     ao::readAOSection(d.ao, d.file).applyTo(settings);   // throws naming file and key
 //
 // The section's keys are AOSettings' shared fields (method, samples, radius, strength,
-// blur, precision, resolution, aoOnAllLight, view) and every technique parameter's key
+// blur, denoise, temporal, precision, resolution, aoOnAllLight, view) and every technique
+// parameter's key
 // (techniques/TechniqueRegistry.h parameterTable()).
 #include <filesystem>
 #include <map>
@@ -26,6 +27,7 @@ struct AOOverrides {
     std::optional<int> samples;
     std::optional<float> radius, strength;
     std::optional<bool> blur, fp32, halfResolution, aoOnAllLight;
+    std::optional<bool> denoise, temporal;   // given: replaces the method's default
     std::optional<DebugView> view;
     std::map<std::string, float, std::less<>> parameters;   // technique parameters by key
     void applyTo(AOSettings& settings) const;

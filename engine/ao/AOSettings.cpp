@@ -43,10 +43,22 @@ AOSettings AOSettings::sanitised() const {
 }
 
 bool AOSettings::needsRebuild(const AOSettings& o) const {
-    if (method != o.method || blur != o.blur || fp32 != o.fp32 || halfResolution != o.halfResolution) return true;
+    if (method != o.method || blur != o.blur || fp32 != o.fp32 || halfResolution != o.halfResolution ||
+        denoiseOn() != o.denoiseOn() || temporalOn() != o.temporalOn())
+        return true;
     for (const ParameterSpec* p : parameterTable())
         if (p->rebuilds && parameter(p->key) != o.parameter(p->key)) return true;
     return false;
+}
+
+bool AOSettings::denoiseOn() const {
+    const TechniqueInfo* t = findTechnique(method);
+    return t && denoise.value_or(t->module.denoisedByDefault);
+}
+
+bool AOSettings::temporalOn() const {
+    const TechniqueInfo* t = findTechnique(method);
+    return t && temporal.value_or(t->module.denoisedByDefault);
 }
 
 } // namespace rtgi::ao

@@ -1,8 +1,14 @@
 #pragma once
 // Every parameter of the AO frame, all changeable at run time (CAORenderer::setSettings).
-// Changing method, blur, precision or resolution (or a technique parameter marked
-// `rebuilds`) rebuilds the frame graph, so exactly the targets the new settings need
-// exist; the others only update constants.
+// Changing method, blur, denoise, temporal, precision or resolution (or a technique
+// parameter marked `rebuilds`) rebuilds the frame graph, so exactly the targets the new
+// settings need exist; the others only update constants.
+//
+// The edge-aware denoise and the temporal accumulation are on or off per technique by
+// default (TechniqueModule::denoisedByDefault); a value set here overrides that:
+//
+//     AOSettings s{.method = AOMethod::SSAO, .temporal = true};
+//     s.temporalOn();    // true; with .temporal unset, the method's default
 //
 // The fields are what every technique shares; a technique's own parameters (SSAO's
 // falloff, HAAO's epsilon, ...) are declared by its module (techniques/) and held by key:
@@ -35,6 +41,12 @@ struct AOSettings {
     float radius = 1.0f;           // scene units: SSAO sphere, HAAO r_far
     float strength = 1.0f;         // multiplies the occlusion before clamping to [0, 1]
     bool blur = false;             // two-pass separable depth-aware Gaussian
+    // Edge-aware à-trous filter of the AO (depth and normal weights), after the technique
+    // and the temporal accumulation; unset: the method's default.
+    std::optional<bool> denoise;
+    // Accumulation over frames, reprojected by the G-buffer's motion vectors; unset: the
+    // method's default.
+    std::optional<bool> temporal;
     bool fp32 = false;             // G-buffer normals in RGBA32F instead of RGBA16F
     bool halfResolution = false;   // AO (and its blur) at half width and height
     bool aoOnAllLight = false;     // AO attenuates direct light too, not only ambient
@@ -52,6 +64,11 @@ struct AOSettings {
     // call it to show what will be used.
     AOSettings sanitised() const;
     bool needsRebuild(const AOSettings& other) const;
+
+    // denoise and temporal resolved: the value set, else the method's default (off for
+    // AOMethod::None, where there is no AO to filter).
+    bool denoiseOn() const;
+    bool temporalOn() const;
 };
 
 // "none", "ssao", ... (techniques/TechniqueList.h); methodFromName also takes "haao-combined".

@@ -64,11 +64,13 @@ CAORenderer::CAORenderer(CRenderDevice& device, const CResourceManager& res) : d
                                            .label = "linear"});
     const TechniqueServices services{device, res, noiseView_, pointSampler_, linearSampler_, viewConstants_};
     for (const TechniqueModule* m : techniqueModules()) techniques_.push_back(m->create(services));
+    denoiser_ = std::make_unique<CAODenoiser>(services);
 }
 
 CAORenderer::~CAORenderer() {
     graph_.clear();
     techniques_.clear();
+    denoiser_.reset();
     for (auto& t : timers_)
         for (auto q : t.query) device_.destroyTimerQuery(q);
     for (auto b : {frameConstants_, viewConstants_, blurHConstants_, blurVConstants_, compositeConstants_})
@@ -89,8 +91,21 @@ void CAORenderer::setSettings(const AOSettings& in) {
 
 TextureHandle CAORenderer::occlusionTexture() const { return graph_.texture(r_.occlusion); }
 
+void CAORenderer::resetHistory() {
+    denoiser_->resetHistory();
+    motion_.forget();
+    sequence_ = 0;
+}
+
+std::vector<FGAllocation> CAORenderer::allocations() const {
+    std::vector<FGAllocation> a = graph_.allocations();
+    for (FGAllocation& h : denoiser_->allocations()) a.push_back(std::move(h));
+    return a;
+}
+
 CAORenderer::GBufferTextures CAORenderer::gbufferTextures() const {
-    GBufferTextures g{graph_.texture(r_.normal), graph_.texture(r_.depth), graph_.texture(r_.albedo), {}};
+    GBufferTextures g{graph_.texture(r_.normal), graph_.texture(r_.depth), graph_.texture(r_.albedo), {},
+                      r_.motion.valid() ? graph_.texture(r_.motion) : TextureHandle{}};
     if (active_)
         if (auto extra = active_->intermediates(); !extra.empty()) g.coarse = graph_.texture(extra.front());
     return g;
@@ -124,26 +139,35 @@ void CAORenderer::collectTimes() {
 
 void CAORenderer::addGBufferPass(std::uint32_t w, std::uint32_t h) {
     const Format normalFormat = settings_.fp32 ? Format::RGBA32F : Format::RGBA16F;
+    const bool writesMotion = settings_.temporalOn();
     addTimedPass("gbuffer",
-        [&](FGBuilder& b) {
+        [&, writesMotion](FGBuilder& b) {
             r_.normal = b.create({"gbuffer.normal", w, h, normalFormat});
             r_.depth = b.create({"gbuffer.depth", w, h, Format::R32F});
             r_.albedo = b.create({"gbuffer.albedo", w, h, Format::RGBA8});
             r_.zbuffer = b.create({"gbuffer.zbuffer", w, h, Format::Depth32F});
+            if (writesMotion) r_.motion = b.create({"gbuffer.motion", w, h, Format::RGBA16F});
         },
         [this](FGContext& c) {
             const Resources& r = r_;
-            c.ctx.beginRenderPass({.colors = {{.view = c.rtv(r.normal), .load = LoadAction::Clear, .clear = {0, 0, 0, 0}},
-                                              {.view = c.rtv(r.depth), .load = LoadAction::Clear, .clear = {0, 0, 0, 0}},   // 0: no surface
-                                              {.view = c.rtv(r.albedo), .load = LoadAction::Clear, .clear = {0, 0, 0, 0}}},
-                                   .depth = {.view = c.dsv(r.zbuffer), .load = LoadAction::Clear, .clearDepth = 1.0f}});
+            RenderPassDesc pass{.colors = {{.view = c.rtv(r.normal), .load = LoadAction::Clear, .clear = {0, 0, 0, 0}},
+                                           {.view = c.rtv(r.depth), .load = LoadAction::Clear, .clear = {0, 0, 0, 0}},   // 0: no surface
+                                           {.view = c.rtv(r.albedo), .load = LoadAction::Clear, .clear = {0, 0, 0, 0}}},
+                                .depth = {.view = c.dsv(r.zbuffer), .load = LoadAction::Clear, .clearDepth = 1.0f}};
+            MotionHistory* motion = r.motion.valid() ? &motion_ : nullptr;
+            if (motion) pass.colors.push_back({.view = c.rtv(r.motion), .load = LoadAction::Clear, .clear = {0, 0, 1, 0}});
+            c.ctx.beginRenderPass(pass);
             c.ctx.setPipeline(gbufferPipeline_);
             c.ctx.setUniformBuffer(Slot::FrameBlock, frameConstants_);
             auto items = scene_->collect(Pass::Geometry);
-            scene_->draw(c.ctx, items, &view_);
+            scene_->draw(c.ctx, items, &view_, motion);
             auto animated = scene_->collectAnimated(Pass::Geometry);
-            scene_->drawAnimated(c.ctx, animated, &view_, gbufferMd2Pipeline_, gbufferPipeline_);
+            scene_->drawAnimated(c.ctx, animated, &view_, gbufferMd2Pipeline_, gbufferPipeline_, motion);
             c.ctx.endRenderPass();
+            if (motion) {
+                motion->view = view_;
+                motion->started = true;
+            }
         });
 }
 
@@ -159,7 +183,7 @@ void CAORenderer::addBlurPasses(std::uint32_t aw, std::uint32_t ah) {
                 drawFullscreen(c, blurPipeline_, c.rtv(r_.*out), viewConstants_, constants);
             });
     };
-    blurPass("blur.h", "ao.blurH", &Resources::occlusion, &Resources::blurH, blurHConstants_);
+    blurPass("blur.h", "ao.blurH", &Resources::raw, &Resources::blurH, blurHConstants_);
     blurPass("blur.v", "ao.blurred", &Resources::blurH, &Resources::blurV, blurVConstants_);
     r_.occlusion = r_.blurV;
 }
@@ -206,9 +230,14 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
         variant_ = t->variant;
         AddPass add = [this](const std::string& name, std::function<void(FGBuilder&)> setup,
                              std::function<void(FGContext&)> execute) { addTimedPass(name, std::move(setup), std::move(execute)); };
-        r_.occlusion = active_->addPasses({s, variant_, r_.normal, r_.depth, w, h, aw, ah, std::move(add)});
+        r_.raw = r_.occlusion = active_->addPasses({s, variant_, r_.normal, r_.depth, w, h, aw, ah, add});
         if (s.blur) addBlurPasses(aw, ah);
+        const DenoiseInputs in{r_.normal, r_.depth, r_.motion};
+        if (s.temporalOn()) r_.occlusion = denoiser_->addTemporalPass(add, r_.occlusion, in, aw, ah);
+        if (s.denoiseOn()) r_.occlusion = denoiser_->addSpatialPasses(add, r_.occlusion, in, aw, ah);
     }
+    if (!s.temporalOn()) denoiser_->releaseHistory();
+    resetHistory();
     addCompositePass();
     graph_.markOutput(r_.out);
     graph_.compile();
@@ -246,7 +275,10 @@ void CAORenderer::render(CRenderContext& ctx, CBasicSceneManager& scene, const C
     view_ = camera.viewDouble();
 
     FrameConstants f = scene.frameConstants(camera, viewport, sceneTime);
+    if (motion_.started) f.previousProjection = previousProjection_;
     ctx.updateBuffer(frameConstants_, &f, sizeof f);
+    denoiser_->update(ctx, view_, motion_.started ? motion_.view : view_);
+    previousProjection_ = f.projection;
 
     const glm::mat4 proj = f.projection;
     AOViewConstants v;
@@ -255,7 +287,7 @@ void CAORenderer::render(CRenderContext& ctx, CBasicSceneManager& scene, const C
     v.gbufferSize = sizeOf(w, h);
     v.targetSize = sizeOf(aoSide(w, s.halfResolution), aoSide(h, s.halfResolution));
     ctx.updateBuffer(viewConstants_, &v, sizeof v);
-    if (active_) active_->update(ctx, {s, variant_, v, frameIndex_});
+    if (active_) active_->update(ctx, {s, variant_, v, sequence_, s.temporalOn()});
     const BlurConstants blurH{{1, 0, 8.0f, 0}}, blurV{{0, 1, 8.0f, 0}};
     ctx.updateBuffer(blurHConstants_, &blurH, sizeof blurH);
     ctx.updateBuffer(blurVConstants_, &blurV, sizeof blurV);
@@ -264,6 +296,7 @@ void CAORenderer::render(CRenderContext& ctx, CBasicSceneManager& scene, const C
     graph_.execute(ctx);
     collectTimes();
     ++frameIndex_;
+    ++sequence_;
 }
 
 } // namespace rtgi::ao

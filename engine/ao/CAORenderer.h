@@ -1,7 +1,8 @@
 #pragma once
 // The multipass ambient-occlusion frame (thesis 4.3): G-buffer → AO (the method's
-// technique, techniques/TechniqueRegistry.h) → optional depth-aware blur → Phong
-// composite, built as a frame graph so each setting allocates only what it needs:
+// technique, techniques/TechniqueRegistry.h) → optional depth-aware blur → optional
+// temporal accumulation and edge-aware denoise (CAODenoiser.h) → Phong composite, built
+// as a frame graph so each setting allocates only what it needs:
 //
 //     CAORenderer ao(device, resources);
 //     ao.setSettings({.method = AOMethod::SSAO, .samples = 16, .radius = 0.5f, .blur = true});
@@ -9,14 +10,25 @@
 //     ao.passTimesMs();          // GPU milliseconds per pass, from timer queries
 //     ao.occlusionTexture();     // the final AO buffer (R16F), for --ao-out and tests
 //
-// Settings change at run time: parameters take effect next frame; method, blur,
-// precision and resolution rebuild the graph (and its targets) first.
+// Settings change at run time: parameters take effect next frame; method, blur, denoise,
+// temporal, precision and resolution rebuild the graph (and its targets) first.
+//
+// With temporal accumulation the G-buffer also writes motion vectors (gbuffer.motion,
+// RGBA16F: xy = uv - last uv, z = last depth / depth) from the last frame's camera and
+// each entity's last transform and MD2 frames (MotionHistory in CBasicSceneManager.h), and
+// the renderer keeps the AO history between frames. A fresh accumulation starts on every
+// rebuild and resize, and on resetHistory():
+//
+//     ao.setSettings({.method = AOMethod::SSAO, .temporal = true});
+//     ao.resetHistory();
+//     for (int i = 0; i < 16; ++i) ao.render(...);   // the AO buffer averages 16 frames
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "ao/AOConstants.h"
+#include "ao/CAODenoiser.h"
 #include "ao/AOSettings.h"
 #include "ao/techniques/AOTechnique.h"
 #include "framegraph/CFrameGraph.h"
@@ -52,6 +64,12 @@ public:
 
     // The last finished GPU times per executed pass (a frame or two behind).
     const std::vector<PassTime>& passTimesMs() const { return times_; }
+    // The next frame starts a new temporal accumulation (and TechniqueFrame::frameIndex
+    // starts again from 0).
+    void resetHistory();
+    // Frames rendered since the last rebuild, resize or resetHistory() (what techniques
+    // get as TechniqueFrame::frameIndex).
+    std::uint64_t sequenceFrame() const { return sequence_; }
     // The final AO buffer (after blur, if any); invalid with AOMethod::None.
     render::TextureHandle occlusionTexture() const;
     // Read-only access to the ND-buffer targets of the last compiled graph, for tests and
@@ -59,12 +77,17 @@ public:
     // was culled or the method does not make it (coarse: the technique's first
     // intermediate buffer, HAAO far/combined's coarse ND-buffer). Valid
     // until the next rebuild; read them after render(), before settings change.
+    // motion: the motion vectors (only with temporal accumulation on).
     struct GBufferTextures {
-        render::TextureHandle normal, depth, albedo, coarse;
+        render::TextureHandle normal, depth, albedo, coarse, motion;
     };
     GBufferTextures gbufferTextures() const;
     // What the compiled graph holds and runs (tests assert exact sets).
-    std::vector<FGAllocation> allocations() const { return graph_.allocations(); }
+    // The history the last frame wrote (RGBA32F: occlusion, frames, linear depth, packed
+    // normal; temporal.frag); invalid with temporal accumulation off.
+    render::TextureHandle historyTexture() const { return denoiser_->historyTexture(); }
+    // The graph's allocations and the temporal history's (ao.history0, ao.history1).
+    std::vector<FGAllocation> allocations() const;
     std::vector<std::string> executedPasses() const { return graph_.executedPasses(); }
 
     render::ClearColor background{0.62f, 0.72f, 0.85f, 1.0f};
@@ -101,10 +124,17 @@ private:
     std::vector<std::unique_ptr<AOTechnique>> techniques_;
     AOTechnique* active_ = nullptr;
     int variant_ = 0;
-    // The graph's resources; pass lambdas read them when they run (after setup filled them).
+    // The graph's resources; pass lambdas read them when they run (after setup filled them),
+    // so a field a later pass reassigns (occlusion: the last stage's output) is never
+    // what an earlier pass reads: the blur reads raw, the technique's own output.
     struct Resources {
-        FGResource out, normal, depth, albedo, zbuffer, blurH, blurV, occlusion;
+        FGResource out, normal, depth, albedo, zbuffer, motion, raw, blurH, blurV, occlusion;
     } r_;
+    std::unique_ptr<CAODenoiser> denoiser_;
+    // The last frame, for motion vectors; forgotten on every rebuild.
+    MotionHistory motion_;
+    glm::mat4 previousProjection_{1.0f};
+    std::uint64_t sequence_ = 0;
 
     struct Timer {
         std::string pass;

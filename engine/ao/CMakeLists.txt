@@ -9,6 +9,7 @@ add_library(rtgi_ao
   AOSettings.cpp
   AOOverrides.cpp
   CAORenderer.cpp
+  CAODenoiser.cpp
   FullscreenPass.cpp
   techniques/TechniqueRegistry.cpp
   ${RTGI_AO_TECHNIQUE_MODULES}

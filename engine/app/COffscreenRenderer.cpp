@@ -88,6 +88,7 @@ Bounds COffscreenRenderer::add(const C3DModel& model, const std::string& label) 
 
 void COffscreenRenderer::render(const ao::AOSettings& settings, double sceneTime, int frames) {
     ao().setSettings(settings);
+    ao().resetHistory();
     scene_->update(sceneTime);
     for (int i = 0; i < frames; ++i) renderFrame(sceneTime);
 }

@@ -103,8 +103,18 @@ public:
     // A model as one node; returns its bounds (for frameScene).
     Bounds add(const C3DModel& model, const std::string& label = "model");
 
-    // Settings, scene.update(sceneTime), then `frames` frames (the AO renderer's timer
-    // queries and history settle over a few).
+    // Settings, scene.update(sceneTime), then `frames` frames of this one view, the
+    // readbacks then of the last. The AO history starts afresh first, so with temporal
+    // accumulation on (AOSettings::temporal) the AO buffer is the accumulation of exactly
+    // `frames` frames, the same every run:
+    //
+    //     for (int n : {1, 2, 4, 8, 16, 32}) {
+    //         r.render({.method = ao::AOMethod::SSAO, .temporal = true}, 0.0, n);
+    //         errorOf(r.occlusion());   // n frames accumulated
+    //     }
+    //
+    // (The AO renderer's timer queries also settle over a few frames.) To go on with a
+    // history across scene changes, call ao().setSettings, scene().update and renderFrame.
     void render(const ao::AOSettings& settings, double sceneTime = 0.0, int frames = 1);
     // One frame with the current settings and no scene update: of scene(), or of another
     // scene on this device.

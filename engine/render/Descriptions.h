@@ -127,7 +127,7 @@ enum class CompareFunc : std::uint8_t { Default = 0, Less = Default, LessEqual, 
 enum class BlendFactor : std::uint8_t { Default = 0, One = Default, Zero, SrcAlpha, OneMinusSrcAlpha, DstColor, SrcColor, Count };
 enum class Toggle : std::uint8_t { Default = 0, On, Off, Count };
 
-inline constexpr std::size_t kMaxVertexAttributes = 12;
+inline constexpr std::size_t kMaxVertexAttributes = 16;   // every GL 4.5 device has 16
 inline constexpr std::size_t kMaxVertexBuffers = 4;
 inline constexpr std::size_t kMaxRenderTargets = 8;
 

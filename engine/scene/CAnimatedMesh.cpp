@@ -23,6 +23,9 @@ render::VertexLayout animatedMeshLayout() {
     for (std::uint32_t c = 0; c < 3; ++c)
         l.attributes[6 + c] = {VertexFormat::Float4, 8 + c, std::uint32_t(offsetof(Md2Instance, normalMatrix)) + 16 * c, 1};
     l.attributes[9] = {VertexFormat::Float4, 11, offsetof(Md2Instance, frames), 1};
+    for (std::uint32_t c = 0; c < 4; ++c)
+        l.attributes[10 + c] = {VertexFormat::Float4, 12 + c, std::uint32_t(offsetof(Md2Instance, previousModelView)) + 16 * c, 1};
+    l.attributes[14] = {VertexFormat::Float4, 3, offsetof(Md2Instance, previousFrames), 1};
     l.buffers[0] = {sizeof(Md2StaticVertex), false};
     l.buffers[1] = {sizeof(Md2Instance), true};
     return l;

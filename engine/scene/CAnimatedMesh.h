@@ -14,9 +14,10 @@
 //       vec2 uv          (Float2)  s / skinwidth, t / skinheight
 //     MD2 splits a source vertex where its texture coordinates differ, so several render
 //     vertices read the same frame data (Md2Frames::sourceVertex).
-//   instance stream (vertex buffer 1, per instance, 128 bytes, locations 4..11): Md2Instance
+//   instance stream (vertex buffer 1, per instance, 208 bytes, locations 3..15): Md2Instance
 //       mat4 modelView (4 x Float4), normal matrix columns (3 x Float4), vec4 frames =
-//       (frameA, frameB, blend, 0); frame indices as floats are exact up to 2^24.
+//       (frameA, frameB, blend, 0); frame indices as floats are exact up to 2^24; the last
+//       frame's model-view and frames (motion vectors).
 //   md2Frames (texture slot 1, RGBA8, width W = min(4096, max texture size)): the packed
 //       bytes (x, y, z, normal index) of source vertex s in frame f at texel
 //       k = f * sourceVertexCount + s, (k % W, k / W). RGBA8 is normalised, so the shader
@@ -75,8 +76,12 @@ struct Md2Instance {
     glm::mat4 modelView{1.0f};
     glm::vec4 normalMatrix[3]{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
     glm::vec4 frames{0.0f};   // frameA, frameB, blend, 0
+    // The last frame's, for the G-buffer's motion vectors; equal to the current ones when
+    // nothing moved.
+    glm::mat4 previousModelView{1.0f};
+    glm::vec4 previousFrames{0.0f};
 };
-static_assert(sizeof(Md2Instance) == 128);
+static_assert(sizeof(Md2Instance) == 208);
 
 // Vertex buffer 0: Md2StaticVertex per vertex; buffer 1: Md2Instance per instance.
 render::VertexLayout animatedMeshLayout();

@@ -46,6 +46,7 @@ FrameConstants CBasicSceneManager::frameConstants(const CCamera& camera, const C
     f.view = camera.view();
     f.projection = camera.projection(viewport.aspect());
     f.viewProjection = f.projection * f.view;
+    f.previousProjection = f.projection;
     f.cameraPosition = glm::vec4(camera.position(), 1.0f);
     f.ambientColor = glm::vec4(ambient, ambientStrength);
     const int n = std::min<int>(int(lights_.size()), kMaxLights);
@@ -70,22 +71,43 @@ void CBasicSceneManager::ensureObjectCapacity(std::size_t objects) {
     objectCapacity_ = capacity;
 }
 
-void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view) {
+namespace {
+// The last frame's transform of an item (model-view where `view` is given), and this
+// frame's recorded in `seen` for the next; the item's own when there is no last frame.
+template <class Map, class Get>
+glm::mat4 previousTransform(const MotionHistory* motion, const DrawItem& it, const glm::dmat4* view, const Map& last,
+                            Get worldOf) {
+    const glm::mat4 now = view ? glm::mat4(*view * glm::dmat4(it.world)) : it.world;
+    if (!motion || !motion->started) return now;
+    auto at = last.find(it.entity);
+    if (at == last.end()) return now;
+    const glm::dmat4 before = glm::dmat4(worldOf(at->second));
+    return view ? glm::mat4(motion->view * before) : glm::mat4(before);
+}
+} // namespace
+
+void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view,
+                              MotionHistory* motion) {
     // One constants record per submesh draw, written in one upload.
     std::size_t records = 0;
     for (const auto& it : items) records += it.entity->mesh ? it.entity->mesh->submeshes().size() : 0;
     if (records == 0) return;
     ensureObjectCapacity(records);
     staging_.assign(records * kObjectStride, std::byte{0});
+    std::unordered_map<const CEntity*, glm::mat4> seen;
     std::size_t r = 0;
     for (const auto& it : items) {
         if (!it.entity->mesh) continue;
         const glm::mat4 world = view ? glm::mat4(*view * glm::dmat4(it.world)) : it.world;
         const glm::mat4 normal = glm::mat4(glm::transpose(glm::inverse(glm::mat3(world))));
+        const glm::mat4 previous = motion ? previousTransform(motion, it, view, motion->world, [](const glm::mat4& m) { return m; })
+                                          : world;
+        if (motion) seen[it.entity] = it.world;
         for (const auto& sub : it.entity->mesh->submeshes()) {
             const Material& m = it.entity->material ? *it.entity->material : sub.material;
             ObjectConstants c;
             c.model = world;
+            c.previousModel = previous;
             c.normalMatrix = normal;
             c.diffuseOpacity = glm::vec4(m.diffuse, m.opacity);
             c.specularShininess = glm::vec4(m.specular, m.shininess);
@@ -94,6 +116,7 @@ void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawI
         }
     }
     ctx.updateBuffer(objects_, staging_.data(), staging_.size());
+    if (motion) motion->world = std::move(seen);
     r = 0;
     for (const auto& it : items) {
         const CMesh* mesh = it.entity->mesh.get();
@@ -147,6 +170,7 @@ void reserveBuffer(render::CRenderDevice& device, render::BufferHandle& buffer, 
 ObjectConstants objectConstants(const glm::mat4& modelView, const Material& m, bool textured, std::uint32_t sourceCount) {
     ObjectConstants c;
     c.model = modelView;
+    c.previousModel = modelView;
     c.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(modelView))));
     c.diffuseOpacity = glm::vec4(m.diffuse, m.opacity);
     c.specularShininess = glm::vec4(m.specular, m.shininess);
@@ -156,8 +180,20 @@ ObjectConstants objectConstants(const glm::mat4& modelView, const Material& m, b
 } // namespace
 
 void CBasicSceneManager::drawAnimated(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view,
-                                      render::PipelineHandle gpuPipeline, render::PipelineHandle cpuPipeline) {
+                                      render::PipelineHandle gpuPipeline, render::PipelineHandle cpuPipeline,
+                                      MotionHistory* motion) {
     if (items.empty()) return;
+    // Each item's last pose (MotionHistory), looked up before this frame's replaces it.
+    std::unordered_map<const CEntity*, MotionHistory::Pose> seen;
+    auto previousOf = [&](const DrawItem& it, const glm::vec4& frames) {
+        MotionHistory::Pose before{glm::mat4(0.0f), frames};
+        if (!motion) return before;
+        before.world = previousTransform(motion, it, view, motion->animated, [](const MotionHistory::Pose& p) { return p.world; });
+        if (motion->started)
+            if (auto at = motion->animated.find(it.entity); at != motion->animated.end()) before.frames = at->second.frames;
+        seen[it.entity] = {it.world, frames};
+        return before;
+    };
     auto modelView = [&](const DrawItem& it) { return view ? glm::mat4(*view * glm::dmat4(it.world)) : it.world; };
     auto textured = [](const DrawItem& it, const CAnimatedMesh::Submesh& sub) {
         return sub.material.texture(TextureRole::Diffuse) >= 0 && it.entity->animated->skin().valid() && !it.entity->material;
@@ -182,9 +218,11 @@ void CBasicSceneManager::drawAnimated(render::CRenderContext& ctx, std::span<con
             mesh.interpolate(it.entity->animation.sample(sceneTime_), cpuScratch_);
             cpuStaging_.insert(cpuStaging_.end(), cpuScratch_.begin(), cpuScratch_.end());
             const glm::mat4 mv = modelView(it);
+            const MotionHistory::Pose before = previousOf(it, glm::vec4(0.0f));
             for (const auto& sub : mesh.submeshes()) {
-                const ObjectConstants c = objectConstants(mv, it.entity->material ? *it.entity->material : sub.material,
-                                                          textured(it, sub), mesh.sourceVertexCount());
+                ObjectConstants c = objectConstants(mv, it.entity->material ? *it.entity->material : sub.material,
+                                                    textured(it, sub), mesh.sourceVertexCount());
+                if (motion) c.previousModel = before.world;
                 std::memcpy(animStaging_.data() + r++ * kObjectStride, &c, sizeof c);
             }
         }
@@ -205,6 +243,7 @@ void CBasicSceneManager::drawAnimated(render::CRenderContext& ctx, std::span<con
             }
             firstVertex += mesh.vertexCount();
         }
+        if (motion) motion->animated = std::move(seen);
         return;
     }
 
@@ -267,11 +306,15 @@ void CBasicSceneManager::drawAnimated(render::CRenderContext& ctx, std::span<con
             inst.modelView = mv;
             for (int k = 0; k < 3; ++k) inst.normalMatrix[k] = glm::vec4(n[k], 0.0f);
             inst.frames = glm::vec4(float(s.frameA), float(s.frameB), s.blend, 0.0f);
+            const MotionHistory::Pose before = previousOf(*it, inst.frames);
+            inst.previousModelView = motion ? before.world : mv;
+            inst.previousFrames = before.frames;
             instanceStaging_.push_back(inst);
         }
     }
     ctx.updateBuffer(animObjects_, animStaging_.data(), animStaging_.size());
     ctx.updateBuffer(instances_, instanceStaging_.data(), instanceStaging_.size() * sizeof(Md2Instance));
+    if (motion) motion->animated = std::move(seen);
     ctx.setPipeline(gpuPipeline);
     r = 0;
     std::size_t firstInstance = 0;

@@ -14,6 +14,7 @@
 // holds (no culling), as the thesis's does.
 #include <cstdint>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -33,6 +34,31 @@ struct CViewport;
 struct DrawItem {
     const CEntity* entity = nullptr;
     glm::mat4 world{1.0f};
+};
+
+// What a pass that writes motion vectors keeps from one frame to the next: the last
+// frame's camera and where each entity was. draw() and drawAnimated() put the last pose
+// into ObjectConstants::previousModel and Md2Instance's previous fields and record this
+// frame's; the pass sets `view` to this frame's camera after drawing:
+//
+//     scene.draw(ctx, items, &view, &motion);
+//     scene.drawAnimated(ctx, animated, &view, gpuPipeline, cpuPipeline, &motion);
+//     motion.view = view;
+//
+// An entity met for the first time (or after forget()) has not moved. Entities are known
+// by address, so one removed and another made in its place may show one frame of motion
+// that the history's depth test then rejects. The CPU animation path moves only by
+// transform: its keyframe motion is not in the vectors.
+struct MotionHistory {
+    glm::dmat4 view{1.0};
+    bool started = false;          // false: no last frame, nothing moved (view is ignored)
+    std::unordered_map<const CEntity*, glm::mat4> world;
+    struct Pose {
+        glm::mat4 world{1.0f};
+        glm::vec4 frames{0.0f};
+    };
+    std::unordered_map<const CEntity*, Pose> animated;
+    void forget() { *this = {}; }
 };
 
 class CBasicSceneManager {
@@ -59,7 +85,9 @@ public:
     // diffuse texture in Slot::DiffuseMap. Constants for all items go up in one update.
     // With `view`, object constants carry model-view (multiplied in double precision) in
     // place of model, for passes that work in eye space (the G-buffer).
-    void draw(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view = nullptr);
+    // With `motion`, each object's last pose goes with it (MotionHistory).
+    void draw(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view = nullptr,
+              MotionHistory* motion = nullptr);
 
     // Animated (MD2) entities of a pass; collect() returns static meshes only.
     virtual std::vector<DrawItem> collectAnimated(std::uint32_t passMask) const;
@@ -71,7 +99,8 @@ public:
     // item with `cpuPipeline` (staticMeshLayout). `view` as for draw(). Leaves whichever
     // pipeline it used bound and the MD2 texture slots empty.
     void drawAnimated(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view,
-                      render::PipelineHandle gpuPipeline, render::PipelineHandle cpuPipeline);
+                      render::PipelineHandle gpuPipeline, render::PipelineHandle cpuPipeline,
+                      MotionHistory* motion = nullptr);
     AnimationPath animationPath = AnimationPath::Gpu;
     double sceneTime() const { return sceneTime_; }
 

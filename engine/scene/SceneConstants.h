@@ -22,8 +22,11 @@ struct FrameConstants {
     glm::vec4 lightColor[kMaxLights]{};
     glm::vec4 viewport{0.0f};
     glm::vec4 time{0.0f};
+    // The last frame's projection, for motion vectors (the G-buffer's renderer fills it;
+    // frameConstants() gives the current one).
+    glm::mat4 previousProjection{1.0f};
 };
-static_assert(sizeof(FrameConstants) == 3 * 64 + 3 * 16 + kMaxLights * 32 + 2 * 16);
+static_assert(sizeof(FrameConstants) == 4 * 64 + 3 * 16 + kMaxLights * 32 + 2 * 16);
 
 struct ObjectConstants {
     glm::mat4 model{1.0f};
@@ -31,8 +34,11 @@ struct ObjectConstants {
     glm::vec4 diffuseOpacity{0.8f, 0.8f, 0.8f, 1.0f};
     glm::vec4 specularShininess{0.0f};
     glm::ivec4 flags{0};
+    // Where `model` was the last frame (model-view like `model` in eye-space passes): the
+    // G-buffer's motion vectors; equal to `model` when nothing moved or nobody asked.
+    glm::mat4 previousModel{1.0f};
 };
-static_assert(sizeof(ObjectConstants) == 2 * 64 + 3 * 16);
+static_assert(sizeof(ObjectConstants) == 3 * 64 + 3 * 16);
 
 // Uniform-block and texture slots shared by every scene pass (values: slots.glsl).
 namespace Slot {

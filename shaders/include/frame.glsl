@@ -14,6 +14,7 @@ layout(std140, binding = RTGI_BLOCK_FRAME) uniform Frame {
     vec4 lightColor[MAX_LIGHTS];           // rgb * intensity
     vec4 viewport;                // width, height, 1/width, 1/height
     vec4 time;                    // x = scene seconds
+    mat4 previousProjection;      // the last frame's, for motion vectors
 };
 
 layout(std140, binding = RTGI_BLOCK_OBJECT) uniform Object {
@@ -22,4 +23,5 @@ layout(std140, binding = RTGI_BLOCK_OBJECT) uniform Object {
     vec4 diffuseOpacity;          // rgb, a = opacity
     vec4 specularShininess;       // rgb, a = Phong exponent
     ivec4 flags;                  // x = has diffuse texture
+    mat4 previousModel;           // where model was the last frame (motion vectors)
 };

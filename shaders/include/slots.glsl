@@ -14,8 +14,8 @@
 
 // Uniform blocks. Scene passes (gbuffer*, md2_debug): Frame and Object (include/frame.glsl).
 // Every AO pass adds AOView (include/aoparams.glsl) and its own block at RTGI_BLOCK_AO_PASS:
-// a technique's constants (include/ssaoparams.glsl, include/haaoparams.glsl) or blur.frag's
-// Blur; the composite pass adds Composite.
+// a technique's constants (include/ssaoparams.glsl, include/haaoparams.glsl), blur.frag's
+// Blur, denoise.frag's Denoise or temporal.frag's Temporal; the composite pass adds Composite.
 #define RTGI_BLOCK_FRAME 0
 #define RTGI_BLOCK_OBJECT 1
 #define RTGI_BLOCK_AO_VIEW 2
@@ -24,6 +24,8 @@
 #define RTGI_BLOCK_SSAO_PARAMS RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_HAAO_PARAMS RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_BLUR RTGI_BLOCK_AO_PASS
+#define RTGI_BLOCK_DENOISE RTGI_BLOCK_AO_PASS
+#define RTGI_BLOCK_TEMPORAL RTGI_BLOCK_AO_PASS
 // text.vert
 #define RTGI_BLOCK_TEXT 0
 
@@ -43,6 +45,18 @@
 // blur.frag
 #define RTGI_TEX_BLUR_INPUT 0
 #define RTGI_TEX_BLUR_DEPTH 1
+
+// denoise.frag
+#define RTGI_TEX_DENOISE_INPUT 0
+#define RTGI_TEX_DENOISE_DEPTH 1
+#define RTGI_TEX_DENOISE_NORMAL 2
+
+// temporal.frag
+#define RTGI_TEX_TEMPORAL_AO 0
+#define RTGI_TEX_TEMPORAL_DEPTH 1
+#define RTGI_TEX_TEMPORAL_NORMAL 2
+#define RTGI_TEX_TEMPORAL_MOTION 3
+#define RTGI_TEX_TEMPORAL_HISTORY 4
 
 // composite.frag
 #define RTGI_TEX_COMPOSITE_ALBEDO 0

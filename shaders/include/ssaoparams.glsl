@@ -7,5 +7,6 @@ layout(std140, binding = RTGI_BLOCK_SSAO_PARAMS) uniform SSAOParams {
     float strength;
     float bias;                   // in radii
     int samples;
+    int noiseOffset;              // texel offset into the noise tile, x + 4 * y
     vec4 kernel[256];             // sample offsets in the unit ball
 } ssao;

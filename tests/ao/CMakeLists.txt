@@ -8,6 +8,7 @@ rtgi_add_gtest(rtgi_ao_tests SOURCES
     golden_sensitivity_test.cpp
     cfbo_test.cpp
     offscreen_renderer_test.cpp
+    temporal_test.cpp
   LIBS rtgi_app rtgi_backends rtgi_image_compare LABELS render CHECK_LOGGED_ERRORS)
 # The technique registry (techniques/TechniqueRegistry.h): names, parameter tables, scene-file keys; CPU only.
 rtgi_add_gtest(rtgi_technique_registry_tests SOURCES technique_registry_test.cpp LIBS rtgi_ao)

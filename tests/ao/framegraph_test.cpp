@@ -168,6 +168,66 @@ TEST_F(FrameGraphAllocations, SwitchingAtRunTimeRebuildsToTheNewExactSet) {
     EXPECT_EQ((*rig_)->device().stats().textureBytes, std::size_t(40) * 20 * 4);
 }
 
+// Temporal accumulation adds the G-buffer's motion vectors, the pass's output and the
+// history the renderer keeps across frames (two RGBA32F textures, ping-pong).
+std::vector<Alloc> temporalTargets(std::uint32_t w, std::uint32_t h) {
+    const std::size_t px = std::size_t(w) * h;
+    return {{"ao.temporal", w, h, Format::R16F, px * 2},
+            {"ao.history0", w, h, Format::RGBA32F, px * 16},
+            {"ao.history1", w, h, Format::RGBA32F, px * 16}};
+}
+const Alloc kMotion{"gbuffer.motion", W, H, Format::RGBA16F, kPx * 8};
+
+TEST_F(FrameGraphAllocations, TemporalAddsMotionVectorsAndTheHistory) {
+    expectExactly({.method = AOMethod::SSAO, .temporal = true},
+                  plus(plus(gbuffer(), {kMotion, {"ao.raw", W, H, Format::R16F, kPx * 2}}), temporalTargets(W, H)),
+                  {"gbuffer", "ssao", "temporal", "composite"});
+    // At half resolution the history follows the AO buffer; the motion vectors stay full size.
+    const std::uint32_t w = W / 2, h = H / 2;
+    expectExactly({.method = AOMethod::SSAO, .temporal = true, .halfResolution = true},
+                  plus(plus(gbuffer(), {kMotion, {"ao.raw", w, h, Format::R16F, std::size_t(w) * h * 2}}), temporalTargets(w, h)),
+                  {"gbuffer", "ssao", "temporal", "composite"});
+    // Off again: no motion target, no history left on the device.
+    expectExactly({.method = AOMethod::SSAO, .temporal = false}, plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2}}),
+                  {"gbuffer", "ssao", "composite"});
+}
+
+TEST_F(FrameGraphAllocations, DenoiseAddsTwoLevelsThatShareATargetWithTheRaw) {
+    // ao.raw (ssao .. denoise.1) and ao.denoised (denoise.2 on) never live at once.
+    expectExactly({.method = AOMethod::SSAO, .denoise = true},
+                  plus(gbuffer(), {{"ao.raw+ao.denoised", W, H, Format::R16F, kPx * 2},
+                                   {"ao.denoise1", W, H, Format::R16F, kPx * 2}}),
+                  {"gbuffer", "ssao", "denoise.1", "denoise.2", "composite"});
+}
+
+TEST_F(FrameGraphAllocations, BlurTemporalAndDenoiseTogether) {
+    // Each stage reads the one before it; two R16F textures serve all six AO buffers (and
+    // no pass samples the texture it renders to: the fixture checks validation).
+    expectExactly({.method = AOMethod::HAAONear, .blur = true, .denoise = true, .temporal = true},
+                  plus(plus(gbuffer(), {kMotion,
+                                        {"ao.raw+ao.blurred+ao.denoise1", W, H, Format::R16F, kPx * 2},
+                                        {"ao.blurH+ao.temporal+ao.denoised", W, H, Format::R16F, kPx * 2}}),
+                       {temporalTargets(W, H)[1], temporalTargets(W, H)[2]}),
+                  {"gbuffer", "haao", "blur.h", "blur.v", "temporal", "denoise.1", "denoise.2", "composite"});
+}
+
+TEST_F(FrameGraphAllocations, TheMethodsDefaultDecidesWhenUnset) {
+    for (const TechniqueInfo& t : techniques()) {
+        SCOPED_TRACE(std::string(t.name));
+        const AOSettings s{.method = t.method};
+        EXPECT_EQ(s.denoiseOn(), t.module.denoisedByDefault);
+        EXPECT_EQ(s.temporalOn(), t.module.denoisedByDefault);
+        EXPECT_TRUE((AOSettings{.method = t.method, .denoise = true, .temporal = true}.temporalOn()));
+        EXPECT_FALSE((AOSettings{.method = t.method, .denoise = false, .temporal = false}.denoiseOn()));
+        // Switching either rebuilds; setting the default explicitly does not.
+        EXPECT_TRUE((AOSettings{.method = t.method, .temporal = !s.temporalOn()}.needsRebuild(s)));
+        EXPECT_TRUE((AOSettings{.method = t.method, .denoise = !s.denoiseOn()}.needsRebuild(s)));
+        EXPECT_FALSE((AOSettings{.method = t.method, .denoise = s.denoiseOn(), .temporal = s.temporalOn()}.needsRebuild(s)));
+    }
+    EXPECT_FALSE((AOSettings{.method = AOMethod::None, .denoise = true, .temporal = true}.temporalOn()))
+        << "no AO, nothing to accumulate";
+}
+
 // --- CFrameGraph on its own ---------------------------------------------------------
 
 class FrameGraphUnit : public ::testing::Test {

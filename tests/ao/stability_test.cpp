@@ -157,6 +157,37 @@ TEST_P(AOStability, NoNaNInfOrUnboundedValuesAtTheExtremes) {
     }
 }
 
+// Temporal accumulation and the denoise at the same extremes, over a few frames so the
+// history is read back in: nothing non-finite or out of range in the AO buffer, the
+// motion vectors or the history.
+TEST_P(AOStability, TemporalAndDenoiseStayFiniteAtTheExtremes) {
+    RTGI_REQUIRE_RENDERER(*rig_);
+    const MethodCase m = GetParam();
+    for (const bool half : {false, true})
+        for (const Extreme& e : extremes()) {
+            AOSettings s = m.applied({.samples = 16, .radius = 0.5f, .blur = half, .denoise = true, .temporal = true,
+                                      .halfResolution = half});
+            (*rig_)->resize(64, 64);
+            e.setup(**rig_, s);
+            (*rig_)->render(s, 0.0, 3);
+            const std::string what = std::string(m.name) + " temporal+denoise" + (half ? " half+blur " : " ") + e.name;
+            checkBuffers(**rig_, what);
+            const auto g = (*rig_)->ao().gbufferTextures();
+            ASSERT_TRUE(g.motion.valid()) << what;
+            std::size_t bad = 0;
+            for (float v : (*rig_)->readFloat(g.motion, 4).pixels)
+                if (!std::isfinite(v) && bad++ < 3) ADD_FAILURE() << what << ": motion " << v;
+            const std::vector<float> h = (*rig_)->readFloat((*rig_)->ao().historyTexture(), 4).pixels;
+            ASSERT_FALSE(h.empty()) << what;
+            for (std::size_t i = 0; i < h.size(); i += 4) {
+                const bool ok = std::isfinite(h[i]) && h[i] >= 0.0f && h[i] <= 1.0f && h[i + 1] >= 0.0f &&
+                                h[i + 1] <= float(kTemporalFrameCap) && std::isfinite(h[i + 2]) && std::isfinite(h[i + 3]);
+                if (!ok && bad++ < 3)
+                    ADD_FAILURE() << what << ": history texel " << i / 4 << " = " << h[i] << " " << h[i + 1] << " " << h[i + 2];
+            }
+        }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllMethods, AOStability, ::testing::ValuesIn(methodCases()),
                          [](const auto& i) { return std::string(i.param.name); });
 

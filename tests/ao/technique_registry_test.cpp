@@ -53,7 +53,7 @@ TEST(TechniqueRegistry, NamesAreUniqueAndRoundTrip) {
 }
 
 TEST(TechniqueRegistry, ParameterDefaultsLieInsideTheirRanges) {
-    std::set<std::string_view> keys{"method", "samples", "radius", "strength", "blur", "precision", "resolution",
+    std::set<std::string_view> keys{"method", "samples", "radius", "strength", "blur", "denoise", "temporal", "precision", "resolution",
                                     "aoOnAllLight", "view"};
     std::set<Key> hotKeys;
     ASSERT_FALSE(parameterTable().empty());

@@ -102,9 +102,22 @@ TEST(DemoTest, HelpListsEveryOption) {
           "--verify-screenshot", "--script", "--overlay", "--no-overlay", "--print-camera", "--print-overlay-box",
           "--print-paths", "--wait-reference", "--backend", "--quiet", "--scene", "--data", "--camera", "--instances",
           "--animation", "--cpu-animation", "--method", "--samples", "--radius", "--falloff", "--epsilon", "--strength",
-          "--blur", "--no-blur", "--neighbourhood", "--precision", "--ao-resolution", "--ao-all-light", "--view",
+          "--blur", "--no-blur", "--denoise", "--temporal", "--neighbourhood", "--precision", "--ao-resolution", "--ao-all-light", "--view",
           "--ao-out", "keys (window"})
         EXPECT_NE(help.output.find(option), std::string::npos) << option;
+}
+
+TEST(DemoTest, DenoiseAndTemporalAreOnOrOff) {
+    auto r = runProgram(kDemo, {"--headless", "--size", "48x32", "--frames", "3", "--method", "ssao", "--temporal", "on",
+                                "--denoise", "on"});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("ao ssao 16 samples blurred denoised temporal"), std::string::npos) << r.output;
+    auto off = runProgram(kDemo, {"--headless", "--size", "48x32", "--frames", "1", "--method", "ssao", "--temporal", "off"});
+    ASSERT_EQ(off.exitCode, 0) << off.output;
+    EXPECT_EQ(off.output.find("temporal"), std::string::npos) << off.output;
+    auto bad = runProgram(kDemo, {"--temporal", "maybe"});
+    EXPECT_EQ(bad.exitCode, 2) << bad.output;
+    EXPECT_NE(bad.output.find("--temporal"), std::string::npos) << bad.output;
 }
 
 TEST(DemoTest, OptionsComeInAnyOrder) {

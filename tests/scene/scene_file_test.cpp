@@ -51,7 +51,7 @@ TEST(SceneFileTest, ReadsEveryField) {
                  "path": [{"time": 0, "eye": [0, 0, 0], "target": [0, 0, -1]},
                           {"time": 2, "eye": [2, 0, 0], "target": [2, 0, -1]}]},
       "ao": {"method": "haao-near", "samples": 64, "radius": 0.5, "falloff": 2, "epsilon": 0.1, "strength": 1.5,
-             "blur": false, "precision": "fp32", "resolution": "half", "neighbourhood": "random", "aoOnAllLight": true,
+             "blur": false, "denoise": true, "temporal": false, "precision": "fp32", "resolution": "half", "neighbourhood": "random", "aoOnAllLight": true,
              "view": "normals"},
       "ambient": 0.3
     })");
@@ -89,6 +89,8 @@ TEST(SceneFileTest, ReadsEveryField) {
     EXPECT_FLOAT_EQ(s.parameter("epsilon"), 0.1f);
     EXPECT_FLOAT_EQ(s.strength, 1.5f);
     EXPECT_FALSE(s.blur);
+    EXPECT_EQ(s.denoise, std::optional<bool>(true));
+    EXPECT_EQ(s.temporal, std::optional<bool>(false));
     EXPECT_TRUE(s.fp32);
     EXPECT_TRUE(s.halfResolution);
     EXPECT_EQ(s.parameter("neighbourhood"), 1.0f) << "random";
@@ -106,6 +108,8 @@ TEST(SceneFileTest, UnsetAOFieldsKeepTheApplicationsValues) {
     EXPECT_EQ(s.samples, 8);
     EXPECT_TRUE(s.blur);
     EXPECT_FLOAT_EQ(s.radius, 7);
+    EXPECT_FALSE(s.denoise.has_value()) << "unset: the method's default decides";
+    EXPECT_FALSE(s.temporal.has_value());
 }
 
 TEST(SceneFileTest, PathsResolveBesideTheFileThenAlongTheDataPath) {
@@ -149,6 +153,10 @@ TEST(SceneFileTest, WrongTypeNamesTheExpectedType) {
                   .find("/models/0/translate: expected an array of 3 numbers"),
               std::string::npos);
     EXPECT_NE(errorOf(R"({"builtin": "default", "ao": {"blur": 1}})").find("/ao/blur: expected true or false"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"builtin": "default", "ao": {"temporal": "on"}})").find("/ao/temporal: expected true or false"),
+              std::string::npos);
+    EXPECT_NE(errorOf(R"({"builtin": "default", "ao": {"denoise": 0}})").find("/ao/denoise: expected true or false"),
+              std::string::npos);
     EXPECT_NE(errorOf("[1, 2]").find("test.json: /: expected an object, got array"), std::string::npos);
 }
 

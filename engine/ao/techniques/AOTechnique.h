@@ -54,7 +54,13 @@ struct TechniqueFrame {
     const AOSettings& settings;
     int variant;
     const AOViewConstants& view;  // the AO-sized view block (the renderer uploads it)
+    // Frames since the temporal history began (0 on the first frame after a reset, a
+    // rebuild or a resize): a technique that varies its pattern per frame (rotates its
+    // samples) keys it on this, so frame N of an accumulation is the same every run.
     std::uint64_t frameIndex;
+    // Whether the renderer accumulates over frames (settings.temporalOn()): a technique
+    // whose pattern is fixed otherwise may vary it per frame then.
+    bool temporal = false;
 };
 
 class AOTechnique {
@@ -96,6 +102,10 @@ struct TechniqueModule {
     std::span<const SweepCase> sweeps;
     std::span<const BenchmarkCase> benchmarks;
     std::unique_ptr<AOTechnique> (*create)(const TechniqueServices& services);
+    // Whether the edge-aware denoise and the temporal accumulation are on when the
+    // settings leave them unset (AOSettings::denoiseOn/temporalOn): for techniques whose
+    // raw output is noisy by design and varies per frame.
+    bool denoisedByDefault = false;
 };
 
 // TechniqueModule::create for a technique class constructed from the services.

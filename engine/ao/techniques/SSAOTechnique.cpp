@@ -91,6 +91,8 @@ public:
 
     void update(CRenderContext& ctx, const TechniqueFrame& f) override {
         setScalars(data_, f.settings);
+        // 7 is prime to 16: frames 0..15 visit every offset, neighbours far apart.
+        data_.noiseOffset = f.temporal ? int((f.frameIndex * 7) % 16) : 0;
         ctx.updateBuffer(constants_, &data_, sizeof data_);
     }
 

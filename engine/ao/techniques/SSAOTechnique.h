@@ -15,7 +15,11 @@ struct SSAOConstants {
     float strength = 1.0f;
     float bias = 0.02f;      // in radii
     int samples = 16;
-    int pad[3]{};
+    // Texel offset into the 4x4 noise tile, x + 4 * y: 0 alone, and a new offset each
+    // frame under temporal accumulation, so every pixel meets all 16 reflection vectors in
+    // 16 frames.
+    int noiseOffset = 0;
+    int pad[2]{};
     glm::vec4 kernel[256]{};   // sample offsets in the unit ball
 };
 static_assert(sizeof(SSAOConstants) == 32 + 256 * 16);

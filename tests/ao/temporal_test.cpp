@@ -1,0 +1,349 @@
+// Temporal accumulation, motion vectors and the edge-aware denoise on the GL backend,
+// read back as pixels (CAODenoiser.h, CAORenderer.h):
+//  - a still view converges: the frame-to-frame change dies out and the accumulation of
+//    few-sample SSAO (its noise tile turned each frame) comes nearer a 256-sample frame
+//    than one frame does;
+//  - a moving sphere leaves no trail: where it was two frames ago, the accumulated AO is
+//    the wall's own, as a render without history gives it;
+//  - motion vectors are zero for a still scene and equal the screen displacement of a
+//    translated object and of a moved camera;
+//  - the denoise keeps depth edges (a far wall beside a pillar keeps its occlusion) and
+//    lowers the noise on a flat floor.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "AOTestCases.h"
+
+namespace rtgi::test {
+namespace {
+using namespace rtgi::ao;
+
+constexpr std::uint32_t kSize = 96;
+
+double meanAbsDifference(const std::vector<float>& a, const std::vector<float>& b) {
+    EXPECT_EQ(a.size(), b.size());
+    double sum = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) sum += std::abs(double(a[i]) - double(b[i]));
+    return a.empty() ? 0.0 : sum / double(a.size());
+}
+
+double rmse(const std::vector<float>& a, const std::vector<float>& b) {
+    double sum = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) sum += (double(a[i]) - double(b[i])) * (double(a[i]) - double(b[i]));
+    return a.empty() ? 0.0 : std::sqrt(sum / double(a.size()));
+}
+
+// A floor, a back wall, a box against the wall and a sphere on the floor: creases and
+// contact shadows, seen from the front and above.
+void cornerScene(COffscreenRenderer& r) {
+    r.resetScene();
+    r.add(makePlane(8, 8, 2));
+    r.add(makePlane(8, 4, 2), {0, 2, -1.5f}, rotationX(90));
+    r.add(makeBox({0.8f, 0.8f, 0.8f}), {-0.8f, 0.4f, -1.0f});
+    r.add(makeSphere(0.4f, 24, 12), {0.7f, 0.4f, -0.2f});
+    r.camera().setPerspective(glm::radians(60.0f), 0.1f, 50.0f);
+    r.camera().lookAt({0, 1.6f, 2.6f}, {0, 0.4f, -0.8f});
+}
+
+class Temporal : public ::testing::Test {
+protected:
+    void SetUp() override {
+        rig_ = std::make_unique<TestRenderer>("gl", kSize, kSize);
+        RTGI_REQUIRE_RENDERER(*rig_);
+        r_ = &**rig_;
+    }
+    void TearDown() override {
+        if (r_) {
+            EXPECT_EQ(r_->device().validation().count(), 0u);
+        }
+    }
+    std::vector<float> occlusion() { return r_->occlusion().pixels; }
+
+    std::unique_ptr<TestRenderer> rig_;
+    COffscreenRenderer* r_ = nullptr;
+};
+
+TEST_F(Temporal, AStillViewConvergesTowardsTheManySampleResult) {
+    cornerScene(*r_);
+    const AOSettings s{.method = AOMethod::SSAO, .samples = 8, .radius = 0.5f, .temporal = true};
+    auto accumulated = [&](int frames) {
+        r_->render(s, 0.0, frames);
+        EXPECT_EQ(r_->ao().sequenceFrame(), std::uint64_t(frames));
+        return occlusion();
+    };
+    const std::vector<float> one = accumulated(1), two = accumulated(2);
+    const std::vector<float> many = accumulated(64), next = accumulated(65);
+    r_->render({.method = AOMethod::SSAO, .samples = 256, .radius = 0.5f, .temporal = false});
+    const std::vector<float> reference = occlusion();
+    r_->render({.method = AOMethod::SSAO, .samples = 8, .radius = 0.5f, .temporal = false});
+    const std::vector<float> still = occlusion();
+
+    const double firstChange = meanAbsDifference(one, two), lastChange = meanAbsDifference(many, next);
+    const double errorOne = rmse(one, reference), errorMany = rmse(many, reference);
+    std::printf("[ info     ] frame-to-frame change: frames 1->2 %.5f, 64->65 %.5f; RMSE against 256 samples: "
+                "1 frame %.4f, 64 frames %.4f\n",
+                firstChange, lastChange, errorOne, errorMany);
+    EXPECT_EQ(one, still) << "the first frame of an accumulation is the technique's own frame";
+    EXPECT_GT(firstChange, 0.005) << "the noise tile must turn per frame under temporal accumulation";
+    EXPECT_LT(lastChange, 0.1 * firstChange);
+    EXPECT_LT(lastChange, 0.003);
+    EXPECT_LT(errorMany, 0.7 * errorOne);
+    // And the accumulation is repeatable: the same frame count gives the same picture.
+    EXPECT_EQ(accumulated(2), two);
+}
+
+TEST_F(Temporal, AMovingSphereLeavesNoTrail) {
+    // A sphere floats along the dark crease of a floor and a wall, half a unit in front of
+    // it: the crease it uncovers is far more occluded than the sphere that hid it.
+    r_->resetScene();
+    r_->add(makePlane(8, 8, 2));
+    r_->add(makePlane(8, 4, 2), {0, 2, -0.5f}, rotationX(90));
+    CSceneNode& sphere = r_->add(makeSphere(0.25f, 24, 12), {100, 0, 0});
+    r_->camera().setPerspective(glm::radians(60.0f), 0.1f, 50.0f);
+    r_->camera().lookAt({0, 1.0f, 2.5f}, {0, 0.1f, -0.5f});
+    // HAAO near does not vary per frame: whatever differs from a render without history
+    // is what the history carried over.
+    const AOSettings on{.method = AOMethod::HAAONear, .samples = 32, .radius = 0.6f, .temporal = true};
+    AOSettings off = on;
+    off.temporal = false;
+    r_->render(off);
+    const std::vector<float> background = r_->depth().pixels;
+    constexpr int kFrames = 12;
+    auto place = [&](int k) {
+        sphere.setTranslation({-1.2f + 0.12f * float(k), 0.4f, 0.1f});
+        r_->scene().update(double(k));
+    };
+    r_->ao().setSettings(on);
+    r_->ao().resetHistory();
+    std::vector<std::vector<float>> depth, raw;
+    std::vector<float> accumulated;
+    for (int k = 0; k < kFrames; ++k) {
+        place(k);
+        r_->renderFrame(double(k));
+        depth.push_back(r_->depth().pixels);
+        accumulated = occlusion();
+    }
+    // Each frame's occlusion without history, for the same sphere positions.
+    for (int k = 0; k < kFrames; ++k) {
+        place(k);
+        r_->render(off, double(k));
+        raw.push_back(occlusion());
+    }
+    auto onSphere = [&](int f, std::size_t i) { return depth[std::size_t(f)][i] < background[i] - 0.05f; };
+    // Where the sphere was two frames ago, and not since, the history must have started
+    // again when the crease came out: the last two frames of the crease, averaged, with
+    // nothing of the sphere's occlusion (raw[k - 2]) in it. Where it was last frame only,
+    // this frame's alone.
+    const int k = kFrames - 1;
+    std::size_t uncovered = 0, uncoveredNow = 0;
+    double worst = 0, worstNow = 0, carried = 0;
+    for (std::size_t i = 0; i < accumulated.size(); ++i) {
+        const double now = raw[std::size_t(k)][i], last = raw[std::size_t(k - 1)][i];
+        if (onSphere(k - 1, i) && !onSphere(k, i)) {
+            ++uncoveredNow;
+            worstNow = std::max(worstNow, std::abs(double(accumulated[i]) - now));
+        }
+        if (!onSphere(k - 2, i) || onSphere(k - 1, i) || onSphere(k, i)) continue;
+        ++uncovered;
+        worst = std::max(worst, std::abs(double(accumulated[i]) - 0.5 * (now + last)));
+        carried += std::abs(double(raw[std::size_t(k - 2)][i]) - 0.5 * (now + last));
+    }
+    ASSERT_GT(uncovered, 30u) << "the sphere must uncover a band of the crease";
+    ASSERT_GT(uncoveredNow, 30u);
+    carried /= double(uncovered);
+    std::printf("[ info     ] %zu pixels uncovered last frame: worst |accumulated - two frames without history| %.4f; "
+                "%zu uncovered this frame: worst |accumulated - this frame| %.4f; a trail would be off by %.4f\n",
+                uncovered, worst, uncoveredNow, worstNow, carried);
+    EXPECT_GT(carried, 0.05) << "the sphere's occlusion must differ from the crease's for a trail to show";
+    // fp16 storage of the raw frames, fp32 history: a few 1e-4.
+    EXPECT_LT(worst, 0.002) << "the sphere's history stayed behind it";
+    EXPECT_LT(worstNow, 0.002) << "the sphere's history stayed behind it";
+}
+
+// Screen displacement in texture space of a world point between two view-projections.
+glm::vec2 uvOf(const glm::mat4& viewProjection, const glm::vec3& p) {
+    const glm::vec4 c = viewProjection * glm::vec4(p, 1.0f);
+    return glm::vec2(c) / c.w * 0.5f + 0.5f;
+}
+
+class MotionVectors : public Temporal {
+protected:
+    glm::mat4 viewProjection() { return r_->camera().projection(1.0f) * glm::mat4(r_->camera().viewDouble()); }
+    FloatImage motion() { return r_->readFloat(r_->ao().gbufferTextures().motion, 4); }
+    // Every surface pixel's motion against the displacement of its world point, which
+    // moved by `moved` (world space) since the last frame seen through `before`.
+    void expectDisplacement(const glm::mat4& before, const glm::vec3& moved, const std::function<bool(glm::vec3)>& onIt) {
+        const FloatImage m = motion();
+        const std::vector<glm::vec3> world = worldPositions(*r_);
+        const glm::mat4 now = viewProjection();
+        std::size_t checked = 0;
+        double worst = 0;
+        for (int y = 0; y < m.height; ++y)
+            for (int x = 0; x < m.width; ++x) {
+                const glm::vec3 p = world[std::size_t(y) * kSize + std::size_t(x)];
+                if (std::isnan(p.x) || !onIt(p)) continue;
+                const glm::vec2 expected = uvOf(now, p) - uvOf(before, p - moved);
+                const glm::vec2 got(m.at(x, y, 0), m.at(x, y, 1));
+                worst = std::max(worst, double(glm::length(got - expected)) * kSize);
+                ++checked;
+            }
+        ASSERT_GT(checked, 100u);
+        std::printf("[ info     ] %zu pixels: worst motion error %.4f pixels\n", checked, worst);
+        EXPECT_LT(worst, 0.05);
+    }
+};
+
+TEST_F(MotionVectors, AStillSceneHasNone) {
+    cornerScene(*r_);
+    const AOSettings s{.method = AOMethod::SSAO, .temporal = true};
+    r_->render(s, 0.0, 3);
+    const FloatImage m = motion();
+    ASSERT_EQ(m.width, int(kSize));
+    for (std::size_t i = 0; i < m.pixels.size(); i += 4) {
+        ASSERT_EQ(m.pixels[i], 0.0f) << "pixel " << i / 4;
+        ASSERT_EQ(m.pixels[i + 1], 0.0f) << "pixel " << i / 4;
+        ASSERT_EQ(m.pixels[i + 2], 1.0f) << "pixel " << i / 4 << ": depth unchanged";
+    }
+}
+
+TEST_F(MotionVectors, ATranslatedObjectMovesByItsScreenDisplacement) {
+    cornerScene(*r_);
+    CSceneNode& box = r_->add(makeBox({0.5f, 0.5f, 0.5f}), {0.0f, 1.0f, 0.0f});
+    r_->ao().setSettings({.method = AOMethod::SSAO, .temporal = true});
+    r_->ao().resetHistory();
+    r_->scene().update(0.0);
+    r_->renderFrame(0.0);
+    const glm::vec3 moved(0.13f, -0.07f, 0.21f);
+    box.setTranslation(box.translation() + moved);
+    r_->scene().update(1.0);
+    r_->renderFrame(1.0);
+    const glm::vec3 centre = box.translation();
+    expectDisplacement(viewProjection(), moved, [&](glm::vec3 p) {
+        const glm::vec3 d = glm::abs(p - centre);
+        return std::max({d.x, d.y, d.z}) < 0.26f;
+    });
+    // The still floor around it has no motion.
+    expectDisplacement(viewProjection(), glm::vec3(0.0f), [](glm::vec3 p) { return std::abs(p.y) < 1e-3f; });
+}
+
+TEST_F(MotionVectors, AMovedCameraMovesEverySurface) {
+    cornerScene(*r_);
+    r_->ao().setSettings({.method = AOMethod::SSAO, .temporal = true});
+    r_->ao().resetHistory();
+    r_->scene().update(0.0);
+    r_->renderFrame(0.0);
+    const glm::mat4 before = viewProjection();
+    r_->camera().lookAt({0.15f, 1.5f, 2.4f}, {0.05f, 0.45f, -0.8f});
+    r_->renderFrame(0.0);
+    expectDisplacement(before, glm::vec3(0.0f), [](glm::vec3) { return true; });
+}
+
+// --- the edge-aware denoise -----------------------------------------------------------
+
+// The à-trous kernel without geometry weights (what a depth-blind filter does), on the CPU.
+std::vector<float> blindFilter(const std::vector<float>& in, int w, int h) {
+    std::vector<float> a = in, b(in.size());
+    const float k[5] = {0.0625f, 0.25f, 0.375f, 0.25f, 0.0625f};
+    for (int step : {1, 2, 4}) {
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                float sum = 0, weight = 0;
+                for (int j = -2; j <= 2; ++j)
+                    for (int i = -2; i <= 2; ++i) {
+                        const int qx = x + i * step, qy = y + j * step;
+                        if (qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
+                        sum += k[i + 2] * k[j + 2] * a[std::size_t(qy) * std::size_t(w) + std::size_t(qx)];
+                        weight += k[i + 2] * k[j + 2];
+                    }
+                b[std::size_t(y) * std::size_t(w) + std::size_t(x)] = sum / weight;
+            }
+        std::swap(a, b);
+    }
+    return a;
+}
+
+TEST_F(Temporal, TheDenoiseKeepsDepthEdgesAndSmoothsFlatNoise) {
+    // A pillar hangs 3 units in front of the broad, smooth shadow of a floor-wall crease
+    // (radius 1.2): dark wall beside the pillar's bright face.
+    r_->resetScene();
+    r_->add(makePlane(12, 12, 2));
+    r_->add(makePlane(12, 6, 2), {0, 3, -3.0f}, rotationX(90));
+    r_->add(makeBox({0.5f, 3.4f, 0.5f}), {0, 2.3f, 0.0f});
+    r_->camera().setPerspective(glm::radians(60.0f), 0.1f, 50.0f);
+    r_->camera().lookAt({0, 1.2f, 2.5f}, {0, 0.4f, -3.0f});
+    // 16 frames of 256 samples turn the noise tile through all its vectors: a clean
+    // picture, so what the denoise changes there is what it smears, not noise it removes.
+    auto frame = [&](int samples, bool denoise, int frames = 1) {
+        r_->render({.method = AOMethod::SSAO, .samples = samples, .radius = 1.2f, .denoise = denoise, .temporal = frames > 1},
+                   0.0, frames);
+        return occlusion();
+    };
+    const std::vector<float> raw = frame(256, false, 16), denoised = frame(256, true, 16);
+    const std::vector<float> noisy = frame(4, false), noisyDenoised = frame(4, true);
+    const std::vector<float> depth = r_->depth().pixels;
+    const FloatImage normals = r_->normals();
+    const std::vector<glm::vec3> world = worldPositions(*r_);
+    const int n = int(kSize);
+    auto at = [&](const std::vector<float>& v, int x, int y) { return v[std::size_t(y) * kSize + std::size_t(x)]; };
+
+    // The far side of the pillar's edges: occluded wall pixels with a pillar pixel (20%
+    // nearer) within 4 pixels. A depth-blind filter pulls the pillar's occlusion into them.
+    // Pixels within 2 of the floor-wall crease are left out: there the kernel is one-sided
+    // (the floor's taps get no weight) and flattens the crease's peak, which is not
+    // bleeding across the depth edge (measured apart below).
+    const std::vector<float> blind = blindFilter(raw, n, n);
+    double edgeDenoise = 0, edgeBlind = 0;
+    std::size_t edges = 0;
+    for (int y = 4; y < n - 4; ++y)
+        for (int x = 4; x < n - 4; ++x) {
+            const float d = at(depth, x, y);
+            bool edge = false;
+            for (int j = -4; j <= 4 && !edge; ++j)
+                for (int i = -4; i <= 4 && !edge; ++i) edge = at(depth, x + i, y + j) > 0 && at(depth, x + i, y + j) < 0.8f * d;
+            bool crease = false;
+            for (int j = -2; j <= 2; ++j)
+                for (int i = -2; i <= 2; ++i)
+                    crease = crease || std::abs(normals.at(x + i, y + j, 1) - normals.at(x, y, 1)) > 0.5f;
+            if (!edge || crease || at(raw, x, y) < 0.05f) continue;
+            ++edges;
+            edgeDenoise += std::abs(at(denoised, x, y) - at(raw, x, y));
+            edgeBlind += std::abs(at(blind, x, y) - at(raw, x, y));
+        }
+    ASSERT_GT(edges, 100u);
+    edgeDenoise /= double(edges);
+    edgeBlind /= double(edges);
+
+    // Flat noise: on the floor in the crease's shadow (a plane, occluded), the spread of
+    // each pixel about its 3x3 mean.
+    auto roughness = [&](const std::vector<float>& v) {
+        double sum = 0;
+        std::size_t count = 0;
+        for (int y = 1; y < n - 1; ++y)
+            for (int x = 1; x < n - 1; ++x) {
+                const glm::vec3 p = world[std::size_t(y) * kSize + std::size_t(x)];
+                if (std::isnan(p.x) || std::abs(p.y) > 1e-3f || p.z > -1.5f) continue;
+                float mean = 0;
+                for (int j = -1; j <= 1; ++j)
+                    for (int i = -1; i <= 1; ++i) mean += at(v, x + i, y + j) / 9.0f;
+                sum += (at(v, x, y) - mean) * (at(v, x, y) - mean);
+                ++count;
+            }
+        EXPECT_GT(count, 100u);
+        return count ? sum / double(count) : 0.0;
+    };
+    const double before = roughness(noisy), after = roughness(noisyDenoised);
+    std::printf("[ info     ] %zu wall pixels beside the pillar: mean change denoised %.4f, depth-blind filter %.4f; "
+                "flat-floor roughness %.6f -> %.6f\n",
+                edges, edgeDenoise, edgeBlind, before, after);
+    EXPECT_GT(edgeBlind, 0.025) << "the scene must have occlusion that a depth-blind filter smears";
+    // What is left is the in-plane smoothing of the wall's own gradient.
+    EXPECT_LT(edgeDenoise, 0.015);
+    EXPECT_LT(edgeDenoise, 0.4 * edgeBlind);
+    EXPECT_GT(before, 1e-4) << "4-sample SSAO must be noisy on the floor";
+    EXPECT_LT(after, 0.25 * before);
+}
+
+} // namespace
+} // namespace rtgi::test
