@@ -19,9 +19,10 @@ struct DenoiseConstants {
     glm::vec4 step{1.0f, 1.0f, 0.0f, 0.0f};   // x = tap spacing, y = plane tolerance in footprints
 };
 
-// The à-trous levels: tap spacing 1 and 2, a 9x9 reach in two passes. A third at 4
-// (17x17) smooths the noise twice as much again but flattens occlusion gradients near
-// creases twice as much too (tests/ao/temporal_test.cpp measures both).
+// The à-trous levels: a 3x3 kernel at tap spacing 1 and 2, a 7x7 reach in two passes.
+// On llvmpipe a 5x5 kernel (9x9 reach) cost 2-3x as much for the same noise on a flat
+// floor and flattened crease gradients more; a level at spacing 4 flattens them further
+// (tests/ao/temporal_test.cpp measures both).
 constexpr int kLevels = kDenoiseLevels;
 constexpr int kSteps[kLevels] = {1, 2};
 constexpr const char* kSpatialPass[kLevels] = {"denoise.1", "denoise.2"};

@@ -4,7 +4,7 @@
 //    few-sample SSAO (its noise tile turned each frame) comes nearer a 256-sample frame
 //    than one frame does;
 //  - a moving sphere leaves no trail: where it was two frames ago, the accumulated AO is
-//    the wall's own, as a render without history gives it;
+//    the crease's own since it came out, as renders without history give it;
 //  - motion vectors are zero for a still scene and equal the screen displacement of a
 //    translated object and of a moved camera;
 //  - the denoise keeps depth edges (a far wall beside a pillar keeps its occlusion) and
@@ -242,20 +242,21 @@ TEST_F(MotionVectors, AMovedCameraMovesEverySurface) {
 
 // --- the edge-aware denoise -----------------------------------------------------------
 
-// The à-trous kernel without geometry weights (what a depth-blind filter does), on the CPU.
+// denoise.frag's à-trous kernel without its geometry weights (what a depth-blind filter
+// does), on the CPU.
 std::vector<float> blindFilter(const std::vector<float>& in, int w, int h) {
     std::vector<float> a = in, b(in.size());
-    const float k[5] = {0.0625f, 0.25f, 0.375f, 0.25f, 0.0625f};
-    for (int step : {1, 2, 4}) {
+    const float k[3] = {0.25f, 0.5f, 0.25f};
+    for (int step : {1, 2}) {
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 float sum = 0, weight = 0;
-                for (int j = -2; j <= 2; ++j)
-                    for (int i = -2; i <= 2; ++i) {
+                for (int j = -1; j <= 1; ++j)
+                    for (int i = -1; i <= 1; ++i) {
                         const int qx = x + i * step, qy = y + j * step;
                         if (qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
-                        sum += k[i + 2] * k[j + 2] * a[std::size_t(qy) * std::size_t(w) + std::size_t(qx)];
-                        weight += k[i + 2] * k[j + 2];
+                        sum += k[i + 1] * k[j + 1] * a[std::size_t(qy) * std::size_t(w) + std::size_t(qx)];
+                        weight += k[i + 1] * k[j + 1];
                     }
                 b[std::size_t(y) * std::size_t(w) + std::size_t(x)] = sum / weight;
             }
@@ -289,7 +290,8 @@ TEST_F(Temporal, TheDenoiseKeepsDepthEdgesAndSmoothsFlatNoise) {
     auto at = [&](const std::vector<float>& v, int x, int y) { return v[std::size_t(y) * kSize + std::size_t(x)]; };
 
     // The far side of the pillar's edges: occluded wall pixels with a pillar pixel (20%
-    // nearer) within 4 pixels. A depth-blind filter pulls the pillar's occlusion into them.
+    // nearer) within 2 pixels (the filter reaches 3). A depth-blind filter pulls the
+    // pillar's occlusion into them.
     // Pixels within 2 of the floor-wall crease are left out: there the kernel is one-sided
     // (the floor's taps get no weight) and flattens the crease's peak, which is not
     // bleeding across the depth edge (measured apart below).
@@ -300,8 +302,8 @@ TEST_F(Temporal, TheDenoiseKeepsDepthEdgesAndSmoothsFlatNoise) {
         for (int x = 4; x < n - 4; ++x) {
             const float d = at(depth, x, y);
             bool edge = false;
-            for (int j = -4; j <= 4 && !edge; ++j)
-                for (int i = -4; i <= 4 && !edge; ++i) edge = at(depth, x + i, y + j) > 0 && at(depth, x + i, y + j) < 0.8f * d;
+            for (int j = -2; j <= 2 && !edge; ++j)
+                for (int i = -2; i <= 2 && !edge; ++i) edge = at(depth, x + i, y + j) > 0 && at(depth, x + i, y + j) < 0.8f * d;
             bool crease = false;
             for (int j = -2; j <= 2; ++j)
                 for (int i = -2; i <= 2; ++i)
@@ -311,7 +313,7 @@ TEST_F(Temporal, TheDenoiseKeepsDepthEdgesAndSmoothsFlatNoise) {
             edgeDenoise += std::abs(at(denoised, x, y) - at(raw, x, y));
             edgeBlind += std::abs(at(blind, x, y) - at(raw, x, y));
         }
-    ASSERT_GT(edges, 100u);
+    ASSERT_GT(edges, 60u);
     edgeDenoise /= double(edges);
     edgeBlind /= double(edges);
 

@@ -282,5 +282,70 @@ void goldenPair(const std::string& name, const char* animation) {
 TEST(Md2Gpu, SydneyGolden) { goldenPair("sydney.md2", "run"); }
 TEST(Md2Gpu, FaerieGolden) { goldenPair("faerie.md2", "run"); }
 
+
+// The G-buffer's motion vectors for an MD2 instance that both animates and moves: where a
+// pixel's vector points, the last frame's depth is what the vector says this point's depth
+// was (motion.z * depth). Only the last keyframe pose and transform give that; without
+// them (zero motion) most pixels miss.
+TEST(Md2Gpu, MotionVectorsFollowTheKeyframesAndTheTransform) {
+    constexpr int kSize = 96;
+    TestRenderer made("gl", kSize, kSize);
+    RTGI_REQUIRE_RENDERER(made);
+    COffscreenRenderer& rig = *made;
+    RTGI_REQUIRE_MD2_FILE(path, "sydney.md2");
+    const C3DModel model = loadModel(path);
+    auto mesh = CAnimatedMesh::create(rig.device(), model, "sydney.md2");
+    CSceneNode& node = rig.scene().root().addChild("sydney");
+    node.addEntity({.animated = mesh, .animation = mesh->play("run", {.fps = 10})});
+    const SceneFraming f = frameScene(model.bounds());
+    rig.camera().setPerspective(glm::radians(50.0f), f.nearPlane, f.farPlane);
+    rig.camera().lookAt(f.centre + glm::vec3(1.1f * f.extent, 0, 0), f.centre);   // MD2 is Z-up: from the side
+    rig.ao().setSettings({.method = ao::AOMethod::SSAO, .temporal = true});
+    rig.ao().resetHistory();
+    rig.scene().update(0.02);
+    rig.renderFrame(0.02);
+    const FloatImage before = rig.depth();
+    node.setTranslation({0.02f * f.extent, -0.015f * f.extent, 0.03f * f.extent});
+    rig.scene().update(0.07);   // half a keyframe on at 10 fps
+    rig.renderFrame(0.07);
+    const FloatImage depth = rig.depth();
+    const FloatImage motion = rig.readFloat(rig.ao().gbufferTextures().motion, 4);
+    ASSERT_EQ(motion.width, kSize);
+
+    // The last frame's depth at a texture-space point (rows top first), bilinear over
+    // surface texels only; 0 where any tap has none.
+    auto depthBefore = [&](glm::vec2 uv) {
+        const float x = uv.x * kSize - 0.5f, y = (1.0f - uv.y) * kSize - 0.5f;
+        const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+        if (x0 < 0 || y0 < 0 || x0 + 1 >= kSize || y0 + 1 >= kSize) return 0.0f;
+        const float a = before.at(x0, y0), b = before.at(x0 + 1, y0), c = before.at(x0, y0 + 1), d = before.at(x0 + 1, y0 + 1);
+        if (!(a > 0 && b > 0 && c > 0 && d > 0)) return 0.0f;
+        const float fx = x - float(x0), fy = y - float(y0);
+        return (a * (1 - fx) + b * fx) * (1 - fy) + (c * (1 - fx) + d * fx) * fy;
+    };
+    int pixels = 0, hits = 0, stillHits = 0;
+    double moved = 0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            const float z = depth.at(x, y);
+            if (!(z > 0)) continue;
+            // Texture space has v up; readbacks are top row first.
+            const glm::vec2 uv((float(x) + 0.5f) / kSize, 1.0f - (float(y) + 0.5f) / kSize);
+            const glm::vec2 m(motion.at(x, y, 0), motion.at(x, y, 1));
+            const float was = depthBefore(uv - m), still = depthBefore(uv);
+            if (!(was > 0) || !(still > 0)) continue;   // disoccluded or at a silhouette
+            ++pixels;
+            moved += glm::length(m) * kSize;
+            hits += std::abs(was - motion.at(x, y, 2) * z) < 0.01f * z;
+            stillHits += std::abs(still - z) < 0.01f * z;
+        }
+    ASSERT_GT(pixels, 200);
+    std::printf("[ info     ] %d pixels, mean motion %.2f pixels: %.1f%% land on their last depth, %.1f%% without motion\n",
+                pixels, moved / pixels, 100.0 * hits / pixels, 100.0 * stillHits / pixels);
+    EXPECT_GT(moved / pixels, 1.0) << "the model must move on screen";
+    EXPECT_GT(hits, pixels * 85 / 100);   // the rest: limbs crossing, bilinear depth over curved parts
+    EXPECT_LT(stillHits, pixels / 2);
+}
+
 } // namespace
 } // namespace rtgi::test
