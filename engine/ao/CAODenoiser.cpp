@@ -122,8 +122,10 @@ FGResource CAODenoiser::addTemporalPass(const AddPass& add, FGResource occlusion
             c.ctx.setUniformBuffer(kPassBlock, temporalConstants_);
             c.ctx.draw(3);
             c.ctx.endRenderPass();
-            // The history must not stay bound: the next frame renders into it.
-            c.ctx.setShaderResource(RTGI_TEX_TEMPORAL_HISTORY, {});
+            // Nothing stays bound: the next frame renders into the history and the motion target.
+            for (std::uint32_t slot : {RTGI_TEX_TEMPORAL_AO, RTGI_TEX_TEMPORAL_DEPTH, RTGI_TEX_TEMPORAL_NORMAL,
+                                       RTGI_TEX_TEMPORAL_MOTION, RTGI_TEX_TEMPORAL_HISTORY})
+                c.ctx.setShaderResource(slot, {});
             current_ ^= 1;
             ++historyFrames_;
         });
