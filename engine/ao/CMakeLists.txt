@@ -10,6 +10,7 @@ add_library(rtgi_ao
   AOOverrides.cpp
   CAORenderer.cpp
   DepthMipChain.cpp
+  CAODenoiser.cpp
   FullscreenPass.cpp
   techniques/TechniqueRegistry.cpp
   ${RTGI_AO_TECHNIQUE_MODULES}

@@ -183,6 +183,7 @@ TEST_P(WallProfile, MethodFollowsTheClosedForm) {
         if (r.method != method) continue;
         AOSettings s = defaults;
         s.samples = r.samples;
+        s.denoise = false;   // the technique's own profile: the spatial denoise softens the crease's peak
         std::string label = std::string(m.name) + " required, samples " + std::to_string(r.samples);
         for (const auto& [key, value] : r.parameters) {
             s.set(key, value);

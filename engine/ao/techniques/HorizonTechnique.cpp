@@ -139,6 +139,9 @@ const TechniqueModule kModule_horizon = {
     .sweeps = kSweeps,
     .benchmarks = kBenchmarks,
     .create = createTechnique<HorizonTechnique>,
+    // Few slices a frame, rotated each frame: the edge-aware denoise and the temporal
+    // accumulation turn that into a converged picture.
+    .denoisedByDefault = true,
 };
 
 } // namespace rtgi::ao
