@@ -5,6 +5,7 @@ add_library(rtgi_reference
   ReferenceScene.cpp
   ReferenceAO.cpp
   ReferenceCache.cpp
+  ScreenSpaceLimit.cpp
   Metrics.cpp
   HeatMap.cpp
 )

@@ -15,32 +15,11 @@
 #include "core/Log.h"
 #include "core/ParallelFor.h"
 #include "reference/EmbreeScene.h"
+#include "reference/PixelRays.h"
 #include "reference/ReferenceCache.h"
-#include "reference/Sampler.h"
 
 namespace rtgi::reference {
 namespace {
-
-// Everything one pixel's rays share.
-struct PixelRays {
-    glm::vec3 origin;
-    Basis basis;
-    float tnear, tfar;
-    DirectionSampler sampler;
-};
-
-// Prepares a pixel; false when its position or normal is unusable.
-bool preparePixel(glm::vec3 p, glm::vec3 n, float radius, float originOffset, std::uint64_t seed,
-                  std::optional<PixelRays>& out) {
-    const float len = glm::length(n);
-    if (!std::isfinite(len) || !(len > 0.0f) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        return false;
-    n /= len;
-    const float magnitude = std::max({1.0f, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    const float eps = originOffset * magnitude;
-    out.emplace(PixelRays{p + eps * n, Basis(n), eps, radius, DirectionSampler(seed)});
-    return true;
-}
 
 // Casts rays [first, first + count) of the pixel's sequence; returns how many hit.
 std::uint32_t castRays(const ReferenceScene::Impl& scene, const PixelRays& px, std::uint32_t first,
@@ -49,14 +28,10 @@ std::uint32_t castRays(const ReferenceScene::Impl& scene, const PixelRays& px, s
     glm::vec3 dirs[16];
     for (std::uint32_t i = 0; i < count; i += 16) {
         const int n = int(std::min<std::uint32_t>(16, count - i));
-        for (int j = 0; j < n; ++j) dirs[j] = px.basis.toWorld(cosineHemisphere(px.sampler.point(first + i + std::uint32_t(j))));
+        for (int j = 0; j < n; ++j) dirs[j] = px.direction(first + i + std::uint32_t(j));
         hits += std::uint32_t(std::popcount(scene.occluded16(px.origin, dirs, n, px.tnear, px.tfar)));
     }
     return hits;
-}
-
-std::uint64_t pixelSeed(std::uint64_t seed, std::size_t index) {
-    return mix64(seed ^ mix64(std::uint64_t(index) + 0x2545f4914f6cdd1dull));
 }
 
 void validateOptions(const ReferenceOptions& o) {

@@ -7,5 +7,6 @@ rtgi_add_gtest(rtgi_reference_tests
     reference_image_test.cpp
     metrics_test.cpp
     intersect_test.cpp
+    screen_space_limit_test.cpp
   LIBS rtgi_reference
   LABELS reference)

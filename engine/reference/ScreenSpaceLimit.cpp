@@ -1,0 +1,272 @@
+#include "reference/ScreenSpaceLimit.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "core/Error.h"
+#include "core/Log.h"
+#include "core/ParallelFor.h"
+#include "reference/PixelRays.h"
+
+namespace rtgi::reference {
+namespace {
+
+// Bumped whenever a change alters the values, so old cache files are never read.
+constexpr std::uint32_t kAlgorithmVersion = 1;
+constexpr char kMagic[8] = {'R', 'T', 'G', 'I', 'S', 'S', 'L', '1'};
+// A tangent plane closer than this to edge-on (cosine with the eye ray) is not trusted;
+// nor is an extrapolated depth off the pixel's own by more than kMaxPlaneRatio either way.
+constexpr float kEdgeOnCosine = 0.002f;
+constexpr float kMaxPlaneRatio = 2.0f;
+// Samples a ray at most: a ray longer than this in pixels is sampled more sparsely.
+constexpr int kMaxSteps = 8192;
+
+// The depth buffer and camera, as the march reads them.
+struct HeightField {
+    const GBufferSamples& g;
+    ScreenProjection projection;
+    float footprintPerUnit;   // pixel size in scene units at depth 1 (perspective) or anywhere (ortho)
+    float biasPixels;
+
+    glm::vec2 toPixel(glm::vec3 q) const {
+        const glm::vec2 ndc = projection.ortho ? projection.scale * glm::vec2(q) : projection.scale * glm::vec2(q) / -q.z;
+        return (ndc * 0.5f + 0.5f) * glm::vec2(float(g.width), float(g.height));
+    }
+    // Depth of pixel j's surface on the eye ray through q: its tangent plane, or its own
+    // depth where that plane is nearly edge-on.
+    float surfaceDepth(std::size_t j, glm::vec3 q) const {
+        const glm::vec3 p = g.position[j], n = g.normal[j];
+        const float own = -p.z, nLen = glm::length(n);
+        if (projection.ortho) {
+            if (!(std::abs(n.z) > kEdgeOnCosine * nLen)) return own;
+            const float depth = -(p.z - (n.x * (q.x - p.x) + n.y * (q.y - p.y)) / n.z);
+            return std::abs(depth - own) < footprintPerUnit * 8.0f ? depth : own;
+        }
+        const float denom = glm::dot(n, q);
+        if (!(std::abs(denom) > kEdgeOnCosine * nLen * glm::length(q))) return own;
+        const float s = glm::dot(n, p) / denom;   // the plane meets the eye ray at s * q
+        const float depth = -q.z * s;
+        return depth > own / kMaxPlaneRatio && depth < own * kMaxPlaneRatio ? depth : own;
+    }
+    float bias(std::size_t j) const {
+        const float d = -g.position[j].z;
+        return biasPixels * footprintPerUnit * (projection.ortho ? 1.0f : d);
+    }
+
+    // The smallest depth by which a sample of the ray lies behind the surface it projects
+    // to, beyond the bias; infinity when none does. `enough`: stop at an excess below it.
+    float minExcess(glm::vec3 o, glm::vec3 d, float length, float enough) const {
+        float tMax = length;
+        if (!projection.ortho) {
+            // Stay in front of the camera: a point at -z <= 0 projects nowhere.
+            const float minDepth = 1e-3f * -o.z;
+            const float zEnd = o.z + d.z * length;
+            if (zEnd > -minDepth) {
+                if (!(d.z > 0.0f)) return INFINITY;
+                tMax = std::min(length, (-minDepth - o.z) / d.z);
+            }
+        }
+        if (!(tMax > 0.0f)) return INFINITY;
+        const float pixels = glm::length(toPixel(o + d * tMax) - toPixel(o));
+        const int steps = std::clamp(int(std::ceil(pixels)), 1, kMaxSteps);
+        float best = INFINITY;
+        for (int s = 1; s <= steps; ++s) {
+            const glm::vec3 q = o + d * (tMax * float(s) / float(steps));
+            const glm::vec2 f = toPixel(q);
+            if (!(f.x >= 0.0f && f.y >= 0.0f && f.x < float(g.width) && f.y < float(g.height))) break;
+            const std::size_t j = std::size_t(int(f.y)) * std::size_t(g.width) + std::size_t(int(f.x));
+            if (!g.covered[j]) continue;
+            const float excess = -q.z - surfaceDepth(j, q);
+            if (excess > bias(j) && excess < best) {
+                best = excess;
+                if (best < enough) break;
+            }
+        }
+        return best;
+    }
+};
+
+void validate(const GBufferSamples& g, const ScreenProjection& p, const ScreenSpaceLimitOptions& o) {
+    g.validate();
+    const char* where = "computeScreenSpaceLimit";
+    if (!(std::isfinite(o.radius) && o.radius > 0.0f)) throw Error(where, "radius must be finite and > 0");
+    for (float t : o.thicknesses)
+        if (!(std::isfinite(t) && t > 0.0f)) throw Error(where, "every thickness must be finite and > 0 (infinity is always computed)");
+    if (!o.raysPerPixel.empty() && o.raysPerPixel.size() != g.position.size())
+        throw Error(where, "raysPerPixel has " + std::to_string(o.raysPerPixel.size()) + " entries, the G-buffer " +
+                               std::to_string(g.position.size()) + " pixels");
+    if (o.raysPerPixel.empty() && o.rays < 1) throw Error(where, "rays must be >= 1");
+    if (!(std::isfinite(o.biasPixels) && o.biasPixels >= 0.0f)) throw Error(where, "biasPixels must be finite and >= 0");
+    if (!(std::isfinite(p.scale.x) && std::isfinite(p.scale.y) && p.scale.x != 0.0f && p.scale.y != 0.0f))
+        throw Error(where, "projection scale must be finite and nonzero");
+}
+
+Hash128 cacheKey(const GBufferSamples& g, const ScreenProjection& p, const ScreenSpaceLimitOptions& o) {
+    Hasher h;
+    h.value(kAlgorithmVersion);
+    h.value(g.width);
+    h.value(g.height);
+    h.bytes(g.position.data(), g.position.size() * sizeof(glm::vec3));
+    h.bytes(g.normal.data(), g.normal.size() * sizeof(glm::vec3));
+    h.bytes(g.covered.data(), g.covered.size());
+    h.value(p.scale);
+    h.value(std::uint8_t(p.ortho));
+    h.value(o.radius);
+    h.value(std::uint64_t(o.thicknesses.size()));
+    h.bytes(o.thicknesses.data(), o.thicknesses.size() * sizeof(float));
+    h.value(std::uint64_t(o.raysPerPixel.size()));
+    h.bytes(o.raysPerPixel.data(), o.raysPerPixel.size_bytes());
+    h.value(o.raysPerPixel.empty() ? o.rays : 0);
+    h.value(o.biasPixels);
+    h.value(o.originOffset);
+    h.value(o.seed);
+    return h.finish();
+}
+
+struct CacheHeader {
+    char magic[8];
+    std::uint32_t width, height, thicknesses, reserved;
+    Hash128 key;
+};
+
+std::filesystem::path cachePath(const std::filesystem::path& dir, const Hash128& key) {
+    return dir / ("ssl-" + key.hex() + ".rtgissl");
+}
+
+Hash128 checksum(const unsigned char* bytes, std::size_t size) {
+    Hasher h;
+    h.bytes(bytes, size);
+    return h.finish();
+}
+
+bool loadCache(const std::filesystem::path& file, const Hash128& key, int width, int height, std::size_t thicknesses,
+               ScreenSpaceLimit& out) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return false;
+    const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::size_t n = std::size_t(width) * std::size_t(height);
+    const std::size_t body = (thicknesses + 1) * n * sizeof(float);
+    CacheHeader h{};
+    const auto reject = [&](const char* why) {
+        logWarning("screen-space limit cache " + file.string() + ": " + why + "; recomputing");
+        return false;
+    };
+    if (bytes.size() != sizeof h + body + sizeof(Hash128)) return reject("wrong size");
+    std::memcpy(&h, bytes.data(), sizeof h);
+    if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0) return reject("not a screen-space limit file");
+    if (h.width != std::uint32_t(width) || h.height != std::uint32_t(height) || h.thicknesses != thicknesses || !(h.key == key))
+        return reject("made for other inputs");
+    Hash128 stored;
+    std::memcpy(&stored, bytes.data() + sizeof h + body, sizeof stored);
+    if (!(checksum(bytes.data(), sizeof h + body) == stored)) return reject("checksum mismatch");
+    const unsigned char* at = bytes.data() + sizeof h;
+    auto read = [&](std::vector<float>& v) {
+        v.resize(n);
+        std::memcpy(v.data(), at, n * sizeof(float));
+        at += n * sizeof(float);
+        for (float x : v)
+            if (!(x >= 0.0f && x <= 1.0f)) return false;
+        return true;
+    };
+    out.finite.resize(thicknesses);
+    if (!read(out.infinite)) return reject("value out of [0, 1]");
+    for (auto& f : out.finite)
+        if (!read(f)) return reject("value out of [0, 1]");
+    out.fromCache = true;
+    return true;
+}
+
+void storeCache(const std::filesystem::path& file, const ScreenSpaceLimit& r) {
+    CacheHeader h{};
+    std::memcpy(h.magic, kMagic, sizeof kMagic);
+    h.width = std::uint32_t(r.width);
+    h.height = std::uint32_t(r.height);
+    h.thicknesses = std::uint32_t(r.finite.size());
+    h.key = r.key;
+    std::vector<unsigned char> bytes(sizeof h);
+    std::memcpy(bytes.data(), &h, sizeof h);
+    auto append = [&](const std::vector<float>& v) {
+        const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+        bytes.insert(bytes.end(), p, p + v.size() * sizeof(float));
+    };
+    append(r.infinite);
+    for (const auto& f : r.finite) append(f);
+    const Hash128 sum = checksum(bytes.data(), bytes.size());
+    const auto* s = reinterpret_cast<const unsigned char*>(&sum);
+    bytes.insert(bytes.end(), s, s + sizeof sum);
+    std::filesystem::create_directories(file.parent_path());
+    const std::filesystem::path tmp = file.string() + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+        if (!out) throw Error(tmp.string(), "cannot write the screen-space limit cache");
+    }
+    std::filesystem::rename(tmp, file);
+}
+
+} // namespace
+
+ScreenSpaceLimit computeScreenSpaceLimit(const GBufferSamples& g, const ScreenProjection& projection,
+                                         const ScreenSpaceLimitOptions& o) {
+    const auto start = std::chrono::steady_clock::now();
+    validate(g, projection, o);
+    ScreenSpaceLimit r;
+    r.width = g.width;
+    r.height = g.height;
+    r.key = cacheKey(g, projection, o);
+    const std::size_t n = g.position.size(), k = o.thicknesses.size();
+    const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    std::filesystem::path file;
+    if (!o.cacheDir.empty()) {
+        file = cachePath(o.cacheDir, r.key);
+        if (loadCache(file, r.key, g.width, g.height, k, r)) {
+            r.seconds = seconds();
+            return r;
+        }
+    }
+    r.infinite.assign(n, 0.0f);
+    r.finite.assign(k, std::vector<float>(n, 0.0f));
+    const HeightField field{g, projection, 2.0f / (std::abs(projection.scale.y) * float(g.height)), o.biasPixels};
+    const float thinnest = k ? *std::min_element(o.thicknesses.begin(), o.thicknesses.end()) : INFINITY;
+    // Any excess occludes the infinite layer; below the thinnest T it occludes every layer.
+    const float enough = k ? thinnest : std::numeric_limits<float>::max();
+    parallelFor(std::size_t(g.height), [&](std::size_t y) {
+        std::vector<std::uint32_t> hits(k);
+        for (std::size_t x = 0; x < std::size_t(g.width); ++x) {
+            const std::size_t i = y * std::size_t(g.width) + x;
+            if (!g.covered[i]) continue;
+            const std::uint32_t rays = o.raysPerPixel.empty() ? std::uint32_t(o.rays) : o.raysPerPixel[i];
+            std::optional<PixelRays> px;
+            if (rays == 0 || !preparePixel(g.position[i], g.normal[i], o.radius, o.originOffset, pixelSeed(o.seed, i), px))
+                continue;
+            std::uint32_t hitsInfinite = 0;
+            std::fill(hits.begin(), hits.end(), 0u);
+            for (std::uint32_t ray = 0; ray < rays; ++ray) {
+                const float e = field.minExcess(px->origin, px->direction(ray), px->tfar, enough);
+                if (!std::isfinite(e)) continue;
+                ++hitsInfinite;
+                for (std::size_t t = 0; t < k; ++t) hits[t] += e < o.thicknesses[t];
+            }
+            r.infinite[i] = float(hitsInfinite) / float(rays);
+            for (std::size_t t = 0; t < k; ++t) r.finite[t][i] = float(hits[t]) / float(rays);
+        }
+    });
+    r.seconds = seconds();
+    if (!file.empty()) {
+        try {
+            storeCache(file, r);
+        } catch (const std::exception& e) {
+            logWarning(std::string("screen-space limit: result not cached: ") + e.what());
+        }
+    }
+    return r;
+}
+
+} // namespace rtgi::reference
