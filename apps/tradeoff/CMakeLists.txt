@@ -1,10 +1,13 @@
 # rtgi-tradeoff: AO error versus GPU time against the ray-traced reference.
-# rtgi_tradeoff is the reusable part (a frame's reference: ViewReference.h, and the plot);
+# rtgi_tradeoff is the reusable part (a frame's reference: ViewReference.h, the views and their
+# fit/test split, the fitted defaults, and the plot with FreeType text);
 # the tool renders through the engine's offscreen renderer (app/COffscreenRenderer.h).
 find_package(nlohmann_json 3 REQUIRED)
-add_library(rtgi_tradeoff ViewReference.cpp Plot.cpp)
+find_package(Freetype REQUIRED)
+add_library(rtgi_tradeoff ViewReference.cpp ViewSet.cpp FittedDefaults.cpp Plot.cpp TextRaster.cpp)
 target_include_directories(rtgi_tradeoff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rtgi_tradeoff PUBLIC rtgi_app rtgi_ao rtgi_reference rtgi_scene rtgi_render rtgi_backends)
+target_link_libraries(rtgi_tradeoff PUBLIC rtgi_app rtgi_ao rtgi_reference rtgi_scene rtgi_render rtgi_backends nlohmann_json::nlohmann_json
+                                    PRIVATE Freetype::Freetype)
 rtgi_warnings(rtgi_tradeoff)
 
 add_executable(rtgi-tradeoff main.cpp)

@@ -4,14 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "TextRaster.h"
+
 namespace rtgi::tradeoff {
 namespace {
-
-// 3x5 glyphs, one row per 3 bits (MSB = left), for "0123456789.-".
-constexpr std::uint8_t kGlyphs[12][5] = {
-    {7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1}, {7, 4, 7, 1, 7},
-    {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}, {0, 0, 0, 0, 2}, {0, 0, 7, 0, 0},
-};
 
 struct Canvas {
     PlotImage& img;
@@ -43,17 +39,9 @@ struct Canvas {
             set(x + int(std::lround(r * std::cos(t))), y + int(std::lround(r * std::sin(t))), c);
         }
     }
-    // Text of digits, '.', '-' at scale 2; (x, y) is the top-left corner.
-    void text(int x, int y, const std::string& s, std::array<std::uint8_t, 3> c) {
-        for (char ch : s) {
-            const int g = ch == '.' ? 10 : ch == '-' ? 11 : (ch >= '0' && ch <= '9') ? ch - '0' : -1;
-            if (g >= 0)
-                for (int r = 0; r < 5; ++r)
-                    for (int b = 0; b < 3; ++b)
-                        if (kGlyphs[g][r] & (4 >> b)) square(x + 2 * b, y + 2 * r, 0, c), set(x + 2 * b + 1, y + 2 * r, c),
-                                                          set(x + 2 * b, y + 2 * r + 1, c), set(x + 2 * b + 1, y + 2 * r + 1, c);
-            x += 8;
-        }
+    void dashed(int x0, int x1, int y, std::array<std::uint8_t, 3> c) {
+        for (int x = x0; x <= x1; ++x)
+            if ((x / 6) % 2 == 0) set(x, y, c), set(x, y + 1, c);
     }
 };
 
@@ -73,12 +61,23 @@ std::string label(double v, double step) {
 
 } // namespace
 
-PlotImage drawScatter(const std::vector<PlotPoint>& points, int width, int height) {
-    PlotImage img{width, height, std::vector<std::uint8_t>(std::size_t(width) * std::size_t(height) * 3, 255)};
+PlotImage drawScatter(const std::vector<PlotPoint>& points, const PlotSpec& spec, int width, int height) {
+    PlotImage img{width, height, std::vector<std::uint8_t>(std::size_t(width) * std::size_t(height) * 3, 255), {}};
     Canvas c{img};
-    const int left = 70, right = 20, top = 20, bottom = 50;
+    const TextRaster small(spec.font, 12), medium(spec.font, 14), large(spec.font, 17);
+    const std::array<std::uint8_t, 3> black{0, 0, 0}, grid{225, 225, 225}, grey{90, 90, 90}, limitColour{120, 120, 120};
+    auto text = [&](const TextRaster& f, int x, int y, const std::string& s, std::array<std::uint8_t, 3> colour,
+                    TextRaster::Direction d = TextRaster::Right) {
+        const int w = f.draw(img.rgb, width, height, x, y, s, colour, d);
+        if (d == TextRaster::Right) img.texts.push_back({s, x, y, w, f.lineHeight()});
+        else img.texts.push_back({s, x, y, f.lineHeight(), w});
+        return w;
+    };
+    int legendWidth = 0;
+    for (const std::string& s : spec.series) legendWidth = std::max(legendWidth, medium.measure(s));
+    const int left = 90, right = legendWidth + 60, top = 50, bottom = 64;
     const int pw = width - left - right, ph = height - top - bottom;
-    // x: log10 of milliseconds (the methods span two decades); y: linear dB.
+    // x: log10 of milliseconds (the methods span two decades); y: linear dB, the lines included.
     double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
     for (const auto& p : points) {
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || p.x <= 0) continue;
@@ -87,6 +86,8 @@ PlotImage drawScatter(const std::vector<PlotPoint>& points, int width, int heigh
         ymin = std::min(ymin, p.y);
         ymax = std::max(ymax, p.y);
     }
+    for (const PlotLine& l : spec.lines)
+        if (std::isfinite(l.y)) ymin = std::min(ymin, l.y), ymax = std::max(ymax, l.y);
     if (xmin > xmax) xmin = 0.1, xmax = 10;
     if (ymin > ymax) ymin = 0, ymax = 1;
     const double lx0 = std::floor(std::log10(xmin) * 2) / 2, lx1 = std::max(lx0 + 0.5, std::ceil(std::log10(xmax) * 2) / 2);
@@ -94,7 +95,6 @@ PlotImage drawScatter(const std::vector<PlotPoint>& points, int width, int heigh
     const double y0 = std::floor(ymin / ys) * ys - ys * 0.5, y1 = std::ceil(ymax / ys) * ys + ys * 0.5;
     auto px = [&](double x) { return left + int(std::lround((std::log10(std::max(x, 1e-12)) - lx0) / (lx1 - lx0) * pw)); };
     auto py = [&](double y) { return top + ph - int(std::lround((y - y0) / (y1 - y0) * ph)); };
-    const std::array<std::uint8_t, 3> black{0, 0, 0}, grid{225, 225, 225}, grey{90, 90, 90};
     for (int d = int(std::floor(lx0)); d <= int(std::ceil(lx1)); ++d)
         for (double m : {1.0, 2.0, 5.0}) {
             const double x = m * std::pow(10.0, d);
@@ -102,16 +102,25 @@ PlotImage drawScatter(const std::vector<PlotPoint>& points, int width, int heigh
             c.line(px(x), top, px(x), top + ph, grid);
             c.line(px(x), top + ph, px(x), top + ph + 6, black);
             const std::string s = label(x, x);
-            c.text(px(x) - int(s.size()) * 4, top + ph + 10, s, grey);
+            text(small, px(x) - small.measure(s) / 2, top + ph + 8, s, grey);
         }
     for (double y = std::ceil(y0 / ys) * ys; y <= y1 + 1e-9; y += ys) {
         c.line(left, py(y), left + pw, py(y), grid);
         c.line(left - 6, py(y), left, py(y), black);
         const std::string s = label(y, ys);
-        c.text(left - 10 - int(s.size()) * 8, py(y) - 5, s, grey);
+        text(small, left - 10 - small.measure(s), py(y) - small.lineHeight() / 2, s, grey);
     }
     c.line(left, top, left, top + ph, black);
     c.line(left, top + ph, left + pw, top + ph, black);
+    text(large, left + (pw - large.measure(spec.title)) / 2, 12, spec.title, black);
+    text(medium, left + (pw - medium.measure(spec.xLabel)) / 2, top + ph + 32, spec.xLabel, black);
+    text(medium, 12, top + (ph - medium.measure(spec.yLabel)) / 2, spec.yLabel, black, TextRaster::Up);
+    // Reference lines, labelled at their left end just above the line.
+    for (const PlotLine& l : spec.lines) {
+        if (!std::isfinite(l.y)) continue;
+        c.dashed(left, left + pw, py(l.y), limitColour);
+        text(small, left + 8, py(l.y) - small.lineHeight() - 1, l.label, grey);
+    }
     // Pareto front: sorted by time, joined.
     std::vector<PlotPoint> front;
     for (const auto& p : points)
@@ -124,6 +133,21 @@ PlotImage drawScatter(const std::vector<PlotPoint>& points, int width, int heigh
         c.square(px(p.x), py(p.y), 2, kSeriesColours[std::size_t(p.series) % kSeriesColours.size()]);
     }
     for (const auto& p : front) c.ring(px(p.x), py(p.y), 6, black);
+    // Legend: a swatch and the name of each series, then the front's and the lines' marks.
+    int ly = top + 4;
+    const int lx = left + pw + 20;
+    for (std::size_t i = 0; i < spec.series.size(); ++i, ly += medium.lineHeight() + 4) {
+        c.square(lx + 5, ly + medium.lineHeight() / 2, 4, kSeriesColours[i % kSeriesColours.size()]);
+        text(medium, lx + 16, ly, spec.series[i], black);
+    }
+    ly += 6;
+    c.ring(lx + 5, ly + medium.lineHeight() / 2, 6, black);
+    text(medium, lx + 16, ly, "Pareto front", black);
+    ly += medium.lineHeight() + 4;
+    if (!spec.lines.empty()) {
+        c.dashed(lx, lx + 12, ly + medium.lineHeight() / 2, limitColour);
+        text(medium, lx + 16, ly, "screen-space limit", black);
+    }
     return img;
 }
 

@@ -1,11 +1,20 @@
 // rtgi-tradeoff: measured error versus GPU time of every AO method and setting, against
-// the ray-traced reference of exactly what the GPU rendered (ViewReference.h).
+// the ray-traced reference of exactly what the GPU rendered (ViewReference.h), and against
+// the screen-space limit of the same G-buffer (reference/ScreenSpaceLimit.h).
 //
-//     rtgi-tradeoff --out DIR [--size WxH] [--scenes sponza,sibenik,cornell] [--views N]
-//                   [--quick] [--threads N] [--min-rays N] [--max-rays N]
+//     rtgi-tradeoff --out DIR [--size WxH] [--target-size WxH] [--scenes sponza,sibenik,cornell]
+//                   [--views N] [--quick] [--fit-only | --integrate-only] [--cache DIR] [--threads N] ...
 //
-// Writes DIR/tradeoff.md, tradeoff.json, tradeoff.png, heatmaps/*.png, and caches the
-// reference images in DIR/cache/. Exit codes: 0 done, 1 failure, 2 bad command line.
+// The run, in phases, so nothing CPU-heavy runs while the GPU is timed:
+//  1. integrate: per view and radius, the G-buffer, the reference and the screen-space
+//     limits (cached in --cache, default DIR/cache);
+//  2. fit: each method's strength and fit-grid parameters, on the fitting views only
+//     (views.json "use": "fit"), maximising the mean PSNR sRGB over them;
+//  3. sweep: every setting on every view, timed (min/median/max over --frames);
+//  4. target cells: each method's best setting at --target-size on the test views, r1;
+//  5. temporal: dB after 1, 2, 4, ... 32 still frames, test views, r1.
+// Writes DIR/tradeoff.md, tradeoff.json, tradeoff.png, fitted-defaults.json, heatmaps/*.png.
+// Exit codes: 0 done, 1 failure, 2 bad command line.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,20 +23,23 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
-#include <thread>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
 #include "BuiltinBackends.h"
+#include "FittedDefaults.h"
 #include "Plot.h"
 #include "ProgramOptions.h"
 #include "ViewReference.h"
+#include "ViewSet.h"
 #include "ao/CAORenderer.h"
 #include "ao/techniques/TechniqueRegistry.h"
 #include "app/COffscreenRenderer.h"
@@ -37,6 +49,7 @@
 #include "model/ModelFactory.h"
 #include "reference/HeatMap.h"
 #include "reference/Metrics.h"
+#include "reference/ScreenSpaceLimit.h"
 #include "render/BackendRegistry.h"
 #include "render/CRenderContext.h"
 #include "scene/CMesh.h"
@@ -45,23 +58,30 @@
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 using namespace rtgi;
+using namespace rtgi::tradeoff;
 using rtgi::ao::AOMethod;
 using rtgi::ao::AOSettings;
 
 namespace {
 
+// Thicknesses of the screen-space limit's height field, in AO radii (plus infinity).
+const std::vector<float> kThicknessFactors{0.1f, 0.2f, 0.4f, 0.8f, 1.6f};
+// Frames accumulated in the temporal table.
+const std::vector<int> kTemporalFrames{1, 2, 4, 8, 16, 32};
+
 struct Options {
     fs::path out;
     int width = 256, height = 256;
+    int targetWidth = 512, targetHeight = 512;   // 0: no target cells
     std::vector<std::string> scenes{"sponza", "sibenik", "cornell"};
     int views = -1;   // -1: all in the file
-    bool quick = false;
+    bool quick = false, fitOnly = false, integrateOnly = false;
     int threads = 0;
     int minRays = 256, maxRays = 1024;
     float targetError = 0.01f;
     int warmup = 3, frames = 7;
     fs::path viewsFile = RTGI_TRADEOFF_VIEWS;
-    fs::path scenesDir;
+    fs::path scenesDir, cacheDir;
     std::string command;
 };
 
@@ -74,11 +94,12 @@ struct UsageError : std::runtime_error {
 std::optional<int> parse(int argc, char** argv, Options& o) {
     for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + std::string(argv[i]);
     CLI::App app{"Sweeps every AO method and setting over fixed views of Sponza, Sibenik and a Cornell\n"
-                 "box, timing each on the GPU and comparing it with a ray-traced reference.",
+                 "box, timing each on the GPU and comparing it with a ray-traced reference and with the\n"
+                 "screen-space limit (what the G-buffer alone can give).",
                  "rtgi-tradeoff"};
     cli::setUp(app);
     app.footer("exit codes: 0 done, 1 failure, 2 bad command line");
-    app.add_option("--out", o.out, "output folder (tradeoff.md/.json/.png, heatmaps/, cache/)")
+    app.add_option("--out", o.out, "output folder (tradeoff.md/.json/.png, fitted-defaults.json, heatmaps/)")
         ->required()
         ->type_name("DIR");
     app.add_option_function<std::string>(
@@ -88,6 +109,15 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
                o.width = int(size.width), o.height = int(size.height);
            },
            "render size (default 256x256; the reference costs per pixel)")
+        ->check(cli::sizeWxH(8, 4096))
+        ->type_name("WxH");
+    app.add_option_function<std::string>(
+           "--target-size",
+           [&](const std::string& s) {
+               const auto size = cli::toSize(s);
+               o.targetWidth = int(size.width), o.targetHeight = int(size.height);
+           },
+           "size of the target cells: each method's best setting on the test views at r1 (default 512x512)")
         ->check(cli::sizeWxH(8, 4096))
         ->type_name("WxH");
     app.add_option_function<std::string>(
@@ -106,7 +136,10 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     app.add_option("--views", o.views, "first N views of each scene (default all in the views file)")
         ->check(cli::atLeast(1))
         ->type_name("N");
-    app.add_flag("--quick", o.quick, "middle radius only, a coarse parameter fit, fewer frames");
+    app.add_flag("--quick", o.quick, "middle radius only, a coarse parameter fit, fewer frames, no target cells, short temporal table");
+    app.add_flag("--fit-only", o.fitOnly, "integrate and fit only: write fitted-defaults.json and stop");
+    app.add_flag("--integrate-only", o.integrateOnly, "fill the cache (references and limits of every view and target cell) and stop");
+    app.add_option("--cache", o.cacheDir, "reference and screen-space limit cache (default DIR/cache)")->type_name("DIR");
     app.add_option("--threads", o.threads, "reference threads (default 0 = all)")
         ->check(cli::atLeast(0))
         ->type_name("N");
@@ -118,10 +151,11 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     app.add_option("--warmup", o.warmup, "frames before timing (default 3)")
         ->check(cli::atLeast(0))
         ->type_name("N");
-    app.add_option("--frames", o.frames, "timed frames, median reported (default 7)")
+    app.add_option("--frames", o.frames, "timed frames, min/median/max reported (default 7)")
         ->check(cli::atLeast(1))
         ->type_name("N");
-    app.add_option("--views-file", o.viewsFile, "camera views (default apps/tradeoff/views.json)")->type_name("FILE");
+    app.add_option("--views-file", o.viewsFile, "camera views and their fit/test split (default apps/tradeoff/views.json)")
+        ->type_name("FILE");
     app.add_option("--scenes-dir", o.scenesDir, "scene folder (default $RTGI_SCENES or ../shared/scenes)")
         ->type_name("DIR");
     auto check = [&] {
@@ -132,24 +166,30 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     if (o.quick) {
         o.warmup = std::min(o.warmup, 2);
         o.frames = std::min(o.frames, 3);
+        o.targetWidth = o.targetHeight = 0;
     }
     if (o.scenesDir.empty()) {
         const char* env = std::getenv("RTGI_SCENES");
         o.scenesDir = env && *env ? fs::path(env) : fs::path(RTGI_DEFAULT_SCENES);
     }
+    if (o.cacheDir.empty()) o.cacheDir = o.out / "cache";
     return std::nullopt;
 }
 
 void progress(const std::string& s) { std::cerr << s << std::endl; }
+std::string fmt(double v, int decimals = 2) { return fixed(v, decimals); }
+json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+// PSNR is +infinity for identical images; tables and means cap it.
+double capped(double db) { return std::min(db, 99.0); }
 
 // ---- what is swept ------------------------------------------------------------------
 
 // A method as compared (the registry's cases, ao/techniques/TechniqueRegistry.h): its own
-// free parameters are fitted once (on the fit view), strength for every method and each
-// technique parameter with a fit grid.
+// free parameters, strength and each technique parameter with a fit grid, are fitted on
+// the fitting views.
 struct Family {
     std::string key;           // ssao, haao-near-square, ...
-    AOSettings base;           // the method and the parameter the case fixes
+    AOSettings base;           // the method, the parameter the case fixes, its default strength
     std::vector<int> samples;
     std::vector<float> strengthGrid;
     std::vector<const ao::ParameterSpec*> fitted;   // technique parameters searched ...
@@ -172,12 +212,6 @@ std::vector<Family> families(bool quick) {
     return out;
 }
 
-struct Fitted {
-    AOSettings settings;       // strength and the fitted parameters
-    double psnr = 0;
-    int evaluations = 0;
-};
-
 // Every combination of the family's parameter grids (the first parameter outermost).
 std::vector<std::vector<float>> gridPoints(const Family& f) {
     std::vector<std::vector<float>> points{{}};
@@ -198,35 +232,30 @@ struct Config {
     AOSettings s;
     int radiusIndex = 0;
     std::string label() const {
-        std::string l = std::to_string(s.samples) + " spl, " + (s.blur ? "blur" : "no blur") + ", r" +
-                        std::to_string(radiusIndex) + ", " + (s.fp32 ? "fp32" : "fp16") + ", " +
-                        (s.halfResolution ? "half" : "full");
-        return l;
+        return std::to_string(s.samples) + " spl, " + (s.blur ? "blur" : "no blur") + ", r" + std::to_string(radiusIndex) + ", " +
+               (s.fp32 ? "fp32" : "fp16") + ", " + (s.halfResolution ? "half" : "full");
     }
 };
 
-struct Result {
-    std::string scene;
-    int view = 0;
-    std::string family;
-    std::string settings;
-    Config config;
-    float radius = 0;
-    double ms = 0, aoMs = 0, wallMs = 0;
-    reference::AoMetrics m;
+// min / median / max of timed frames.
+struct Spread {
+    double min = NAN, median = NAN, max = NAN;
+    static Spread of(const std::vector<double>& v) {
+        if (v.empty()) return {};
+        return {*std::min_element(v.begin(), v.end()), rtgi::median(v), *std::max_element(v.begin(), v.end())};
+    }
+    std::string text() const { return fmt(median) + " (" + fmt(min) + "–" + fmt(max) + ")"; }
+    json toJson() const { return {{"min", num(min)}, {"median", num(median)}, {"max", num(max)}}; }
 };
 
-// ---- one scene on the GPU -----------------------------------------------------------
-
-struct SceneDef {
-    std::string name, file;
-    float fov = 60;
-    float rotateX = 0;   // degrees about +x applied to the model (z-up files)
-    struct View {
-        glm::vec3 eye, target;
-    };
-    std::vector<View> views;
+struct Timing {
+    Spread ms, aoMs, wallMs;
 };
+
+// Which timed passes are the AO's cost: everything but the G-buffer and the composite, so
+// a technique's passes, the blur and any denoise or temporal pass a technique or the
+// renderer adds all count without naming them here.
+bool isAoPass(const std::string& pass) { return pass != "gbuffer" && pass != "composite"; }
 
 // The tool's renderer, plus the timing of a setting on the current view.
 // GL on EGL without debug checks: the timings are the tool's product.
@@ -235,11 +264,7 @@ struct Bench : COffscreenRenderer {
         : COffscreenRenderer({.width = std::uint32_t(width), .height = std::uint32_t(height), .debug = false,
                               .label = "tradeoff.frame"}) {}
 
-    struct Timing {
-        double ms = 0, aoMs = 0, wallMs = 0;
-    };
-    // Renders warm-up then timed frames; GPU times are sums of passTimesMs (all passes,
-    // and the AO passes alone: everything but the G-buffer and the composite).
+    // Renders warm-up then timed frames; GPU times are sums of passTimesMs.
     Timing run(const AOSettings& s, int warmup, int frames) {
         ao().setSettings(s);
         // passTimesMs() reports the frame two before: two more frames before timing, so
@@ -258,434 +283,703 @@ struct Bench : COffscreenRenderer {
             double sum = 0, aoSum = 0;
             for (const auto& p : times) {
                 sum += p.ms;
-                if (p.pass != "gbuffer" && p.pass != "composite") aoSum += p.ms;
+                if (isAoPass(p.pass)) aoSum += p.ms;
             }
             total.push_back(sum);
             aoOnly.push_back(aoSum);
         }
-        return {median(total), median(aoOnly), median(wall)};
+        return {Spread::of(total), Spread::of(aoOnly), Spread::of(wall)};
     }
 };
 
-std::vector<SceneDef> loadViews(const fs::path& file, std::vector<float>& fractions, std::string& fitScene, int& fitView) {
-    std::ifstream in(file);
-    if (!in) throw Error(file.string(), "cannot open the views file");
-    json j;
-    try {
-        j = json::parse(in);
-    } catch (const std::exception& e) {
-        throw Error(file.string(), std::string("not JSON: ") + e.what());
-    }
-    fractions = j.at("radiusFractions").get<std::vector<float>>();
-    fitScene = j.at("fit").at("scene").get<std::string>();
-    fitView = j.at("fit").at("view").get<int>();
-    std::vector<SceneDef> out;
-    for (const auto& s : j.at("scenes")) {
-        SceneDef d;
-        d.name = s.at("name").get<std::string>();
-        d.file = s.at("file").get<std::string>();
-        d.fov = s.value("fovDegrees", 60.0f);
-        d.rotateX = s.value("rotateXDegrees", 0.0f);
-        for (const auto& v : s.at("views")) {
-            auto e = v.at("eye").get<std::vector<float>>(), t = v.at("target").get<std::vector<float>>();
-            if (e.size() != 3 || t.size() != 3) throw Error(file.string(), "eye/target need 3 numbers");
-            d.views.push_back({{e[0], e[1], e[2]}, {t[0], t[1], t[2]}});
-        }
-        out.push_back(d);
-    }
-    return out;
+// A scene's model on the GPU and its framing; views are set on it (setView).
+struct LoadedScene {
+    SceneDef def;
+    std::shared_ptr<CMesh> mesh;
+    SceneFraming framing;
+    std::vector<float> radii;   // per radius index, scene units
+};
+
+// The reference and the screen-space limits of one view at one radius and size.
+struct RadiusData {
+    reference::ReferenceResult ref;
+    reference::ScreenSpaceLimit limit;
+    double limitInfDb = 0;              // PSNR sRGB of the limit with T = infinity against the reference
+    std::vector<double> limitDb;        // ... with each kThicknessFactors
+    std::size_t bestT = 0;              // the thickness with the highest limitDb
+    const std::vector<float>& bestLimit() const { return limit.finite[bestT]; }
+    double bestDb() const { return limitDb[bestT]; }
+};
+
+struct ViewData {
+    std::size_t scene = 0;
+    int view = 0;
+    bool fit = false;
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> covered;
+    std::map<int, RadiusData> radius;
+    json info;
+};
+
+struct Result {
+    std::string scene;
+    int view = 0;
+    bool fit = false;
+    int width = 0;
+    std::string family, settings;
+    Config config;
+    Timing t;
+    reference::AoMetrics m;       // against the reference
+    double vsLimitDb = 0;         // PSNR sRGB against the view's best-T limit
+    double limitInfDb = 0, limitBestDb = 0;
+};
+
+std::vector<int> chosenRadii(const Options& o, std::size_t count) {
+    if (o.quick) return {int(count / 2)};
+    std::vector<int> r;
+    for (int i = 0; i < int(count); ++i) r.push_back(i);
+    return r;
 }
 
-std::string fmt(double v, int decimals = 2) { return fixed(v, decimals); }
+void setView(Bench& bench, const LoadedScene& s, const SceneDef::View& v) {
+    bench.resetScene();
+    CSceneNode& node = bench.scene().root().addChild("model");
+    node.setRotation(glm::angleAxis(glm::radians(s.def.rotateX), glm::vec3(1, 0, 0)));
+    node.addEntity({.mesh = s.mesh});
+    bench.scene().update(0.0);
+    bench.camera().setPerspective(glm::radians(s.def.fov), s.framing.nearPlane, s.framing.farPlane);
+    bench.camera().lookAt(v.eye, v.target);
+}
+
+// Phase 1 for one view at the bench's size: G-buffer, references and limits for `radii`.
+ViewData integrate(Bench& bench, const Options& o, const LoadedScene& s, std::size_t sceneIndex, int vi,
+                   const std::vector<int>& radii) {
+    const int w = int(bench.width()), h = int(bench.height());
+    const std::string tag = s.def.name + " v" + std::to_string(vi) + " " + std::to_string(w) + "x" + std::to_string(h);
+    const SceneDef::View& v = s.def.views[std::size_t(vi)];
+    setView(bench, s, v);
+    bench.run(AOSettings{.method = AOMethod::SSAO}, 0, 1);   // one frame for the G-buffer
+    const EyeGeometry geo = gatherEyeGeometry(bench.scene(), bench.camera().viewDouble());
+    const reference::ReferenceScene rs(geo.xyz, geo.indices);
+    const GBufferReadback readback = readGBuffer(bench.device(), bench.ao(), bench.camera(), w, h);
+    SampleStats stats;
+    const reference::GBufferSamples samples = gbufferSamples(readback, rs, &stats);
+    progress("[" + tag + "] " + std::to_string(stats.covered) + " covered pixels, " + std::to_string(stats.rayNormals) +
+             " ray-cast normals, " + std::to_string(stats.fallbackNormals) + " fallbacks, " + std::to_string(stats.depthMismatch) +
+             " depth mismatches");
+    if (stats.covered == 0) throw Error(tag, "the view sees nothing");
+    ViewData d{sceneIndex, vi, v.fit, w, h, samples.covered, {}, {}};
+    json refJson = json::array();
+    for (int ri : radii) {
+        reference::ReferenceOptions ro;
+        ro.radius = s.radii[std::size_t(ri)];
+        ro.minRays = o.minRays;
+        ro.maxRays = o.maxRays;
+        ro.targetStdError = o.targetError;
+        ro.threads = o.threads;
+        ro.cacheDir = o.cacheDir;
+        int lastPct = -1;
+        ro.progress = [&](float f) {
+            const int pct = int(f * 100);
+            if (pct / 10 != lastPct / 10) {
+                std::cerr << "\r[" << tag << "] reference r" << ri << " " << pct << "%   " << std::flush;
+                lastPct = pct;
+            }
+            return true;
+        };
+        RadiusData rd;
+        rd.ref = reference::computeReferenceAO(rs, samples, ro);
+        std::cerr << "\r";
+        reference::ScreenSpaceLimitOptions lo;
+        lo.radius = ro.radius;
+        for (float f : kThicknessFactors) lo.thicknesses.push_back(f * ro.radius);
+        lo.raysPerPixel = rd.ref.rays;
+        lo.originOffset = ro.originOffset;
+        lo.seed = ro.seed;
+        lo.cacheDir = o.cacheDir;
+        rd.limit = reference::computeScreenSpaceLimit(samples, {.scale = readback.scale, .ortho = readback.ortho}, lo);
+        rd.limitInfDb = reference::compareAO(rd.limit.infinite, rd.ref.ao, samples.covered, w, h).psnrSrgbVisibility;
+        for (const auto& layer : rd.limit.finite)
+            rd.limitDb.push_back(reference::compareAO(layer, rd.ref.ao, samples.covered, w, h).psnrSrgbVisibility);
+        rd.bestT = std::size_t(std::max_element(rd.limitDb.begin(), rd.limitDb.end()) - rd.limitDb.begin());
+        double meanAo = 0, meanErr = 0;
+        for (std::size_t i = 0; i < rd.ref.ao.size(); ++i)
+            if (samples.covered[i]) meanAo += rd.ref.ao[i], meanErr += rd.ref.stdError[i];
+        meanAo /= double(stats.covered);
+        meanErr /= double(stats.covered);
+        progress("[" + tag + "] r" + std::to_string(ri) + " (radius " + fmt(ro.radius, 3) + "): reference " +
+                 (rd.ref.fromCache ? "from cache" : fmt(rd.ref.seconds, 1) + " s") + ", mean AO " + fmt(meanAo, 3) +
+                 "; screen-space limit " + (rd.limit.fromCache ? "from cache" : fmt(rd.limit.seconds, 1) + " s") + ", " +
+                 fmt(rd.limitInfDb) + " dB at T=inf, " + fmt(rd.bestDb()) + " dB at T=" + fmt(kThicknessFactors[rd.bestT], 1) + "R");
+        const std::string base = s.def.name + "-v" + std::to_string(vi) + "-r" + std::to_string(ri) + (w == o.width && h == o.height ? "" : "-" + std::to_string(w));
+        reference::writeVisibilityImage(o.out / "heatmaps" / (base + "-reference.png"), flipRows(rd.ref.ao, w, h),
+                                        flipRows(samples.covered, w, h), w, h);
+        reference::writeVisibilityImage(o.out / "heatmaps" / (base + "-limit.png"), flipRows(rd.bestLimit(), w, h),
+                                        flipRows(samples.covered, w, h), w, h);
+        refJson.push_back({{"radiusIndex", ri}, {"radius", ro.radius}, {"seconds", rd.ref.seconds}, {"fromCache", rd.ref.fromCache},
+                           {"totalRays", rd.ref.totalRays}, {"meanAO", meanAo}, {"meanStdError", meanErr},
+                           {"invalidPixels", rd.ref.invalidPixels},
+                           {"limit", {{"thicknessFactors", kThicknessFactors}, {"psnrSrgbInfinite", num(rd.limitInfDb)},
+                                      {"psnrSrgb", rd.limitDb}, {"bestThicknessFactor", kThicknessFactors[rd.bestT]},
+                                      {"seconds", rd.limit.seconds}, {"fromCache", rd.limit.fromCache}}}});
+        d.radius.emplace(ri, std::move(rd));
+    }
+    d.info = {{"scene", s.def.name}, {"view", vi}, {"use", v.fit ? "fit" : "test"}, {"width", w}, {"height", h},
+              {"eye", {v.eye.x, v.eye.y, v.eye.z}}, {"target", {v.target.x, v.target.y, v.target.z}},
+              {"coveredPixels", stats.covered}, {"rayNormals", stats.rayNormals}, {"fallbackNormals", stats.fallbackNormals},
+              {"depthMismatch", stats.depthMismatch}, {"references", refJson}};
+    return d;
+}
 
 json metricsJson(const reference::AoMetrics& m) {
-    auto num = [](double v) -> json { return std::isfinite(v) ? json(v) : json(nullptr); };
     return {{"pixels", m.pixels}, {"nanPixels", m.nanPixels}, {"psnrSrgbVisibility", num(m.psnrSrgbVisibility)},
             {"psnrLinear", num(m.psnrLinear)}, {"mae", m.mae}, {"rmse", m.rmse}, {"bias", m.bias},
             {"maxAbsError", m.maxAbsError}, {"ssim", m.ssim}};
 }
 
+// Mean over results of one method + setting (one row of the report's tables).
+struct Agg {
+    std::string family, settings;
+    std::size_t familyIndex = 0;
+    int radiusIndex = 0;
+    int n = 0;
+    double ms = 0, msMin = 0, msMax = 0, aoMs = 0, psnr = 0, psnrLin = 0, mae = 0, rmse = 0, bias = 0, ssim = 0;
+    double limitInf = 0, limitBest = 0, vsLimit = 0;
+    bool pareto = false;
+    Config config;
+};
+
+std::vector<Agg> aggregate(const std::vector<Result>& results, bool fitViews) {
+    std::vector<Agg> agg;
+    std::map<std::string, std::size_t> index;
+    for (const Result& r : results) {
+        if (r.fit != fitViews) continue;
+        const std::string key = r.family + " | " + r.settings;
+        auto it = index.find(key);
+        if (it == index.end()) {
+            it = index.emplace(key, agg.size()).first;
+            agg.push_back({r.family, r.settings, r.config.family, r.config.radiusIndex});
+            agg.back().config = r.config;
+        }
+        Agg& a = agg[it->second];
+        ++a.n;
+        a.ms += r.t.ms.median, a.msMin += r.t.ms.min, a.msMax += r.t.ms.max, a.aoMs += r.t.aoMs.median;
+        a.psnr += capped(r.m.psnrSrgbVisibility), a.psnrLin += capped(r.m.psnrLinear);
+        a.mae += r.m.mae, a.rmse += r.m.rmse, a.bias += r.m.bias, a.ssim += r.m.ssim;
+        a.limitInf += capped(r.limitInfDb), a.limitBest += capped(r.limitBestDb), a.vsLimit += capped(r.vsLimitDb);
+    }
+    for (Agg& a : agg) {
+        const double n = a.n;
+        for (double* v : {&a.ms, &a.msMin, &a.msMax, &a.aoMs, &a.psnr, &a.psnrLin, &a.mae, &a.rmse, &a.bias, &a.ssim, &a.limitInf,
+                          &a.limitBest, &a.vsLimit})
+            *v /= n;
+    }
+    std::vector<std::size_t> order(agg.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return agg[a].ms != agg[b].ms ? agg[a].ms < agg[b].ms : agg[a].psnr > agg[b].psnr;
+    });
+    double best = -INFINITY;
+    for (std::size_t i : order)
+        if (agg[i].psnr > best) {
+            agg[i].pareto = true;
+            best = agg[i].psnr;
+        }
+    return agg;
+}
+
+// The row of family `fi` with the highest mean PSNR (optionally at one radius).
+const Agg* bestOf(const std::vector<Agg>& agg, std::size_t fi, int radiusIndex = -1) {
+    const Agg* best = nullptr;
+    for (const Agg& a : agg)
+        if (a.familyIndex == fi && (radiusIndex < 0 || a.radiusIndex == radiusIndex) && (!best || a.psnr > best->psnr)) best = &a;
+    return best;
+}
+
+std::string gridText(const std::vector<float>& g) {
+    std::string s = "{";
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", double(g[i]));
+        s += (i ? ", " : "") + std::string(buf);
+    }
+    return s + "}";
+}
+
+// Where the temporal table switches accumulation on. Temporal accumulation is an
+// AOSettings field of the denoise work (AOSettings::temporal); until it is part of
+// AOSettings this leaves the settings as they are, and the table shows single-frame
+// methods (flat in k, the control).
+AOSettings withTemporal(AOSettings s) { return s; }
+
+
 int runAll(const Options& o) {
     const auto start = std::chrono::steady_clock::now();
-    std::vector<float> fractions;
-    std::string fitScene;
-    int fitView = 0;
-    std::vector<SceneDef> defs = loadViews(o.viewsFile, fractions, fitScene, fitView);
+    const ViewSet set = loadViewSet(o.viewsFile);
+    const std::vector<float>& fractions = set.radiusFractions;
     std::vector<SceneDef> chosen;
     for (const auto& name : o.scenes) {
-        auto it = std::find_if(defs.begin(), defs.end(), [&](const SceneDef& d) { return d.name == name; });
-        if (it == defs.end()) throw UsageError("unknown scene '" + name + "' (not in " + o.viewsFile.string() + ")");
+        auto it = std::find_if(set.scenes.begin(), set.scenes.end(), [&](const SceneDef& d) { return d.name == name; });
+        if (it == set.scenes.end()) throw UsageError("unknown scene '" + name + "' (not in " + o.viewsFile.string() + ")");
         SceneDef d = *it;
         if (o.views > 0 && int(d.views.size()) > o.views) d.views.resize(std::size_t(o.views));
         if (d.views.empty()) throw Error(d.name, "no views in " + o.viewsFile.string());
         chosen.push_back(d);
     }
-    // The fit view: as the file says when that scene is swept, else the first view swept.
-    if (std::none_of(chosen.begin(), chosen.end(), [&](const SceneDef& d) { return d.name == fitScene && fitView < int(d.views.size()); })) {
-        fitScene = chosen.front().name;
-        fitView = 0;
+    // Without a fitting view among those chosen, the first view is the fit's, and says so.
+    bool anyFit = false;
+    for (const SceneDef& d : chosen)
+        for (const auto& v : d.views) anyFit |= v.fit;
+    if (!anyFit) {
+        chosen.front().views.front().fit = true;
+        progress("no fitting view among those chosen: fitting on " + chosen.front().name + " view 0");
     }
-    std::vector<int> radiusIndices;
-    if (o.quick) radiusIndices = {int(fractions.size() / 2)};
-    else
-        for (int i = 0; i < int(fractions.size()); ++i) radiusIndices.push_back(i);
+    const std::vector<int> radiusIndices = chosenRadii(o, fractions.size());
     const int midRadius = int(fractions.size() / 2);
+    const bool targets = o.targetWidth > 0 && !o.fitOnly;
 
-    fs::create_directories(o.out / "cache");
+    fs::create_directories(o.cacheDir);
     fs::create_directories(o.out / "heatmaps");
     const std::vector<Family> fams = families(o.quick);
-    std::vector<Fitted> fitted;   // until the fit: each family at its defaults
-    for (const Family& f : fams) fitted.push_back({f.base, 0, 0});
-    bool fitDone = false;
-    json fitJson;
-    std::vector<Result> results;
-    json viewsJson = json::array();
-
-    // Fit first: the fit view's scene goes first.
-    std::stable_sort(chosen.begin(), chosen.end(), [&](const SceneDef& a, const SceneDef& b) {
-        return (a.name == fitScene) > (b.name == fitScene);
-    });
 
     registerBuiltinBackends();
     Bench bench(o.width, o.height);
-    // The renderer as GL reports it, so the report names the device that produced it.
     const render::DeviceInfo gl = bench.device().info();
     const std::string renderer = gl.renderer + ", OpenGL " + gl.version + " on EGL";
+
+    std::vector<LoadedScene> scenes;
     for (const SceneDef& def : chosen) {
         const fs::path file = o.scenesDir / def.file;
         progress("[" + def.name + "] loading " + file.string());
-        C3DModel model = loadModel(file);
-        bench.resetScene();
-        auto mesh = CMesh::create(bench.device(), model, def.name);
-        CSceneNode& node = bench.scene().root().addChild("model");
-        node.setRotation(glm::angleAxis(glm::radians(def.rotateX), glm::vec3(1, 0, 0)));
-        node.addEntity({.mesh = mesh});
-        bench.scene().update(0.0);
-        // A quarter turn about x (the Z-up files) leaves the diagonal and the extent alone.
-        const Bounds b = model.bounds();
-        const SceneFraming framing = frameScene(b);
-        const float diagonal = framing.diagonal;
-        progress("[" + def.name + "] " + std::to_string(mesh->triangleCount()) + " triangles, bounds min (" + fmt(b.min.x) + ", " +
-                 fmt(b.min.y) + ", " + fmt(b.min.z) + ") max (" + fmt(b.max.x) + ", " + fmt(b.max.y) + ", " + fmt(b.max.z) +
-                 "), diagonal " + fmt(diagonal) +
-                 (def.rotateX != 0 ? ", turned " + fmt(def.rotateX, 0) + " degrees about x" : ""));
-        bench.camera().setPerspective(glm::radians(def.fov), framing.nearPlane, framing.farPlane);
-        std::vector<float> radii;
-        for (float f : fractions) radii.push_back(f * diagonal);
-
-        for (int vi = 0; vi < int(def.views.size()); ++vi) {
-            const std::string tag = def.name + " v" + std::to_string(vi);
-            bench.camera().lookAt(def.views[std::size_t(vi)].eye, def.views[std::size_t(vi)].target);
-            // One frame for the G-buffer; the geometry and samples are per view.
-            bench.run(AOSettings{.method = AOMethod::SSAO}, 1, 1);
-            const tradeoff::EyeGeometry geo = tradeoff::gatherEyeGeometry(bench.scene(), bench.camera().viewDouble());
-            const reference::ReferenceScene rs(geo.xyz, geo.indices);
-            tradeoff::SampleStats stats;
-            const reference::GBufferSamples samples =
-                tradeoff::gbufferSamples(bench.device(), bench.ao(), bench.camera(), o.width, o.height, rs, &stats);
-            progress("[" + tag + "] " + std::to_string(stats.covered) + " covered pixels, " + std::to_string(stats.rayNormals) +
-                     " ray-cast normals, " + std::to_string(stats.fallbackNormals) + " fallbacks, " +
-                     std::to_string(stats.depthMismatch) + " depth mismatches");
-            if (stats.covered == 0) throw Error(tag, "the view sees nothing");
-            std::map<int, reference::ReferenceResult> refs;
-            json refJson = json::array();
-            for (int ri : radiusIndices) {
-                reference::ReferenceOptions ro;
-                ro.radius = radii[std::size_t(ri)];
-                ro.minRays = o.minRays;
-                ro.maxRays = o.maxRays;
-                ro.targetStdError = o.targetError;
-                ro.threads = o.threads;
-                ro.cacheDir = o.out / "cache";
-                int lastPct = -1;
-                ro.progress = [&](float f) {
-                    const int pct = int(f * 100);
-                    if (pct / 10 != lastPct / 10) {
-                        std::cerr << "\r[" << tag << "] reference r" << ri << " " << pct << "%   " << std::flush;
-                        lastPct = pct;
-                    }
-                    return true;
-                };
-                reference::ReferenceResult r = reference::computeReferenceAO(rs, samples, ro);
-                std::cerr << "\r";
-                double meanAo = 0, meanErr = 0;
-                for (std::size_t i = 0; i < r.ao.size(); ++i)
-                    if (samples.covered[i]) meanAo += r.ao[i], meanErr += r.stdError[i];
-                meanAo /= double(stats.covered);
-                meanErr /= double(stats.covered);
-                progress("[" + tag + "] reference r" + std::to_string(ri) + " (radius " + fmt(ro.radius, 3) + ") " +
-                         (r.fromCache ? "from cache" : fmt(r.seconds, 1) + " s") + ", " + std::to_string(r.totalRays) +
-                         " rays, mean AO " + fmt(meanAo, 3) + ", mean std error " + fmt(meanErr, 4));
-                reference::writeVisibilityImage(o.out / "heatmaps" / (def.name + "-v" + std::to_string(vi) + "-r" + std::to_string(ri) + "-reference.png"),
-                                                tradeoff::flipRows(r.ao, o.width, o.height), tradeoff::flipRows(samples.covered, o.width, o.height),
-                                                o.width, o.height);
-                refJson.push_back({{"radiusIndex", ri}, {"radius", ro.radius}, {"seconds", r.seconds}, {"fromCache", r.fromCache},
-                                   {"totalRays", r.totalRays}, {"meanAO", meanAo}, {"meanStdError", meanErr},
-                                   {"invalidPixels", r.invalidPixels}});
-                refs.emplace(ri, std::move(r));
-            }
-            viewsJson.push_back({{"scene", def.name}, {"view", vi},
-                                 {"eye", {def.views[std::size_t(vi)].eye.x, def.views[std::size_t(vi)].eye.y, def.views[std::size_t(vi)].eye.z}},
-                                 {"target", {def.views[std::size_t(vi)].target.x, def.views[std::size_t(vi)].target.y, def.views[std::size_t(vi)].target.z}},
-                                 {"coveredPixels", stats.covered}, {"rayNormals", stats.rayNormals},
-                                 {"fallbackNormals", stats.fallbackNormals}, {"depthMismatch", stats.depthMismatch},
-                                 {"references", refJson}});
-
-            auto evaluate = [&](const AOSettings& s, int ri, int warmup, int frames, std::vector<float>* keep) {
-                Bench::Timing t = bench.run(s, warmup, frames);
-                std::vector<float> est = tradeoff::readOcclusion(bench.device(), bench.ao(), o.width, o.height);
-                const auto& ref = refs.at(ri);
-                reference::AoMetrics m = reference::compareAO(est, ref.ao, samples.covered, o.width, o.height);
-                if (keep) *keep = std::move(est);
-                return std::pair{t, m};
-            };
-
-            // ---- the fit, once, on the fit view --------------------------------------
-            if (!fitDone && def.name == fitScene && vi == fitView) {
-                progress("[" + tag + "] fitting each method's free parameters (PSNR sRGB, radius r" + std::to_string(midRadius) + ")");
-                fitJson = {{"scene", fitScene}, {"view", fitView}, {"radiusIndex", midRadius}, {"radius", radii[std::size_t(midRadius)]},
-                           {"criterion", "max PSNR of sRGB visibility"}, {"methods", json::object()}};
-                for (std::size_t fi = 0; fi < fams.size(); ++fi) {
-                    const Family& f = fams[fi];
-                    Fitted best{f.base, -INFINITY, 0};
-                    int evals = 0;
-                    for (const std::vector<float>& point : gridPoints(f))
-                        for (float st : f.strengthGrid) {
-                            AOSettings s = f.base;
-                            s.samples = f.samples[f.samples.size() / 2];
-                            s.radius = radii[std::size_t(midRadius)];
-                            s.strength = st;
-                            for (std::size_t p = 0; p < f.fitted.size(); ++p) s.set(f.fitted[p]->key, point[p]);
-                            auto [t, m] = evaluate(s, midRadius, 1, 1, nullptr);
-                            ++evals;
-                            if (m.psnrSrgbVisibility > best.psnr) best = {s, m.psnrSrgbVisibility, 0};
-                        }
-                    best.evaluations = evals;
-                    fitted[fi] = best;
-                    json mj = {{"samples", f.samples[f.samples.size() / 2]}, {"blur", false}, {"strengthGrid", f.strengthGrid},
-                               {"strength", best.settings.strength}, {"psnrSrgbVisibility", best.psnr}, {"evaluations", evals}};
-                    std::string found;
-                    for (std::size_t p = 0; p < f.fitted.size(); ++p) {
-                        const std::string key(f.fitted[p]->key);
-                        mj[key + "Grid"] = f.grids[p];
-                        mj[key] = best.settings.parameter(key);
-                        found += ", " + key + " " + fmt(best.settings.parameter(key), 3);
-                    }
-                    fitJson["methods"][f.key] = mj;
-                    progress("[" + tag + "] fit " + f.key + ": strength " + fmt(best.settings.strength) + found + " -> " +
-                             fmt(best.psnr) + " dB (" + std::to_string(evals) + " evaluations)");
-                }
-                fitDone = true;
-            }
-
-            // ---- the sweep -------------------------------------------------------------
-            std::vector<Config> configs;
-            for (std::size_t fi = 0; fi < fams.size(); ++fi)
-                for (int spl : fams[fi].samples)
-                    for (int ri : radiusIndices)
-                        for (bool blur : {false, true})
-                            for (int variant = 0; variant < 4; ++variant) {
-                                const bool fp32 = variant & 1, half = variant & 2;
-                                if (variant != 0 && ri != midRadius) continue;   // precision/resolution at the middle radius
-                                Config c;
-                                c.family = fi;
-                                c.radiusIndex = ri;
-                                c.s = fitted[fi].settings;
-                                c.s.samples = spl;
-                                c.s.radius = radii[std::size_t(ri)];
-                                c.s.blur = blur;
-                                c.s.fp32 = fp32;
-                                c.s.halfResolution = half;
-                                configs.push_back(c);
-                            }
-            std::vector<double> bestPsnr(fams.size(), -INFINITY);
-            std::vector<std::vector<float>> bestImage(fams.size());
-            std::vector<std::string> bestLabel(fams.size());
-            std::vector<int> bestRadius(fams.size(), midRadius);
-            for (std::size_t ci = 0; ci < configs.size(); ++ci) {
-                const Config& c = configs[ci];
-                std::vector<float> img;
-                auto [t, m] = evaluate(c.s, c.radiusIndex, o.warmup, o.frames, &img);
-                Result r{def.name, vi, fams[c.family].key, c.label(), c, c.s.radius, t.ms, t.aoMs, t.wallMs, m};
-                results.push_back(r);
-                if (m.psnrSrgbVisibility > bestPsnr[c.family]) {
-                    bestPsnr[c.family] = m.psnrSrgbVisibility;
-                    bestImage[c.family] = std::move(img);
-                    bestLabel[c.family] = c.label();
-                    bestRadius[c.family] = c.radiusIndex;
-                }
-                std::cerr << "\r[" << tag << "] sweep " << (ci + 1) << "/" << configs.size() << "   " << std::flush;
-            }
-            std::cerr << "\r";
-            progress("[" + tag + "] swept " + std::to_string(configs.size()) + " settings");
-            for (std::size_t fi = 0; fi < fams.size(); ++fi) {
-                if (bestImage[fi].empty()) continue;
-                const auto& ref = refs.at(bestRadius[fi]);
-                reference::writeErrorHeatMap(o.out / "heatmaps" / (def.name + "-v" + std::to_string(vi) + "-" + fams[fi].key + ".png"),
-                                             tradeoff::flipRows(bestImage[fi], o.width, o.height), tradeoff::flipRows(ref.ao, o.width, o.height),
-                                             tradeoff::flipRows(samples.covered, o.width, o.height), o.width, o.height, 0.25f);
-                viewsJson.back()["best"][fams[fi].key] = {{"settings", bestLabel[fi]}, {"psnrSrgbVisibility", bestPsnr[fi]}};
-            }
-        }
+        const C3DModel model = loadModel(file);
+        LoadedScene s{def, CMesh::create(bench.device(), model, def.name), frameScene(model.bounds()), {}};
+        for (float f : fractions) s.radii.push_back(f * s.framing.diagonal);
+        progress("[" + def.name + "] " + std::to_string(s.mesh->triangleCount()) + " triangles, diagonal " + fmt(s.framing.diagonal));
+        scenes.push_back(std::move(s));
     }
 
-    // ---- aggregate over views: one point per method + settings -------------------------
-    struct Agg {
-        std::string family, settings;
-        std::size_t familyIndex = 0;
-        int n = 0;
-        double ms = 0, aoMs = 0, psnr = 0, psnrLin = 0, mae = 0, rmse = 0, bias = 0, ssim = 0;
-        bool pareto = false;
+    // ---- phase 1: integrate every reference and limit (CPU), before anything is timed ----
+    const auto phase1 = std::chrono::steady_clock::now();
+    std::vector<ViewData> views, targetViews;
+    for (std::size_t si = 0; si < scenes.size(); ++si)
+        for (int vi = 0; vi < int(scenes[si].def.views.size()); ++vi) {
+            const bool fit = scenes[si].def.views[std::size_t(vi)].fit;
+            if (o.fitOnly && !fit) continue;
+            views.push_back(integrate(bench, o, scenes[si], si, vi, o.fitOnly ? std::vector<int>{midRadius} : radiusIndices));
+        }
+    if (targets) {
+        bench.resize(std::uint32_t(o.targetWidth), std::uint32_t(o.targetHeight));
+        for (std::size_t si = 0; si < scenes.size(); ++si)
+            for (int vi = 0; vi < int(scenes[si].def.views.size()); ++vi)
+                if (!scenes[si].def.views[std::size_t(vi)].fit) targetViews.push_back(integrate(bench, o, scenes[si], si, vi, {midRadius}));
+        bench.resize(std::uint32_t(o.width), std::uint32_t(o.height));
+    }
+    const double integrateSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - phase1).count();
+    progress("integrated " + std::to_string(views.size() + targetViews.size()) + " views in " + fmt(integrateSeconds, 0) + " s");
+    if (o.integrateOnly) return 0;
+
+    auto evaluate = [&](const ViewData& v, const AOSettings& s, int ri, int warmup, int frames, std::vector<float>* keep) {
+        const Timing t = bench.run(s, warmup, frames);
+        std::vector<float> est = readOcclusion(bench.device(), bench.ao(), v.width, v.height);
+        const RadiusData& rd = v.radius.at(ri);
+        Result r;
+        r.scene = scenes[v.scene].def.name;
+        r.view = v.view;
+        r.fit = v.fit;
+        r.width = v.width;
+        r.t = t;
+        r.m = reference::compareAO(est, rd.ref.ao, v.covered, v.width, v.height);
+        r.vsLimitDb = reference::compareAO(est, rd.bestLimit(), v.covered, v.width, v.height).psnrSrgbVisibility;
+        r.limitInfDb = rd.limitInfDb;
+        r.limitBestDb = rd.bestDb();
+        if (keep) *keep = std::move(est);
+        return r;
     };
-    std::vector<Agg> agg;
-    std::map<std::string, std::size_t> aggIndex;
-    for (const Result& r : results) {
-        const std::string key = r.family + " | " + r.settings;
-        auto it = aggIndex.find(key);
-        if (it == aggIndex.end()) {
-            it = aggIndex.emplace(key, agg.size()).first;
-            agg.push_back({r.family, r.settings, r.config.family});
+    auto show = [&](const ViewData& v) { setView(bench, scenes[v.scene], scenes[v.scene].def.views[std::size_t(v.view)]); };
+
+    // ---- phase 2: the fit, on the fitting views only ----------------------------------
+    std::vector<const ViewData*> fitViews;
+    for (const ViewData& v : views)
+        if (v.fit) fitViews.push_back(&v);
+    std::vector<std::vector<std::vector<double>>> fitScores(fams.size());   // [family][point][strength]: sum of dB
+    for (std::size_t fi = 0; fi < fams.size(); ++fi)
+        fitScores[fi].assign(gridPoints(fams[fi]).size(), std::vector<double>(fams[fi].strengthGrid.size(), 0.0));
+    json fitViewList = json::array();
+    for (const ViewData* v : fitViews) {
+        show(*v);
+        const std::string tag = scenes[v->scene].def.name + " v" + std::to_string(v->view);
+        fitViewList.push_back({{"scene", scenes[v->scene].def.name}, {"view", v->view}});
+        progress("[" + tag + "] fitting (fitting view)");
+        const float radius = scenes[v->scene].radii[std::size_t(midRadius)];
+        for (std::size_t fi = 0; fi < fams.size(); ++fi) {
+            const Family& f = fams[fi];
+            const auto points = gridPoints(f);
+            for (std::size_t pi = 0; pi < points.size(); ++pi)
+                for (std::size_t si = 0; si < f.strengthGrid.size(); ++si) {
+                    AOSettings s = f.base;
+                    s.samples = f.samples[f.samples.size() / 2];
+                    s.radius = radius;
+                    s.strength = f.strengthGrid[si];
+                    for (std::size_t p = 0; p < f.fitted.size(); ++p) s.set(f.fitted[p]->key, points[pi][p]);
+                    fitScores[fi][pi][si] += capped(evaluate(*v, s, midRadius, 1, 1, nullptr).m.psnrSrgbVisibility);
+                }
         }
-        Agg& a = agg[it->second];
-        ++a.n;
-        a.ms += r.ms;
-        a.aoMs += r.aoMs;
-        a.psnr += std::min(r.m.psnrSrgbVisibility, 99.0);
-        a.psnrLin += std::min(r.m.psnrLinear, 99.0);
-        a.mae += r.m.mae;
-        a.rmse += r.m.rmse;
-        a.bias += r.m.bias;
-        a.ssim += r.m.ssim;
     }
-    for (Agg& a : agg) {
-        const double n = a.n;
-        a.ms /= n, a.aoMs /= n, a.psnr /= n, a.psnrLin /= n, a.mae /= n, a.rmse /= n, a.bias /= n, a.ssim /= n;
+    std::vector<AOSettings> fitted;
+    std::vector<double> fitDb;
+    std::vector<CaseFit> caseFits;
+    json fitJson = {{"views", fitViewList}, {"radiusIndex", midRadius}, {"criterion", "max mean PSNR of sRGB visibility over the fitting views"},
+                    {"methods", json::object()}};
+    for (std::size_t fi = 0; fi < fams.size(); ++fi) {
+        const Family& f = fams[fi];
+        const auto points = gridPoints(f);
+        std::size_t bp = 0, bs = 0;
+        for (std::size_t pi = 0; pi < points.size(); ++pi)
+            for (std::size_t si = 0; si < f.strengthGrid.size(); ++si)
+                if (fitScores[fi][pi][si] > fitScores[fi][bp][bs]) bp = pi, bs = si;
+        AOSettings s = f.base;
+        s.strength = f.strengthGrid[bs];
+        CaseFit cf{f.key, s.strength, {}};
+        json mj = {{"samples", f.samples[f.samples.size() / 2]}, {"blur", false}, {"strengthGrid", f.strengthGrid}, {"strength", s.strength},
+                   {"evaluations", points.size() * f.strengthGrid.size() * fitViews.size()}};
+        std::string found;
+        for (std::size_t p = 0; p < f.fitted.size(); ++p) {
+            const std::string key(f.fitted[p]->key);
+            s.set(key, points[bp][p]);
+            cf.parameters[key] = points[bp][p];
+            mj[key + "Grid"] = f.grids[p];
+            mj[key] = points[bp][p];
+            found += ", " + key + " " + fmt(points[bp][p], 4);
+        }
+        const double db = fitViews.empty() ? NAN : fitScores[fi][bp][bs] / double(fitViews.size());
+        mj["psnrSrgbVisibility"] = num(db);
+        fitJson["methods"][f.key] = mj;
+        fitted.push_back(s);
+        fitDb.push_back(db);
+        caseFits.push_back(cf);
+        progress("fit " + f.key + ": strength " + fmt(s.strength, 4) + found + " -> mean " + fmt(db) + " dB over " +
+                 std::to_string(fitViews.size()) + " fitting views");
     }
+    const json fittedDefaults = fittedDefaultsJson(caseFits, o.command);
     {
-        std::vector<std::size_t> order(agg.size());
-        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            return agg[a].ms != agg[b].ms ? agg[a].ms < agg[b].ms : agg[a].psnr > agg[b].psnr;
-        });
-        double best = -INFINITY;
-        for (std::size_t i : order)
-            if (agg[i].psnr > best) {
-                agg[i].pareto = true;
-                best = agg[i].psnr;
-            }
+        std::ofstream out(o.out / "fitted-defaults.json");
+        out << fittedDefaults.dump(1) << "\n";
+        if (!out) throw Error((o.out / "fitted-defaults.json").string(), "cannot write");
     }
+    const std::vector<std::string> changes = codeChangesFor(fittedDefaults);
+    progress(changes.empty() ? "the code's defaults are the fitted values" : "to make the fitted values the code's defaults:");
+    for (const std::string& c : changes) progress("  " + c);
+    if (o.fitOnly) {
+        progress("wrote " + (o.out / "fitted-defaults.json").string() + " (copy it to docs/tradeoff/ with the code changes above)");
+        return 0;
+    }
+
+    // ---- phase 3: the sweep, timed ----------------------------------------------------
+    std::vector<Result> results;
+    for (const ViewData& v : views) {
+        show(v);
+        const std::string tag = scenes[v.scene].def.name + " v" + std::to_string(v.view);
+        const std::vector<float>& radii = scenes[v.scene].radii;
+        std::vector<Config> configs;
+        for (std::size_t fi = 0; fi < fams.size(); ++fi)
+            for (int spl : fams[fi].samples)
+                for (int ri : radiusIndices)
+                    for (bool blur : {false, true})
+                        for (int variant = 0; variant < 4; ++variant) {
+                            const bool fp32 = variant & 1, half = variant & 2;
+                            if (variant != 0 && ri != midRadius) continue;   // precision/resolution at the middle radius
+                            Config c{fi, fitted[fi], ri};
+                            c.s.samples = spl;
+                            c.s.radius = radii[std::size_t(ri)];
+                            c.s.blur = blur;
+                            c.s.fp32 = fp32;
+                            c.s.halfResolution = half;
+                            configs.push_back(c);
+                        }
+        std::vector<double> bestPsnr(fams.size(), -INFINITY);
+        std::vector<std::vector<float>> bestImage(fams.size());
+        std::vector<int> bestRadius(fams.size(), midRadius);
+        for (std::size_t ci = 0; ci < configs.size(); ++ci) {
+            const Config& c = configs[ci];
+            std::vector<float> img;
+            Result r = evaluate(v, c.s, c.radiusIndex, o.warmup, o.frames, &img);
+            r.family = fams[c.family].key;
+            r.settings = c.label();
+            r.config = c;
+            if (r.m.psnrSrgbVisibility > bestPsnr[c.family]) {
+                bestPsnr[c.family] = r.m.psnrSrgbVisibility;
+                bestImage[c.family] = std::move(img);
+                bestRadius[c.family] = c.radiusIndex;
+            }
+            results.push_back(std::move(r));
+            std::cerr << "\r[" << tag << "] sweep " << (ci + 1) << "/" << configs.size() << "   " << std::flush;
+        }
+        std::cerr << "\r";
+        progress("[" + tag + "] swept " + std::to_string(configs.size()) + " settings");
+        for (std::size_t fi = 0; fi < fams.size(); ++fi) {
+            if (bestImage[fi].empty()) continue;
+            const auto& ref = v.radius.at(bestRadius[fi]).ref;
+            reference::writeErrorHeatMap(o.out / "heatmaps" / (scenes[v.scene].def.name + "-v" + std::to_string(v.view) + "-" + fams[fi].key + ".png"),
+                                         flipRows(bestImage[fi], v.width, v.height), flipRows(ref.ao, v.width, v.height),
+                                         flipRows(v.covered, v.width, v.height), v.width, v.height, 0.25f);
+        }
+    }
+    const std::vector<Agg> agg = aggregate(results, false), aggFit = aggregate(results, true);
+
+    // ---- phase 4: target cells: each method's best r1 setting at the target size --------
+    std::vector<Result> targetResults;
+    if (targets && !targetViews.empty()) {
+        bench.resize(std::uint32_t(o.targetWidth), std::uint32_t(o.targetHeight));
+        for (const ViewData& v : targetViews) {
+            show(v);
+            for (std::size_t fi = 0; fi < fams.size(); ++fi) {
+                const Agg* best = bestOf(agg, fi, midRadius);
+                if (!best) continue;
+                AOSettings s = best->config.s;
+                s.radius = scenes[v.scene].radii[std::size_t(midRadius)];
+                Result r = evaluate(v, s, midRadius, o.warmup, o.frames, nullptr);
+                r.family = fams[fi].key;
+                r.settings = best->settings;
+                r.config = best->config;
+                targetResults.push_back(std::move(r));
+            }
+            progress("[" + scenes[v.scene].def.name + " v" + std::to_string(v.view) + "] target cells at " + std::to_string(v.width) + "x" +
+                     std::to_string(v.height));
+        }
+        bench.resize(std::uint32_t(o.width), std::uint32_t(o.height));
+    }
+
+    // ---- phase 5: temporal: dB after k still frames, test views, r1 ---------------------
+    const std::vector<int> temporalFrames = o.quick ? std::vector<int>{1, 2, 4} : kTemporalFrames;
+    std::vector<std::vector<double>> temporalDb(fams.size(), std::vector<double>(temporalFrames.size(), 0.0));
+    int temporalViews = 0;
+    for (const ViewData& v : views) {
+        if (v.fit || !v.radius.count(midRadius)) continue;
+        show(v);
+        ++temporalViews;
+        for (std::size_t fi = 0; fi < fams.size(); ++fi) {
+            const Agg* best = bestOf(agg, fi, midRadius);
+            AOSettings s = withTemporal(best ? best->config.s : fitted[fi]);
+            s.radius = scenes[v.scene].radii[std::size_t(midRadius)];
+            bench.render(AOSettings{.method = AOMethod::None}, 0.0, 1);   // a rebuild: no history carries over
+            int done = 0;
+            for (std::size_t k = 0; k < temporalFrames.size(); ++k) {
+                bench.render(s, 0.0, temporalFrames[k] - done);
+                done = temporalFrames[k];
+                const std::vector<float> est = readOcclusion(bench.device(), bench.ao(), v.width, v.height);
+                temporalDb[fi][k] += capped(reference::compareAO(est, v.radius.at(midRadius).ref.ao, v.covered, v.width, v.height).psnrSrgbVisibility);
+            }
+        }
+    }
+    for (auto& row : temporalDb)
+        for (double& d : row) d = temporalViews ? d / temporalViews : NAN;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     // ---- tradeoff.json -------------------------------------------------------------------
-    json jr = json::array();
-    for (const Result& r : results) {
-        jr.push_back({{"scene", r.scene}, {"view", r.view}, {"method", r.family}, {"settings", r.settings},
-                      {"samples", r.config.s.samples}, {"blur", r.config.s.blur}, {"fp32", r.config.s.fp32},
-                      {"halfResolution", r.config.s.halfResolution}, {"radiusIndex", r.config.radiusIndex}, {"radius", r.radius},
-                      {"strength", r.config.s.strength}, {"parameters", r.config.s.parameters},
-                      {"gpuMs", std::isfinite(r.ms) ? json(r.ms) : json(nullptr)},
-                      {"aoMs", std::isfinite(r.aoMs) ? json(r.aoMs) : json(nullptr)}, {"wallMs", r.wallMs},
-                      {"metrics", metricsJson(r.m)}});
-    }
-    json ja = json::array();
-    for (const Agg& a : agg)
-        ja.push_back({{"method", a.family}, {"settings", a.settings}, {"views", a.n}, {"gpuMs", a.ms}, {"aoMs", a.aoMs},
-                      {"psnrSrgbVisibility", a.psnr}, {"psnrLinear", a.psnrLin}, {"mae", a.mae}, {"rmse", a.rmse},
-                      {"bias", a.bias}, {"ssim", a.ssim}, {"pareto", a.pareto}});
+    auto resultJson = [&](const Result& r) {
+        return json{{"scene", r.scene}, {"view", r.view}, {"use", r.fit ? "fit" : "test"}, {"width", r.width}, {"method", r.family},
+                    {"settings", r.settings}, {"samples", r.config.s.samples}, {"blur", r.config.s.blur}, {"fp32", r.config.s.fp32},
+                    {"halfResolution", r.config.s.halfResolution}, {"radiusIndex", r.config.radiusIndex}, {"radius", r.config.s.radius},
+                    {"strength", r.config.s.strength}, {"parameters", r.config.s.parameters}, {"gpuMs", r.t.ms.toJson()},
+                    {"aoMs", r.t.aoMs.toJson()}, {"wallMs", r.t.wallMs.toJson()}, {"metrics", metricsJson(r.m)},
+                    {"psnrSrgbVsLimit", num(r.vsLimitDb)}, {"limitPsnrSrgbInfinite", num(r.limitInfDb)},
+                    {"limitPsnrSrgbBestT", num(r.limitBestDb)}};
+    };
+    json jr = json::array(), jt = json::array();
+    for (const Result& r : results) jr.push_back(resultJson(r));
+    for (const Result& r : targetResults) jt.push_back(resultJson(r));
+    auto aggJson = [](const std::vector<Agg>& a) {
+        json out = json::array();
+        for (const Agg& x : a)
+            out.push_back({{"method", x.family}, {"settings", x.settings}, {"views", x.n}, {"gpuMs", x.ms}, {"gpuMsMin", x.msMin},
+                           {"gpuMsMax", x.msMax}, {"aoMs", x.aoMs}, {"psnrSrgbVisibility", x.psnr}, {"psnrLinear", x.psnrLin},
+                           {"mae", x.mae}, {"rmse", x.rmse}, {"bias", x.bias}, {"ssim", x.ssim}, {"limitPsnrSrgbInfinite", x.limitInf},
+                           {"limitPsnrSrgbBestT", x.limitBest}, {"psnrSrgbVsLimit", x.vsLimit}, {"pareto", x.pareto}});
+        return out;
+    };
+    json viewsJson = json::array();
+    for (const ViewData& v : views) viewsJson.push_back(v.info);
+    for (const ViewData& v : targetViews) viewsJson.push_back(v.info);
+    json temporalJson = {{"frames", temporalFrames}, {"views", temporalViews}, {"methods", json::object()}};
+    for (std::size_t fi = 0; fi < fams.size(); ++fi) temporalJson["methods"][fams[fi].key] = temporalDb[fi];
     json root = {{"tool", "rtgi-tradeoff"}, {"command", o.command},
                  {"machine", {{"cpu", cpuModel()}, {"hardwareThreads", std::thread::hardware_concurrency()}, {"renderer", renderer}}},
-                 {"options", {{"width", o.width}, {"height", o.height}, {"quick", o.quick}, {"minRays", o.minRays}, {"maxRays", o.maxRays},
-                              {"targetStdError", o.targetError}, {"warmupFrames", o.warmup}, {"timedFrames", o.frames},
-                              {"radiusFractions", fractions}}},
-                 {"seconds", seconds}, {"fit", fitJson}, {"views", viewsJson}, {"results", jr}, {"aggregate", ja}};
+                 {"options", {{"width", o.width}, {"height", o.height}, {"targetWidth", o.targetWidth}, {"targetHeight", o.targetHeight},
+                              {"quick", o.quick}, {"minRays", o.minRays}, {"maxRays", o.maxRays}, {"targetStdError", o.targetError},
+                              {"warmupFrames", o.warmup}, {"timedFrames", o.frames}, {"radiusFractions", fractions},
+                              {"thicknessFactors", kThicknessFactors}}},
+                 {"split", set.splitReason}, {"seconds", seconds}, {"integrateSeconds", integrateSeconds}, {"fit", fitJson},
+                 {"fittedDefaults", fittedDefaults}, {"views", viewsJson}, {"results", jr}, {"targetResults", jt},
+                 {"aggregate", aggJson(agg)}, {"aggregateFitViews", aggJson(aggFit)}, {"temporal", temporalJson}};
     {
         std::ofstream out(o.out / "tradeoff.json");
         out << root.dump(1) << "\n";
         if (!out) throw Error((o.out / "tradeoff.json").string(), "cannot write");
     }
 
+    // The screen-space limit over the test views at r1, for the plot and the tables.
+    double limitInfMean = 0, limitBestMean = 0;
+    int limitViews = 0;
+    for (const ViewData& v : views)
+        if (!v.fit && v.radius.count(midRadius)) {
+            limitInfMean += capped(v.radius.at(midRadius).limitInfDb);
+            limitBestMean += capped(v.radius.at(midRadius).bestDb());
+            ++limitViews;
+        }
+    if (limitViews) limitInfMean /= limitViews, limitBestMean /= limitViews;
+
     // ---- tradeoff.png ----------------------------------------------------------------------
-    std::vector<tradeoff::PlotPoint> pts;
-    for (const Agg& a : agg) pts.push_back({a.ms, a.psnr, int(a.familyIndex), a.pareto});
-    const tradeoff::PlotImage plot = tradeoff::drawScatter(pts);
-    reference::writeImage8(o.out / "tradeoff.png", plot.rgb, plot.width, plot.height, 3);
+    {
+        PlotSpec spec;
+        spec.title = "AO error against GPU time: mean over the " + std::to_string(limitViews) + " test views, " + std::to_string(o.width) + "x" +
+                     std::to_string(o.height);
+        spec.xLabel = "GPU time a frame, all passes (ms, log scale)";
+        spec.yLabel = "PSNR of sRGB visibility against the reference (dB)";
+        for (const Family& f : fams) spec.series.push_back(f.key);
+        if (limitViews) {
+            spec.lines.push_back({limitBestMean, "screen-space limit, best T (r" + std::to_string(midRadius) + "): " + fmt(limitBestMean, 1) + " dB"});
+            spec.lines.push_back({limitInfMean, "screen-space limit, T = inf (r" + std::to_string(midRadius) + "): " + fmt(limitInfMean, 1) + " dB"});
+        }
+        spec.font = CResourceManager().resolve(ResourceKind::Font, "DejaVuSans.ttf");
+        std::vector<PlotPoint> pts;
+        for (const Agg& a : agg) pts.push_back({a.ms, a.psnr, int(a.familyIndex), a.pareto});
+        const PlotImage plot = drawScatter(pts, spec);
+        reference::writeImage8(o.out / "tradeoff.png", plot.rgb, plot.width, plot.height, 3);
+        std::ofstream labels(o.out / "tradeoff-plot-labels.txt");
+        for (const PlotText& t : plot.texts) labels << t.x << " " << t.y << " " << t.width << " " << t.height << " " << t.text << "\n";
+    }
 
     // ---- tradeoff.md -----------------------------------------------------------------------
     std::ostringstream md;
     md << "# AO speed and accuracy\n\n";
-    md << "Produced by `" << o.command << "` in " << fmt(seconds / 60.0, 1) << " minutes on " << cpuModel() << " ("
-       << std::thread::hardware_concurrency() << " hardware threads), " << renderer << ", " << o.width << "x"
-       << o.height << ". Reference: ray-traced AO of the same eye-space triangles, pixels and geometric normals as the GPU frame "
-       << "(cosine-weighted rays of length = AO radius, " << o.minRays << " to " << o.maxRays << " rays a pixel, target "
-       << "standard error " << o.targetError << "). GPU time: median over " << o.frames << " frames (after " << o.warmup
-       << " warm-up frames) of the sum of the timer queries of every pass (G-buffer, AO, blur, composite); `AO ms` leaves out "
-       << "the G-buffer and composite. Radii: " ;
+    md << "Produced by `" << o.command << "` in " << fmt(seconds / 60.0, 1) << " minutes (" << fmt(integrateSeconds / 60.0, 1)
+       << " of them integrating references and limits, before any timing) on " << cpuModel() << " (" << std::thread::hardware_concurrency()
+       << " hardware threads), " << renderer << ", " << o.width << "x" << o.height << ".\n\n";
+    md << "Reference: ray-traced AO of the same eye-space triangles, pixels and geometric normals as the GPU frame (cosine-weighted rays "
+       << "of length = AO radius, " << o.minRays << " to " << o.maxRays << " rays a pixel, target standard error " << o.targetError
+       << "). Screen-space limit (engine/reference/ScreenSpaceLimit.h): the very same rays marched at pixel resolution against the "
+       << "G-buffer's depth as a height field of thickness T, T = infinity and T = {";
+    for (std::size_t i = 0; i < kThicknessFactors.size(); ++i) md << (i ? ", " : "") << fmt(kThicknessFactors[i], 1);
+    md << "} x radius (the best per view is reported), depth bias half a pixel: what no screen-space method can recover is the limit's "
+       << "error against the reference; a method's own error is its error against the limit (`vs limit`).\n\n";
+    md << "GPU time: median (min–max) over " << o.frames << " frames (after " << o.warmup << " warm-up frames) of the sum of the timer "
+       << "queries of every pass; `AO ms` is every pass but the G-buffer and the composite (the technique's, the blur, any denoise). "
+       << "Timing runs after every reference and limit is integrated, with no reference thread alive. Radii: ";
     for (std::size_t i = 0; i < fractions.size(); ++i) md << (i ? ", " : "") << "r" << i << " = " << fractions[i];
     md << " of each scene's bounding-box diagonal. Metrics as engine/reference/Metrics.h (PSNR sRGB: of sRGB-encoded visibility, "
        << "XeGTAO's protocol; bias > 0 over-occludes).\n\n";
-    md << "## Fit of each method's free parameters\n\n";
-    md << "Fitted once, on " << fitScene << " view " << fitView << " at radius r" << midRadius << ", without blur, fp16, full "
-       << "resolution, by exhaustive grid search maximising PSNR sRGB; then held fixed for every other setting, view and scene.\n\n";
-    md << "| method | samples | searched | fitted | PSNR sRGB at fit |\n|---|---|---|---|---|\n";
+    md << "**Split.** " << set.splitReason << " Fitting views here: ";
+    {
+        bool first = true;
+        for (const ViewData& v : views)
+            if (v.fit) md << (first ? "" : ", ") << scenes[v.scene].def.name << " " << v.view, first = false;
+        md << ". Every table below is over the test views unless it says otherwise.\n\n";
+    }
+
+    md << "## Screen-space limit per view\n\n";
+    md << "| scene | view | use | radius | limit dB (T∞ / best T) | best T (x radius) |\n|---|---|---|---|---|---|\n";
+    for (const ViewData& v : views)
+        for (const auto& [ri, rd] : v.radius)
+            md << "| " << scenes[v.scene].def.name << " | " << v.view << " | " << (v.fit ? "fit" : "test") << " | r" << ri << " | "
+               << fmt(capped(rd.limitInfDb)) << " / " << fmt(capped(rd.bestDb())) << " | " << fmt(kThicknessFactors[rd.bestT], 1) << " |\n";
+
+    md << "\n## Fit of each method's free parameters\n\n";
+    md << "Fitted on the " << fitViews.size() << " fitting views at radius r" << midRadius << ", without blur, fp16, full resolution, by "
+       << "exhaustive grid search maximising the mean PSNR sRGB over them; then held fixed for every other setting, view and scene. "
+       << "The fitted values are each method's defaults (fitted-defaults.json; see the last section).\n\n";
+    md << "| method | samples | searched | fitted | mean PSNR sRGB over fitting views |\n|---|---|---|---|---|\n";
     for (std::size_t fi = 0; fi < fams.size(); ++fi) {
         const Family& f = fams[fi];
-        auto grid = [](const std::vector<float>& g) {
-            std::string s = "{";
-            for (std::size_t i = 0; i < g.size(); ++i) {
-                char buf[32];
-                std::snprintf(buf, sizeof buf, "%g", double(g[i]));
-                s += (i ? ", " : "") + std::string(buf);
-            }
-            return s + "}";
-        };
-        std::string searched = "strength " + grid(f.strengthGrid), got = "strength " + fmt(fitted[fi].settings.strength, 4);
+        std::string searched = "strength " + gridText(f.strengthGrid), got = "strength " + fmt(fitted[fi].strength, 4);
         for (std::size_t p = 0; p < f.fitted.size(); ++p) {
             const std::string key(f.fitted[p]->key);
-            searched += " x " + key + " " + grid(f.grids[p]);
-            got += ", " + key + " " + fmt(fitted[fi].settings.parameter(key), 4);
+            searched += " x " + key + " " + gridText(f.grids[p]);
+            got += ", " + key + " " + fmt(fitted[fi].parameter(key), 4);
         }
-        md << "| " << f.key << " | " << f.samples[f.samples.size() / 2] << " | " << searched << " | " << got << " | "
-           << fmt(fitted[fi].psnr) << " |\n";
+        md << "| " << f.key << " | " << f.samples[f.samples.size() / 2] << " | " << searched << " | " << got << " | " << fmt(fitDb[fi]) << " |\n";
     }
-    md << "\n## Per method: best setting (mean over all views)\n\n";
-    md << "Colours in tradeoff.png: ";
-    static const char* kColourNames[] = {"blue", "orange", "green", "red", "purple", "brown", "pink", "grey"};
-    for (std::size_t fi = 0; fi < fams.size(); ++fi) md << (fi ? ", " : "") << fams[fi].key << " " << kColourNames[fi % 8];
-    md << "; x = mean GPU ms a frame (log scale), y = mean PSNR sRGB (dB); the black line and rings mark the Pareto front.\n\n";
-    md << "| method | best setting | views | ms | PSNR sRGB | PSNR linear | MAE | RMSE | bias | SSIM |\n|---|---|---|---|---|---|---|---|---|---|\n";
-    for (std::size_t fi = 0; fi < fams.size(); ++fi) {
-        const Agg* best = nullptr;
-        for (const Agg& a : agg)
-            if (a.familyIndex == fi && (!best || a.psnr > best->psnr)) best = &a;
-        if (!best) continue;
-        md << "| " << best->family << " | " << best->settings << " | " << best->n << " | " << fmt(best->ms) << " | " << fmt(best->psnr)
-           << " | " << fmt(best->psnrLin) << " | " << fmt(best->mae, 4) << " | " << fmt(best->rmse, 4) << " | " << fmt(best->bias, 4)
-           << " | " << fmt(best->ssim, 3) << " |\n";
+
+    auto bestTable = [&](const std::vector<Agg>& a, const char* over) {
+        md << "| method | best setting | views | ms (min–max) | AO ms | PSNR sRGB | limit dB (T∞ / best T) | method vs limit dB | PSNR linear | MAE | RMSE | bias | SSIM |\n"
+           << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        for (std::size_t fi = 0; fi < fams.size(); ++fi) {
+            const Agg* b = bestOf(a, fi);
+            if (!b) continue;
+            md << "| " << b->family << " | " << b->settings << " | " << b->n << " " << over << " | " << fmt(b->ms) << " (" << fmt(b->msMin) << "–"
+               << fmt(b->msMax) << ") | " << fmt(b->aoMs) << " | " << fmt(b->psnr) << " | " << fmt(b->limitInf) << " / " << fmt(b->limitBest)
+               << " | " << fmt(b->vsLimit) << " | " << fmt(b->psnrLin) << " | " << fmt(b->mae, 4) << " | " << fmt(b->rmse, 4) << " | "
+               << fmt(b->bias, 4) << " | " << fmt(b->ssim, 3) << " |\n";
+        }
+    };
+    md << "\n## Per method: best setting (mean over the test views)\n\n";
+    md << "tradeoff.png plots every setting's mean over the test views: x = GPU ms a frame (log scale), y = PSNR sRGB (dB); its legend "
+       << "names each method's colour; the black line and rings mark the Pareto front; the dashed lines the mean screen-space limit at r"
+       << midRadius << " (best T " << fmt(limitBestMean) << " dB, T = inf " << fmt(limitInfMean) << " dB). Limit dB is the mean over the same "
+       << "views at the setting's radius.\n\n";
+    bestTable(agg, "test");
+
+    if (!targetResults.empty()) {
+        md << "\n## Target cells: each method's best r" << midRadius << " setting at " << o.targetWidth << "x" << o.targetHeight << " (test views)\n\n";
+        md << "| scene | view | method | settings | ms (min–max) | AO ms | PSNR sRGB | limit dB (T∞ / best T) | method vs limit dB | SSIM |\n"
+           << "|---|---|---|---|---|---|---|---|---|---|\n";
+        for (const Result& r : targetResults)
+            md << "| " << r.scene << " | " << r.view << " | " << r.family << " | " << r.settings << " | " << r.t.ms.text() << " | "
+               << fmt(r.t.aoMs.median) << " | " << fmt(r.m.psnrSrgbVisibility) << " | " << fmt(capped(r.limitInfDb)) << " / "
+               << fmt(capped(r.limitBestDb)) << " | " << fmt(r.vsLimitDb) << " | " << fmt(r.m.ssim, 3) << " |\n";
     }
-    md << "\n## Pareto set (mean over all views; faster and at least as accurate as nothing else)\n\n";
-    md << "| method | setting | ms | AO ms | PSNR sRGB | PSNR linear | SSIM |\n|---|---|---|---|---|---|---|\n";
+
+    md << "\n## Pareto set (mean over the test views; nothing else is both faster and at least as accurate)\n\n";
+    md << "| method | setting | ms (min–max) | AO ms | PSNR sRGB | method vs limit dB | PSNR linear | SSIM |\n|---|---|---|---|---|---|---|---|\n";
     {
         std::vector<const Agg*> front;
         for (const Agg& a : agg)
             if (a.pareto) front.push_back(&a);
         std::sort(front.begin(), front.end(), [](const Agg* a, const Agg* b) { return a->ms < b->ms; });
         for (const Agg* a : front)
-            md << "| " << a->family << " | " << a->settings << " | " << fmt(a->ms) << " | " << fmt(a->aoMs) << " | " << fmt(a->psnr)
-               << " | " << fmt(a->psnrLin) << " | " << fmt(a->ssim, 3) << " |\n";
+            md << "| " << a->family << " | " << a->settings << " | " << fmt(a->ms) << " (" << fmt(a->msMin) << "–" << fmt(a->msMax) << ") | "
+               << fmt(a->aoMs) << " | " << fmt(a->psnr) << " | " << fmt(a->vsLimit) << " | " << fmt(a->psnrLin) << " | " << fmt(a->ssim, 3) << " |\n";
     }
+
+    md << "\n## Temporal: PSNR sRGB after k still frames (test views, r" << midRadius << ", each method's best r" << midRadius << " setting)\n\n";
+    md << "A still camera; the occlusion read after k frames of one sequence that starts from a rebuild. A method without temporal "
+       << "accumulation stays flat.\n\n| method |";
+    for (int k : temporalFrames) md << " k = " << k << " |";
+    md << "\n|---|";
+    for (std::size_t k = 0; k < temporalFrames.size(); ++k) md << "---|";
+    md << "\n";
+    for (std::size_t fi = 0; fi < fams.size(); ++fi) {
+        md << "| " << fams[fi].key << " |";
+        for (double d : temporalDb[fi]) md << " " << fmt(d) << " |";
+        md << "\n";
+    }
+
+    md << "\n## Fitting views (listed apart: the fit saw them)\n\n";
+    bestTable(aggFit, "fit");
+
     md << "\n## Every measurement\n\n";
-    md << "| scene | view | method | settings | ms | AO ms | PSNR sRGB | PSNR linear | MAE | RMSE | bias | SSIM |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md << "| scene | view | use | method | settings | ms (min–max) | AO ms | PSNR sRGB | vs limit dB | PSNR linear | MAE | RMSE | bias | SSIM |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Result& r : results)
-        md << "| " << r.scene << " | " << r.view << " | " << r.family << " | " << r.settings << " (radius " << fmt(r.radius, 3) << ") | "
-           << fmt(r.ms) << " | " << fmt(r.aoMs) << " | " << fmt(r.m.psnrSrgbVisibility) << " | " << fmt(r.m.psnrLinear) << " | "
-           << fmt(r.m.mae, 4) << " | " << fmt(r.m.rmse, 4) << " | " << fmt(r.m.bias, 4) << " | " << fmt(r.m.ssim, 3) << " |\n";
+        md << "| " << r.scene << " | " << r.view << " | " << (r.fit ? "fit" : "test") << " | " << r.family << " | " << r.settings << " (radius "
+           << fmt(r.config.s.radius, 3) << ") | " << r.t.ms.text() << " | " << fmt(r.t.aoMs.median) << " | " << fmt(r.m.psnrSrgbVisibility) << " | "
+           << fmt(r.vsLimitDb) << " | " << fmt(r.m.psnrLinear) << " | " << fmt(r.m.mae, 4) << " | " << fmt(r.m.rmse, 4) << " | "
+           << fmt(r.m.bias, 4) << " | " << fmt(r.m.ssim, 3) << " |\n";
+
+    md << "\n## Fitted values into the code\n\n";
+    md << "This run wrote fitted-defaults.json. Copy it to docs/tradeoff/fitted-defaults.json; tests/tradeoff "
+       << "(TradeoffFittedDefaults) then fails until the code holds it. ";
+    if (changes.empty()) {
+        md << "The code already holds these values.\n";
+    } else {
+        md << "The edits it asks for:\n\n";
+        for (const std::string& c : changes) md << "- " << c << "\n";
+    }
     {
         std::ofstream out(o.out / "tradeoff.md");
         out << md.str();
         if (!out) throw Error((o.out / "tradeoff.md").string(), "cannot write");
     }
-    progress("wrote " + (o.out / "tradeoff.md").string() + ", tradeoff.json, tradeoff.png, heatmaps/ in " + fmt(seconds, 0) + " s");
+    progress("wrote " + (o.out / "tradeoff.md").string() + ", tradeoff.json, tradeoff.png, fitted-defaults.json, heatmaps/ in " + fmt(seconds, 0) + " s");
     return 0;
 }
 

@@ -79,6 +79,9 @@ struct SweepCase {
     std::string_view setKey;       // a parameter this case fixes (empty: none) ...
     float setValue = 0;            // ... to this value
     std::array<int, 3> tradeoffSamples{};   // sample counts rtgi-tradeoff sweeps (0: unused)
+    // The case's default strength (AOSettings::strength), as rtgi-tradeoff's fit found it;
+    // tests/tradeoff holds it equal to docs/tradeoff/fitted-defaults.json.
+    float strength = 1.0f;
 };
 
 // One row of rtgi-bench's frame benchmarks.

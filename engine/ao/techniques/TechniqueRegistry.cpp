@@ -142,6 +142,7 @@ std::vector<TechniqueCase> techniqueCases() {
                                           [&](const TechniqueInfo& t) { return &t.module == m && t.variant == c.variant; });
             if (row == std::end(kTechniques)) throw Error("technique module " + std::string(m->name), "a sweep case names no row");
             TechniqueCase tc{std::string(c.name), std::string(c.key), AOSettings{.method = row->method}, {}, {}};
+            tc.settings.strength = c.strength;
             if (!c.setKey.empty()) tc.settings.set(c.setKey, c.setValue);
             for (int n : c.tradeoffSamples)
                 if (n > 0) tc.tradeoffSamples.push_back(n);

@@ -58,7 +58,7 @@ bool usesParameter(AOMethod method, const ParameterSpec& spec);
 struct TechniqueCase {
     std::string name;                               // "HAAONearRandom"
     std::string key;                                // "haao-near-random"
-    AOSettings settings;                            // method and the case's fixed parameter
+    AOSettings settings;                            // method, the case's fixed parameter and default strength
     std::vector<int> tradeoffSamples;
     std::vector<const ParameterSpec*> fitted;       // parameters with a fit grid that the method reads
 };
