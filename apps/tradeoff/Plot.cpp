@@ -73,7 +73,8 @@ PlotImage drawScatter(const std::vector<PlotPoint>& points, const PlotSpec& spec
         else img.texts.push_back({s, x, y, f.lineHeight(), w});
         return w;
     };
-    int legendWidth = 0;
+    const std::string frontName = "Pareto front", limitName = "screen-space limit";
+    int legendWidth = std::max(medium.measure(frontName), spec.lines.empty() ? 0 : medium.measure(limitName));
     for (const std::string& s : spec.series) legendWidth = std::max(legendWidth, medium.measure(s));
     const int left = 90, right = legendWidth + 60, top = 50, bottom = 64;
     const int pw = width - left - right, ph = height - top - bottom;
@@ -142,11 +143,11 @@ PlotImage drawScatter(const std::vector<PlotPoint>& points, const PlotSpec& spec
     }
     ly += 6;
     c.ring(lx + 5, ly + medium.lineHeight() / 2, 6, black);
-    text(medium, lx + 16, ly, "Pareto front", black);
+    text(medium, lx + 16, ly, frontName, black);
     ly += medium.lineHeight() + 4;
     if (!spec.lines.empty()) {
         c.dashed(lx, lx + 12, ly + medium.lineHeight() / 2, limitColour);
-        text(medium, lx + 16, ly, "screen-space limit", black);
+        text(medium, lx + 16, ly, limitName, black);
     }
     return img;
 }

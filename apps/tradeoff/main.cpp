@@ -78,6 +78,7 @@ struct Options {
     bool quick = false, fitOnly = false, integrateOnly = false;
     int threads = 0;
     int minRays = 256, maxRays = 1024;
+    int limitRays = 256;   // the screen-space limit marches the first this many of each pixel's reference rays
     float targetError = 0.01f;
     int warmup = 3, frames = 7;
     fs::path viewsFile = RTGI_TRADEOFF_VIEWS;
@@ -145,6 +146,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
         ->type_name("N");
     app.add_option("--min-rays", o.minRays, "reference rays per batch (default 256)")->type_name("N");
     app.add_option("--max-rays", o.maxRays, "reference rays at most per pixel (default 1024)")->type_name("N");
+    app.add_option("--limit-rays", o.limitRays, "screen-space limit: the first N of each pixel's reference rays (default 256; 0 = all)")
+        ->check(cli::atLeast(0))
+        ->type_name("N");
     app.add_option("--target-error", o.targetError, "reference per-pixel standard error goal (default 0.01)")
         ->check(cli::positive())
         ->type_name("E");
@@ -304,11 +308,12 @@ struct LoadedScene {
 struct RadiusData {
     reference::ReferenceResult ref;
     reference::ScreenSpaceLimit limit;
-    double limitInfDb = 0;              // PSNR sRGB of the limit with T = infinity against the reference
-    std::vector<double> limitDb;        // ... with each kThicknessFactors
+    double limitInfDb = NAN;            // PSNR sRGB of the limit with T = infinity against the reference
+    std::vector<double> limitDb;        // ... with each kThicknessFactors (empty: no limit computed)
     std::size_t bestT = 0;              // the thickness with the highest limitDb
+    bool hasLimit() const { return !limitDb.empty(); }
     const std::vector<float>& bestLimit() const { return limit.finite[bestT]; }
-    double bestDb() const { return limitDb[bestT]; }
+    double bestDb() const { return hasLimit() ? limitDb[bestT] : NAN; }
 };
 
 struct ViewData {
@@ -351,9 +356,10 @@ void setView(Bench& bench, const LoadedScene& s, const SceneDef::View& v) {
     bench.camera().lookAt(v.eye, v.target);
 }
 
-// Phase 1 for one view at the bench's size: G-buffer, references and limits for `radii`.
+// Phase 1 for one view at the bench's size: G-buffer, references and (withLimit) the
+// screen-space limits for `radii`.
 ViewData integrate(Bench& bench, const Options& o, const LoadedScene& s, std::size_t sceneIndex, int vi,
-                   const std::vector<int>& radii) {
+                   const std::vector<int>& radii, bool withLimit) {
     const int w = int(bench.width()), h = int(bench.height());
     const std::string tag = s.def.name + " v" + std::to_string(vi) + " " + std::to_string(w) + "x" + std::to_string(h);
     const SceneDef::View& v = s.def.views[std::size_t(vi)];
@@ -390,18 +396,21 @@ ViewData integrate(Bench& bench, const Options& o, const LoadedScene& s, std::si
         RadiusData rd;
         rd.ref = reference::computeReferenceAO(rs, samples, ro);
         std::cerr << "\r";
-        reference::ScreenSpaceLimitOptions lo;
-        lo.radius = ro.radius;
-        for (float f : kThicknessFactors) lo.thicknesses.push_back(f * ro.radius);
-        lo.raysPerPixel = rd.ref.rays;
-        lo.originOffset = ro.originOffset;
-        lo.seed = ro.seed;
-        lo.cacheDir = o.cacheDir;
-        rd.limit = reference::computeScreenSpaceLimit(samples, {.scale = readback.scale, .ortho = readback.ortho}, lo);
-        rd.limitInfDb = reference::compareAO(rd.limit.infinite, rd.ref.ao, samples.covered, w, h).psnrSrgbVisibility;
-        for (const auto& layer : rd.limit.finite)
-            rd.limitDb.push_back(reference::compareAO(layer, rd.ref.ao, samples.covered, w, h).psnrSrgbVisibility);
-        rd.bestT = std::size_t(std::max_element(rd.limitDb.begin(), rd.limitDb.end()) - rd.limitDb.begin());
+        if (withLimit) {
+            reference::ScreenSpaceLimitOptions lo;
+            lo.radius = ro.radius;
+            for (float f : kThicknessFactors) lo.thicknesses.push_back(f * ro.radius);
+            lo.raysPerPixel = rd.ref.rays;
+            lo.maxRays = o.limitRays;
+            lo.originOffset = ro.originOffset;
+            lo.seed = ro.seed;
+            lo.cacheDir = o.cacheDir;
+            rd.limit = reference::computeScreenSpaceLimit(samples, {.scale = readback.scale, .ortho = readback.ortho}, lo);
+            rd.limitInfDb = reference::compareAO(rd.limit.infinite, rd.ref.ao, samples.covered, w, h).psnrSrgbVisibility;
+            for (const auto& layer : rd.limit.finite)
+                rd.limitDb.push_back(reference::compareAO(layer, rd.ref.ao, samples.covered, w, h).psnrSrgbVisibility);
+            rd.bestT = std::size_t(std::max_element(rd.limitDb.begin(), rd.limitDb.end()) - rd.limitDb.begin());
+        }
         double meanAo = 0, meanErr = 0;
         for (std::size_t i = 0; i < rd.ref.ao.size(); ++i)
             if (samples.covered[i]) meanAo += rd.ref.ao[i], meanErr += rd.ref.stdError[i];
@@ -409,19 +418,23 @@ ViewData integrate(Bench& bench, const Options& o, const LoadedScene& s, std::si
         meanErr /= double(stats.covered);
         progress("[" + tag + "] r" + std::to_string(ri) + " (radius " + fmt(ro.radius, 3) + "): reference " +
                  (rd.ref.fromCache ? "from cache" : fmt(rd.ref.seconds, 1) + " s") + ", mean AO " + fmt(meanAo, 3) +
-                 "; screen-space limit " + (rd.limit.fromCache ? "from cache" : fmt(rd.limit.seconds, 1) + " s") + ", " +
-                 fmt(rd.limitInfDb) + " dB at T=inf, " + fmt(rd.bestDb()) + " dB at T=" + fmt(kThicknessFactors[rd.bestT], 1) + "R");
+                 (!withLimit ? std::string()
+                             : "; screen-space limit " + (rd.limit.fromCache ? "from cache" : fmt(rd.limit.seconds, 1) + " s") + ", " +
+                                   fmt(rd.limitInfDb) + " dB at T=inf, " + fmt(rd.bestDb()) + " dB at T=" + fmt(kThicknessFactors[rd.bestT], 1) + "R"));
         const std::string base = s.def.name + "-v" + std::to_string(vi) + "-r" + std::to_string(ri) + (w == o.width && h == o.height ? "" : "-" + std::to_string(w));
         reference::writeVisibilityImage(o.out / "heatmaps" / (base + "-reference.png"), flipRows(rd.ref.ao, w, h),
                                         flipRows(samples.covered, w, h), w, h);
-        reference::writeVisibilityImage(o.out / "heatmaps" / (base + "-limit.png"), flipRows(rd.bestLimit(), w, h),
-                                        flipRows(samples.covered, w, h), w, h);
-        refJson.push_back({{"radiusIndex", ri}, {"radius", ro.radius}, {"seconds", rd.ref.seconds}, {"fromCache", rd.ref.fromCache},
-                           {"totalRays", rd.ref.totalRays}, {"meanAO", meanAo}, {"meanStdError", meanErr},
-                           {"invalidPixels", rd.ref.invalidPixels},
-                           {"limit", {{"thicknessFactors", kThicknessFactors}, {"psnrSrgbInfinite", num(rd.limitInfDb)},
-                                      {"psnrSrgb", rd.limitDb}, {"bestThicknessFactor", kThicknessFactors[rd.bestT]},
-                                      {"seconds", rd.limit.seconds}, {"fromCache", rd.limit.fromCache}}}});
+        json refInfo = {{"radiusIndex", ri}, {"radius", ro.radius}, {"seconds", rd.ref.seconds}, {"fromCache", rd.ref.fromCache},
+                        {"totalRays", rd.ref.totalRays}, {"meanAO", meanAo}, {"meanStdError", meanErr},
+                        {"invalidPixels", rd.ref.invalidPixels}};
+        if (withLimit) {
+            reference::writeVisibilityImage(o.out / "heatmaps" / (base + "-limit.png"), flipRows(rd.bestLimit(), w, h),
+                                            flipRows(samples.covered, w, h), w, h);
+            refInfo["limit"] = {{"thicknessFactors", kThicknessFactors}, {"psnrSrgbInfinite", num(rd.limitInfDb)},
+                                {"psnrSrgb", rd.limitDb}, {"bestThicknessFactor", kThicknessFactors[rd.bestT]},
+                                {"seconds", rd.limit.seconds}, {"fromCache", rd.limit.fromCache}};
+        }
+        refJson.push_back(refInfo);
         d.radius.emplace(ri, std::move(rd));
     }
     d.info = {{"scene", s.def.name}, {"view", vi}, {"use", v.fit ? "fit" : "test"}, {"width", w}, {"height", h},
@@ -565,13 +578,13 @@ int runAll(const Options& o) {
         for (int vi = 0; vi < int(scenes[si].def.views.size()); ++vi) {
             const bool fit = scenes[si].def.views[std::size_t(vi)].fit;
             if (o.fitOnly && !fit) continue;
-            views.push_back(integrate(bench, o, scenes[si], si, vi, o.fitOnly ? std::vector<int>{midRadius} : radiusIndices));
+            views.push_back(integrate(bench, o, scenes[si], si, vi, o.fitOnly ? std::vector<int>{midRadius} : radiusIndices, !o.fitOnly));
         }
     if (targets) {
         bench.resize(std::uint32_t(o.targetWidth), std::uint32_t(o.targetHeight));
         for (std::size_t si = 0; si < scenes.size(); ++si)
             for (int vi = 0; vi < int(scenes[si].def.views.size()); ++vi)
-                if (!scenes[si].def.views[std::size_t(vi)].fit) targetViews.push_back(integrate(bench, o, scenes[si], si, vi, {midRadius}));
+                if (!scenes[si].def.views[std::size_t(vi)].fit) targetViews.push_back(integrate(bench, o, scenes[si], si, vi, {midRadius}, false));
         bench.resize(std::uint32_t(o.width), std::uint32_t(o.height));
     }
     const double integrateSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - phase1).count();
@@ -589,7 +602,7 @@ int runAll(const Options& o) {
         r.width = v.width;
         r.t = t;
         r.m = reference::compareAO(est, rd.ref.ao, v.covered, v.width, v.height);
-        r.vsLimitDb = reference::compareAO(est, rd.bestLimit(), v.covered, v.width, v.height).psnrSrgbVisibility;
+        r.vsLimitDb = rd.hasLimit() ? reference::compareAO(est, rd.bestLimit(), v.covered, v.width, v.height).psnrSrgbVisibility : NAN;
         r.limitInfDb = rd.limitInfDb;
         r.limitBestDb = rd.bestDb();
         if (keep) *keep = std::move(est);
@@ -805,7 +818,7 @@ int runAll(const Options& o) {
     json root = {{"tool", "rtgi-tradeoff"}, {"command", o.command},
                  {"machine", {{"cpu", cpuModel()}, {"hardwareThreads", std::thread::hardware_concurrency()}, {"renderer", renderer}}},
                  {"options", {{"width", o.width}, {"height", o.height}, {"targetWidth", o.targetWidth}, {"targetHeight", o.targetHeight},
-                              {"quick", o.quick}, {"minRays", o.minRays}, {"maxRays", o.maxRays}, {"targetStdError", o.targetError},
+                              {"quick", o.quick}, {"minRays", o.minRays}, {"maxRays", o.maxRays}, {"limitRays", o.limitRays}, {"targetStdError", o.targetError},
                               {"warmupFrames", o.warmup}, {"timedFrames", o.frames}, {"radiusFractions", fractions},
                               {"thicknessFactors", kThicknessFactors}}},
                  {"split", set.splitReason}, {"seconds", seconds}, {"integrateSeconds", integrateSeconds}, {"fit", fitJson},
@@ -858,7 +871,8 @@ int runAll(const Options& o) {
     md << "Reference: ray-traced AO of the same eye-space triangles, pixels and geometric normals as the GPU frame (cosine-weighted rays "
        << "of length = AO radius, " << o.minRays << " to " << o.maxRays << " rays a pixel, target standard error " << o.targetError
        << "). Screen-space limit (engine/reference/ScreenSpaceLimit.h): the very same rays marched at pixel resolution against the "
-       << "G-buffer's depth as a height field of thickness T, T = infinity and T = {";
+       << "G-buffer's depth as a height field of thickness T (the first " << (o.limitRays > 0 ? std::to_string(o.limitRays) : std::string("all"))
+       << " of each pixel's rays; fewer rays than the reference add their own noise, a floor under the limit's error), T = infinity and T = {";
     for (std::size_t i = 0; i < kThicknessFactors.size(); ++i) md << (i ? ", " : "") << fmt(kThicknessFactors[i], 1);
     md << "} x radius (the best per view is reported), depth bias half a pixel: what no screen-space method can recover is the limit's "
        << "error against the reference; a method's own error is its error against the limit (`vs limit`).\n\n";
@@ -920,12 +934,13 @@ int runAll(const Options& o) {
 
     if (!targetResults.empty()) {
         md << "\n## Target cells: each method's best r" << midRadius << " setting at " << o.targetWidth << "x" << o.targetHeight << " (test views)\n\n";
-        md << "| scene | view | method | settings | ms (min–max) | AO ms | PSNR sRGB | limit dB (T∞ / best T) | method vs limit dB | SSIM |\n"
-           << "|---|---|---|---|---|---|---|---|---|---|\n";
+        md << "The screen-space limit is integrated at the sweep's size only (its cost grows with the cube of the image side); "
+           << "compare with the sweep's tables.\n\n";
+        md << "| scene | view | method | settings | ms (min–max) | AO ms | PSNR sRGB | PSNR linear | SSIM |\n"
+           << "|---|---|---|---|---|---|---|---|---|\n";
         for (const Result& r : targetResults)
             md << "| " << r.scene << " | " << r.view << " | " << r.family << " | " << r.settings << " | " << r.t.ms.text() << " | "
-               << fmt(r.t.aoMs.median) << " | " << fmt(r.m.psnrSrgbVisibility) << " | " << fmt(capped(r.limitInfDb)) << " / "
-               << fmt(capped(r.limitBestDb)) << " | " << fmt(r.vsLimitDb) << " | " << fmt(r.m.ssim, 3) << " |\n";
+               << fmt(r.t.aoMs.median) << " | " << fmt(r.m.psnrSrgbVisibility) << " | " << fmt(r.m.psnrLinear) << " | " << fmt(r.m.ssim, 3) << " |\n";
     }
 
     md << "\n## Pareto set (mean over the test views; nothing else is both faster and at least as accurate)\n\n";

@@ -19,7 +19,7 @@ namespace rtgi::reference {
 namespace {
 
 // Bumped whenever a change alters the values, so old cache files are never read.
-constexpr std::uint32_t kAlgorithmVersion = 1;
+constexpr std::uint32_t kAlgorithmVersion = 2;
 constexpr char kMagic[8] = {'R', 'T', 'G', 'I', 'S', 'S', 'L', '1'};
 // A tangent plane closer than this to edge-on (cosine with the eye ray) is not trusted;
 // nor is an extrapolated depth off the pixel's own by more than kMaxPlaneRatio either way.
@@ -28,36 +28,50 @@ constexpr float kMaxPlaneRatio = 2.0f;
 // Samples a ray at most: a ray longer than this in pixels is sampled more sparsely.
 constexpr int kMaxSteps = 8192;
 
+// One covered pixel's surface as the march reads it: its tangent plane n.x = c (n unit
+// length), its own depth and its depth bias.
+struct PixelSurface {
+    glm::vec3 n{0.0f};
+    float c = 0, depth = 0, bias = 0;
+};
+
 // The depth buffer and camera, as the march reads them.
 struct HeightField {
     const GBufferSamples& g;
     ScreenProjection projection;
-    float footprintPerUnit;   // pixel size in scene units at depth 1 (perspective) or anywhere (ortho)
-    float biasPixels;
+    std::vector<PixelSurface> surface;
+
+    HeightField(const GBufferSamples& gbuffer, const ScreenProjection& p, float biasPixels) : g(gbuffer), projection(p) {
+        // Pixel size in scene units at depth 1 (perspective) or anywhere (ortho).
+        const float footprint = 2.0f / (std::abs(p.scale.y) * float(g.height));
+        surface.resize(g.position.size());
+        for (std::size_t j = 0; j < surface.size(); ++j) {
+            if (!g.covered[j]) continue;
+            const float len = glm::length(g.normal[j]);
+            PixelSurface& s = surface[j];
+            s.n = len > 0.0f && std::isfinite(len) ? g.normal[j] / len : glm::vec3(0.0f);
+            s.c = glm::dot(s.n, g.position[j]);
+            s.depth = -g.position[j].z;
+            s.bias = biasPixels * footprint * (p.ortho ? 1.0f : s.depth);
+        }
+    }
 
     glm::vec2 toPixel(glm::vec3 q) const {
         const glm::vec2 ndc = projection.ortho ? projection.scale * glm::vec2(q) : projection.scale * glm::vec2(q) / -q.z;
         return (ndc * 0.5f + 0.5f) * glm::vec2(float(g.width), float(g.height));
     }
     // Depth of pixel j's surface on the eye ray through q: its tangent plane, or its own
-    // depth where that plane is nearly edge-on.
-    float surfaceDepth(std::size_t j, glm::vec3 q) const {
-        const glm::vec3 p = g.position[j], n = g.normal[j];
-        const float own = -p.z, nLen = glm::length(n);
+    // depth where that plane is nearly edge-on or lands far from it.
+    float surfaceDepth(const PixelSurface& s, glm::vec3 q) const {
         if (projection.ortho) {
-            if (!(std::abs(n.z) > kEdgeOnCosine * nLen)) return own;
-            const float depth = -(p.z - (n.x * (q.x - p.x) + n.y * (q.y - p.y)) / n.z);
-            return std::abs(depth - own) < footprintPerUnit * 8.0f ? depth : own;
+            if (!(std::abs(s.n.z) > kEdgeOnCosine)) return s.depth;
+            const float depth = (s.n.x * q.x + s.n.y * q.y - s.c) / s.n.z;   // -z of the plane point above (q.x, q.y)
+            return std::abs(depth - s.depth) < kMaxPlaneRatio * s.depth ? depth : s.depth;
         }
-        const float denom = glm::dot(n, q);
-        if (!(std::abs(denom) > kEdgeOnCosine * nLen * glm::length(q))) return own;
-        const float s = glm::dot(n, p) / denom;   // the plane meets the eye ray at s * q
-        const float depth = -q.z * s;
-        return depth > own / kMaxPlaneRatio && depth < own * kMaxPlaneRatio ? depth : own;
-    }
-    float bias(std::size_t j) const {
-        const float d = -g.position[j].z;
-        return biasPixels * footprintPerUnit * (projection.ortho ? 1.0f : d);
+        const float denom = glm::dot(s.n, q);
+        if (!(denom * denom > kEdgeOnCosine * kEdgeOnCosine * glm::dot(q, q))) return s.depth;
+        const float depth = -q.z * (s.c / denom);   // the plane meets the eye ray at (c / denom) q
+        return depth > s.depth / kMaxPlaneRatio && depth < s.depth * kMaxPlaneRatio ? depth : s.depth;
     }
 
     // The smallest depth by which a sample of the ray lies behind the surface it projects
@@ -83,8 +97,9 @@ struct HeightField {
             if (!(f.x >= 0.0f && f.y >= 0.0f && f.x < float(g.width) && f.y < float(g.height))) break;
             const std::size_t j = std::size_t(int(f.y)) * std::size_t(g.width) + std::size_t(int(f.x));
             if (!g.covered[j]) continue;
-            const float excess = -q.z - surfaceDepth(j, q);
-            if (excess > bias(j) && excess < best) {
+            const PixelSurface& surf = surface[j];
+            const float excess = -q.z - surfaceDepth(surf, q);
+            if (excess > surf.bias && excess < best) {
                 best = excess;
                 if (best < enough) break;
             }
@@ -103,6 +118,7 @@ void validate(const GBufferSamples& g, const ScreenProjection& p, const ScreenSp
         throw Error(where, "raysPerPixel has " + std::to_string(o.raysPerPixel.size()) + " entries, the G-buffer " +
                                std::to_string(g.position.size()) + " pixels");
     if (o.raysPerPixel.empty() && o.rays < 1) throw Error(where, "rays must be >= 1");
+    if (o.maxRays < 0) throw Error(where, "maxRays must be >= 0");
     if (!(std::isfinite(o.biasPixels) && o.biasPixels >= 0.0f)) throw Error(where, "biasPixels must be finite and >= 0");
     if (!(std::isfinite(p.scale.x) && std::isfinite(p.scale.y) && p.scale.x != 0.0f && p.scale.y != 0.0f))
         throw Error(where, "projection scale must be finite and nonzero");
@@ -124,6 +140,7 @@ Hash128 cacheKey(const GBufferSamples& g, const ScreenProjection& p, const Scree
     h.value(std::uint64_t(o.raysPerPixel.size()));
     h.bytes(o.raysPerPixel.data(), o.raysPerPixel.size_bytes());
     h.value(o.raysPerPixel.empty() ? o.rays : 0);
+    h.value(o.maxRays);
     h.value(o.biasPixels);
     h.value(o.originOffset);
     h.value(o.seed);
@@ -233,7 +250,7 @@ ScreenSpaceLimit computeScreenSpaceLimit(const GBufferSamples& g, const ScreenPr
     }
     r.infinite.assign(n, 0.0f);
     r.finite.assign(k, std::vector<float>(n, 0.0f));
-    const HeightField field{g, projection, 2.0f / (std::abs(projection.scale.y) * float(g.height)), o.biasPixels};
+    const HeightField field(g, projection, o.biasPixels);
     const float thinnest = k ? *std::min_element(o.thicknesses.begin(), o.thicknesses.end()) : INFINITY;
     // Any excess occludes the infinite layer; below the thinnest T it occludes every layer.
     const float enough = k ? thinnest : std::numeric_limits<float>::max();
@@ -242,7 +259,8 @@ ScreenSpaceLimit computeScreenSpaceLimit(const GBufferSamples& g, const ScreenPr
         for (std::size_t x = 0; x < std::size_t(g.width); ++x) {
             const std::size_t i = y * std::size_t(g.width) + x;
             if (!g.covered[i]) continue;
-            const std::uint32_t rays = o.raysPerPixel.empty() ? std::uint32_t(o.rays) : o.raysPerPixel[i];
+            std::uint32_t rays = o.raysPerPixel.empty() ? std::uint32_t(o.rays) : o.raysPerPixel[i];
+            if (o.maxRays > 0) rays = std::min(rays, std::uint32_t(o.maxRays));
             std::optional<PixelRays> px;
             if (rays == 0 || !preparePixel(g.position[i], g.normal[i], o.radius, o.originOffset, pixelSeed(o.seed, i), px))
                 continue;

@@ -1,7 +1,8 @@
 #pragma once
 // The screen-space limit: the reference AO of what the G-buffer alone holds. The same
 // rays as the reference (same pixels, origins, seeds and cosine-weighted directions,
-// PixelRays.h; as many per pixel as the reference cast there), each of length `radius`,
+// PixelRays.h; as many per pixel as the reference cast there, or the first maxRays of
+// them), each of length `radius`,
 // marched at pixel resolution against the depth buffer seen as a height field of
 // thickness T. A ray is occluded when a sample along it lies behind the visible surface
 // of the pixel it projects to by more than the depth bias and less than T. Nothing a
@@ -58,6 +59,7 @@ struct ScreenSpaceLimitOptions {
     std::vector<float> thicknesses;        // finite T > 0, scene units; T = infinity is always computed
     std::span<const std::uint16_t> raysPerPixel;   // the reference's counts (ReferenceResult::rays) ...
     int rays = 256;                        // ... or this many per covered pixel when raysPerPixel is empty
+    int maxRays = 0;                       // > 0: at most the first maxRays of them (the cost is rays x pixels a ray)
     float biasPixels = 0.5f;               // depth bias in pixel footprints
     float originOffset = kDefaultOriginOffset;   // as ReferenceOptions: keep equal to the reference's
     std::uint64_t seed = 1;                      // as ReferenceOptions

@@ -1,15 +1,20 @@
-// The whole sweep on one small Cornell-box view: the three files exist and are well formed.
+// The whole sweep on the three small Cornell-box views (two fitting, one test): the files
+// exist and are well formed, the fit saw only the fitting views, the tables report the
+// test view, the limit columns and min/median/max times are there, the plot drew its labels.
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "TestData.h"
+#include "ViewSet.h"
+#include "ao/techniques/TechniqueRegistry.h"
 
 namespace {
 
@@ -17,7 +22,7 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
     if (!rtgi::test::sceneFile("cornell-box/CornellBox-Original.obj")) RTGI_SKIP_MISSING() << "no Cornell box in the scenes folder";
     const std::filesystem::path out = rtgi::test::outputDir("tradeoff-smoke");
     std::filesystem::remove_all(out);
-    const std::string cmd = std::string("\"") + RTGI_TRADEOFF_EXE + "\" --quick --scenes cornell --views 1 --size 64x64 --max-rays 256 --scenes-dir \"" +
+    const std::string cmd = std::string("\"") + RTGI_TRADEOFF_EXE + "\" --quick --scenes cornell --size 64x64 --max-rays 256 --scenes-dir \"" +
                             rtgi::test::scenesDir().string() + "\" --out \"" + out.string() + "\" 2> \"" + (out.string() + ".log") + "\"";
     const int rc = std::system(cmd.c_str());
     if (rc != 0) {
@@ -39,7 +44,48 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
     EXPECT_TRUE(j["fit"]["methods"].contains("ssao"));
     std::set<std::string> methods;
     for (const auto& r : j["results"]) methods.insert(r["method"].get<std::string>());
-    EXPECT_EQ(methods.size(), 5u);
+    EXPECT_EQ(methods.size(), rtgi::ao::techniqueCases().size());
+
+    // The split: views.json says Cornell 0 and 1 fit, 2 tests; the fit saw exactly those two.
+    const rtgi::tradeoff::ViewSet set = rtgi::tradeoff::loadViewSet(RTGI_TRADEOFF_VIEWS);
+    std::set<int> fitWanted, fitSeen;
+    for (const auto& sc : set.scenes)
+        if (sc.name == "cornell")
+            for (int v = 0; v < int(sc.views.size()); ++v)
+                if (sc.views[std::size_t(v)].fit) fitWanted.insert(v);
+    ASSERT_FALSE(fitWanted.empty());
+    ASSERT_LT(fitWanted.size(), 3u);
+    for (const auto& v : j["fit"]["views"]) {
+        EXPECT_EQ(v["scene"], "cornell");
+        fitSeen.insert(v["view"].get<int>());
+    }
+    EXPECT_EQ(fitSeen, fitWanted);
+    for (const auto& [key, m] : j["fit"]["methods"].items()) {
+        std::size_t grid = m["strengthGrid"].size();
+        for (const auto& [k, v] : m.items())
+            if (k.size() > 4 && k.ends_with("Grid") && k != "strengthGrid") grid *= v.size();
+        EXPECT_EQ(m["evaluations"].get<std::size_t>(), grid * fitWanted.size()) << key;
+    }
+    // Test-view tables average the test view only; the fitting views are listed apart.
+    for (const auto& a : j["aggregate"]) EXPECT_EQ(a["views"].get<std::size_t>(), 3 - fitWanted.size()) << a["settings"];
+    for (const auto& a : j["aggregateFitViews"]) EXPECT_EQ(a["views"].get<std::size_t>(), fitWanted.size()) << a["settings"];
+    for (const auto& r : j["results"]) {
+        EXPECT_EQ(r["use"] == "fit", fitWanted.count(r["view"].get<int>()) == 1) << r["view"];
+        const auto& t = r["gpuMs"];
+        ASSERT_TRUE(t["min"].is_number() && t["median"].is_number() && t["max"].is_number()) << t;
+        EXPECT_LE(t["min"].get<double>(), t["median"].get<double>());
+        EXPECT_LE(t["median"].get<double>(), t["max"].get<double>());
+        EXPECT_TRUE(r["psnrSrgbVsLimit"].is_number());
+        EXPECT_TRUE(r["limitPsnrSrgbBestT"].is_number());
+    }
+    // Every view has its screen-space limit: T = infinity and one value per thickness.
+    for (const auto& v : j["views"])
+        for (const auto& ref : v["references"]) {
+            EXPECT_TRUE(ref["limit"]["psnrSrgbInfinite"].is_number());
+            EXPECT_EQ(ref["limit"]["psnrSrgb"].size(), ref["limit"]["thicknessFactors"].size());
+        }
+    EXPECT_EQ(j["fittedDefaults"]["cases"].size(), rtgi::ao::techniqueCases().size());
+    EXPECT_TRUE(std::filesystem::exists(out / "fitted-defaults.json"));
 
     auto in = OIIO::ImageInput::open((out / "tradeoff.png").string());
     ASSERT_TRUE(in) << "tradeoff.png does not load";
@@ -51,9 +97,17 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
 
     std::ifstream md(out / "tradeoff.md");
     const std::string text((std::istreambuf_iterator<char>(md)), {});
-    EXPECT_NE(text.find("| scene | view | method | settings | ms |"), std::string::npos);
-    EXPECT_NE(text.find("|---|"), std::string::npos);
-    EXPECT_NE(text.find("## Fit"), std::string::npos);
+    for (const char* piece : {"| scene | view | use | method | settings | ms (min–max) |", "|---|", "## Fit", "## Screen-space limit per view",
+                              "limit dB (T∞ / best T)", "method vs limit dB", "## Temporal", "## Fitting views", "## Fitted values into the code",
+                              "| cornell | 2 | test |"})
+        EXPECT_NE(text.find(piece), std::string::npos) << piece;
+    // The plot's own record of what it drew: title, axis labels with units, every method in the legend.
+    std::ifstream labels(out / "tradeoff-plot-labels.txt");
+    const std::string drawn((std::istreambuf_iterator<char>(labels)), {});
+    for (std::string piece : {"AO error against GPU time", "(ms, log scale)", "(dB)", "Pareto front", "screen-space limit, best T",
+                              "screen-space limit, T = inf"})
+        EXPECT_NE(drawn.find(piece), std::string::npos) << piece;
+    for (const auto& c : rtgi::ao::techniqueCases()) EXPECT_NE(drawn.find(" " + c.key + "\n"), std::string::npos) << c.key;
     EXPECT_TRUE(std::filesystem::exists(out / "heatmaps" / "cornell-v0-ssao.png"));
 }
 

@@ -1,0 +1,82 @@
+// Each method's defaults are its fitted values: the code holds what the committed
+// docs/tradeoff/fitted-defaults.json says (rtgi-tradeoff's fit writes that file), and the
+// check that says so notices a drifted strength, a drifted parameter and a missing case.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "FittedDefaults.h"
+#include "ao/techniques/TechniqueRegistry.h"
+
+namespace rtgi::tradeoff {
+namespace {
+
+nlohmann::json committed() {
+    std::ifstream in(RTGI_FITTED_DEFAULTS);
+    EXPECT_TRUE(in.good()) << RTGI_FITTED_DEFAULTS;
+    return nlohmann::json::parse(in);
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+    std::string s;
+    for (const auto& l : lines) s += l + "\n";
+    return s;
+}
+
+TEST(TradeoffFittedDefaults, CodeHoldsTheCommittedFit) {
+    const std::vector<std::string> changes = codeChangesFor(committed());
+    EXPECT_TRUE(changes.empty()) << "docs/tradeoff/fitted-defaults.json differs from the code; make these edits:\n" << joined(changes);
+}
+
+TEST(TradeoffFittedDefaults, EveryCaseIsInTheFile) {
+    const nlohmann::json j = committed();
+    for (const ao::TechniqueCase& c : ao::techniqueCases()) EXPECT_TRUE(j.at("cases").contains(c.key)) << c.key;
+}
+
+TEST(TradeoffFittedDefaults, DriftIsNoticed) {
+    const std::vector<ao::TechniqueCase> cases = ao::techniqueCases();
+    ASSERT_FALSE(cases.empty());
+    std::vector<CaseFit> fits;
+    for (const ao::TechniqueCase& c : cases) {
+        CaseFit f{c.key, c.settings.strength, {}};
+        for (const ao::ParameterSpec* p : c.fitted) f.parameters[std::string(p->key)] = p->defaultValue;
+        fits.push_back(f);
+    }
+    EXPECT_TRUE(codeChangesFor(fittedDefaultsJson(fits, "test")).empty());
+
+    auto strength = fits;
+    strength[0].strength *= 1.5f;
+    const auto s = codeChangesFor(fittedDefaultsJson(strength, "test"));
+    ASSERT_EQ(s.size(), 1u) << joined(s);
+    EXPECT_NE(s[0].find(cases[0].key), std::string::npos) << s[0];
+    EXPECT_NE(s[0].find(".strength"), std::string::npos) << s[0];
+
+    for (std::size_t i = 0; i < fits.size(); ++i) {
+        if (fits[i].parameters.empty()) continue;
+        auto parameter = fits;
+        auto& [key, value] = *parameter[i].parameters.begin();
+        value = value * 2 + 1;
+        const auto p = codeChangesFor(fittedDefaultsJson(parameter, "test"));
+        // Only the first case that fits a parameter sets its default; a later one changes nothing.
+        bool first = true;
+        for (std::size_t j = 0; j < i; ++j) first &= !fits[j].parameters.count(key);
+        if (first) {
+            ASSERT_EQ(p.size(), 1u) << joined(p);
+            EXPECT_NE(p[0].find(".defaultValue"), std::string::npos) << p[0];
+            EXPECT_NE(p[0].find(key), std::string::npos) << p[0];
+        } else {
+            EXPECT_TRUE(p.empty()) << joined(p);
+        }
+    }
+
+    auto missing = fits;
+    missing.pop_back();
+    const auto m = codeChangesFor(fittedDefaultsJson(missing, "test"));
+    ASSERT_EQ(m.size(), 1u) << joined(m);
+    EXPECT_NE(m[0].find(cases.back().key), std::string::npos) << m[0];
+}
+
+} // namespace
+} // namespace rtgi::tradeoff
