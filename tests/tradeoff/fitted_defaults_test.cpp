@@ -35,6 +35,20 @@ TEST(TradeoffFittedDefaults, EveryCaseIsInTheFile) {
     for (const ao::TechniqueCase& c : ao::techniqueCases()) EXPECT_TRUE(j.at("cases").contains(c.key)) << c.key;
 }
 
+// A method's defaults carry the strength of its case with every parameter at its default,
+// so a command line that names the method starts from the fitted strength.
+TEST(TradeoffFittedDefaults, MethodDefaultsCarryTheirCaseStrength) {
+    for (const ao::TechniqueCase& c : ao::techniqueCases()) {
+        bool atDefaults = true;
+        for (const auto& [key, value] : c.settings.parameters) atDefaults &= ao::findParameter(key)->defaultValue == value;
+        if (!atDefaults) continue;
+        const ao::AOSettings d = ao::defaultSettings(c.settings.method);
+        EXPECT_EQ(d.method, c.settings.method) << c.key;
+        EXPECT_EQ(d.strength, c.settings.strength) << c.key;
+    }
+    EXPECT_EQ(ao::defaultSettings(ao::AOMethod::None).strength, ao::AOSettings{}.strength);
+}
+
 TEST(TradeoffFittedDefaults, DriftIsNoticed) {
     const std::vector<ao::TechniqueCase> cases = ao::techniqueCases();
     ASSERT_FALSE(cases.empty());

@@ -153,6 +153,23 @@ std::vector<TechniqueCase> techniqueCases() {
     return out;
 }
 
+AOSettings defaultSettings(AOMethod method) {
+    AOSettings s{.method = method};
+    const TechniqueInfo* t = findTechnique(method);
+    if (!t) return s;
+    // The row's case whose fixed parameter is at its default (HAAO near's square
+    // neighbourhood), else its first case.
+    const auto atDefault = [](const SweepCase& c) {
+        const ParameterSpec* fixed = c.setKey.empty() ? nullptr : findParameter(c.setKey);
+        return !fixed || fixed->defaultValue == c.setValue;
+    };
+    const SweepCase* chosen = nullptr;
+    for (const SweepCase& c : t->module.sweeps)
+        if (c.variant == t->variant && (!chosen || (!atDefault(*chosen) && atDefault(c)))) chosen = &c;
+    if (chosen) s.strength = chosen->strength;
+    return s;
+}
+
 std::vector<BenchmarkRow> benchmarkRows() {
     std::vector<BenchmarkRow> out;
     for (const TechniqueInfo& t : kTechniques)

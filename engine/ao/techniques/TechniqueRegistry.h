@@ -63,6 +63,12 @@ struct TechniqueCase {
     std::vector<const ParameterSpec*> fitted;       // parameters with a fit grid that the method reads
 };
 std::vector<TechniqueCase> techniqueCases();
+// A method's defaults: the method, the default strength of its row's sweep case whose fixed
+// parameter is at its default, else its first (SweepCase::strength, rtgi-tradeoff's fitted
+// value; 1 for a row without a case), every
+// parameter at its ParameterSpec default. What a command line or scene file that names a
+// method but no strength should start from.
+AOSettings defaultSettings(AOMethod method);
 struct BenchmarkRow {
     std::string name;      // "SSAO32blur"
     AOSettings settings;
