@@ -19,7 +19,7 @@ namespace rtgi::reference {
 namespace {
 
 // Bumped whenever a change alters the values, so old cache files are never read.
-constexpr std::uint32_t kAlgorithmVersion = 2;
+constexpr std::uint32_t kAlgorithmVersion = 3;
 constexpr char kMagic[8] = {'R', 'T', 'G', 'I', 'S', 'S', 'L', '1'};
 // A tangent plane closer than this to edge-on (cosine with the eye ray) is not trusted;
 // nor is an extrapolated depth off the pixel's own by more than kMaxPlaneRatio either way.
@@ -77,22 +77,19 @@ struct HeightField {
     // The smallest depth by which a sample of the ray lies behind the surface it projects
     // to, beyond the bias; infinity when none does. `enough`: stop at an excess below it.
     float minExcess(glm::vec3 o, glm::vec3 d, float length, float enough) const {
-        float tMax = length;
-        if (!projection.ortho) {
-            // Stay in front of the camera: a point at -z <= 0 projects nowhere.
-            const float minDepth = 1e-3f * -o.z;
-            const float zEnd = o.z + d.z * length;
-            if (zEnd > -minDepth) {
-                if (!(d.z > 0.0f)) return INFINITY;
-                tMax = std::min(length, (-minDepth - o.z) / d.z);
-            }
-        }
+        const float tMax = visibleLength(o, d, length);
         if (!(tMax > 0.0f)) return INFINITY;
-        const float pixels = glm::length(toPixel(o + d * tMax) - toPixel(o));
+        const glm::vec3 end = o + d * tMax;
+        const float pixels = glm::length(toPixel(end) - toPixel(o));
         const int steps = std::clamp(int(std::ceil(pixels)), 1, kMaxSteps);
+        // Equal steps on the screen: a fraction u of the way between the projected ends is
+        // the fraction t = u wA / ((1 - u) wB + u wA) of the 3D segment (w = depth), so
+        // every pixel the ray crosses gets about one sample.
+        const float wA = projection.ortho ? 1.0f : -o.z, wB = projection.ortho ? 1.0f : -end.z;
         float best = INFINITY;
         for (int s = 1; s <= steps; ++s) {
-            const glm::vec3 q = o + d * (tMax * float(s) / float(steps));
+            const float u = float(s) / float(steps);
+            const glm::vec3 q = o + d * (tMax * (u * wA / ((1.0f - u) * wB + u * wA)));
             const glm::vec2 f = toPixel(q);
             if (!(f.x >= 0.0f && f.y >= 0.0f && f.x < float(g.width) && f.y < float(g.height))) break;
             const std::size_t j = std::size_t(int(f.y)) * std::size_t(g.width) + std::size_t(int(f.x));
@@ -105,6 +102,29 @@ struct HeightField {
             }
         }
         return best;
+    }
+
+    // How far along o + t d (t <= length) the ray stays inside the view: in front of the
+    // camera and within the image's four sides. Past that the G-buffer holds nothing.
+    float visibleLength(glm::vec3 o, glm::vec3 d, float length) const {
+        float t = length;
+        // Inside a side when f(t) = side * scale * xy + (perspective: z, ortho: -1) <= 0,
+        // which is linear in t: leaving where it crosses 0 going up.
+        const auto clip = [&](float f0, float slope) {
+            if (slope > 0.0f) t = std::min(t, -f0 / slope);
+        };
+        for (int axis = 0; axis < 2; ++axis)
+            for (float side : {1.0f, -1.0f}) {
+                const float k = side * projection.scale[axis];
+                if (projection.ortho) clip(k * o[axis] - 1.0f, k * d[axis]);
+                else clip(k * o[axis] + o.z, k * d[axis] + d.z);
+            }
+        if (!projection.ortho) {
+            // A point at -z <= 0 projects nowhere: stop just in front of the camera.
+            const float minDepth = 1e-3f * -o.z;
+            clip(o.z + minDepth, d.z);
+        }
+        return t;
     }
 };
 
