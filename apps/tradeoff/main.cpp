@@ -927,7 +927,9 @@ int runAll(const Options& o) {
     };
     md << "\n## Per method: best setting (mean over the test views)\n\n";
     md << "tradeoff.png plots every setting's mean over the test views: x = GPU ms a frame (log scale), y = PSNR sRGB (dB); its legend "
-       << "names each method's colour; the black line and rings mark the Pareto front; the dashed lines the mean screen-space limit at r"
+       << "names each method's colour (";
+    for (std::size_t fi = 0; fi < fams.size(); ++fi) md << (fi ? ", " : "") << fams[fi].key << " " << kSeriesColourNames[fi % kSeriesColourNames.size()];
+    md << "); the black line and rings mark the Pareto front; the dashed lines the mean screen-space limit at r"
        << midRadius << " (best T " << fmt(limitBestMean) << " dB, T = inf " << fmt(limitInfMean) << " dB). Limit dB is the mean over the same "
        << "views at the setting's radius.\n\n";
     bestTable(agg, "test");
