@@ -138,8 +138,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
         ->check(cli::atLeast(1))
         ->type_name("N");
     app.add_flag("--quick", o.quick, "middle radius only, a coarse parameter fit, fewer frames, no target cells, short temporal table");
-    app.add_flag("--fit-only", o.fitOnly, "integrate and fit only: write fitted-defaults.json and stop");
-    app.add_flag("--integrate-only", o.integrateOnly, "fill the cache (references and limits of every view and target cell) and stop");
+    CLI::Option* fitOnly = app.add_flag("--fit-only", o.fitOnly, "integrate and fit only: write fitted-defaults.json and stop");
+    app.add_flag("--integrate-only", o.integrateOnly, "fill the cache (references and limits of every view and target cell) and stop")
+        ->excludes(fitOnly);
     app.add_option("--cache", o.cacheDir, "reference and screen-space limit cache (default DIR/cache)")->type_name("DIR");
     app.add_option("--threads", o.threads, "reference threads (default 0 = all)")
         ->check(cli::atLeast(0))

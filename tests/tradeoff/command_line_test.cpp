@@ -17,6 +17,7 @@ TEST(TradeoffCommandLine, HelpListsEveryOption) {
     EXPECT_EQ(help.exitCode, 0) << help.output;
     for (const char* option : {"--help", "--out", "--size", "--scenes", "--views", "--quick", "--threads", "--min-rays",
                                "--max-rays", "--target-error", "--warmup", "--frames", "--views-file", "--scenes-dir",
+                               "--target-size", "--fit-only", "--integrate-only", "--cache", "--limit-rays",
                                "exit codes"})
         EXPECT_NE(help.output.find(option), std::string::npos) << option;
 }
@@ -29,6 +30,9 @@ TEST(TradeoffCommandLine, BadOptionsAreUsageErrorsNamingTheOption) {
         {{"--out", "x", "--frames", "0"}, "--frames"},
         {{"--out", "x", "--scenes", ","}, "--scenes"},
         {{"--out", "x", "--min-rays", "100", "--max-rays", "50"}, "--max-rays"},
+        {{"--out", "x", "--target-size", "4x4"}, "--target-size"},
+        {{"--out", "x", "--limit-rays", "-1"}, "--limit-rays"},
+        {{"--out", "x", "--fit-only", "--integrate-only"}, "--integrate-only"},
     };
     for (const auto& [args, named] : cases) {
         auto r = runProgram(kTradeoff, args);
