@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <string>
 
 #include "ao/techniques/TechniqueRegistry.h"
 
@@ -21,7 +22,13 @@ bool same(double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, s
 
 nlohmann::json fittedDefaultsJson(const std::vector<CaseFit>& fits, const std::string& source) {
     nlohmann::json cases = nlohmann::json::object();
-    for (const CaseFit& f : fits) cases[f.key] = {{"strength", f.strength}, {"parameters", f.parameters}};
+    // Floats as the decimal a person would type (0.05, not 0.0500000007).
+    const auto decimal = [](float v) { return std::stod(number(double(v))); };
+    for (const CaseFit& f : fits) {
+        nlohmann::json parameters = nlohmann::json::object();
+        for (const auto& [key, value] : f.parameters) parameters[key] = decimal(value);
+        cases[f.key] = {{"strength", decimal(f.strength)}, {"parameters", parameters}};
+    }
     return {{"source", source}, {"cases", cases}};
 }
 
