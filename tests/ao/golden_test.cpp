@@ -19,14 +19,16 @@ struct GoldenMethod {
     AOSettings settings;
 };
 
+// Every value that shapes the image is pinned, strength and the fitted parameters included,
+// so the goldens stay what they are when rtgi-tradeoff's fit moves the defaults.
 std::vector<GoldenMethod> methods(float radius) {
     return {
-        {"none", {.method = AOMethod::None, .radius = radius}},
-        {"ssao", {.method = AOMethod::SSAO, .samples = 16, .radius = radius}},
-        {"ssao-blur", {.method = AOMethod::SSAO, .samples = 16, .radius = radius, .blur = true}},
-        {"haao-near", {.method = AOMethod::HAAONear, .samples = 64, .radius = radius}},
-        {"haao-far", {.method = AOMethod::HAAOFar, .samples = 64, .radius = radius}},
-        {"haao", {.method = AOMethod::HAAOCombined, .samples = 64, .radius = radius}},
+        {"none", {.method = AOMethod::None, .radius = radius, .strength = 1.0f}},
+        {"ssao", {.method = AOMethod::SSAO, .samples = 16, .radius = radius, .strength = 1.0f, .parameters = {{"falloff", 1.0f}}}},
+        {"ssao-blur", {.method = AOMethod::SSAO, .samples = 16, .radius = radius, .strength = 1.0f, .blur = true, .parameters = {{"falloff", 1.0f}}}},
+        {"haao-near", {.method = AOMethod::HAAONear, .samples = 64, .radius = radius, .strength = 1.0f}},
+        {"haao-far", {.method = AOMethod::HAAOFar, .samples = 64, .radius = radius, .strength = 1.0f, .parameters = {{"epsilon", 0.05f}}}},
+        {"haao", {.method = AOMethod::HAAOCombined, .samples = 64, .radius = radius, .strength = 1.0f, .parameters = {{"epsilon", 0.05f}}}},
     };
 }
 
