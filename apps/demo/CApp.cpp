@@ -407,6 +407,7 @@ void CApp::hotKeys() {
         s.method = s.method == ao::AOMethod::None ? techniques.front().method
                    : i + 1 < techniques.size()    ? techniques[i + 1].method
                                                   : ao::AOMethod::None;
+        s.strength = ao::defaultSettings(s.method).strength;   // each method at its fitted strength
     }
     if (in.pressed(Key::Plus)) s.samples = std::min(256, s.samples * 2);
     if (in.pressed(Key::Minus)) s.samples = std::max(1, s.samples / 2);
@@ -530,11 +531,14 @@ void CApp::drawOverlay(render::CRenderContext& ctx) {
     double total = 0;
     for (const auto& p : aoRenderer().passTimesMs()) passes += "  " + p.pass + fmt(" %.2f", p.ms), total += p.ms;
     lines.push_back(aoRenderer().passTimesMs().empty() ? "GPU ms: (waiting for timers)" : passes + fmt("  = %.2f", total));
-    // The techniques' parameters that have hot keys: numbers on the method's line, choices
-    // (by value name) on the switches' line.
+    // The active method's parameters that have hot keys: numbers on the method's line,
+    // choices (by value name) on the switches' line.
     std::string numbers, choices;
-    for (const ao::ParameterSpec* p : ao::parameterTable()) {
-        if (p->up == Key::Unknown && p->down == Key::Unknown) continue;
+    const ao::TechniqueInfo* technique = ao::findTechnique(s.method);
+    const std::span<const ao::ParameterSpec> own = technique ? technique->module.parameters : std::span<const ao::ParameterSpec>{};
+    for (const ao::ParameterSpec& spec : own) {
+        const ao::ParameterSpec* p = &spec;
+        if ((p->up == Key::Unknown && p->down == Key::Unknown) || !p->readBy(technique->variant)) continue;
         const std::string value = ao::formatParameter(*p, s.parameter(p->key));
         if (p->kind == ao::ParameterKind::Choice) choices += "  " + value;
         else numbers += "  " + std::string(p->key) + " " + value;

@@ -86,6 +86,7 @@ std::optional<std::pair<glm::vec3, glm::vec3>> cameraPose(std::string_view v) {
 
 std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
     o.app.title = "rtgi-demo";
+    o.ao = ao::defaultSettings(o.ao.method);   // the method's fitted strength
     o.ao.blur = true;
     ao::AOOverrides& g = o.aoGiven;
 
@@ -178,7 +179,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
         ->check(cli::positive())
         ->type_name("R")
         ->group(aoGroup);
-    cli::addOptional(app, "--strength", g.strength, "occlusion multiplier (default 1)")
+    cli::addOptional(app, "--strength", g.strength, "occlusion multiplier (default: the method's fitted strength)")
         ->check(cli::nonNegative())
         ->type_name("S")
         ->group(aoGroup);

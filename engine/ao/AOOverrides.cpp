@@ -27,7 +27,10 @@ std::optional<DebugView> debugViewFromName(std::string_view name) {
 }
 
 void AOOverrides::applyTo(AOSettings& s) const {
-    if (method) s.method = *method;
+    if (method) {
+        s.method = *method;
+        if (!strength) s.strength = defaultSettings(*method).strength;   // its fitted strength
+    }
     if (samples) s.samples = *samples;
     if (radius) s.radius = *radius;
     if (strength) s.strength = *strength;

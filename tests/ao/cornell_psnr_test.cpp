@@ -30,10 +30,10 @@ const std::map<std::string, double, std::less<>> kFloors = {
     {"SSAO", 21.7},             // measured 22.21
     {"HAAONearSquare", 21.1},   // measured 21.67
     {"HAAONearRandom", 21.0},   // measured 21.57
-    {"HAAOFar", 20.2},          // measured 20.71
-    {"HAAOCombined", 16.9},     // measured 17.42
-    {"GTAO", 23.1},             // measured 23.63
-    {"Bitmask", 23.8},          // measured 24.33
+    {"HAAOFar", 16.0},          // measured 16.59
+    {"HAAOCombined", 14.2},     // measured 14.70
+    {"GTAO", 24.5},             // measured 25.06
+    {"Bitmask", 24.5},          // measured 25.03
 };
 constexpr double kFloorMargin = 0.5;
 

@@ -19,16 +19,20 @@ struct GoldenMethod {
     AOSettings settings;
 };
 
+// Every value that shapes the image is pinned, strength and the fitted parameters included,
+// so the goldens stay what they are when rtgi-tradeoff's fit moves the defaults.
 std::vector<GoldenMethod> methods(float radius) {
     return {
-        {"none", {.method = AOMethod::None, .radius = radius}},
-        {"ssao", {.method = AOMethod::SSAO, .samples = 16, .radius = radius}},
-        {"ssao-blur", {.method = AOMethod::SSAO, .samples = 16, .radius = radius, .blur = true}},
-        {"haao-near", {.method = AOMethod::HAAONear, .samples = 64, .radius = radius}},
-        {"haao-far", {.method = AOMethod::HAAOFar, .samples = 64, .radius = radius}},
-        {"haao", {.method = AOMethod::HAAOCombined, .samples = 64, .radius = radius}},
-        {"gtao", {.method = AOMethod::GTAO, .samples = 16, .radius = radius, .denoise = false, .temporal = false}},
-        {"bitmask", {.method = AOMethod::Bitmask, .samples = 16, .radius = radius, .denoise = false, .temporal = false}},
+        {"none", {.method = AOMethod::None, .radius = radius, .strength = 1.0f}},
+        {"ssao", {.method = AOMethod::SSAO, .samples = 16, .radius = radius, .strength = 1.0f, .parameters = {{"falloff", 1.0f}}}},
+        {"ssao-blur", {.method = AOMethod::SSAO, .samples = 16, .radius = radius, .strength = 1.0f, .blur = true, .parameters = {{"falloff", 1.0f}}}},
+        {"haao-near", {.method = AOMethod::HAAONear, .samples = 64, .radius = radius, .strength = 1.0f}},
+        {"haao-far", {.method = AOMethod::HAAOFar, .samples = 64, .radius = radius, .strength = 1.0f, .parameters = {{"epsilon", 0.05f}}}},
+        {"haao", {.method = AOMethod::HAAOCombined, .samples = 64, .radius = radius, .strength = 1.0f, .parameters = {{"epsilon", 0.05f}}}},
+        {"gtao", {.method = AOMethod::GTAO, .samples = 16, .radius = radius, .strength = 1.0f, .denoise = false, .temporal = false,
+                  .parameters = {{"slices", 2.0f}, {"falloffRange", 0.3f}, {"thinOccluder", 0.0f}, {"radiusMultiplier", 1.0f}, {"finalPower", 1.0f}}}},
+        {"bitmask", {.method = AOMethod::Bitmask, .samples = 16, .radius = radius, .strength = 1.0f, .denoise = false, .temporal = false,
+                     .parameters = {{"slices", 2.0f}, {"thickness", 0.4f}, {"radiusMultiplier", 1.0f}, {"finalPower", 1.0f}}}},
     };
 }
 

@@ -15,7 +15,7 @@ constexpr float kEpsilonQuickGrid[] = {0.05f};
 constexpr std::uint8_t kNear = 1u << 0, kFar = 1u << 1, kBoth = 1u << 2;
 
 constexpr ParameterSpec kParameters[] = {
-    {.key = "epsilon", .help = "HAAO far: smallest occlusion that counts (default 0.05)", .defaultValue = 0.05f,
+    {.key = "epsilon", .help = "HAAO far: smallest occlusion that counts (default 0.005, fitted)", .defaultValue = 0.005f,
      .lo = 0.0f, .hi = 1.0f, .loOpen = true, .rangeText = "in (0, 1]", .clampLo = 1e-4f, .up = Key::H, .down = Key::G,
      .variants = kFar | kBoth, .fitGrid = kEpsilonGrid, .quickFitGrid = kEpsilonQuickGrid},
     {.key = "neighbourhood", .help = "HAAO near: square (default) or random", .kind = ParameterKind::Choice,
@@ -31,10 +31,10 @@ const ParameterSpec& kCoarseFactor = kParameters[2];
 
 constexpr std::string_view kPasses[] = {"haao.coarse", "haao"};
 constexpr SweepCase kSweeps[] = {
-    {.variant = 0, .key = "haao-near-square", .name = "HAAONearSquare", .setKey = "neighbourhood", .setValue = 0, .tradeoffSamples = {36}},
-    {.variant = 0, .key = "haao-near-random", .name = "HAAONearRandom", .setKey = "neighbourhood", .setValue = 1, .tradeoffSamples = {32}},
-    {.variant = 1, .key = "haao-far", .name = "HAAOFar", .tradeoffSamples = {36}},
-    {.variant = 2, .key = "haao-combined", .name = "HAAOCombined", .tradeoffSamples = {36}},
+    {.variant = 0, .key = "haao-near-square", .name = "HAAONearSquare", .setKey = "neighbourhood", .setValue = 0, .tradeoffSamples = {36}, .strength = 0.18f},
+    {.variant = 0, .key = "haao-near-random", .name = "HAAONearRandom", .setKey = "neighbourhood", .setValue = 1, .tradeoffSamples = {32}, .strength = 0.35f},
+    {.variant = 1, .key = "haao-far", .name = "HAAOFar", .tradeoffSamples = {36}, .strength = 0.35f},
+    {.variant = 2, .key = "haao-combined", .name = "HAAOCombined", .tradeoffSamples = {36}, .strength = 0.18f},
 };
 constexpr BenchmarkCase kBenchmarks[] = {{0, "HAAONear", 16}, {1, "HAAOFar", 16}, {2, "HAAOCombined", 16}};
 

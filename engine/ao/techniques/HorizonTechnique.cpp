@@ -14,32 +14,33 @@ namespace {
 
 constexpr std::uint8_t kGTAO = 1u << 0, kBitmask = 1u << 1;
 
-constexpr float kSlicesGrid[] = {1, 2, 4};
+// The fit's grids are kept small: every point is a render of each fitting view at every
+// strength, and the horizon methods have several parameters. finalPower is not fitted
+// (strength already scales the curve, and 1 keeps the cosine-weighted integral).
+constexpr float kSlicesGrid[] = {2, 4};
 constexpr float kSlicesQuickGrid[] = {2};
 constexpr float kFalloffRangeGrid[] = {0.0f, 0.3f, 0.6f};
 constexpr float kFalloffRangeQuickGrid[] = {0.3f};
-constexpr float kThinOccluderGrid[] = {0.0f, 0.25f, 0.5f};
+constexpr float kThinOccluderGrid[] = {0.0f, 0.5f};
 constexpr float kThinOccluderQuickGrid[] = {0.0f};
-constexpr float kThicknessGrid[] = {0.1f, 0.2f, 0.4f, 0.8f, 1.6f};
+constexpr float kThicknessGrid[] = {0.2f, 0.4f, 0.8f, 1.6f};
 constexpr float kThicknessQuickGrid[] = {0.4f};
-constexpr float kFinalPowerGrid[] = {1.0f, 1.5f, 2.2f};
-constexpr float kFinalPowerQuickGrid[] = {1.0f};
 
 constexpr ParameterSpec kParameters[] = {
-    {.key = "slices", .help = "GTAO/bitmask: screen-space directions per pixel, 1..16 (default 2)",
+    {.key = "slices", .help = "GTAO/bitmask: screen-space directions per pixel, 1..16 (default 2, fitted)",
      .kind = ParameterKind::Integer, .defaultValue = 2.0f, .lo = 1.0f, .hi = 16.0f, .rangeText = "a whole number 1 to 16",
      .clampLo = 1.0f, .up = Key::U, .down = Key::Y, .step = 2.0f, .fromZero = 1.0f, .variants = kGTAO | kBitmask,
      .fitGrid = kSlicesGrid, .quickFitGrid = kSlicesQuickGrid},
-    {.key = "falloffRange", .help = "GTAO: outer fraction of the radius over which occluders fade out (default 0.3)",
-     .defaultValue = 0.3f, .lo = 0.0f, .hi = 1.0f, .rangeText = "in [0, 1]", .clampLo = 0.0f, .up = Key::X,
-     .down = Key::Z, .fromZero = 0.05f, .snapBelow = 0.01f, .variants = kGTAO, .fitGrid = kFalloffRangeGrid,
+    {.key = "falloffRange", .help = "GTAO: outer fraction of the radius over which occluders fade out (default 0, fitted)",
+     .defaultValue = 0.0f, .lo = 0.0f, .hi = 1.0f, .rangeText = "in [0, 1]", .clampLo = 0.0f, .up = Key::X,
+     .down = Key::Z, .fromZero = 0.05f, .snapBelow = 0.06f, .variants = kGTAO, .fitGrid = kFalloffRangeGrid,
      .quickFitGrid = kFalloffRangeQuickGrid},
-    {.key = "thinOccluder", .help = "GTAO: how fast the horizon falls back behind an occluder, 0 (infinitely thick) to 1 (default 0)",
+    {.key = "thinOccluder", .help = "GTAO: how fast the horizon falls back behind an occluder, 0 (infinitely thick) to 1 (default 0, fitted)",
      .defaultValue = 0.0f, .lo = 0.0f, .hi = 1.0f, .rangeText = "in [0, 1]", .clampLo = 0.0f, .up = Key::Num9,
      .down = Key::Num8, .fromZero = 0.05f, .snapBelow = 0.06f, .variants = kGTAO, .fitGrid = kThinOccluderGrid,
      .quickFitGrid = kThinOccluderQuickGrid},
-    {.key = "thickness", .help = "bitmask: thickness of every depth sample as an occluder, in radii (default 0.4)",
-     .defaultValue = 0.4f, .lo = 0.0f, .hi = 100.0f, .rangeText = "in [0, 100]", .clampLo = 0.0f, .up = Key::T,
+    {.key = "thickness", .help = "bitmask: thickness of every depth sample as an occluder, in radii (default 0.8, fitted)",
+     .defaultValue = 0.8f, .lo = 0.0f, .hi = 100.0f, .rangeText = "in [0, 100]", .clampLo = 0.0f, .up = Key::T,
      .down = Key::F, .fromZero = 0.05f, .snapBelow = 0.01f, .variants = kBitmask, .fitGrid = kThicknessGrid,
      .quickFitGrid = kThicknessQuickGrid},
     {.key = "radiusMultiplier", .help = "GTAO/bitmask: scales the AO radius (default 1: the radius the reference's rays have)",
@@ -47,8 +48,7 @@ constexpr ParameterSpec kParameters[] = {
      .up = Key::O, .down = Key::N, .variants = kGTAO | kBitmask},
     {.key = "finalPower", .help = "GTAO/bitmask: visibility raised to this power (default 1: the cosine-weighted value)",
      .defaultValue = 1.0f, .lo = 0.0f, .hi = 10.0f, .loOpen = true, .rangeText = "in (0, 10]", .clampLo = 0.01f,
-     .up = Key::Num0, .down = Key::End, .variants = kGTAO | kBitmask, .fitGrid = kFinalPowerGrid,
-     .quickFitGrid = kFinalPowerQuickGrid},
+     .up = Key::Num0, .down = Key::End, .variants = kGTAO | kBitmask},
 };
 const ParameterSpec& kSlices = kParameters[0];
 const ParameterSpec& kFalloffRange = kParameters[1];
@@ -59,8 +59,8 @@ const ParameterSpec& kFinalPower = kParameters[5];
 
 constexpr std::string_view kPasses[] = {CDepthMipChain::kPass, "horizon"};
 constexpr SweepCase kSweeps[] = {
-    {.variant = 0, .key = "gtao", .name = "GTAO", .tradeoffSamples = {8, 16, 32}},
-    {.variant = 1, .key = "bitmask", .name = "Bitmask", .tradeoffSamples = {8, 16, 32}},
+    {.variant = 0, .key = "gtao", .name = "GTAO", .tradeoffSamples = {8, 16, 32}, .strength = 1.4f},
+    {.variant = 1, .key = "bitmask", .name = "Bitmask", .tradeoffSamples = {8, 16, 32}, .strength = 1.4f},
 };
 constexpr BenchmarkCase kBenchmarks[] = {{0, "GTAO16", 16}, {0, "GTAO32", 32}, {1, "Bitmask16", 16}, {1, "Bitmask32", 32}};
 

@@ -14,7 +14,7 @@ constexpr float kFalloffGrid[] = {0.25f, 0.5f, 1.0f, 2.0f, 4.0f, 8.0f};
 constexpr float kFalloffQuickGrid[] = {0.5f, 2.0f};
 
 constexpr ParameterSpec kParameters[] = {
-    {.key = "falloff", .help = "SSAO falloff k in 1/(1 + zd^2 k), zd in radii (default 1)", .defaultValue = 1.0f,
+    {.key = "falloff", .help = "SSAO falloff k in 1/(1 + zd^2 k), zd in radii (default 1, fitted)", .defaultValue = 1.0f,
      .lo = 0.0f, .hi = 1e6f, .rangeText = ">= 0", .clampLo = 0.0f, .up = Key::Period, .down = Key::Comma,
      .fromZero = 0.25f, .snapBelow = 0.01f, .fitGrid = kFalloffGrid, .quickFitGrid = kFalloffQuickGrid},
     {.key = "bias", .help = "SSAO offset along the normal, in radii (default 0.02)", .defaultValue = 0.02f,
@@ -24,7 +24,7 @@ const ParameterSpec& kFalloff = kParameters[0];
 const ParameterSpec& kBias = kParameters[1];
 
 constexpr std::string_view kPasses[] = {"ssao"};
-constexpr SweepCase kSweeps[] = {{.variant = 0, .key = "ssao", .name = "SSAO", .tradeoffSamples = {8, 16, 32}}};
+constexpr SweepCase kSweeps[] = {{.variant = 0, .key = "ssao", .name = "SSAO", .tradeoffSamples = {8, 16, 32}, .strength = 1.4f}};
 constexpr BenchmarkCase kBenchmarks[] = {
     {0, "SSAO8", 8}, {0, "SSAO16", 16}, {0, "SSAO32", 32}, {0, "SSAO32blur", 32, true}};
 

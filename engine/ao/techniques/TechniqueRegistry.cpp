@@ -142,6 +142,7 @@ std::vector<TechniqueCase> techniqueCases() {
                                           [&](const TechniqueInfo& t) { return &t.module == m && t.variant == c.variant; });
             if (row == std::end(kTechniques)) throw Error("technique module " + std::string(m->name), "a sweep case names no row");
             TechniqueCase tc{std::string(c.name), std::string(c.key), AOSettings{.method = row->method}, {}, {}};
+            tc.settings.strength = c.strength;
             if (!c.setKey.empty()) tc.settings.set(c.setKey, c.setValue);
             for (int n : c.tradeoffSamples)
                 if (n > 0) tc.tradeoffSamples.push_back(n);
@@ -150,6 +151,23 @@ std::vector<TechniqueCase> techniqueCases() {
             out.push_back(std::move(tc));
         }
     return out;
+}
+
+AOSettings defaultSettings(AOMethod method) {
+    AOSettings s{.method = method};
+    const TechniqueInfo* t = findTechnique(method);
+    if (!t) return s;
+    // The row's case whose fixed parameter is at its default (HAAO near's square
+    // neighbourhood), else its first case.
+    const auto atDefault = [](const SweepCase& c) {
+        const ParameterSpec* fixed = c.setKey.empty() ? nullptr : findParameter(c.setKey);
+        return !fixed || fixed->defaultValue == c.setValue;
+    };
+    const SweepCase* chosen = nullptr;
+    for (const SweepCase& c : t->module.sweeps)
+        if (c.variant == t->variant && (!chosen || (!atDefault(*chosen) && atDefault(c)))) chosen = &c;
+    if (chosen) s.strength = chosen->strength;
+    return s;
 }
 
 std::vector<BenchmarkRow> benchmarkRows() {
