@@ -223,7 +223,7 @@ TEST(AOStabilitySettings, OutOfRangeSettingsAreSanitised) {
     EXPECT_EQ(s.samples, 256);
     EXPECT_EQ(s.radius, 1.0f);
     EXPECT_EQ(s.parameter("falloff"), 0.0f);
-    EXPECT_EQ(s.parameter("epsilon"), 0.05f);
+    EXPECT_EQ(s.parameter("epsilon"), findParameter("epsilon")->defaultValue);   // Inf becomes the default
     EXPECT_EQ(s.strength, 100.0f);
     EXPECT_EQ(s.parameter("bias"), 0.0f);
     EXPECT_EQ(s.parameter("coarseFactor"), 2.0f);
