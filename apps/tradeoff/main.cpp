@@ -93,7 +93,14 @@ struct UsageError : std::runtime_error {
 // Fills `o` from the command line; std::nullopt when there is work to do, else the exit
 // code (0 after --help, 2 after a bad command line, its message printed).
 std::optional<int> parse(int argc, char** argv, Options& o) {
-    for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + std::string(argv[i]);
+    // The command as the report prints it: paths inside the working folder relative to it,
+    // so a committed report does not carry the machine's folders.
+    for (int i = 0; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (const fs::path p(arg); p.is_absolute())
+            if (const fs::path r = p.lexically_relative(fs::current_path()); !r.empty() && *r.begin() != "..") arg = r.string();
+        o.command += (i ? " " : "") + arg;
+    }
     CLI::App app{"Sweeps every AO method and setting over fixed views of Sponza, Sibenik and a Cornell\n"
                  "box, timing each on the GPU and comparing it with a ray-traced reference and with the\n"
                  "screen-space limit (what the G-buffer alone can give).",
