@@ -96,6 +96,15 @@ bool registerAll() {
                     ->UseManualTime()
                     ->Unit(benchmark::kMillisecond);
             }
+    // The GPU meshes' vertex order (model/MeshOptimization.h) on and off, SSAO 8 at 512x512:
+    // "Frame/Sponza/SSAO8/512x512" against "Frame/SponzaAsLoaded/SSAO8/512x512". Interleave
+    // them: --benchmark_filter='Frame/Sponza(AsLoaded)?/SSAO8/512'
+    // --benchmark_repetitions=6 --benchmark_enable_random_interleaving=true.
+    for (const auto& [key, name] : {std::pair{"sponza:as-loaded", "SponzaAsLoaded"}, {"sibenik:as-loaded", "SibenikAsLoaded"}})
+        benchmark::RegisterBenchmark((std::string("Frame/") + name + "/" + methods()[0].name + "/512x512").c_str(),
+                                     runFrameBenchmark, std::string(key), methods()[0].settings, 512u, 512u)
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
     // The CI smoke case (tests/bench): built-in Park scene, tiny buffer, a few frames.
     benchmark::RegisterBenchmark("Frame/Smoke/Park/SSAO8/64x64", runFrameBenchmark, std::string("park"),
                                  methods()[0].settings, 64u, 64u)

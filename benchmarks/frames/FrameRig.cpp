@@ -152,9 +152,10 @@ void buildPark(BenchScene& s, render::CRenderDevice& device) {
 
 // Sponza and Sibenik: an interior, walked along its long axis; keyframes in fractions of
 // the bounding box so the path follows the model whatever its units.
-void buildInterior(BenchScene& s, render::CRenderDevice& device, const std::filesystem::path& file) {
+void buildInterior(BenchScene& s, render::CRenderDevice& device, const std::filesystem::path& file,
+                   const MeshUploadOptions& upload) {
     C3DModel model = loadModel(file);
-    auto mesh = CMesh::create(device, model, s.name);
+    auto mesh = CMesh::create(device, model, s.name, upload);
     s.triangles += mesh->triangleCount();
     auto& node = s.manager->root().addChild("model");
     node.addEntity({.mesh = mesh});
@@ -270,15 +271,21 @@ BenchScene* FrameRig::scene(const std::string& key) {
         if (key == "park") {
             s->name = "Park";
             buildPark(*s, device());
-        } else if (key == "sponza" || key == "sibenik") {
+        } else if (const std::string model = key.substr(0, key.find(':')); model == "sponza" || model == "sibenik") {
+            // "<model>:as-loaded": the GPU mesh in the file's vertex order, unwelded (CMesh.h).
+            const bool asLoaded = key == model + ":as-loaded";
+            if (!asLoaded && key != model) {
+                absent_[key] = "unknown benchmark scene " + key;
+                return nullptr;
+            }
             const std::filesystem::path file = std::filesystem::path(scenesDir()) /
-                                               (key == "sponza" ? "sponza/sponza.obj" : "sibenik-3ds/sibenik.3DS");
+                                               (model == "sponza" ? "sponza/sponza.obj" : "sibenik-3ds/sibenik.3DS");
             if (!std::filesystem::exists(file)) {
                 absent_[key] = file.string() + " not found (set RTGI_SCENES to the scenes folder)";
                 return nullptr;
             }
-            s->name = key == "sponza" ? "Sponza" : "Sibenik";
-            buildInterior(*s, device(), file);
+            s->name = model == "sponza" ? "Sponza" : "Sibenik";
+            buildInterior(*s, device(), file, {.optimize = !asLoaded});
         } else if (key.rfind("tess:", 0) == 0) {
             const int seg = std::max(4, std::atoi(key.c_str() + 5));
             s->name = "Tess-" + std::to_string(seg);

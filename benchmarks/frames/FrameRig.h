@@ -82,7 +82,9 @@ public:
     ~FrameRig();
 
     // Scenes: "sponza", "sibenik" (3DS), "park" (built in code), "tess:<segments>" (the
-    // triangle-scaling scene). nullptr when the data is absent; whyAbsent says why.
+    // triangle-scaling scene); "sponza:as-loaded", "sibenik:as-loaded": the same models
+    // uploaded without welding and reordering (MeshUploadOptions), to compare the two.
+    // nullptr when the data is absent; whyAbsent says why.
     BenchScene* scene(const std::string& key);
     std::string whyAbsent(const std::string& key) const;
 

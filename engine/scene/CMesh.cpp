@@ -4,6 +4,7 @@
 
 #include "core/Error.h"
 #include "model/Image.h"
+#include "model/MeshOptimization.h"
 #include "render/CRenderContext.h"
 
 namespace rtgi {
@@ -17,8 +18,11 @@ render::VertexLayout staticMeshLayout() {
     return l;
 }
 
-void CMesh::upload(const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices) {
-    if (vertices.empty() || indices.empty()) throw Error(label_, "mesh has no triangles to upload");
+void CMesh::upload(RenderArrays& arrays, const MeshUploadOptions& options) {
+    if (arrays.vertices.empty() || arrays.indices.empty()) throw Error(label_, "mesh has no triangles to upload");
+    if (options.optimize) optimizeForRasterizer(arrays, label_);
+    const std::vector<Vertex>& vertices = arrays.vertices;
+    const std::vector<std::uint32_t>& indices = arrays.indices;
     vertices_ = device_.createBuffer({.size = vertices.size() * sizeof(Vertex), .bind = render::Bind::Vertex,
                                       .initialData = vertices.data(), .label = label_ + ".vertices"});
     indices_ = device_.createBuffer({.size = indices.size() * sizeof(std::uint32_t), .bind = render::Bind::Index,
@@ -26,23 +30,26 @@ void CMesh::upload(const std::vector<Vertex>& vertices, const std::vector<std::u
     if (!vertices_ || !indices_) throw Error(label_, "the device could not create the mesh's buffers");
     triangles_ = indices.size() / 3;
     for (const Vertex& v : vertices) bounds_.add(v.position);
-    cpuVertices_ = vertices;
-    cpuIndices_ = indices;
+    cpuVertices_ = std::move(arrays.vertices);
+    cpuIndices_ = std::move(arrays.indices);
 }
 
-std::shared_ptr<CMesh> CMesh::create(render::CRenderDevice& device, const MeshData& data, std::string label) {
+std::shared_ptr<CMesh> CMesh::create(render::CRenderDevice& device, const MeshData& data, std::string label,
+                                     const MeshUploadOptions& options) {
     std::shared_ptr<CMesh> m(new CMesh(device));
     m->label_ = std::move(label);
-    m->upload(data.vertices, data.indices);
+    RenderArrays arrays{data.vertices, data.indices, {{0, std::uint32_t(data.indices.size()), -1}}};
+    m->upload(arrays, options);
     m->submeshes_.push_back({0, std::uint32_t(data.indices.size()), Material{}, {}});
     return m;
 }
 
-std::shared_ptr<CMesh> CMesh::create(render::CRenderDevice& device, const C3DModel& model, std::string label) {
+std::shared_ptr<CMesh> CMesh::create(render::CRenderDevice& device, const C3DModel& model, std::string label,
+                                     const MeshUploadOptions& options) {
     std::shared_ptr<CMesh> m(new CMesh(device));
     m->label_ = std::move(label);
     RenderArrays arrays = model.renderArrays();
-    m->upload(arrays.vertices, arrays.indices);
+    m->upload(arrays, options);
 
     // One GPU texture per distinct file, made on first use.
     std::map<int, render::ShaderResourceViewHandle> byTexture;

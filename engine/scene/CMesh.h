@@ -8,6 +8,10 @@
 // Textures are decoded once (OpenImageIO), uploaded with mipmaps, and shared by every
 // submesh that names the same file. An untextured material binds no texture: nothing is
 // allocated for what a scene does not use.
+//
+// The GPU copy is welded and reordered for the rasterizer (model/MeshOptimization.h): the
+// same triangles per submesh, fewer vertices, better vertex-cache order. Pass
+// {.optimize = false} to upload the arrays in the order they came (benchmarks compare both).
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +25,10 @@ namespace rtgi {
 // The vertex layout of rtgi::Vertex (position, normal, uv at locations 0, 1, 2).
 render::VertexLayout staticMeshLayout();
 
+struct MeshUploadOptions {
+    bool optimize = true;   // weld + vertex-cache, overdraw and vertex-fetch order
+};
+
 class CMesh {
 public:
     struct Submesh {
@@ -29,8 +37,10 @@ public:
         render::ShaderResourceViewHandle diffuse;   // invalid: untextured
     };
 
-    static std::shared_ptr<CMesh> create(render::CRenderDevice& device, const MeshData& data, std::string label);
-    static std::shared_ptr<CMesh> create(render::CRenderDevice& device, const C3DModel& model, std::string label);
+    static std::shared_ptr<CMesh> create(render::CRenderDevice& device, const MeshData& data, std::string label,
+                                         const MeshUploadOptions& options = {});
+    static std::shared_ptr<CMesh> create(render::CRenderDevice& device, const C3DModel& model, std::string label,
+                                         const MeshUploadOptions& options = {});
     ~CMesh();
     CMesh(const CMesh&) = delete;
     CMesh& operator=(const CMesh&) = delete;
@@ -42,13 +52,14 @@ public:
     const Bounds& bounds() const { return bounds_; }
     const std::string& label() const { return label_; }
 
-    // CPU copies kept for tools that need the geometry again (ray-traced reference AO).
+    // CPU copies of what was uploaded, kept for tools that need the geometry again
+    // (ray-traced reference AO): the optimised order when options.optimize was set.
     const std::vector<Vertex>& cpuVertices() const { return cpuVertices_; }
     const std::vector<std::uint32_t>& cpuIndices() const { return cpuIndices_; }
 
 private:
     explicit CMesh(render::CRenderDevice& device) : device_(device) {}
-    void upload(const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices);
+    void upload(RenderArrays& arrays, const MeshUploadOptions& options);
 
     render::CRenderDevice& device_;
     std::string label_;

@@ -4,7 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 rtgi_add_gtest(rtgi_model_tests
   SOURCES obj_test.cpp 3ds_test.cpp scenes_test.cpp robustness_test.cpp loader_test.cpp image_test.cpp
           meshprocessing_test.cpp text_test.cpp obj_parallel_test.cpp 3ds_parallel_test.cpp normals_test.cpp
-          limits_test.cpp formats_test.cpp
+          limits_test.cpp formats_test.cpp meshoptimization_test.cpp
   LIBS rtgi_model nlohmann_json::nlohmann_json)
 
 find_package(assimp CONFIG)
