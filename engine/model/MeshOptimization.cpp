@@ -12,9 +12,6 @@ namespace rtgi {
 namespace {
 
 constexpr unsigned kCacheSize = 16;
-// The overdraw step may cost the vertex cache this factor of its ACMR (meshoptimizer's
-// own suggestion; 1 would forbid any reordering between clusters).
-constexpr float kOverdrawThreshold = 1.05f;
 
 void check(const RenderArrays& a, const std::string& name) {
     for (std::size_t i = 0; i < a.indices.size(); ++i)
@@ -63,19 +60,16 @@ MeshOptimizationReport optimizeForRasterizer(RenderArrays& a, const std::string&
     meshopt_remapIndexBuffer(a.indices.data(), a.indices.data(), a.indices.size(), remap.data());
     a.vertices = std::move(welded);
 
-    // 2 and 3, inside each range: triangles never move between materials.
+    // 2. Inside each range: triangles never move between materials.
     std::vector<unsigned> scratch;
     for (const DrawRange& r : a.ranges) {
         if (!r.indexCount) continue;
         unsigned* range = a.indices.data() + r.firstIndex;
         scratch.assign(range, range + r.indexCount);
         meshopt_optimizeVertexCache(range, scratch.data(), r.indexCount, a.vertices.size());
-        scratch.assign(range, range + r.indexCount);
-        meshopt_optimizeOverdraw(range, scratch.data(), r.indexCount, &a.vertices[0].position.x, a.vertices.size(),
-                                 sizeof(Vertex), kOverdrawThreshold);
     }
 
-    // 4. Renumber in order of first use over the whole index buffer, as it is drawn.
+    // 3. Renumber in order of first use over the whole index buffer, as it is drawn.
     const std::size_t used = meshopt_optimizeVertexFetchRemap(remap.data(), a.indices.data(), a.indices.size(),
                                                               a.vertices.size());
     std::vector<Vertex> fetched(used);

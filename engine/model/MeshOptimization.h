@@ -5,16 +5,18 @@
 //     rtgi::MeshOptimizationReport r = rtgi::optimizeForRasterizer(a, model.sourceName);
 //     // r.verticesAfter <= r.verticesBefore; r.after.acmr <= r.before.acmr, as a rule
 //
-// Four steps, each keeping every triangle (the same three corners, the same winding, in the
-// same draw range, so every material keeps its triangles):
+// Three steps, each keeping every triangle (the same three corners, the same winding, in
+// the same draw range, so every material keeps its triangles):
 //   1. weld: vertices whose 32 bytes agree (position, normal and uv bit for bit) become one,
 //      so a corner that triangles share is shaded once; vertices no triangle uses go;
 //   2. vertex-cache order, per draw range: triangles reordered so that a corner's next use
 //      follows soon after its last (fewer vertex-shader runs per triangle, ACMR);
-//   3. overdraw order, per draw range: clusters of those triangles put so that the ones
-//      facing outwards come first, without undoing step 2 beyond 5 % of its ACMR;
-//   4. vertex-fetch order over all ranges: vertices renumbered in order of first use, so
+//   3. vertex-fetch order over all ranges: vertices renumbered in order of first use, so
 //      the vertex fetch reads memory forwards.
+// No overdraw order (meshopt_optimizeOverdraw): it puts outward-facing clusters first,
+// which suits an object seen from outside; seen from inside, as the benchmark walks Sponza
+// and Sibenik, it made the G-buffer pass slower on llvmpipe (Sponza +12-16 %, Sibenik +2 %
+// against the file's order, measured pairwise with rtgi-bench MeshOrder/).
 // Positions, normals and uvs are copied, never changed: a picture drawn from the result
 // differs from one drawn from the input only where two triangles of one range cover the
 // same pixel at the same depth.

@@ -26,7 +26,7 @@ namespace rtgi {
 render::VertexLayout staticMeshLayout();
 
 struct MeshUploadOptions {
-    bool optimize = true;   // weld + vertex-cache, overdraw and vertex-fetch order
+    bool optimize = true;   // weld, vertex-cache and vertex-fetch order (MeshOptimization.h)
 };
 
 class CMesh {
