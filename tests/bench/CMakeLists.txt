@@ -20,3 +20,10 @@ set_tests_properties(bench.thesis_table.quick PROPERTIES LABELS "bench" TIMEOUT 
 add_test(NAME bench.thesis_table.command_line
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/thesis_table_cli.sh $<TARGET_FILE:rtgi-bench>)
 set_tests_properties(bench.thesis_table.command_line PROPERTIES LABELS "bench" TIMEOUT 60)
+
+# The mesh-order pair (MeshOrder/Sponza: the welded, reordered GPU mesh against the file's
+# order, frame by frame in turn), a few frames, so the comparison the docs quote still runs.
+add_test(NAME bench.meshorder.smoke
+  COMMAND ${run_bench} "MeshOrder/Sponza" $<TARGET_FILE:rtgi-bench>
+          --benchmark_filter=^MeshOrder/Sponza --benchmark_min_time=0.01)
+set_tests_properties(bench.meshorder.smoke PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)
