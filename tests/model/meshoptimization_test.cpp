@@ -207,7 +207,7 @@ void checkScene(const std::filesystem::path& path) {
                 r.before.acmr, r.after.acmr, r.before.atvr, r.after.atvr);
     expectSameTriangles(before, after);
     expectIndicesInRangeAndAllUsed(after);
-    EXPECT_LE(r.verticesAfter, r.verticesBefore);
+    EXPECT_LT(r.verticesAfter, r.verticesBefore);   // both scenes repeat some corners bit for bit
     EXPECT_LT(r.after.acmr, r.before.acmr);
     EXPECT_LT(r.after.atvr, r.before.atvr);
 }
