@@ -1,7 +1,8 @@
-# Frame-rate benchmarks (bench_frames.cpp) and the --thesis-table report: the AO renderer
+# Frame-rate benchmarks (bench_frames.cpp), the --thesis-table and --culling-ab reports: the AO renderer
 # on the GL backend (EGL), scenes from rtgi_model, helpers in benchmarks/frames/.
 target_sources(rtgi-bench PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/frames/FrameRig.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/frames/ThesisTable.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/frames/ThesisTable.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/frames/CullingAB.cpp)
 target_include_directories(rtgi-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rtgi-bench PRIVATE rtgi_app rtgi_backends rtgi_model rtgi_cli)

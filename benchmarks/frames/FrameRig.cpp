@@ -385,6 +385,8 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
     std::vector<double> wall, fetch;
     std::map<std::string, std::vector<double>> passes;
     std::vector<ao::PassTime> pt;
+    offscreen_->ao().frustumCulling = o.frustumCulling;
+    offscreen_->ao().sortByMaterial = o.sortByMaterial;
     for (int i = 0; i < o.warmup; ++i)
         frame(s, settings, w, h, o.staticFrame ? o.firstFrame : o.firstFrame + std::uint64_t(i), nullptr, nullptr);
     for (int i = 0; i < o.frames; ++i) {
@@ -396,7 +398,17 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
         if (onFrame) onFrame(ms);
         if (o.fetchBound) fetch.push_back(fb);
         for (const auto& p : pt) passes[p.pass].push_back(p.ms);
+        const DrawStats& d = s.manager->lastDrawStats();
+        st.submeshes += double(d.submeshes);
+        st.culledSubmeshes += double(d.culledSubmeshes);
+        st.draws += double(d.draws);
+        st.triangles += double(d.triangles);
+        st.textureChanges += double(d.textureChanges);
     }
+    for (double* v : {&st.submeshes, &st.culledSubmeshes, &st.draws, &st.triangles, &st.textureChanges})
+        *v /= double(std::max(1, o.frames));
+    offscreen_->ao().frustumCulling = true;
+    offscreen_->ao().sortByMaterial = true;
     st.frames = o.frames;
     if (!wall.empty()) {
         st.medianMs = median(wall);

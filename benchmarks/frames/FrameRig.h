@@ -61,6 +61,8 @@ struct RunOptions {
     std::uint64_t firstFrame = 0;
     bool staticFrame = false;      // every frame at firstFrame (scaling: one fixed view)
     int stride = 1;                // frame i measured is path frame firstFrame + i * stride
+    bool frustumCulling = true;    // the G-buffer's (CAORenderer::frustumCulling), for A/B runs
+    bool sortByMaterial = true;    // CAORenderer::sortByMaterial
 };
 
 struct FrameStats {
@@ -70,6 +72,8 @@ struct FrameStats {
     double fetchBoundMs = 0;                // median, when asked for
     double coverage = 0;                    // least fraction of pixels with a surface (every 24th frame)
     int frames = 0;
+    // The G-buffer's static draws, mean per measured frame (DrawStats).
+    double submeshes = 0, culledSubmeshes = 0, draws = 0, triangles = 0, textureChanges = 0;
     double pass(const std::string& name) const {
         auto it = passMs.find(name);
         return it == passMs.end() ? 0.0 : it->second;

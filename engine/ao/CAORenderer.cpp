@@ -159,10 +159,12 @@ void CAORenderer::addGBufferPass(std::uint32_t w, std::uint32_t h) {
             c.ctx.beginRenderPass(pass);
             c.ctx.setPipeline(gbufferPipeline_);
             c.ctx.setUniformBuffer(Slot::FrameBlock, frameConstants_);
+            const Frustum frustum(clipFromWorld_);
+            const DrawOptions options{.frustum = frustumCulling ? &frustum : nullptr, .sortByMaterial = sortByMaterial};
             auto items = scene_->collect(Pass::Geometry);
-            scene_->draw(c.ctx, items, &view_, motion);
+            scene_->draw(c.ctx, items, &view_, motion, options);
             auto animated = scene_->collectAnimated(Pass::Geometry);
-            scene_->drawAnimated(c.ctx, animated, &view_, gbufferMd2Pipeline_, gbufferPipeline_, motion);
+            scene_->drawAnimated(c.ctx, animated, &view_, gbufferMd2Pipeline_, gbufferPipeline_, motion, options);
             c.ctx.endRenderPass();
             if (motion) {
                 motion->view = view_;
@@ -280,6 +282,7 @@ void CAORenderer::render(CRenderContext& ctx, CBasicSceneManager& scene, const C
     ctx.updateBuffer(frameConstants_, &f, sizeof f);
     denoiser_->update(ctx, view_, motion_.started ? motion_.view : view_);
     previousProjection_ = f.projection;
+    clipFromWorld_ = glm::dmat4(f.projection) * view_;
 
     const glm::mat4 proj = f.projection;
     AOViewConstants v;

@@ -91,6 +91,11 @@ public:
     std::vector<std::string> executedPasses() const { return graph_.executedPasses(); }
 
     render::ClearColor background{0.62f, 0.72f, 0.85f, 1.0f};
+    // The G-buffer draws only what the camera's frustum can hold (DrawOptions::frustum):
+    // the same pixels, fewer triangles. Off: everything collected is drawn (A/B runs).
+    bool frustumCulling = true;
+    // The G-buffer's submeshes in texture order (DrawOptions::sortByMaterial).
+    bool sortByMaterial = true;
 
 private:
     void build(std::uint32_t width, std::uint32_t height, const FrameTarget& frame);
@@ -112,6 +117,7 @@ private:
     // Per-frame inputs the pass lambdas read.
     CBasicSceneManager* scene_ = nullptr;
     glm::dmat4 view_{1.0};
+    glm::dmat4 clipFromWorld_{1.0};   // this frame's projection * view, for culling
 
     render::ProgramHandle gbufferProgram_, gbufferMd2Program_, blurProgram_, compositeProgram_;
     render::PipelineHandle gbufferPipeline_, gbufferMd2Pipeline_, blurPipeline_, compositePipeline_;

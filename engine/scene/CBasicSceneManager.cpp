@@ -87,8 +87,9 @@ glm::mat4 previousTransform(const MotionHistory* motion, const DrawItem& it, con
 } // namespace
 
 void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view,
-                              MotionHistory* motion) {
-    // One constants record per submesh draw, written in one upload.
+                              MotionHistory* motion, const DrawOptions& options) {
+    stats_ = {};
+    // One constants record per submesh of every item, culled or not, written in one upload.
     std::size_t records = 0;
     for (const auto& it : items) records += it.entity->mesh ? it.entity->mesh->submeshes().size() : 0;
     if (records == 0) return;
@@ -117,20 +118,71 @@ void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawI
     }
     ctx.updateBuffer(objects_, staging_.data(), staging_.size());
     if (motion) motion->world = std::move(seen);
+
+    // What survives culling: per submesh its record, texture, mesh, and index ranges.
+    drawList_.clear();
+    ranges_.clear();
     r = 0;
     for (const auto& it : items) {
         const CMesh* mesh = it.entity->mesh.get();
         if (!mesh) continue;
-        ctx.setVertexBuffer(0, mesh->vertexBuffer());
-        ctx.setIndexBuffer(mesh->indexBuffer());
+        const Frustum::Planes planes = options.frustum ? options.frustum->planesFor(it.world) : Frustum::Planes{};
         for (const auto& sub : mesh->submeshes()) {
-            ctx.setUniformBuffer(Slot::ObjectBlock, objects_, r++ * kObjectStride, sizeof(ObjectConstants));
-            // An untextured draw empties the slot: a stale view left bound would fail the draw.
+            const std::size_t record = r++;
+            const std::size_t firstRange = ranges_.size();
+            if (!options.frustum) {
+                ranges_.push_back({sub.firstIndex, sub.indexCount});
+            } else if (!Frustum::outside(planes, sub.bounds)) {
+                for (const CMesh::Chunk& c : sub.chunks) {
+                    if (sub.chunks.size() > 1 && Frustum::outside(planes, c.bounds)) {
+                        ++stats_.culledChunks;
+                        continue;
+                    }
+                    // A chunk that starts where the last range ends extends it: one draw.
+                    if (ranges_.size() > firstRange && ranges_.back().first + ranges_.back().count == c.firstIndex)
+                        ranges_.back().count += c.indexCount;
+                    else
+                        ranges_.push_back({c.firstIndex, c.indexCount});
+                }
+            }
+            if (ranges_.size() == firstRange) {
+                ++stats_.culledSubmeshes;
+                continue;
+            }
             const bool textured = sub.diffuse.valid() && !it.entity->material;
-            ctx.setShaderResource(Slot::DiffuseMap, textured ? sub.diffuse : render::ShaderResourceViewHandle{},
-                                  materialSampler_);
-            ctx.drawIndexed(sub.indexCount, sub.firstIndex);
+            drawList_.push_back({mesh, textured ? sub.diffuse : render::ShaderResourceViewHandle{}, record, firstRange,
+                                 ranges_.size() - firstRange});
         }
+    }
+    if (options.sortByMaterial)
+        std::stable_sort(drawList_.begin(), drawList_.end(), [](const SubmeshDraw& a, const SubmeshDraw& b) {
+            if (a.diffuse.id != b.diffuse.id) return a.diffuse.id < b.diffuse.id;
+            return std::less<const CMesh*>()(a.mesh, b.mesh);
+        });
+
+    const CMesh* boundMesh = nullptr;
+    render::ShaderResourceViewHandle boundView;
+    for (std::size_t d = 0; d < drawList_.size(); ++d) {
+        const SubmeshDraw& sd = drawList_[d];
+        if (d == 0 || sd.mesh != boundMesh) {
+            ctx.setVertexBuffer(0, sd.mesh->vertexBuffer());
+            ctx.setIndexBuffer(sd.mesh->indexBuffer());
+            boundMesh = sd.mesh;
+            ++stats_.meshChanges;
+        }
+        ctx.setUniformBuffer(Slot::ObjectBlock, objects_, sd.record * kObjectStride, sizeof(ObjectConstants));
+        // An untextured draw empties the slot: a stale view left bound would fail the draw.
+        if (d == 0 || !(sd.diffuse == boundView)) {
+            ctx.setShaderResource(Slot::DiffuseMap, sd.diffuse, materialSampler_);
+            boundView = sd.diffuse;
+            ++stats_.textureChanges;
+        }
+        for (std::size_t k = sd.firstRange; k < sd.firstRange + sd.rangeCount; ++k) {
+            ctx.drawIndexed(ranges_[k].count, ranges_[k].first);
+            ++stats_.draws;
+            stats_.triangles += ranges_[k].count / 3;
+        }
+        ++stats_.submeshes;
     }
 }
 
@@ -181,7 +233,38 @@ ObjectConstants objectConstants(const glm::mat4& modelView, const Material& m, b
 
 void CBasicSceneManager::drawAnimated(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view,
                                       render::PipelineHandle gpuPipeline, render::PipelineHandle cpuPipeline,
-                                      MotionHistory* motion) {
+                                      MotionHistory* motion, const DrawOptions& options) {
+    animatedStats_ = {};
+    std::vector<DrawItem> visible;
+    std::vector<const DrawItem*> hidden;
+    for (const auto& it : items) {
+        const CAnimatedMesh& mesh = *it.entity->animated;
+        if (options.frustum && Frustum::outside(options.frustum->planesFor(it.world), mesh.bounds())) {
+            hidden.push_back(&it);
+            animatedStats_.culledSubmeshes += mesh.submeshes().size();
+            continue;
+        }
+        visible.push_back(it);
+        animatedStats_.submeshes += mesh.submeshes().size();
+        animatedStats_.triangles += mesh.triangleCount();
+    }
+    drawAnimatedItems(ctx, visible, view, gpuPipeline, cpuPipeline, motion);
+    if (!motion || hidden.empty()) return;
+    // The poses drawing them would have recorded: their last transform and frames.
+    if (visible.empty()) motion->animated.clear();
+    for (const DrawItem* it : hidden) {
+        glm::vec4 frames{0.0f};
+        if (animationPath == AnimationPath::Gpu) {
+            const AnimationSample s = it->entity->animation.sample(sceneTime_);
+            frames = glm::vec4(float(s.frameA), float(s.frameB), s.blend, 0.0f);
+        }
+        motion->animated[it->entity] = {it->world, frames};
+    }
+}
+
+void CBasicSceneManager::drawAnimatedItems(render::CRenderContext& ctx, std::span<const DrawItem> items,
+                                           const glm::dmat4* view, render::PipelineHandle gpuPipeline,
+                                           render::PipelineHandle cpuPipeline, MotionHistory* motion) {
     if (items.empty()) return;
     // Each item's last pose (MotionHistory), looked up before this frame's replaces it.
     std::unordered_map<const CEntity*, MotionHistory::Pose> seen;
@@ -240,6 +323,7 @@ void CBasicSceneManager::drawAnimated(render::CRenderContext& ctx, std::span<con
                 ctx.setShaderResource(Slot::DiffuseMap, textured(it, sub) ? mesh.skin() : render::ShaderResourceViewHandle{},
                                       materialSampler_);
                 ctx.drawIndexed(sub.indexCount, sub.firstIndex);
+                ++animatedStats_.draws;
             }
             firstVertex += mesh.vertexCount();
         }
@@ -328,6 +412,7 @@ void CBasicSceneManager::drawAnimated(render::CRenderContext& ctx, std::span<con
             ctx.setShaderResource(Slot::DiffuseMap, textured(*split[g].front(), sub) ? mesh.skin() : render::ShaderResourceViewHandle{},
                                   materialSampler_);
             ctx.drawIndexed(sub.indexCount, sub.firstIndex, 0, count);
+            ++animatedStats_.draws;
         }
         firstInstance += count;
     }

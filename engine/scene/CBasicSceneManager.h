@@ -10,8 +10,14 @@
 //     ctx.setPipeline(gbufferPipeline);
 //     scene.draw(ctx, items);                       // per-object constants + textures
 //
-// CBasicSceneManager is the abstract base; CDefaultSceneManager draws everything it
-// holds (no culling), as the thesis's does.
+// CBasicSceneManager is the abstract base; CDefaultSceneManager collects everything it
+// holds, as the thesis's does. collect() never culls: its items are the scene as every
+// point of view sees it (the ray-traced reference, tools). Culling is the draw's, and
+// only where the caller passes the frustum it draws for:
+//
+//     const Frustum frustum = Frustum::of(camera, viewport.aspect());
+//     scene.draw(ctx, items, &view, &motion, {.frustum = &frustum});
+//     scene.lastDrawStats();                        // submeshes, draws, triangles, binds
 #include <cstdint>
 #include <span>
 #include <unordered_map>
@@ -24,6 +30,7 @@
 #include "scene/CAnimatedMesh.h"
 #include "scene/CLight.h"
 #include "scene/CSceneNode.h"
+#include "scene/Frustum.h"
 #include "scene/SceneConstants.h"
 
 namespace rtgi {
@@ -34,6 +41,30 @@ struct CViewport;
 struct DrawItem {
     const CEntity* entity = nullptr;
     glm::mat4 world{1.0f};
+};
+
+// How draw() and drawAnimated() issue their items.
+struct DrawOptions {
+    // Where given, a submesh (an MD2 entity: its box over every keyframe) whose box lies
+    // wholly outside draws nothing, and of a submesh crossing its edge only the chunks
+    // inside (CMesh::Chunk) draw, consecutive ones merged into one draw. Only for the
+    // point of view the pass renders: what is outside its frustum cannot reach a pixel.
+    const Frustum* frustum = nullptr;
+    // Static submeshes in order of diffuse texture, then mesh, so textures and vertex
+    // buffers change least; equal keys keep the items' order. Drawing order changes only
+    // which of two exactly equal depths wins the depth test.
+    bool sortByMaterial = true;
+};
+
+// What the last draw() issued (drawAnimated() keeps its own: lastAnimatedDrawStats()).
+struct DrawStats {
+    std::size_t submeshes = 0;         // submeshes that drew at least one triangle
+    std::size_t culledSubmeshes = 0;   // submeshes (of items with a mesh) that drew nothing
+    std::size_t culledChunks = 0;      // chunks skipped inside submeshes that drew
+    std::size_t draws = 0;             // drawIndexed calls
+    std::size_t triangles = 0;
+    std::size_t textureChanges = 0;    // draws binding another diffuse view than the draw before
+    std::size_t meshChanges = 0;       // draws binding another vertex and index buffer
 };
 
 // What a pass that writes motion vectors keeps from one frame to the next: the last
@@ -85,9 +116,12 @@ public:
     // diffuse texture in Slot::DiffuseMap. Constants for all items go up in one update.
     // With `view`, object constants carry model-view (multiplied in double precision) in
     // place of model, for passes that work in eye space (the G-buffer).
-    // With `motion`, each object's last pose goes with it (MotionHistory).
+    // With `motion`, each object's last pose goes with it (MotionHistory); culled items'
+    // poses are recorded too, so an item coming into view has its true motion.
+    // `options`: culling and order (DrawOptions); lastDrawStats() counts what was issued.
     void draw(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view = nullptr,
-              MotionHistory* motion = nullptr);
+              MotionHistory* motion = nullptr, const DrawOptions& options = {});
+    const DrawStats& lastDrawStats() const { return stats_; }
 
     // Animated (MD2) entities of a pass; collect() returns static meshes only.
     virtual std::vector<DrawItem> collectAnimated(std::uint32_t passMask) const;
@@ -97,10 +131,13 @@ public:
     // matrix, frameA, frameB, blend) in one upload. AnimationPath::Cpu interpolates on the
     // CPU (interpolateMd2), re-uploads the vertices into a Stream buffer and draws each
     // item with `cpuPipeline` (staticMeshLayout). `view` as for draw(). Leaves whichever
-    // pipeline it used bound and the MD2 texture slots empty.
+    // pipeline it used bound and the MD2 texture slots empty. options.frustum culls whole
+    // entities by CAnimatedMesh::bounds() (every keyframe); their poses still go into
+    // `motion`. Submesh counts, draws and triangles are in lastAnimatedDrawStats().
     void drawAnimated(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view,
                       render::PipelineHandle gpuPipeline, render::PipelineHandle cpuPipeline,
-                      MotionHistory* motion = nullptr);
+                      MotionHistory* motion = nullptr, const DrawOptions& options = {});
+    const DrawStats& lastAnimatedDrawStats() const { return animatedStats_; }
     AnimationPath animationPath = AnimationPath::Gpu;
     double sceneTime() const { return sceneTime_; }
 
@@ -118,6 +155,21 @@ protected:
 
 private:
     void ensureObjectCapacity(std::size_t objects);
+    void drawAnimatedItems(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view,
+                           render::PipelineHandle gpuPipeline, render::PipelineHandle cpuPipeline,
+                           MotionHistory* motion);
+    DrawStats stats_, animatedStats_;
+    // draw()'s work lists, kept to reuse their memory.
+    struct SubmeshDraw {
+        const CMesh* mesh;
+        render::ShaderResourceViewHandle diffuse;   // invalid: untextured
+        std::size_t record, firstRange, rangeCount;
+    };
+    struct IndexRange {
+        std::uint32_t first, count;
+    };
+    std::vector<SubmeshDraw> drawList_;
+    std::vector<IndexRange> ranges_;
     render::BufferHandle objects_;
     std::size_t objectCapacity_ = 0;
     render::SamplerHandle materialSampler_;

@@ -4,6 +4,7 @@ add_library(rtgi_scene
   CSceneNode.cpp
   MeshData.cpp
   CMesh.cpp
+  Frustum.cpp
   CBasicSceneManager.cpp
   CAnimatedMesh.cpp
   MD2Animation.cpp

@@ -1,5 +1,6 @@
 #include "scene/CMesh.h"
 
+#include <algorithm>
 #include <map>
 
 #include "core/Error.h"
@@ -34,7 +35,8 @@ std::shared_ptr<CMesh> CMesh::create(render::CRenderDevice& device, const MeshDa
     std::shared_ptr<CMesh> m(new CMesh(device));
     m->label_ = std::move(label);
     m->upload(data.vertices, data.indices);
-    m->submeshes_.push_back({0, std::uint32_t(data.indices.size()), Material{}, {}});
+    m->submeshes_.push_back({0, std::uint32_t(data.indices.size()), Material{}, {}, {}, {}});
+    m->boundSubmeshes();
     return m;
 }
 
@@ -64,14 +66,36 @@ std::shared_ptr<CMesh> CMesh::create(render::CRenderDevice& device, const C3DMod
         return byTexture[textureIndex] = view;
     };
     for (const DrawRange& r : arrays.ranges) {
-        Submesh s{r.firstIndex, r.indexCount, {}, {}};
+        Submesh s{r.firstIndex, r.indexCount, {}, {}, {}, {}};
         if (r.material >= 0 && std::size_t(r.material) < model.materials.size()) {
             s.material = model.materials[std::size_t(r.material)];
             s.diffuse = diffuseView(s.material.texture(TextureRole::Diffuse));
         }
         if (s.indexCount) m->submeshes_.push_back(std::move(s));
     }
+    m->boundSubmeshes();
     return m;
+}
+
+void CMesh::boundSubmeshes() {
+    const std::size_t indexCount = cpuIndices_.size();
+    for (Submesh& s : submeshes_) {
+        s.bounds = {};
+        s.chunks.clear();
+        // Ranges past the index buffer are the device's to reject at draw time; a box is
+        // made only of what exists, so a bad range never reads out of bounds here.
+        const std::size_t end = std::min<std::size_t>(std::size_t(s.firstIndex) + s.indexCount, indexCount);
+        for (std::size_t first = s.firstIndex; first < end; first += std::size_t(kChunkTriangles) * 3) {
+            Chunk c{std::uint32_t(first), std::uint32_t(std::min<std::size_t>(kChunkTriangles * 3, end - first)), {}};
+            for (std::size_t i = first; i < first + c.indexCount; ++i)
+                if (cpuIndices_[i] < cpuVertices_.size()) c.bounds.add(cpuVertices_[cpuIndices_[i]].position);
+            if (!c.bounds.empty()) {
+                s.bounds.add(c.bounds.min);
+                s.bounds.add(c.bounds.max);
+            }
+            s.chunks.push_back(c);
+        }
+    }
 }
 
 CMesh::~CMesh() {

@@ -8,6 +8,12 @@
 // Textures are decoded once (OpenImageIO), uploaded with mipmaps, and shared by every
 // submesh that names the same file. An untextured material binds no texture: nothing is
 // allocated for what a scene does not use.
+//
+// Every submesh knows its model-space box, and the boxes of its chunks: consecutive runs
+// of at most kChunkTriangles triangles in index order (the order the loader and any
+// optimiser left, never changed here). A scene manager culling against a frustum skips
+// a submesh whose box is outside and, inside one that crosses the frustum's edge, the
+// chunks outside (CBasicSceneManager::draw with DrawOptions::frustum).
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,10 +29,19 @@ render::VertexLayout staticMeshLayout();
 
 class CMesh {
 public:
+    // Triangles a chunk holds at most. Small enough that a chunk of Sponza covers a piece
+    // of one arch or pillar, large enough that a frame tests a few hundred boxes.
+    static constexpr std::uint32_t kChunkTriangles = 256;
+    struct Chunk {
+        std::uint32_t firstIndex = 0, indexCount = 0;
+        Bounds bounds;   // of the vertices its triangles use
+    };
     struct Submesh {
         std::uint32_t firstIndex = 0, indexCount = 0;
         Material material;
         render::ShaderResourceViewHandle diffuse;   // invalid: untextured
+        Bounds bounds;                              // of the vertices its range uses
+        std::vector<Chunk> chunks;                  // the range in order, kChunkTriangles each
     };
 
     static std::shared_ptr<CMesh> create(render::CRenderDevice& device, const MeshData& data, std::string label);
@@ -49,6 +64,8 @@ public:
 private:
     explicit CMesh(render::CRenderDevice& device) : device_(device) {}
     void upload(const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices);
+    // Fills every submesh's bounds and chunks from the CPU copies.
+    void boundSubmeshes();
 
     render::CRenderDevice& device_;
     std::string label_;

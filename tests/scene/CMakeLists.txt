@@ -4,3 +4,12 @@
 rtgi_add_gtest(rtgi_scene_tests
   SOURCES scene_file_test.cpp scene_framing_test.cpp
   LIBS rtgi_scene rtgi_ao)
+# Culling (scene/Frustum) and the G-buffer's draws: frustum boxes on the CPU; what the scene
+# manager issues, counted by a recording null driver (RecordingDriver.h) under the AO frame.
+rtgi_add_gtest(rtgi_culling_tests
+  SOURCES frustum_test.cpp culling_test.cpp
+  LIBS rtgi_scene rtgi_app rtgi_backend_null)
+# The same pictures with culling and sorting on and off, through GL on EGL.
+rtgi_add_gtest(rtgi_culling_render_tests
+  SOURCES culling_render_test.cpp
+  LIBS rtgi_app rtgi_backends rtgi_model LABELS render CHECK_LOGGED_ERRORS)

@@ -1,0 +1,107 @@
+// rtgi-bench --culling-ab: what the G-buffer's frustum culling and material sorting buy,
+// measured A/B on the benchmark scenes' camera paths. Three configurations take turns in
+// every round (everything drawn in load order as before; culled; culled and sorted), each
+// a block of frames spread over the whole path after its own warm-up (so the timer
+// queries, a frame or two behind, never mix two configurations), and the report gives
+// per configuration the median over rounds of the G-buffer's GPU ms and the frame's wall
+// ms, with what was drawn per frame and the load average before and after.
+//
+//     rtgi-bench --culling-ab [--scene sponza] [--rounds 5] [--frames 24] [--size 512x512]
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "BenchExtensions.h"
+#include "ProgramOptions.h"
+#include "core/Numbers.h"
+#include "frames/FrameRig.h"
+
+namespace rtgi::bench {
+namespace {
+
+std::string loadAverage() {
+    std::ifstream in("/proc/loadavg");
+    std::string a, b, c;
+    in >> a >> b >> c;
+    return a + " " + b + " " + c;
+}
+
+struct Config {
+    const char* name;
+    bool cull, sort;
+};
+constexpr Config kConfigs[] = {{"all, load order", false, false}, {"culled", true, false}, {"culled, sorted", true, true}};
+
+int runCullingAB(int argc, char** argv) {
+    CLI::App app{"G-buffer frustum culling and material sorting, A/B on a benchmark camera path.", "rtgi-bench --culling-ab"};
+    cli::setUp(app);
+    bool mode = false;
+    std::vector<std::string> scenes{"sponza"};
+    int rounds = 5, frames = 24;
+    std::uint32_t w = 512, h = 512;
+    app.add_flag("--culling-ab", mode, "make this report")->required();
+    app.add_option("--scene", scenes, "benchmark scenes (sponza, sibenik, park)");
+    app.add_option("--rounds", rounds, "rounds; every configuration runs once a round")->check(CLI::Range(1, 100));
+    app.add_option("--frames", frames, "timed frames per block, spread over the camera path")->check(CLI::Range(1, kPathFrames));
+    app.add_option_function<std::string>(
+           "--size",
+           [&](const std::string& s) {
+               const auto size = cli::toSize(s);
+               w = size.width, h = size.height;
+           },
+           "frame size (default 512x512)")
+        ->check(cli::sizeWxH(1, 16384))
+        ->type_name("WxH");
+    if (auto code = cli::parse(app, argc, argv)) return *code;
+    FrameRig* made = nullptr;
+    try {
+        made = &FrameRig::get();
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rtgi-bench --culling-ab: no GL device: %s\n", e.what());
+        return 1;
+    }
+    FrameRig& rig = *made;
+    std::printf("renderer: %s\nload average at start: %s\n", rig.renderer().c_str(), loadAverage().c_str());
+    const ao::AOSettings ssao{.method = ao::AOMethod::SSAO, .samples = 16};
+    for (const std::string& key : scenes) {
+        BenchScene* s = rig.scene(key);
+        if (!s) {
+            std::fprintf(stderr, "%s: %s\n", key.c_str(), rig.whyAbsent(key).c_str());
+            return 1;
+        }
+        std::map<std::string, std::vector<double>> gbuffer, frame;
+        std::map<std::string, FrameStats> last;
+        for (int r = 0; r < rounds; ++r)
+            for (const Config& c : kConfigs) {
+                const FrameStats st = rig.run(*s, ssao, w, h,
+                                              {.frames = frames, .stride = std::max(1, kPathFrames / frames),
+                                               .frustumCulling = c.cull, .sortByMaterial = c.sort});
+                gbuffer[c.name].push_back(st.pass("gbuffer"));
+                frame[c.name].push_back(st.medianMs);
+                last[c.name] = st;
+                std::printf("  round %d %-16s gbuffer %6.2f ms  frame %6.2f ms  (load %s)\n", r + 1, c.name,
+                            st.pass("gbuffer"), st.medianMs, loadAverage().c_str());
+            }
+        std::printf("\n%s (%zu triangles), %ux%u, SSAO 16, %d rounds of %d frames, medians over rounds:\n",
+                    s->name.c_str(), s->triangles, w, h, rounds, frames);
+        std::printf("| configuration | gbuffer GPU ms | frame ms | submeshes drawn | culled | draws | triangles | texture changes |\n"
+                    "| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+        for (const Config& c : kConfigs) {
+            const FrameStats& st = last[c.name];
+            std::printf("| %s | %.2f | %.2f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", c.name, median(gbuffer[c.name]),
+                        median(frame[c.name]), st.submeshes, st.culledSubmeshes, st.draws, st.triangles, st.textureChanges);
+        }
+    }
+    std::printf("\nload average at end: %s\n", loadAverage().c_str());
+    return 0;
+}
+
+const bool registered = addCustomMode({"--culling-ab", runCullingAB});
+
+} // namespace
+} // namespace rtgi::bench
