@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
+#include <iostream>
 
 #include "TestRenderer.h"
 #include "model/ModelFactory.h"
@@ -56,7 +58,12 @@ DrawStats compareAll(COffscreenRenderer& rig, const ao::AOSettings& settings) {
     expectSame(plain, renderWith(rig, settings, true, true), "culled and sorted");
     EXPECT_EQ(rig.device().validation().count(), 0u);
     EXPECT_LE(culled.triangles, all.triangles);
-    return rig.scene().lastDrawStats();
+    const DrawStats s = rig.scene().lastDrawStats();
+    std::cout << "[culling] drew " << s.submeshes << " of " << s.submeshes + s.culledSubmeshes << " submeshes, " << s.triangles
+              << " of " << all.triangles << " triangles in " << s.draws << " draws (" << s.culledChunks
+              << " chunks culled inside them); texture changes " << culled.textureChanges << " in load order, "
+              << s.textureChanges << " sorted\n";
+    return s;
 }
 
 TEST(CullingRender, SponzaFromInsideIsUnchanged) {
