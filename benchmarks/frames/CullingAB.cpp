@@ -1,6 +1,7 @@
-// rtgi-bench --culling-ab: what the G-buffer's frustum culling and material sorting buy,
-// measured A/B on the benchmark scenes' camera paths. Three configurations take turns in
-// every round (everything drawn in load order as before; culled; culled and sorted), each
+// rtgi-bench --culling-ab: what the G-buffer's frustum culling and draw order buy,
+// measured A/B on the benchmark scenes' camera paths. Four configurations take turns in
+// every round (everything drawn in submitted order, as before culling; culled; culled and
+// sorted by material; culled and nearest first: DrawOrder), each
 // a block of frames spread over the whole path after its own warm-up (so the timer
 // queries, a frame or two behind, never mix two configurations), and the report gives
 // per configuration the median over rounds of the G-buffer's GPU ms and the frame's wall
@@ -33,12 +34,16 @@ std::string loadAverage() {
 
 struct Config {
     const char* name;
-    bool cull, sort;
+    bool cull;
+    DrawOrder order;
 };
-constexpr Config kConfigs[] = {{"all, load order", false, false}, {"culled", true, false}, {"culled, sorted", true, true}};
+constexpr Config kConfigs[] = {{"all, submitted", false, DrawOrder::Submitted},
+                               {"culled, submitted", true, DrawOrder::Submitted},
+                               {"culled, material", true, DrawOrder::Material},
+                               {"culled, near first", true, DrawOrder::FrontToBack}};
 
 int runCullingAB(int argc, char** argv) {
-    CLI::App app{"G-buffer frustum culling and material sorting, A/B on a benchmark camera path.", "rtgi-bench --culling-ab"};
+    CLI::App app{"G-buffer frustum culling and draw order, A/B on a benchmark camera path.", "rtgi-bench --culling-ab"};
     cli::setUp(app);
     bool mode = false;
     std::vector<std::string> scenes{"sponza"};
@@ -80,11 +85,11 @@ int runCullingAB(int argc, char** argv) {
             for (const Config& c : kConfigs) {
                 const FrameStats st = rig.run(*s, ssao, w, h,
                                               {.frames = frames, .stride = std::max(1, kPathFrames / frames),
-                                               .frustumCulling = c.cull, .sortByMaterial = c.sort});
+                                               .frustumCulling = c.cull, .drawOrder = c.order});
                 gbuffer[c.name].push_back(st.pass("gbuffer"));
                 frame[c.name].push_back(st.medianMs);
                 last[c.name] = st;
-                std::printf("  round %d %-16s gbuffer %6.2f ms  frame %6.2f ms  (load %s)\n", r + 1, c.name,
+                std::printf("  round %d %-20s gbuffer %6.2f ms  frame %6.2f ms  (load %s)\n", r + 1, c.name,
                             st.pass("gbuffer"), st.medianMs, loadAverage().c_str());
             }
         std::printf("\n%s (%zu triangles), %ux%u, SSAO 16, %d rounds of %d frames, medians over rounds:\n",

@@ -386,7 +386,8 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
     std::map<std::string, std::vector<double>> passes;
     std::vector<ao::PassTime> pt;
     offscreen_->ao().frustumCulling = o.frustumCulling;
-    offscreen_->ao().sortByMaterial = o.sortByMaterial;
+    const DrawOrder defaultOrder = offscreen_->ao().drawOrder;
+    if (o.drawOrder) offscreen_->ao().drawOrder = *o.drawOrder;
     for (int i = 0; i < o.warmup; ++i)
         frame(s, settings, w, h, o.staticFrame ? o.firstFrame : o.firstFrame + std::uint64_t(i), nullptr, nullptr);
     for (int i = 0; i < o.frames; ++i) {
@@ -408,7 +409,7 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
     for (double* v : {&st.submeshes, &st.culledSubmeshes, &st.draws, &st.triangles, &st.textureChanges})
         *v /= double(std::max(1, o.frames));
     offscreen_->ao().frustumCulling = true;
-    offscreen_->ao().sortByMaterial = true;
+    offscreen_->ao().drawOrder = defaultOrder;
     st.frames = o.frames;
     if (!wall.empty()) {
         st.medianMs = median(wall);

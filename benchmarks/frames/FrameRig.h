@@ -62,7 +62,7 @@ struct RunOptions {
     bool staticFrame = false;      // every frame at firstFrame (scaling: one fixed view)
     int stride = 1;                // frame i measured is path frame firstFrame + i * stride
     bool frustumCulling = true;    // the G-buffer's (CAORenderer::frustumCulling), for A/B runs
-    bool sortByMaterial = true;    // CAORenderer::sortByMaterial
+    std::optional<DrawOrder> drawOrder;   // CAORenderer::drawOrder; empty: the renderer's default
 };
 
 struct FrameStats {

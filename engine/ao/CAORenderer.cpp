@@ -160,7 +160,7 @@ void CAORenderer::addGBufferPass(std::uint32_t w, std::uint32_t h) {
             c.ctx.setPipeline(gbufferPipeline_);
             c.ctx.setUniformBuffer(Slot::FrameBlock, frameConstants_);
             const Frustum frustum(clipFromWorld_);
-            const DrawOptions options{.frustum = frustumCulling ? &frustum : nullptr, .sortByMaterial = sortByMaterial};
+            const DrawOptions options{.frustum = frustumCulling ? &frustum : nullptr, .order = drawOrder};
             auto items = scene_->collect(Pass::Geometry);
             scene_->draw(c.ctx, items, &view_, motion, options);
             auto animated = scene_->collectAnimated(Pass::Geometry);

@@ -94,8 +94,9 @@ public:
     // The G-buffer draws only what the camera's frustum can hold (DrawOptions::frustum):
     // the same pixels, fewer triangles. Off: everything collected is drawn (A/B runs).
     bool frustumCulling = true;
-    // The G-buffer's submeshes in texture order (DrawOptions::sortByMaterial).
-    bool sortByMaterial = true;
+    // The order of the G-buffer's draws (DrawOrder): nearest first, so that on a CPU
+    // rasterizer hidden fragments are rejected before they are shaded (docs/benchmarks.md).
+    DrawOrder drawOrder = DrawOrder::FrontToBack;
 
 private:
     void build(std::uint32_t width, std::uint32_t height, const FrameTarget& frame);

@@ -119,9 +119,11 @@ void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawI
     ctx.updateBuffer(objects_, staging_.data(), staging_.size());
     if (motion) motion->world = std::move(seen);
 
-    // What survives culling: per submesh its record, texture, mesh, and index ranges.
+    // What survives culling: per submesh (per chunk when front to back) its record,
+    // texture, mesh and index ranges.
     drawList_.clear();
     ranges_.clear();
+    const bool byDepth = options.order == DrawOrder::FrontToBack && options.frustum;
     r = 0;
     for (const auto& it : items) {
         const CMesh* mesh = it.entity->mesh.get();
@@ -129,7 +131,9 @@ void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawI
         const Frustum::Planes planes = options.frustum ? options.frustum->planesFor(it.world) : Frustum::Planes{};
         for (const auto& sub : mesh->submeshes()) {
             const std::size_t record = r++;
-            const std::size_t firstRange = ranges_.size();
+            const std::size_t firstRange = ranges_.size(), firstDraw = drawList_.size();
+            const bool textured = sub.diffuse.valid() && !it.entity->material;
+            const SubmeshDraw draw{mesh, textured ? sub.diffuse : render::ShaderResourceViewHandle{}, record, firstRange, 0, 0.0};
             if (!options.frustum) {
                 ranges_.push_back({sub.firstIndex, sub.indexCount});
             } else if (!Frustum::outside(planes, sub.bounds)) {
@@ -138,23 +142,35 @@ void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawI
                         ++stats_.culledChunks;
                         continue;
                     }
-                    // A chunk that starts where the last range ends extends it: one draw.
-                    if (ranges_.size() > firstRange && ranges_.back().first + ranges_.back().count == c.firstIndex)
-                        ranges_.back().count += c.indexCount;
-                    else
+                    if (byDepth) {
+                        // Plane 4 is the near plane: w + z grows with depth, perspective or ortho.
+                        drawList_.push_back(draw);
+                        drawList_.back().firstRange = ranges_.size();
+                        drawList_.back().rangeCount = 1;
+                        drawList_.back().depth = Frustum::nearestDistance(planes[4], c.bounds);
                         ranges_.push_back({c.firstIndex, c.indexCount});
+                    } else if (ranges_.size() > firstRange && ranges_.back().first + ranges_.back().count == c.firstIndex) {
+                        ranges_.back().count += c.indexCount;   // the next chunk: the same draw
+                    } else {
+                        ranges_.push_back({c.firstIndex, c.indexCount});
+                    }
                 }
             }
             if (ranges_.size() == firstRange) {
                 ++stats_.culledSubmeshes;
                 continue;
             }
-            const bool textured = sub.diffuse.valid() && !it.entity->material;
-            drawList_.push_back({mesh, textured ? sub.diffuse : render::ShaderResourceViewHandle{}, record, firstRange,
-                                 ranges_.size() - firstRange});
+            ++stats_.submeshes;
+            if (drawList_.size() == firstDraw) {
+                drawList_.push_back(draw);
+                drawList_.back().rangeCount = ranges_.size() - firstRange;
+            }
         }
     }
-    if (options.sortByMaterial)
+    if (byDepth)
+        std::stable_sort(drawList_.begin(), drawList_.end(),
+                         [](const SubmeshDraw& a, const SubmeshDraw& b) { return a.depth < b.depth; });
+    else if (options.order == DrawOrder::Material)
         std::stable_sort(drawList_.begin(), drawList_.end(), [](const SubmeshDraw& a, const SubmeshDraw& b) {
             if (a.diffuse.id != b.diffuse.id) return a.diffuse.id < b.diffuse.id;
             return std::less<const CMesh*>()(a.mesh, b.mesh);
@@ -162,15 +178,29 @@ void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawI
 
     const CMesh* boundMesh = nullptr;
     render::ShaderResourceViewHandle boundView;
+    std::size_t boundRecord = 0;
+    IndexRange pending{0, 0};
+    auto flush = [&] {
+        if (!pending.count) return;
+        ctx.drawIndexed(pending.count, pending.first);
+        ++stats_.draws;
+        stats_.triangles += pending.count / 3;
+        pending = {0, 0};
+    };
     for (std::size_t d = 0; d < drawList_.size(); ++d) {
         const SubmeshDraw& sd = drawList_[d];
+        const bool sameRecord = d > 0 && sd.record == boundRecord;
+        if (!sameRecord) flush();
         if (d == 0 || sd.mesh != boundMesh) {
             ctx.setVertexBuffer(0, sd.mesh->vertexBuffer());
             ctx.setIndexBuffer(sd.mesh->indexBuffer());
             boundMesh = sd.mesh;
             ++stats_.meshChanges;
         }
-        ctx.setUniformBuffer(Slot::ObjectBlock, objects_, sd.record * kObjectStride, sizeof(ObjectConstants));
+        if (!sameRecord) {
+            ctx.setUniformBuffer(Slot::ObjectBlock, objects_, sd.record * kObjectStride, sizeof(ObjectConstants));
+            boundRecord = sd.record;
+        }
         // An untextured draw empties the slot: a stale view left bound would fail the draw.
         if (d == 0 || !(sd.diffuse == boundView)) {
             ctx.setShaderResource(Slot::DiffuseMap, sd.diffuse, materialSampler_);
@@ -178,12 +208,16 @@ void CBasicSceneManager::draw(render::CRenderContext& ctx, std::span<const DrawI
             ++stats_.textureChanges;
         }
         for (std::size_t k = sd.firstRange; k < sd.firstRange + sd.rangeCount; ++k) {
-            ctx.drawIndexed(ranges_[k].count, ranges_[k].first);
-            ++stats_.draws;
-            stats_.triangles += ranges_[k].count / 3;
+            // A range that continues the pending one (the same submesh) joins its draw.
+            if (pending.count && pending.first + pending.count == ranges_[k].first) {
+                pending.count += ranges_[k].count;
+                continue;
+            }
+            flush();
+            pending = ranges_[k];
         }
-        ++stats_.submeshes;
     }
+    flush();
 }
 
 std::size_t CBasicSceneManager::triangleCount() const {

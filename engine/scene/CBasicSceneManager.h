@@ -43,6 +43,17 @@ struct DrawItem {
     glm::mat4 world{1.0f};
 };
 
+// The order draw() issues static submeshes in. Opaque G-buffer output with a depth test
+// does not depend on it, but for exactly equal depths (which of two wins); the cost does.
+enum class DrawOrder {
+    Submitted,     // items in order, each one's submeshes in order
+    Material,      // by diffuse texture, then mesh: fewest texture and buffer binds; equal
+                   // keys keep the submitted order
+    FrontToBack,   // nearest box first, chunk by chunk (CMesh::Chunk), with a frustum (else
+                   // Submitted): hidden fragments fail the depth test before they are
+                   // shaded, which on a CPU rasterizer (llvmpipe) costs more than any bind
+};
+
 // How draw() and drawAnimated() issue their items.
 struct DrawOptions {
     // Where given, a submesh (an MD2 entity: its box over every keyframe) whose box lies
@@ -50,10 +61,7 @@ struct DrawOptions {
     // inside (CMesh::Chunk) draw, consecutive ones merged into one draw. Only for the
     // point of view the pass renders: what is outside its frustum cannot reach a pixel.
     const Frustum* frustum = nullptr;
-    // Static submeshes in order of diffuse texture, then mesh, so textures and vertex
-    // buffers change least; equal keys keep the items' order. Drawing order changes only
-    // which of two exactly equal depths wins the depth test.
-    bool sortByMaterial = true;
+    DrawOrder order = DrawOrder::Material;
 };
 
 // What the last draw() issued (drawAnimated() keeps its own: lastAnimatedDrawStats()).
@@ -164,6 +172,7 @@ private:
         const CMesh* mesh;
         render::ShaderResourceViewHandle diffuse;   // invalid: untextured
         std::size_t record, firstRange, rangeCount;
+        double depth;   // DrawOrder::FrontToBack: the nearest point's clip w + z
     };
     struct IndexRange {
         std::uint32_t first, count;

@@ -37,4 +37,12 @@ bool Frustum::outside(const Planes& planes, const Bounds& box) {
     return false;
 }
 
+double Frustum::nearestDistance(const glm::dvec4& p, const Bounds& box) {
+    if (box.empty()) return 0.0;
+    const glm::dvec3 lo(box.min), hi(box.max);
+    const glm::dvec3 near{p.x >= 0 ? lo.x : hi.x, p.y >= 0 ? lo.y : hi.y, p.z >= 0 ? lo.z : hi.z};
+    const double d = p.x * near.x + p.y * near.y + p.z * near.z + p.w;
+    return std::isfinite(d) ? d : 0.0;   // a sort key must never be NaN
+}
+
 } // namespace rtgi

@@ -37,6 +37,9 @@ public:
 
     Planes planesFor(const glm::mat4& world) const;
     static bool outside(const Planes& planes, const Bounds& box);
+    // The least value of dot(plane, (p, 1)) over the box: with planes from planesFor(),
+    // comparable between items (it is the clip-space value, whatever the transform).
+    static double nearestDistance(const glm::dvec4& plane, const Bounds& box);
 
     const glm::dmat4& clipFromWorld() const { return clipFromWorld_; }
 

@@ -1,6 +1,6 @@
-// Culling and material order change no pixel: Sponza from inside (where most of the
+// Culling and draw order change no pixel: Sponza from inside (where most of the
 // atrium is behind or beside the camera) and the Cornell box, through GL on EGL, each
-// rendered with the G-buffer's frustum culling and sorting on and off; the final frame,
+// rendered with the G-buffer's frustum culling on and off and in every DrawOrder; the final frame,
 // the AO buffer, depth and normals read back and compared exactly. Screen-space AO reads
 // only the G-buffer, so what the frustum cannot hold never reaches a pixel.
 #include <gtest/gtest.h>
@@ -21,9 +21,9 @@ struct Readbacks {
     FloatImage occlusion, depth, normals;
 };
 
-Readbacks renderWith(COffscreenRenderer& rig, const ao::AOSettings& settings, bool cull, bool sort) {
+Readbacks renderWith(COffscreenRenderer& rig, const ao::AOSettings& settings, bool cull, DrawOrder order) {
     rig.ao().frustumCulling = cull;
-    rig.ao().sortByMaterial = sort;
+    rig.ao().drawOrder = order;
     rig.render(settings, 0.0, 2);
     return {rig.frameImage(), rig.occlusion(), rig.depth(), rig.normals()};
 }
@@ -47,22 +47,27 @@ void expectSame(const Readbacks& a, const Readbacks& b, const std::string& what)
     EXPECT_EQ(differing(a.normals.pixels, b.normals.pixels), 0u) << "normals differ";
 }
 
-// Renders every combination and compares with everything off; returns the stats of the
-// culled, sorted frame.
+// Renders culled and not, in every order, and compares with everything drawn in submitted
+// order; returns the stats of the culled frame by material.
 DrawStats compareAll(COffscreenRenderer& rig, const ao::AOSettings& settings) {
-    const Readbacks plain = renderWith(rig, settings, false, false);
+    const Readbacks plain = renderWith(rig, settings, false, DrawOrder::Submitted);
     const DrawStats all = rig.scene().lastDrawStats();
-    expectSame(plain, renderWith(rig, settings, true, false), "culled");
+    expectSame(plain, renderWith(rig, settings, true, DrawOrder::Submitted), "culled");
     const DrawStats culled = rig.scene().lastDrawStats();
-    expectSame(plain, renderWith(rig, settings, false, true), "sorted");
-    expectSame(plain, renderWith(rig, settings, true, true), "culled and sorted");
+    expectSame(plain, renderWith(rig, settings, false, DrawOrder::Material), "by material");
+    expectSame(plain, renderWith(rig, settings, true, DrawOrder::FrontToBack), "culled, near first");
+    const DrawStats nearFirst = rig.scene().lastDrawStats();
+    expectSame(plain, renderWith(rig, settings, true, DrawOrder::Material), "culled, by material");
     EXPECT_EQ(rig.device().validation().count(), 0u);
     EXPECT_LE(culled.triangles, all.triangles);
     const DrawStats s = rig.scene().lastDrawStats();
     std::cout << "[culling] drew " << s.submeshes << " of " << s.submeshes + s.culledSubmeshes << " submeshes, " << s.triangles
               << " of " << all.triangles << " triangles in " << s.draws << " draws (" << s.culledChunks
               << " chunks culled inside them); texture changes " << culled.textureChanges << " in load order, "
-              << s.textureChanges << " sorted\n";
+              << s.textureChanges << " by material; near first: " << nearFirst.draws << " draws, "
+              << nearFirst.textureChanges << " texture changes\n";
+    EXPECT_EQ(nearFirst.triangles, s.triangles);
+    EXPECT_EQ(nearFirst.submeshes, s.submeshes);
     return s;
 }
 

@@ -165,10 +165,10 @@ C3DModel interleavedMaterials() {
 TEST_F(Culling, SortingByMaterialIssuesTheSameDrawsWithFewerTextureChanges) {
     rig_->add(interleavedMaterials(), "interleaved");
     rig_->add(interleavedMaterials(), "again");
-    ao().sortByMaterial = false;
+    ao().drawOrder = DrawOrder::Submitted;
     auto unsorted = frame();
     const DrawStats before = scene().lastDrawStats();
-    ao().sortByMaterial = true;
+    ao().drawOrder = DrawOrder::Material;
     auto sorted = frame();
     const DrawStats after = scene().lastDrawStats();
     ASSERT_EQ(unsorted.size(), 16u);
@@ -190,6 +190,42 @@ TEST_F(Culling, SortingByMaterialIssuesTheSameDrawsWithFewerTextureChanges) {
         seen.push_back(ordered[i].diffuse);
     }
     EXPECT_EQ(runs, 8u);
+}
+
+TEST_F(Culling, NearFirstDrawsTheSameTrianglesNearestFirst) {
+    addBox({0, 0, -20});
+    addBox({1, 0, -5});
+    addBox({-1, 0, -12});
+    rig_->add(makePlane(40, 40, 64), {0, -1, 0});   // 32 chunks from z = -20 to 20
+    ao().drawOrder = DrawOrder::Submitted;
+    auto submitted = frame();
+    const DrawStats before = scene().lastDrawStats();
+    ao().drawOrder = DrawOrder::FrontToBack;
+    auto nearFirst = frame();
+    const DrawStats after = scene().lastDrawStats();
+    EXPECT_EQ(before.triangles, after.triangles);
+    EXPECT_EQ(before.submeshes, after.submeshes);
+    // Chunk by chunk now, so more draws; the boxes nearest first.
+    EXPECT_GT(after.draws, before.draws);
+    std::vector<render::NativeId> boxes;
+    for (const auto& d : nearFirst)
+        if (d.indexCount == 36) boxes.push_back(d.indexBuffer);
+    ASSERT_EQ(boxes.size(), 3u);
+    EXPECT_EQ(boxes[0], submitted[1].indexBuffer);   // z = -5
+    EXPECT_EQ(boxes[1], submitted[2].indexBuffer);   // z = -12
+    EXPECT_EQ(boxes[2], submitted[0].indexBuffer);   // z = -20
+    // The same triangles: every index of the floor drawn once either way.
+    auto floorIndices = [&](const std::vector<RecordedDraw>& draws) {
+        std::vector<std::uint32_t> v;
+        for (const auto& d : draws)
+            if (d.indexBuffer == submitted.back().indexBuffer)
+                for (std::uint32_t i = d.firstIndex; i < d.firstIndex + d.indexCount; ++i) v.push_back(i);
+        std::sort(v.begin(), v.end());
+        return v;
+    };
+    const auto a = floorIndices(submitted), b = floorIndices(nearFirst);
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(std::adjacent_find(a.begin(), a.end()), a.end()) << "no index drawn twice";
 }
 
 } // namespace
