@@ -5,9 +5,10 @@
 // a block of frames spread over the whole path after its own warm-up (so the timer
 // queries, a frame or two behind, never mix two configurations), and the report gives
 // per configuration the median over rounds of the G-buffer's GPU ms and the frame's wall
-// ms, with what was drawn per frame and the load average before and after.
+// ms, the process's CPU ms a frame (all threads: what a busy machine does not inflate),
+// with what was drawn per frame and the load average before and after.
 //
-//     rtgi-bench --culling-ab [--scene sponza] [--rounds 5] [--frames 24] [--size 512x512]
+//     rtgi-bench --culling-ab [--scene sponza] [--rounds 5] [--frames 24] [--size 512x512] [--no-ao]
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -17,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
+
 #include "BenchExtensions.h"
 #include "ProgramOptions.h"
 #include "core/Numbers.h"
@@ -24,6 +27,15 @@
 
 namespace rtgi::bench {
 namespace {
+
+// CPU seconds this process has used (every thread: llvmpipe's rasterizer threads too).
+// Under load the wall clock and timer queries also count time spent waiting for a core;
+// CPU time counts only the work, so it separates configurations on a busy machine.
+double cpuSeconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 std::string loadAverage() {
     std::ifstream in("/proc/loadavg");
@@ -49,6 +61,7 @@ int runCullingAB(int argc, char** argv) {
     std::vector<std::string> scenes{"sponza"};
     int rounds = 5, frames = 24;
     std::uint32_t w = 512, h = 512;
+    bool noAo = false;
     app.add_flag("--culling-ab", mode, "make this report")->required();
     app.add_option("--scene", scenes, "benchmark scenes (sponza, sibenik, park)");
     app.add_option("--rounds", rounds, "rounds; every configuration runs once a round")->check(CLI::Range(1, 100));
@@ -62,6 +75,7 @@ int runCullingAB(int argc, char** argv) {
            "frame size (default 512x512)")
         ->check(cli::sizeWxH(1, 16384))
         ->type_name("WxH");
+    app.add_flag("--no-ao", noAo, "frames without AO (G-buffer and composite only), so the G-buffer is most of the CPU time");
     if (auto code = cli::parse(app, argc, argv)) return *code;
     FrameRig* made = nullptr;
     try {
@@ -72,34 +86,37 @@ int runCullingAB(int argc, char** argv) {
     }
     FrameRig& rig = *made;
     std::printf("renderer: %s\nload average at start: %s\n", rig.renderer().c_str(), loadAverage().c_str());
-    const ao::AOSettings ssao{.method = ao::AOMethod::SSAO, .samples = 16};
+    const ao::AOSettings ssao{.method = noAo ? ao::AOMethod::None : ao::AOMethod::SSAO, .samples = 16};
     for (const std::string& key : scenes) {
         BenchScene* s = rig.scene(key);
         if (!s) {
             std::fprintf(stderr, "%s: %s\n", key.c_str(), rig.whyAbsent(key).c_str());
             return 1;
         }
-        std::map<std::string, std::vector<double>> gbuffer, frame;
+        std::map<std::string, std::vector<double>> gbuffer, frame, cpu;
         std::map<std::string, FrameStats> last;
         for (int r = 0; r < rounds; ++r)
             for (const Config& c : kConfigs) {
-                const FrameStats st = rig.run(*s, ssao, w, h,
-                                              {.frames = frames, .stride = std::max(1, kPathFrames / frames),
-                                               .frustumCulling = c.cull, .drawOrder = c.order});
+                const RunOptions run{.frames = frames, .stride = std::max(1, kPathFrames / frames),
+                                     .frustumCulling = c.cull, .drawOrder = c.order};
+                const double cpu0 = cpuSeconds();
+                const FrameStats st = rig.run(*s, ssao, w, h, run);
+                const double cpuMs = 1e3 * (cpuSeconds() - cpu0) / double(run.warmup + run.frames);
+                cpu[c.name].push_back(cpuMs);
                 gbuffer[c.name].push_back(st.pass("gbuffer"));
                 frame[c.name].push_back(st.medianMs);
                 last[c.name] = st;
-                std::printf("  round %d %-20s gbuffer %6.2f ms  frame %6.2f ms  (load %s)\n", r + 1, c.name,
-                            st.pass("gbuffer"), st.medianMs, loadAverage().c_str());
+                std::printf("  round %d %-20s gbuffer %6.2f ms  frame %6.2f ms  CPU %6.2f ms a frame  (load %s)\n", r + 1,
+                            c.name, st.pass("gbuffer"), st.medianMs, cpuMs, loadAverage().c_str());
             }
-        std::printf("\n%s (%zu triangles), %ux%u, SSAO 16, %d rounds of %d frames, medians over rounds:\n",
-                    s->name.c_str(), s->triangles, w, h, rounds, frames);
-        std::printf("| configuration | gbuffer GPU ms | frame ms | submeshes drawn | culled | draws | triangles | texture changes |\n"
-                    "| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+        std::printf("\n%s (%zu triangles), %ux%u, %s, %d rounds of %d frames, medians over rounds:\n", s->name.c_str(),
+                    s->triangles, w, h, noAo ? "no AO" : "SSAO 16", rounds, frames);
+        std::printf("| configuration | gbuffer GPU ms | frame ms | CPU ms a frame | submeshes drawn | culled | draws | triangles | texture changes |\n"
+                    "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
         for (const Config& c : kConfigs) {
             const FrameStats& st = last[c.name];
-            std::printf("| %s | %.2f | %.2f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", c.name, median(gbuffer[c.name]),
-                        median(frame[c.name]), st.submeshes, st.culledSubmeshes, st.draws, st.triangles, st.textureChanges);
+            std::printf("| %s | %.2f | %.2f | %.2f | %.1f | %.1f | %.1f | %.0f | %.1f |\n", c.name, median(gbuffer[c.name]),
+                        median(frame[c.name]), median(cpu[c.name]), st.submeshes, st.culledSubmeshes, st.draws, st.triangles, st.textureChanges);
         }
     }
     std::printf("\nload average at end: %s\n", loadAverage().c_str());

@@ -94,9 +94,9 @@ public:
     // The G-buffer draws only what the camera's frustum can hold (DrawOptions::frustum):
     // the same pixels, fewer triangles. Off: everything collected is drawn (A/B runs).
     bool frustumCulling = true;
-    // The order of the G-buffer's draws (DrawOrder): nearest first, so that on a CPU
-    // rasterizer hidden fragments are rejected before they are shaded (docs/benchmarks.md).
-    DrawOrder drawOrder = DrawOrder::FrontToBack;
+    // The order of the G-buffer's draws (DrawOrder). Submitted: no order measured faster
+    // on llvmpipe (rtgi-bench --culling-ab, docs/benchmarks.md); the pictures are the same.
+    DrawOrder drawOrder = DrawOrder::Submitted;
 
 private:
     void build(std::uint32_t width, std::uint32_t height, const FrameTarget& frame);

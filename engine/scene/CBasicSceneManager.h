@@ -18,6 +18,8 @@
 //     const Frustum frustum = Frustum::of(camera, viewport.aspect());
 //     scene.draw(ctx, items, &view, &motion, {.frustum = &frustum});
 //     scene.lastDrawStats();                        // submeshes, draws, triangles, binds
+//
+// DrawOptions::order sorts the draws by material or nearest first (DrawOrder).
 #include <cstdint>
 #include <span>
 #include <unordered_map>
@@ -44,7 +46,11 @@ struct DrawItem {
 };
 
 // The order draw() issues static submeshes in. Opaque G-buffer output with a depth test
-// does not depend on it, but for exactly equal depths (which of two wins); the cost does.
+// does not depend on it, but for exactly equal depths (which of two wins); the cost may.
+// On llvmpipe none of the three measured apart from the others under load
+// (rtgi-bench --culling-ab, docs/benchmarks.md): texture binds are cheap there (the GL
+// driver skips a bind of what is bound), and near-first's extra draws cost what its early
+// depth rejection saves.
 enum class DrawOrder {
     Submitted,     // items in order, each one's submeshes in order
     Material,      // by diffuse texture, then mesh: fewest texture and buffer binds; equal
@@ -61,7 +67,7 @@ struct DrawOptions {
     // inside (CMesh::Chunk) draw, consecutive ones merged into one draw. Only for the
     // point of view the pass renders: what is outside its frustum cannot reach a pixel.
     const Frustum* frustum = nullptr;
-    DrawOrder order = DrawOrder::Material;
+    DrawOrder order = DrawOrder::Submitted;
 };
 
 // What the last draw() issued (drawAnimated() keeps its own: lastAnimatedDrawStats()).

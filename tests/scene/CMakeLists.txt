@@ -9,6 +9,7 @@ rtgi_add_gtest(rtgi_scene_tests
 rtgi_add_gtest(rtgi_culling_tests
   SOURCES frustum_test.cpp culling_test.cpp
   LIBS rtgi_scene rtgi_app rtgi_backend_null)
+target_include_directories(rtgi_culling_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/model)   # Writers.h: a made-up MD2
 # The same pictures with culling and sorting on and off, through GL on EGL.
 rtgi_add_gtest(rtgi_culling_render_tests
   SOURCES culling_render_test.cpp

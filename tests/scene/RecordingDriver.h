@@ -23,7 +23,8 @@ struct RecordedDraw {
     std::uint32_t firstIndex = 0, indexCount = 0;
     render::NativeId indexBuffer = 0, diffuse = 0;
     std::size_t objectOffset = 0;
-    auto key() const { return std::tie(indexBuffer, firstIndex, indexCount, diffuse, objectOffset); }
+    std::uint32_t instances = 1;
+    auto key() const { return std::tie(indexBuffer, firstIndex, indexCount, diffuse, objectOffset, instances); }
     bool operator<(const RecordedDraw& o) const { return key() < o.key(); }
     bool operator==(const RecordedDraw& o) const { return key() == o.key(); }
 };
@@ -42,7 +43,7 @@ public:
     void draw(const render::DrawState& s, const render::DrawCall& c) override {
         if (c.indexed)
             draws.push_back({c.first, c.count, s.indexBuffer.native, s.textures[Slot::DiffuseMap].view,
-                             s.uniformBuffers[Slot::ObjectBlock].offset});
+                             s.uniformBuffers[Slot::ObjectBlock].offset, c.instanceCount});
         inner_.draw(s, c);
     }
 

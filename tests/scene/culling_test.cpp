@@ -12,7 +12,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "RecordingDriver.h"
+#include "Writers.h"
 #include "app/COffscreenRenderer.h"
+#include "model/CMd2Model.h"
+#include "scene/CAnimatedMesh.h"
 #include "scene/CMesh.h"
 #include "scene/MeshData.h"
 
@@ -226,6 +229,33 @@ TEST_F(Culling, NearFirstDrawsTheSameTrianglesNearestFirst) {
     const auto a = floorIndices(submitted), b = floorIndices(nearFirst);
     EXPECT_EQ(a, b);
     EXPECT_EQ(std::adjacent_find(a.begin(), a.end()), a.end()) << "no index drawn twice";
+}
+
+TEST_F(Culling, AnimatedEntityOutsideIsLeftOutOfItsInstancedDraw) {
+    // A small MD2 (its box over every keyframe: 0..6 x 0..4 x 0), twice: once in view,
+    // once far right of it. Both share the mesh, so they would be one draw of two instances.
+    const C3DModel model = CMd2Model(makeMd2({.numXyz = 5, .numSt = 4, .numTris = 4, .numFrames = 3}), "cull.md2");
+    auto mesh = CAnimatedMesh::create(*device_, model, "cull.md2");   // no skin: a warning, the checker
+    for (const glm::vec3 at : {glm::vec3(-3, -2, -10), glm::vec3(40, 0, -10)}) {
+        CSceneNode& node = scene().root().addChild("md2");
+        node.setTranslation(at);
+        node.addEntity({.animated = mesh, .animation = mesh->playDefault()});
+    }
+    auto draws = frame();
+    const DrawStats& s = scene().lastAnimatedDrawStats();
+    EXPECT_EQ(s.culledSubmeshes, mesh->submeshes().size());
+    EXPECT_EQ(s.triangles, mesh->triangleCount());
+    ASSERT_EQ(draws.size(), mesh->submeshes().size());
+    for (const auto& d : draws) EXPECT_EQ(d.instances, 1u);
+    ao().frustumCulling = false;
+    draws = frame();
+    EXPECT_EQ(scene().lastAnimatedDrawStats().triangles, 2 * mesh->triangleCount());
+    for (const auto& d : draws) EXPECT_EQ(d.instances, 2u);
+    // Both out of view: nothing drawn at all.
+    ao().frustumCulling = true;
+    camera().lookAt({0, 0, 0}, {0, 0, 1});
+    EXPECT_TRUE(frame().empty());
+    EXPECT_EQ(scene().lastAnimatedDrawStats().culledSubmeshes, 2 * mesh->submeshes().size());
 }
 
 } // namespace
