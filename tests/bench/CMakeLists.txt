@@ -20,3 +20,10 @@ set_tests_properties(bench.thesis_table.quick PROPERTIES LABELS "bench" TIMEOUT 
 add_test(NAME bench.thesis_table.command_line
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/thesis_table_cli.sh $<TARGET_FILE:rtgi-bench>)
 set_tests_properties(bench.thesis_table.command_line PROPERTIES LABELS "bench" TIMEOUT 60)
+
+# The --culling-ab report (benchmarks/frames/CullingAB.cpp) in a quick variant: one round
+# of one frame at 64x64 on the built-in Park, every configuration's row printed.
+add_test(NAME bench.culling_ab.quick
+  COMMAND ${run_bench} "| culled, near first |" $<TARGET_FILE:rtgi-bench>
+          --culling-ab --scene park --rounds 1 --frames 1 --size 64x64)
+set_tests_properties(bench.culling_ab.quick PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)
