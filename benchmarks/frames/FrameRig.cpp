@@ -385,8 +385,10 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
     std::vector<double> wall, fetch;
     std::map<std::string, std::vector<double>> passes;
     std::vector<ao::PassTime> pt;
-    offscreen_->ao().frustumCulling = o.frustumCulling;
+    // This run's culling and order; the renderer's own come back after it.
+    const bool defaultCulling = offscreen_->ao().frustumCulling;
     const DrawOrder defaultOrder = offscreen_->ao().drawOrder;
+    offscreen_->ao().frustumCulling = o.frustumCulling;
     if (o.drawOrder) offscreen_->ao().drawOrder = *o.drawOrder;
     for (int i = 0; i < o.warmup; ++i)
         frame(s, settings, w, h, o.staticFrame ? o.firstFrame : o.firstFrame + std::uint64_t(i), nullptr, nullptr);
@@ -408,7 +410,7 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
     }
     for (double* v : {&st.submeshes, &st.culledSubmeshes, &st.draws, &st.triangles, &st.textureChanges})
         *v /= double(std::max(1, o.frames));
-    offscreen_->ao().frustumCulling = true;
+    offscreen_->ao().frustumCulling = defaultCulling;
     offscreen_->ao().drawOrder = defaultOrder;
     st.frames = o.frames;
     if (!wall.empty()) {
