@@ -94,7 +94,7 @@ public:
     // The G-buffer draws only what the camera's frustum can hold (DrawOptions::frustum):
     // the same pixels, fewer triangles. Off: everything collected is drawn (A/B runs).
     bool frustumCulling = true;
-    // The order of the G-buffer's draws (DrawOrder). Submitted: no order measured faster
+    // The order of the G-buffer's draws (DrawOrder). Submitted: no other measured faster
     // on llvmpipe (rtgi-bench --culling-ab, docs/benchmarks.md); the pictures are the same.
     DrawOrder drawOrder = DrawOrder::Submitted;
 

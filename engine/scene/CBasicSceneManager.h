@@ -47,10 +47,10 @@ struct DrawItem {
 
 // The order draw() issues static submeshes in. Opaque G-buffer output with a depth test
 // does not depend on it, but for exactly equal depths (which of two wins); the cost may.
-// On llvmpipe none of the three measured apart from the others under load
-// (rtgi-bench --culling-ab, docs/benchmarks.md): texture binds are cheap there (the GL
-// driver skips a bind of what is bound), and near-first's extra draws cost what its early
-// depth rejection saves.
+// On llvmpipe (rtgi-bench --culling-ab, docs/benchmarks.md) material order made Sponza's
+// G-buffer pass slower than the submitted order in 16 of 17 rounds, and near first gained
+// nothing for its 3.5x the draws: texture binds are cheap there (the GL driver skips a bind
+// of what is bound); the order's effect on the rasterizer is what counts.
 enum class DrawOrder {
     Submitted,     // items in order, each one's submeshes in order
     Material,      // by diffuse texture, then mesh: fewest texture and buffer binds; equal
