@@ -12,6 +12,11 @@
 // The GPU copy is welded and reordered for the rasterizer (model/MeshOptimization.h): the
 // same triangles per submesh, fewer vertices, better vertex-cache order. Pass
 // {.optimize = false} to upload the arrays in the order they came (benchmarks compare both).
+// Every submesh knows its model-space box, and the boxes of its chunks: consecutive runs
+// of at most kChunkTriangles triangles in index order (the order the loader and any
+// optimiser left, never changed here). A scene manager culling against a frustum skips
+// a submesh whose box is outside and, inside one that crosses the frustum's edge, the
+// chunks outside (CBasicSceneManager::draw with DrawOptions::frustum).
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,10 +36,19 @@ struct MeshUploadOptions {
 
 class CMesh {
 public:
+    // Triangles a chunk holds at most. Small enough that a chunk of Sponza covers a piece
+    // of one arch or pillar, large enough that a frame tests a few hundred boxes.
+    static constexpr std::uint32_t kChunkTriangles = 256;
+    struct Chunk {
+        std::uint32_t firstIndex = 0, indexCount = 0;
+        Bounds bounds;   // of the vertices its triangles use
+    };
     struct Submesh {
         std::uint32_t firstIndex = 0, indexCount = 0;
         Material material;
         render::ShaderResourceViewHandle diffuse;   // invalid: untextured
+        Bounds bounds;                              // of the vertices its range uses
+        std::vector<Chunk> chunks;                  // the range in order, kChunkTriangles each
     };
 
     static std::shared_ptr<CMesh> create(render::CRenderDevice& device, const MeshData& data, std::string label,
@@ -60,6 +74,8 @@ public:
 private:
     explicit CMesh(render::CRenderDevice& device) : device_(device) {}
     void upload(RenderArrays& arrays, const MeshUploadOptions& options);
+    // Fills every submesh's bounds and chunks from the CPU copies (the uploaded order).
+    void boundSubmeshes();
 
     render::CRenderDevice& device_;
     std::string label_;

@@ -27,3 +27,9 @@ add_test(NAME bench.meshorder.smoke
   COMMAND ${run_bench} "MeshOrder/Sponza" $<TARGET_FILE:rtgi-bench>
           --benchmark_filter=^MeshOrder/Sponza --benchmark_min_time=0.01)
 set_tests_properties(bench.meshorder.smoke PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The --culling-ab report (benchmarks/frames/CullingAB.cpp) in a quick variant: one round
+# of one frame at 64x64 on the built-in Park, every configuration's row printed.
+add_test(NAME bench.culling_ab.quick
+  COMMAND ${run_bench} "| culled, near first |" $<TARGET_FILE:rtgi-bench>
+          --culling-ab --scene park --rounds 1 --frames 1 --size 64x64)
+set_tests_properties(bench.culling_ab.quick PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)
