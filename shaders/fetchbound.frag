@@ -1,45 +1,34 @@
 #version 450 core
 #include "include/slots.glsl"
-// Benchmark-only: the texture-fetch limit of the SSAO pass (rtgi-bench, docs/benchmarks.md).
-// It reads exactly what ssao.frag reads, from the same G-buffer textures, and nothing
-// else: depth (R32F), normal (RGBA16F) and the 4x4 noise at the pixel, then one depth
-// texel per sample at a pseudo-random offset inside the disc the AO sphere projects to
-// at this depth (so the texel cache sees the same spread as SSAO's samples). The only
-// math is what addressing needs: an integer hash per sample and the footprint. The AO
-// pass's time divided by this pass's time says how far the AO math is above the cost of
-// its memory traffic.
+// Benchmark-only: the texel-fetch floor of the SSAO pass (rtgi-bench, docs/benchmarks.md).
+// It runs inside the frame, right after the SSAO pass (CAORenderer::setProbePass), on the
+// same G-buffer, with the same defines (SAMPLES, ORTHO) and constants, and sets up every
+// pixel and places every sample by the same code as ssao.frag
+// (include/ssaosamples.glsl): it fetches the same depth, normal and noise texels and, for
+// each sample, the same depth texel (SSAO fetches one for every sample, clamped onto the
+// screen, and masks out those behind the camera or off the screen). What it leaves out is
+// all of SSAO's occlusion math: which samples count, the depth comparison, the
+// tangent-plane test and the falloff. The SSAO pass's time over this pass's is how far
+// that math lifts the pass above its fetches and their addressing.
+//
+// It is a floor for this rasterizer's texel fetches (on llvmpipe: address arithmetic,
+// bounds handling and a gather per SIMD lane), not a memory-bandwidth limit: the G-buffer
+// of a 512x512 frame fits in the CPU's caches, and the cost is instructions, not bytes.
 #include "include/aoparams.glsl"
 #include "include/ssaoparams.glsl"
-
-layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
-layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
-layout(binding = RTGI_TEX_AO_NOISE) uniform sampler2D noiseMap;
+#include "include/ssaosamples.glsl"
 
 in vec2 uv;
 out float occlusion;
 
-uint hash(uint x) {   // a cheap integer mix (xorshift-multiply); quality is not the point
-    x ^= x >> 16;
-    x *= 0x7feb352du;
-    x ^= x >> 15;
-    return x;
-}
-
 void main() {
-    ivec2 gsize = ivec2(gbufferSize.xy);
-    ivec2 g = clamp(ivec2(gl_FragCoord.xy * gbufferSize.xy * targetSize.zw), ivec2(0), gsize - 1);
-    float depth = texelFetch(depthMap, g, 0).r;
-    if (!(depth > 0.0)) { occlusion = 0.0; return; }   // SSAO skips the background too
-    float acc = texelFetch(normalMap, g, 0).x + texelFetch(noiseMap, g & 3, 0).x;
-    // The AO sphere's radius in G-buffer pixels at this depth (SSAO's projected spread).
-    float rpx = ssao.radius / max(pixelFootprint(depth), 1e-12);
-    int samples = clamp(ssao.samples, 1, 256);
-    uint seed = uint(g.x) * 1973u + uint(g.y) * 9277u;
-    for (int i = 0; i < samples; ++i) {
-        uint h = hash(seed + uint(i) * 26699u);
-        vec2 o = vec2(float(h & 0xffffu), float(h >> 16)) * (2.0 / 65535.0) - 1.0;
-        ivec2 sg = clamp(g + ivec2(o * rpx), ivec2(0), gsize - 1);
-        acc += texelFetch(depthMap, sg, 0).r;
+    SSAOPixel p;
+    if (!ssaoPixel(p)) { occlusion = 0.0; return; }   // SSAO skips the background too
+    float acc = 0.0;
+    for (int i = 0; i < SAMPLES; ++i) {
+        SSAOSample s;
+        ssaoSample(p, i, s);   // whether the sample counts is SSAO's math, not its fetch
+        acc += texelFetch(depthMap, s.texel, 0).r;
     }
     occlusion = acc * 1e-9;   // keeps every fetch live
 }

@@ -12,59 +12,49 @@
 //    cannot occlude itself however steeply it is seen (the classic self-occlusion
 //    artefact), and an unoccluded plane reads 0;
 //  - samples that project behind the camera or off the screen count as unoccluded.
+// The sample placement and those skips are include/ssaosamples.glsl, shared with the
+// benchmarks' fetch floor. SAMPLES and ORTHO are compile-time (SSAOTechnique builds one
+// program per pair): the loop unrolls and no sample branches on the camera's mode.
 #include "include/aoparams.glsl"
 #include "include/ssaoparams.glsl"
-
-layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
-layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
-layout(binding = RTGI_TEX_AO_NOISE) uniform sampler2D noiseMap;
+#include "include/ssaosamples.glsl"
 
 in vec2 uv;
 out float occlusion;
 
 void main() {
-    ivec2 gsize = ivec2(gbufferSize.xy);
-    ivec2 g = clamp(ivec2(gl_FragCoord.xy * gbufferSize.xy * targetSize.zw), ivec2(0), gsize - 1);
-    float depth = texelFetch(depthMap, g, 0).r;
-    if (!(depth > 0.0)) { occlusion = 0.0; return; }   // background, or NaN guard
-    vec2 puv = (vec2(g) + 0.5) * gbufferSize.zw;
-    vec3 P = reconstructPosition(puv, depth);
-    vec3 N = texelFetch(normalMap, g, 0).xyz;
-    N = dot(N, N) > 1e-12 ? normalize(N) : vec3(0.0, 0.0, 1.0);
-    ivec2 shift = ivec2(ssao.noiseOffset & 3, (ssao.noiseOffset >> 2) & 3);
-    vec3 rnd = texelFetch(noiseMap, (g + shift) & 3, 0).xyz * 2.0 - 1.0;
-    rnd = dot(rnd, rnd) > 1e-6 ? normalize(rnd) : vec3(0.0, 0.0, 1.0);
+    SSAOPixel p;
+    if (!ssaoPixel(p)) { occlusion = 0.0; return; }   // background, or NaN guard
 
-    float radius = ssao.radius;
-    float k = ssao.falloff;
-    // A bias proportional to the radius and to float resolution at this depth.
-    float bias = max(ssao.bias * radius, 4e-7 * depth);
-    int samples = clamp(ssao.samples, 1, 256);
-    // Loop invariants hoisted for speed (the loop is the whole cost of the pass):
-    // CCamera's projections are symmetric, so a view point Q lands on pixel
-    //   px = Q.xy * (P00, P11) / w * size / 2 + size / 2,  w = -Q.z (perspective) or 1 (ortho),
-    // which is projection * Q without the 16-term product.
-    bool ortho = projectionScale.z > 0.5;
-    vec2 halfSize = 0.5 * gbufferSize.xy;
-    vec2 pixelScale = projectionScale.xy * halfSize;
-    vec3 base = P + N * bias;
+    // The falloff 1 / (1 + (zd / radius)^2 k) with k / radius^2 taken once.
+    float falloff = ssao.falloff / (ssao.radius * ssao.radius);
+    // The tangent-plane test, dot(S - P, N) > bias for the surface point S at a sample's
+    // texel, without rebuilding S: view positions are linear in the texel at a fixed depth,
+    //   S - P = (sceneDepth - depth) * a(g) + sceneDepth * (texel - g) * step   (perspective)
+    //   S - P = (texel - g) * step - (0, 0, sceneDepth - depth)                 (ortho)
+    // with a(g) = P / depth and step = 2 / (size * (P00, P11)) in x and y. The difference
+    // of depths is taken first, so a plane seen edge-on keeps its precision.
+    vec2 stepN = 2.0 * gbufferSize.zw / projectionScale.xy * p.N.xy;
+#if !ORTHO
+    vec2 ndc = (vec2(p.g) + 0.5) * 2.0 * gbufferSize.zw - 1.0;
+    float aN = dot(ndc / projectionScale.xy, p.N.xy) - p.N.z;
+#endif
     float sum = 0.0;
-    for (int i = 0; i < samples; ++i) {
-        vec3 s = reflect(ssao.kernel[i].xyz, rnd) * radius;
-        if (dot(s, N) < 0.0) s = -s;
-        vec3 Q = base + s;
-        float w = ortho ? 1.0 : -Q.z;
-        if (!(w > 0.0)) continue;
-        vec2 px = Q.xy * pixelScale / w + halfSize;
-        if (any(lessThan(px, vec2(0.0))) || any(greaterThanEqual(px, gbufferSize.xy))) continue;
-        ivec2 sg = min(ivec2(px), gsize - 1);
-        float sceneDepth = texelFetch(depthMap, sg, 0).r;
-        float zd = -Q.z - sceneDepth;
-        if (!(sceneDepth > 0.0) || zd <= 0.0) continue;
-        vec3 S = reconstructPosition((vec2(sg) + 0.5) * gbufferSize.zw, sceneDepth);
-        if (dot(S - P, N) <= bias) continue;
-        float z = zd / radius;
-        sum += 1.0 / (1.0 + z * z * k);
+    for (int i = 0; i < SAMPLES; ++i) {
+        SSAOSample s;
+        bool valid = ssaoSample(p, i, s);
+        float sceneDepth = texelFetch(depthMap, s.texel, 0).r;
+        float zd = s.depth - sceneDepth;
+        float dz = sceneDepth - p.depth;
+        float along = dot(vec2(s.texel - p.g), stepN);
+#if ORTHO
+        float rise = along - dz * p.N.z;
+#else
+        float rise = dz * aN + sceneDepth * along;
+#endif
+        // Masked, not branched (include/ssaosamples.glsl says why).
+        bool occludes = valid && sceneDepth > 0.0 && zd > 0.0 && rise > p.bias;
+        sum += occludes ? 1.0 / (1.0 + zd * zd * falloff) : 0.0;
     }
-    occlusion = clamp(ssao.strength * sum / float(samples), 0.0, 1.0);
+    occlusion = clamp(sum * (ssao.strength / float(SAMPLES)), 0.0, 1.0);
 }

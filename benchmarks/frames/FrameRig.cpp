@@ -226,25 +226,8 @@ FrameRig& FrameRig::get() {
 FrameRig::FrameRig() {
     registerBuiltinBackends();
     offscreen_ = std::make_unique<COffscreenRenderer>(OffscreenOptions{.debug = false, .label = "bench.frame"});
-    ProgramDesc d = loadProgramSources(offscreen_->resources(), "fullscreen.vert", "fetchbound.frag");
-    fetchProgram_ = device().createProgram(d);
-    if (!fetchProgram_) throw Error("fetchbound.frag", "shader program failed to build");
-    PipelineDesc p{.program = fetchProgram_, .label = "fetchbound"};
-    p.raster.cull = CullMode::None;
-    p.depth.test = Toggle::Off;
-    p.depth.write = Toggle::Off;
-    fetchPipeline_ = device().createPipeline(p);
-    fetchView_ = device().createBuffer({.size = sizeof(ao::AOViewConstants), .usage = BufferUsage::Dynamic,
-                                        .bind = Bind::Uniform, .label = "fetchbound.view"});
     fetchConstants_ = device().createBuffer({.size = sizeof(ao::SSAOConstants), .usage = BufferUsage::Dynamic,
                                              .bind = Bind::Uniform, .label = "fetchbound.params"});
-    std::uint8_t noise[64];
-    // Byte i belongs to texel i / 4 counted from the bottom row; the data goes up top row first.
-    for (int i = 0; i < 64; ++i) noise[((3 - i / 16) * 4 + i / 4 % 4) * 4 + i % 4] = std::uint8_t(37 * i + 11);
-    noise_ = device().createTexture({.width = 4, .height = 4, .initialData = noise, .label = "fetchbound.noise"});
-    noiseView_ = device().createShaderResourceView({.texture = noise_});
-    point_ = device().createSampler({.minFilter = Filter::Nearest, .magFilter = Filter::Nearest,
-                                     .addressU = AddressMode::ClampToEdge, .addressV = AddressMode::ClampToEdge});
     fetchTimer_ = device().createTimerQuery();
 }
 
@@ -302,52 +285,48 @@ std::string FrameRig::whyAbsent(const std::string& key) const {
     return it == absent_.end() ? std::string() : it->second;
 }
 
-FrameRig::Target& FrameRig::target(std::uint32_t w, std::uint32_t h) {
-    auto& t = targets_[{w, h}];
-    if (!t.fetchOut) {
-        t.fetchOut = device().createTexture({.width = w, .height = h, .format = Format::R16F,
-                                             .bind = Bind::RenderTarget | Bind::ShaderResource, .label = "bench.fetch"});
-        t.fetchRtv = device().createRenderTargetView({.texture = t.fetchOut});
-        if (!t.fetchRtv) throw Error("cannot create " + std::to_string(w) + "x" + std::to_string(h) + " targets");
+PipelineHandle FrameRig::fetchPipeline(int samples, bool ortho) {
+    auto& v = fetchVariants_[{samples, ortho}];
+    if (!v.second) {
+        v.first = device().createProgram(loadProgramSources(offscreen_->resources(), "fullscreen.vert", "fetchbound.frag",
+                                                            ao::ssaoDefines(samples, ortho)));
+        if (!v.first) throw Error("fetchbound.frag", "shader program failed to build");
+        PipelineDesc p{.program = v.first, .label = "fetchbound"};
+        p.raster.cull = CullMode::None;
+        p.depth.test = Toggle::Off;
+        p.depth.write = Toggle::Off;
+        v.second = device().createPipeline(p);
     }
-    return t;
+    return v.second;
 }
 
-// The fetch-bound reference: reads the G-buffer the AO renderer just drew (same textures,
-// same formats), with SSAO's sample count and radius, into an R16F target like ao.raw.
-double FrameRig::fetchBoundPass(std::uint32_t w, std::uint32_t h) {
-    const auto g = offscreen_->ao().gbufferTextures();
-    if (!g.depth || !g.normal) return 0.0;
-    auto normal = device().createShaderResourceView({.texture = g.normal});
-    auto depth = device().createShaderResourceView({.texture = g.depth});
-    const CViewport vp{0, 0, w, h, &offscreen_->camera()};
-    const glm::mat4 proj = offscreen_->camera().projection(vp.aspect());
-    ao::AOViewConstants a;
-    a.projection = proj;
-    a.projectionScale = {proj[0][0], proj[1][1], 0.0f, 0.0f};
-    a.gbufferSize = a.targetSize = {float(w), float(h), 1.0f / float(w), 1.0f / float(h)};
-    const ao::SSAOConstants k = ao::ssaoConstants(current_);
-    auto& ctx = device().context();
-    ctx.updateBuffer(fetchView_, &a, sizeof a);
-    ctx.updateBuffer(fetchConstants_, &k, sizeof k);
-    ctx.finish();
+void FrameRig::useFetchFloor(bool on) {
+    if (on == fetchFloorOn_) return;
+    fetchFloorOn_ = on;
+    if (!on) {
+        offscreen_->ao().setProbePass({});
+        return;
+    }
+    offscreen_->ao().setProbePass([this](FGContext& c, const ao::CAORenderer::ProbeInputs& in) { fetchFloorPass(c, in); });
+}
+
+// The fetch floor: the G-buffer the frame just drew, the renderer's AOView, noise and
+// sampler, and SSAO's constants for this frame's settings (set in frame()), into the
+// probe's R16F target, the size of ao.raw.
+void FrameRig::fetchFloorPass(FGContext& c, const ao::CAORenderer::ProbeInputs& in) {
+    auto& ctx = c.ctx;
+    fetchRan_ = true;
     ctx.beginTimer(fetchTimer_);
-    ctx.beginRenderPass({.colors = {{.view = target(w, h).fetchRtv}}});
+    ctx.setShaderResource(RTGI_TEX_AO_NORMAL, c.srv(in.normal), in.pointSampler);
+    ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(in.depth), in.pointSampler);
+    ctx.setShaderResource(RTGI_TEX_AO_NOISE, in.noise, in.pointSampler);
+    ctx.beginRenderPass({.colors = {{.view = c.rtv(in.target)}}});
     ctx.setPipeline(fetchPipeline_);
-    ctx.setUniformBuffer(RTGI_BLOCK_AO_VIEW, fetchView_);
+    ctx.setUniformBuffer(RTGI_BLOCK_AO_VIEW, in.view);
     ctx.setUniformBuffer(RTGI_BLOCK_SSAO_PARAMS, fetchConstants_);
-    ctx.setShaderResource(RTGI_TEX_AO_NORMAL, normal, point_);
-    ctx.setShaderResource(RTGI_TEX_AO_DEPTH, depth, point_);
-    ctx.setShaderResource(RTGI_TEX_AO_NOISE, noiseView_, point_);
     ctx.draw(3);
     ctx.endRenderPass();
     ctx.endTimer(fetchTimer_);
-    ctx.finish();
-    const double ms = ctx.timerMilliseconds(fetchTimer_, true).value_or(0.0);
-    for (std::uint32_t slot : {RTGI_TEX_AO_NORMAL, RTGI_TEX_AO_DEPTH, RTGI_TEX_AO_NOISE}) ctx.setShaderResource(slot, {});
-    device().destroyShaderResourceView(normal);
-    device().destroyShaderResourceView(depth);
-    return ms;
 }
 
 double FrameRig::coverage() {
@@ -363,19 +342,29 @@ double FrameRig::frame(BenchScene& s, const ao::AOSettings& settings, std::uint3
     ao::AOSettings st = settings;
     st.radius = s.aoRadius;
     offscreen_->ao().setSettings(st);
-    current_ = offscreen_->ao().settings();
-    curW_ = w, curH_ = h;
     offscreen_->camera().setPerspective(1.0471976f, s.nearPlane, s.farPlane);
-    target(w, h);
     offscreen_->resize(w, h);
     auto& ctx = device().context();
+    useFetchFloor(fetchBoundMs != nullptr);
+    if (fetchBoundMs) {
+        // SSAO's constants as its pass gets them (temporal accumulation off: noise offset 0).
+        const ao::AOSettings& used = offscreen_->ao().settings();
+        const ao::SSAOConstants k = ao::ssaoConstants(used);
+        ctx.updateBuffer(fetchConstants_, &k, sizeof k);
+        fetchPipeline_ = fetchPipeline(used.samples, offscreen_->camera().mode() == CCamera::Mode::Ortho);
+    }
+    fetchRan_ = false;
     const auto start = std::chrono::steady_clock::now();
     s.place(offscreen_->camera(), index);
     offscreen_->renderFrame(*s.manager, double(index) * kFrameStep);
     ctx.finish();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (passes) *passes = offscreen_->ao().passTimesMs();
-    if (fetchBoundMs) *fetchBoundMs = fetchBoundPass(w, h);
+    if (fetchBoundMs) {
+        // This frame's: its commands are finished.
+        *fetchBoundMs = fetchRan_ ? ctx.timerMilliseconds(fetchTimer_, true).value_or(0.0) : 0.0;
+        ms = std::max(0.0, ms - *fetchBoundMs);
+    }
     return ms;
 }
 

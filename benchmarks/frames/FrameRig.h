@@ -57,7 +57,10 @@ struct BenchScene {
 struct RunOptions {
     int warmup = 5;
     int frames = kPathFrames;
-    bool fetchBound = false;       // also time the fetch-bound reference pass each frame
+    // Also run SSAO's texel-fetch floor (shaders/fetchbound.frag) inside each frame, right
+    // after the AO passes, and time it by its own query; the frame's wall time is reported
+    // without it.
+    bool fetchBound = false;
     std::uint64_t firstFrame = 0;
     bool staticFrame = false;      // every frame at firstFrame (scaling: one fixed view)
     int stride = 1;                // frame i measured is path frame firstFrame + i * stride
@@ -67,7 +70,7 @@ struct FrameStats {
     double medianMs = 0, meanMs = 0, minMs = 0, maxMs = 0;
     std::map<std::string, double> passMs;   // median GPU ms per pass (timer queries)
     double gpuSumMs = 0;                    // sum of the pass medians
-    double fetchBoundMs = 0;                // median, when asked for
+    double fetchBoundMs = 0;                // the fetch floor's median, when asked for
     double coverage = 0;                    // least fraction of pixels with a surface (every 24th frame)
     int frames = 0;
     double pass(const std::string& name) const {
@@ -93,7 +96,9 @@ public:
                    const RunOptions& options, const std::function<void(double)>& onFrame = {});
 
     // One frame (for the Google Benchmark loop): renders frame `frame`, waits, returns
-    // wall ms; pass times of the last finished frame in `passes`, fetch-bound ms in *fb.
+    // wall ms; pass times of the last finished frame in `passes`. With fetchBoundMs the
+    // frame also runs the fetch floor: its ms (this frame's) go in *fetchBoundMs, and the
+    // wall ms returned are less them.
     double frame(BenchScene& s, const ao::AOSettings& settings, std::uint32_t w, std::uint32_t h,
                  std::uint64_t frame, std::vector<ao::PassTime>* passes, double* fetchBoundMs);
 
@@ -104,29 +109,24 @@ public:
 
 private:
     FrameRig();
-    // The fetch-bound pass's target at a frame size (the frame is the renderer's own).
-    struct Target {
-        render::TextureHandle fetchOut;
-        render::RenderTargetViewHandle fetchRtv;
-    };
-    Target& target(std::uint32_t w, std::uint32_t h);
-    double fetchBoundPass(std::uint32_t w, std::uint32_t h);
+    // Puts the fetch floor into the renderer's frame (on) or takes it out; either rebuilds
+    // the frame graph, so only a change does anything.
+    void useFetchFloor(bool on);
+    // The floor's pipeline for SSAO's sample count and camera mode (built on first use).
+    render::PipelineHandle fetchPipeline(int samples, bool ortho);
+    // Draws the floor into the probe's target (CAORenderer::setProbePass), timed.
+    void fetchFloorPass(FGContext& c, const ao::CAORenderer::ProbeInputs& in);
     double coverage();
 
     std::unique_ptr<COffscreenRenderer> offscreen_;
     std::map<std::string, std::unique_ptr<BenchScene>> scenes_;
     std::map<std::string, std::string> absent_;
-    std::map<std::pair<std::uint32_t, std::uint32_t>, Target> targets_;
-    // The fetch-bound reference pass (shaders/fetchbound.frag).
-    render::ProgramHandle fetchProgram_;
-    render::PipelineHandle fetchPipeline_;
-    render::BufferHandle fetchView_, fetchConstants_;
-    render::TextureHandle noise_;
-    render::ShaderResourceViewHandle noiseView_;
-    render::SamplerHandle point_;
+    // SSAO's texel-fetch floor (shaders/fetchbound.frag), one program per SSAO variant.
+    std::map<std::pair<int, bool>, std::pair<render::ProgramHandle, render::PipelineHandle>> fetchVariants_;
+    render::PipelineHandle fetchPipeline_;   // this frame's
+    render::BufferHandle fetchConstants_;
     render::TimerQueryHandle fetchTimer_;
-    ao::AOSettings current_;
-    std::uint32_t curW_ = 0, curH_ = 0;
+    bool fetchFloorOn_ = false, fetchRan_ = false;
 };
 
 // Where the shared scenes are: $RTGI_SCENES, else the build's RTGI_DEFAULT_SCENES_DIR.

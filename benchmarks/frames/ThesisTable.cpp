@@ -160,10 +160,12 @@ int runTable(int argc, char** argv) {
 
     // ---- Per-pass costs and the fetch-bound limit --------------------------------------
     md << "### Per-pass GPU time (ms, medians, timer queries) and the fetch-bound limit, " << size << "\n\n"
-       << "`fetch` is shaders/fetchbound.frag: the same texel fetches per pixel as the SSAO pass (depth, normal, noise, "
-          "then one depth texel per sample at a pseudo-random offset inside the projected AO sphere), no other math. "
-          "`ssao / fetch` is how far the AO pass is above its memory-traffic floor. `frame` is wall clock around "
-          "render() + finish().\n\n"
+       << "`fetch` is the SSAO pass's texel-fetch floor, shaders/fetchbound.frag, run in the same frame right after "
+          "the SSAO pass and timed by its own query: it sets up each pixel and places and skips every sample by the "
+          "same code as ssao.frag (shaders/include/ssaosamples.glsl), so it fetches the same texels, and leaves out "
+          "SSAO's occlusion math. It is a floor for this rasterizer's texel fetches and their addressing, not a "
+          "memory-bandwidth limit. `ssao / fetch` is how far that math lifts the pass above it. `frame` is wall "
+          "clock around render() + finish(), less the fetch floor's own time.\n\n"
        << "| scene | config | gbuffer | ssao | blur.h | blur.v | composite | GPU sum | frame | fetch | ssao / fetch |\n"
        << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     double worstFetch = 0;

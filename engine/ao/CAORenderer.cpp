@@ -89,6 +89,11 @@ void CAORenderer::setSettings(const AOSettings& in) {
     settings_ = s;
 }
 
+void CAORenderer::setProbePass(ProbePass probe) {
+    probe_ = std::move(probe);
+    dirty_ = true;
+}
+
 TextureHandle CAORenderer::occlusionTexture() const { return graph_.texture(r_.occlusion); }
 
 void CAORenderer::resetHistory() {
@@ -210,6 +215,18 @@ void CAORenderer::addCompositePass() {
         });
 }
 
+void CAORenderer::addProbePass(std::uint32_t aw, std::uint32_t ah) {
+    if (!probe_) return;
+    graph_.addPass("probe",
+        [&](FGBuilder& b) {
+            b.read(r_.normal);
+            b.read(r_.depth);
+            probeTarget_ = b.create({"bench.probe", aw, ah, Format::R16F});
+        },
+        [this](FGContext& c) { probe_(c, {r_.normal, r_.depth, probeTarget_, viewConstants_, noiseView_, pointSampler_}); });
+    graph_.markOutput(probeTarget_);
+}
+
 void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& frame) {
     graph_.clear();
     for (auto& t : timers_)
@@ -217,6 +234,7 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
     timers_.clear();
     times_.clear();
     r_ = {};
+    probeTarget_ = {};
     active_ = nullptr;
     const AOSettings& s = settings_;
     const std::uint32_t aw = aoSide(w, s.halfResolution), ah = aoSide(h, s.halfResolution);
@@ -231,10 +249,13 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
         AddPass add = [this](const std::string& name, std::function<void(FGBuilder&)> setup,
                              std::function<void(FGContext&)> execute) { addTimedPass(name, std::move(setup), std::move(execute)); };
         r_.raw = r_.occlusion = active_->addPasses({s, variant_, r_.normal, r_.depth, w, h, aw, ah, add});
+        addProbePass(aw, ah);
         if (s.blur) addBlurPasses(aw, ah);
         const DenoiseInputs in{r_.normal, r_.depth, r_.motion};
         if (s.temporalOn()) r_.occlusion = denoiser_->addTemporalPass(add, r_.occlusion, in, aw, ah);
         if (s.denoiseOn()) r_.occlusion = denoiser_->addSpatialPasses(add, r_.occlusion, in, aw, ah);
+    } else {
+        addProbePass(aw, ah);
     }
     if (!s.temporalOn()) denoiser_->releaseHistory();
     resetHistory();

@@ -92,6 +92,21 @@ public:
 
     render::ClearColor background{0.62f, 0.72f, 0.85f, 1.0f};
 
+    // Benchmarks only (rtgi-bench's SSAO fetch floor, benchmarks/frames/FrameRig.h): a pass
+    // of the caller's that runs inside every frame, in the same command stream, right after
+    // the AO technique's passes. It reads the G-buffer and draws into a target of its own
+    // (R16F, the AO buffer's size) that the graph keeps and nothing reads; it binds what it
+    // needs itself and times itself (passTimesMs does not list it). An empty function
+    // removes it; a change rebuilds the graph.
+    struct ProbeInputs {
+        FGResource normal, depth, target;
+        render::BufferHandle view;                  // AOView for the AO buffer's size
+        render::ShaderResourceViewHandle noise;     // the techniques' 4x4 noise
+        render::SamplerHandle pointSampler;
+    };
+    using ProbePass = std::function<void(FGContext&, const ProbeInputs&)>;
+    void setProbePass(ProbePass probe);
+
 private:
     void build(std::uint32_t width, std::uint32_t height, const FrameTarget& frame);
     void addTimedPass(const std::string& name, std::function<void(FGBuilder&)> setup,
@@ -99,6 +114,7 @@ private:
     void addGBufferPass(std::uint32_t width, std::uint32_t height);
     void addBlurPasses(std::uint32_t aoWidth, std::uint32_t aoHeight);
     void addCompositePass();
+    void addProbePass(std::uint32_t aoWidth, std::uint32_t aoHeight);
     void updateComposite(render::CRenderContext& ctx, CBasicSceneManager& scene);
     void collectTimes();
 
@@ -135,6 +151,8 @@ private:
     MotionHistory motion_;
     glm::mat4 previousProjection_{1.0f};
     std::uint64_t sequence_ = 0;
+    ProbePass probe_;
+    FGResource probeTarget_;
 
     struct Timer {
         std::string pass;

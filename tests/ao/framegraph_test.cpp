@@ -104,6 +104,30 @@ TEST_F(FrameGraphAllocations, SSAOWithBlurAliasesRawAndBlurred) {
                   {"gbuffer", "ssao", "blur.h", "blur.v", "composite"});
 }
 
+// rtgi-bench's fetch floor runs as a probe pass: inside the frame right after the AO
+// technique's passes, with a target of its own that nothing reads but the graph keeps,
+// and gone again (with its target) once cleared.
+TEST_F(FrameGraphAllocations, ProbePassRunsAfterTheTechniqueAndLeavesWithItsTarget) {
+    int calls = 0;
+    bool inputsValid = false;
+    (*rig_)->ao().setProbePass([&](FGContext& c, const CAORenderer::ProbeInputs& in) {
+        ++calls;
+        inputsValid = in.normal.valid() && in.depth.valid() && c.rtv(in.target).valid() && in.view.valid() &&
+                      in.noise.valid() && in.pointSampler.valid();
+    });
+    expectExactly({.method = AOMethod::SSAO, .blur = true},
+                  plus(gbuffer(), {{"ao.raw+ao.blurred", W, H, Format::R16F, kPx * 2},
+                                   {"ao.blurH", W, H, Format::R16F, kPx * 2},
+                                   {"bench.probe", W, H, Format::R16F, kPx * 2}}),
+                  {"gbuffer", "ssao", "probe", "blur.h", "blur.v", "composite"});
+    EXPECT_EQ(calls, 1);
+    EXPECT_TRUE(inputsValid);
+    (*rig_)->ao().setProbePass({});
+    expectExactly({.method = AOMethod::SSAO}, plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2}}),
+                  {"gbuffer", "ssao", "composite"});
+    EXPECT_EQ(calls, 1);
+}
+
 TEST_F(FrameGraphAllocations, HalfResolutionHalvesTheAOTargets) {
     const std::uint32_t w = W / 2, h = H / 2;
     expectExactly({.method = AOMethod::SSAO, .blur = true, .halfResolution = true},

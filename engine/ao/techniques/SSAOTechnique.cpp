@@ -1,9 +1,14 @@
 #include "ao/techniques/SSAOTechnique.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include "ao/FullscreenPass.h"
 #include "ao/techniques/AOTechnique.h"
+#include "core/Error.h"
+#include "render/CShaderSource.h"
 
 namespace rtgi::ao {
 using namespace render;
@@ -61,15 +66,17 @@ void setScalars(SSAOConstants& k, const AOSettings& s) {
 class SSAOTechnique final : public AOTechnique {
 public:
     explicit SSAOTechnique(const TechniqueServices& s) : s_(s) {
-        program_ = buildFullscreenProgram(s.device, s.resources, "ssao.frag");
-        pipeline_ = s.device.createPipeline(fullscreenPipeline(program_, "ssao"));
         constants_ = createConstantBuffer(s.device, sizeof(SSAOConstants), "ao.ssao");
         fillKernel(data_.kernel);
+        // The default configuration up front: a shader error shows at start-up.
+        pipeline_ = variant(data_.samples, false);
     }
     ~SSAOTechnique() override {
         s_.device.destroyBuffer(constants_);
-        s_.device.destroyPipeline(pipeline_);
-        s_.device.destroyProgram(program_);
+        for (auto& [key, v] : variants_) {
+            s_.device.destroyPipeline(v.second);
+            s_.device.destroyProgram(v.first);
+        }
     }
 
     FGResource addPasses(const TechniqueGraph& g) override {
@@ -94,12 +101,26 @@ public:
         // 7 is prime to 16: frames 0..15 visit every offset, neighbours far apart.
         data_.noiseOffset = f.temporal ? int((f.frameIndex * 7) % 16) : 0;
         ctx.updateBuffer(constants_, &data_, sizeof data_);
+        pipeline_ = variant(data_.samples, f.view.projectionScale.z > 0.5f);
     }
 
 private:
+    // The program and pipeline for a sample count and camera mode, built on first use.
+    PipelineHandle variant(int samples, bool ortho) {
+        samples = std::clamp(samples, 1, 256);
+        auto& v = variants_[{samples, ortho}];
+        if (!v.second) {
+            v.first = s_.device.createProgram(
+                loadProgramSources(s_.resources, "fullscreen.vert", "ssao.frag", ssaoDefines(samples, ortho)));
+            if (!v.first) throw Error("ssao.frag (" + std::to_string(samples) + " samples)", "shader program failed to build (see the log)");
+            v.second = s_.device.createPipeline(fullscreenPipeline(v.first, "ssao"));
+        }
+        return v.second;
+    }
+
     TechniqueServices s_;
-    ProgramHandle program_;
-    PipelineHandle pipeline_;
+    std::map<std::pair<int, bool>, std::pair<ProgramHandle, PipelineHandle>> variants_;
+    PipelineHandle pipeline_;   // this frame's
     BufferHandle constants_;
     SSAOConstants data_;
     FGResource normal_, depth_, raw_;
@@ -112,6 +133,10 @@ SSAOConstants ssaoConstants(const AOSettings& s) {
     setScalars(k, s);
     fillKernel(k.kernel);
     return k;
+}
+
+std::string ssaoDefines(int samples, bool ortho) {
+    return "#define SAMPLES " + std::to_string(std::clamp(samples, 1, 256)) + "\n#define ORTHO " + (ortho ? "1" : "0") + "\n";
 }
 
 extern const TechniqueModule kModule_ssao;

@@ -2,6 +2,13 @@
 // SSAO (thesis 3.1.4): one pass, shaders/ssao.frag, sample points in a sphere of the AO
 // radius compared against the depth buffer. Its parameters: falloff (the k of
 // 1 / (1 + zd^2 k)) and bias (offset along the normal, in radii).
+//
+// The sample count and the camera's mode are compile-time constants of the shader (a loop
+// llvmpipe unrolls, no per-sample branch on the projection): the technique builds the
+// program for each (samples, ortho) pair the first time a frame asks for it and keeps it,
+// picking one per frame, so neither a change of samples nor of camera rebuilds the graph.
+#include <string>
+
 #include <glm/glm.hpp>
 
 #include "ao/AOSettings.h"
@@ -27,5 +34,9 @@ static_assert(sizeof(SSAOConstants) == 32 + 256 * 16);
 // The block as the SSAO pass fills it for these settings (shaders that read SSAO's
 // constants, such as the benchmarks' fetch-bound pass, use it too).
 SSAOConstants ssaoConstants(const AOSettings& settings);
+
+// The defines ssao.frag (and every shader that includes include/ssaosamples.glsl) is
+// built with: "#define SAMPLES 16\n#define ORTHO 0\n". `samples` is clamped to 1..256.
+std::string ssaoDefines(int samples, bool ortho);
 
 } // namespace rtgi::ao

@@ -1,0 +1,85 @@
+// SSAO's pixel set-up and sample points, shared by the SSAO pass (ssao.frag) and the
+// benchmarks' texel-fetch floor (fetchbound.frag): both set up a pixel and place every
+// sample by exactly this code, so the floor fetches exactly the texels the pass fetches.
+// Needs include/aoparams.glsl and include/ssaoparams.glsl first, and two compile-time
+// constants (SSAOTechnique.h's ssaoDefines makes them; one program per pair):
+//   SAMPLES  the sample count, 1..256 (a constant loop bound, which llvmpipe unrolls);
+//   ORTHO    1 for an orthographic camera, 0 for a perspective one.
+//
+//     SSAOPixel p;
+//     if (!ssaoPixel(p)) { background: no samples }
+//     for (int i = 0; i < SAMPLES; ++i) {
+//         SSAOSample s;
+//         bool valid = ssaoSample(p, i, s);              // false: behind the camera or off the screen
+//         float sceneDepth = texelFetch(depthMap, s.texel, 0).r;   // fetched either way
+//     }
+#ifndef SAMPLES
+#error "ssaosamples.glsl needs SAMPLES (the sample count) defined"
+#endif
+#ifndef ORTHO
+#error "ssaosamples.glsl needs ORTHO (1: orthographic camera, 0: perspective) defined"
+#endif
+
+layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
+layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
+layout(binding = RTGI_TEX_AO_NOISE) uniform sampler2D noiseMap;
+
+struct SSAOPixel {
+    ivec2 g;          // the G-buffer texel
+    float depth;      // its linear depth
+    vec3 P, N;        // view-space position and unit normal
+    vec3 rnd;         // this pixel's unit reflection vector (the 4x4 noise tile)
+    vec3 base;        // P + N * bias: the centre the samples are placed around
+    float bias;       // scene units
+};
+
+struct SSAOSample {
+    ivec2 texel;      // the G-buffer texel it projects to
+    float depth;      // its own linear depth, -Q.z
+};
+
+// false for background (depth 0, or NaN): such a pixel takes no samples.
+bool ssaoPixel(out SSAOPixel p) {
+    ivec2 gsize = ivec2(gbufferSize.xy);
+    p.g = clamp(ivec2(gl_FragCoord.xy * gbufferSize.xy * targetSize.zw), ivec2(0), gsize - 1);
+    p.depth = texelFetch(depthMap, p.g, 0).r;
+    if (!(p.depth > 0.0)) return false;
+    p.P = reconstructPosition((vec2(p.g) + 0.5) * gbufferSize.zw, p.depth);
+    vec3 N = texelFetch(normalMap, p.g, 0).xyz;
+    p.N = dot(N, N) > 1e-12 ? normalize(N) : vec3(0.0, 0.0, 1.0);
+    ivec2 shift = ivec2(ssao.noiseOffset & 3, (ssao.noiseOffset >> 2) & 3);
+    vec3 rnd = texelFetch(noiseMap, (p.g + shift) & 3, 0).xyz * 2.0 - 1.0;
+    p.rnd = dot(rnd, rnd) > 1e-6 ? normalize(rnd) : vec3(0.0, 0.0, 1.0);
+    // A bias proportional to the radius and to float resolution at this depth.
+    p.bias = max(ssao.bias * ssao.radius, 4e-7 * p.depth);
+    p.base = p.P + p.N * p.bias;
+    return true;
+}
+
+// Sample i of the kernel, reflected about the pixel's random vector and into the normal's
+// hemisphere, projected to a G-buffer texel. false when it lands behind the camera or off
+// the screen, which SSAO counts as unoccluded. s.texel is set either way (clamped onto the
+// G-buffer), so a caller fetches it without branching and masks the result instead: on a
+// SIMD rasterizer (llvmpipe shades 8 or 16 pixels at once) a branch around the fetch costs
+// more than the fetch it saves (measured: 6-19 % of the SSAO pass).
+bool ssaoSample(SSAOPixel p, int i, out SSAOSample s) {
+    vec3 o = reflect(ssao.kernel[i].xyz, p.rnd) * ssao.radius;
+    o = dot(o, p.N) < 0.0 ? -o : o;
+    vec3 Q = p.base + o;
+    s.depth = -Q.z;
+    // CCamera's projections are symmetric, so a view point Q lands on pixel
+    //   px = Q.xy * (P00, P11) / w * size / 2 + size / 2,  w = -Q.z (perspective) or 1 (ortho),
+    // which is projection * Q without the 16-term product. The factors are uniform
+    // expressions the compiler takes out of the (unrolled) loop.
+    vec2 halfSize = 0.5 * gbufferSize.xy;
+    vec2 pixelScale = projectionScale.xy * halfSize;
+#if ORTHO
+    vec2 px = Q.xy * pixelScale + halfSize;
+    bool inFront = true;
+#else
+    vec2 px = Q.xy * pixelScale * (1.0 / s.depth) + halfSize;   // garbage behind the camera: not valid, clamped
+    bool inFront = s.depth > 0.0;
+#endif
+    s.texel = clamp(ivec2(px), ivec2(0), ivec2(gbufferSize.xy) - 1);
+    return inFront && all(greaterThanEqual(px, vec2(0.0))) && all(lessThan(px, gbufferSize.xy));
+}
