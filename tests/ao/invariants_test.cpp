@@ -113,6 +113,45 @@ TEST_P(AOInvariants, InsideCornerIsClearlyDarkerThanAnOpenFace) {
                 corner, openMean, open);
 }
 
+// SSAO's shader is built per camera mode (ORTHO, include/ssaosamples.glsl) and picked per
+// frame: an orthographic view of the corner still finds it and leaves the open floor
+// alone, and going back to the perspective camera gives back the perspective picture.
+TEST(SSAOCameraModes, OrthographicViewFindsTheCornerAndPerspectiveComesBack) {
+    TestRenderer rig("gl", 96, 96);
+    RTGI_REQUIRE_RENDERER(rig);
+    cornerScene(*rig);
+    const AOSettings s{.method = AOMethod::SSAO, .samples = 32, .radius = 0.5f};
+    rig->render(s);
+    const std::vector<float> before = rig->occlusion().pixels;
+    rig->camera().setOrtho(5.0f, 0.05f, 100.0f);
+    rig->render(s);
+    const std::vector<float> a = rig->occlusion().pixels, d = rig->depth().pixels;
+    // World positions under the orthographic projection (worldPositions is perspective's).
+    const glm::mat4 proj = rig->camera().projection(1.0f);
+    const glm::dmat4 inv = glm::inverse(rig->camera().viewDouble());
+    double cornerSum = 0, openSum = 0;
+    std::size_t corner = 0, open = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (!(d[i] > 0.0f)) continue;
+        const std::size_t x = i % 96, y = i / 96;   // rows top first
+        const double nx = (double(x) + 0.5) / 96.0 * 2.0 - 1.0, ny = (double(95 - y) + 0.5) / 96.0 * 2.0 - 1.0;
+        const glm::vec3 q(inv * glm::dvec4(nx / proj[0][0], ny / proj[1][1], -double(d[i]), 1.0));
+        if (glm::length(q) < 0.35f) cornerSum += a[i], ++corner;
+        if (std::abs(q.y) < 1e-3f && q.x > 1.5f && q.z > 1.5f) openSum += a[i], ++open;
+    }
+    ASSERT_GT(corner, 10u);
+    ASSERT_GT(open, 100u);
+    const double cornerMean = cornerSum / double(corner), openMean = openSum / double(open);
+    EXPECT_GT(cornerMean, 0.1) << "corner mean " << cornerMean << ", open " << openMean;
+    EXPECT_LE(openMean, 0.02) << "corner mean " << cornerMean << ", open " << openMean;
+    std::printf("[ info     ] ortho SSAO: corner mean %.4f (%zu px), open floor mean %.5f (%zu px)\n", cornerMean, corner,
+                openMean, open);
+    cornerScene(*rig);
+    rig->render(s);
+    EXPECT_EQ(rig->occlusion().pixels, before);
+    EXPECT_EQ(rig->device().validation().count(), 0u);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllMethods, AOInvariants, ::testing::ValuesIn(methodCases()),
                          [](const auto& i) { return std::string(i.param.name); });
 
