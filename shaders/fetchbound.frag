@@ -28,7 +28,7 @@ void main() {
     for (int i = 0; i < SAMPLES; ++i) {
         SSAOSample s;
         ssaoSample(p, i, s);   // whether the sample counts is SSAO's math, not its fetch
-        acc += texelFetch(depthMap, s.texel, 0).r;
+        acc += ssaoFetch(p, i, s);
     }
     occlusion = acc * 1e-9;   // keeps every fetch live
 }

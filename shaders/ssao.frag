@@ -43,7 +43,7 @@ void main() {
     for (int i = 0; i < SAMPLES; ++i) {
         SSAOSample s;
         bool valid = ssaoSample(p, i, s);
-        float sceneDepth = texelFetch(depthMap, s.texel, 0).r;
+        float sceneDepth = ssaoFetch(p, i, s);
         float zd = s.depth - sceneDepth;
         float dz = sceneDepth - p.depth;
         float along = dot(vec2(s.texel - p.g), stepN);

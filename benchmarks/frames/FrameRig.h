@@ -113,6 +113,8 @@ private:
     // the frame graph, so only a change does anything.
     void useFetchFloor(bool on);
     // The floor's pipeline for SSAO's sample count and camera mode (built on first use).
+    // It always reads full-resolution depth: with SSAO's depthMip on, `ssao / fetch` is
+    // against the floor of the pass without the chain.
     render::PipelineHandle fetchPipeline(int samples, bool ortho);
     // Draws the floor into the probe's target (CAORenderer::setProbePass), timed.
     void fetchFloorPass(FGContext& c, const ao::CAORenderer::ProbeInputs& in);

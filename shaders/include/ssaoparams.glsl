@@ -8,5 +8,6 @@ layout(std140, binding = RTGI_BLOCK_SSAO_PARAMS) uniform SSAOParams {
     float bias;                   // in radii
     int samples;
     int noiseOffset;              // texel offset into the noise tile, x + 4 * y
-    vec4 kernel[256];             // sample offsets in the unit ball
+    int depthLevels;              // levels of the depth MIP chain (1: none; DEPTH_MIP only)
+    vec4 kernel[256];             // sample offsets in the unit ball (xyz), w = their length
 } ssao;

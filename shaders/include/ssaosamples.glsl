@@ -4,14 +4,16 @@
 // Needs include/aoparams.glsl and include/ssaoparams.glsl first, and two compile-time
 // constants (SSAOTechnique.h's ssaoDefines makes them; one program per pair):
 //   SAMPLES  the sample count, 1..256 (a constant loop bound, which llvmpipe unrolls);
-//   ORTHO    1 for an orthographic camera, 0 for a perspective one.
+//   ORTHO    1 for an orthographic camera, 0 for a perspective one;
+//   DEPTH_MIP (optional, 0 if absent) 1: far samples read the depth MIP chain
+//            (DepthMipChain.h) at RTGI_TEX_AO_DEPTH_CHAIN, ssao.depthLevels levels.
 //
 //     SSAOPixel p;
 //     if (!ssaoPixel(p)) { background: no samples }
 //     for (int i = 0; i < SAMPLES; ++i) {
 //         SSAOSample s;
 //         bool valid = ssaoSample(p, i, s);              // false: behind the camera or off the screen
-//         float sceneDepth = texelFetch(depthMap, s.texel, 0).r;   // fetched either way
+//         float sceneDepth = ssaoFetch(p, i, s);          // fetched either way
 //     }
 #ifndef SAMPLES
 #error "ssaosamples.glsl needs SAMPLES (the sample count) defined"
@@ -19,10 +21,16 @@
 #ifndef ORTHO
 #error "ssaosamples.glsl needs ORTHO (1: orthographic camera, 0: perspective) defined"
 #endif
+#ifndef DEPTH_MIP
+#define DEPTH_MIP 0
+#endif
 
 layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
 layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
 layout(binding = RTGI_TEX_AO_NOISE) uniform sampler2D noiseMap;
+#if DEPTH_MIP
+layout(binding = RTGI_TEX_AO_DEPTH_CHAIN) uniform sampler2D depthChain;   // levels 1.. (DepthMipChain.h)
+#endif
 
 struct SSAOPixel {
     ivec2 g;          // the G-buffer texel
@@ -31,6 +39,7 @@ struct SSAOPixel {
     vec3 rnd;         // this pixel's unit reflection vector (the 4x4 noise tile)
     vec3 base;        // P + N * bias: the centre the samples are placed around
     float bias;       // scene units
+    float radiusPixels;   // the AO radius in G-buffer pixels at this depth
 };
 
 struct SSAOSample {
@@ -53,6 +62,7 @@ bool ssaoPixel(out SSAOPixel p) {
     // A bias proportional to the radius and to float resolution at this depth.
     p.bias = max(ssao.bias * ssao.radius, 4e-7 * p.depth);
     p.base = p.P + p.N * p.bias;
+    p.radiusPixels = ssao.radius / max(pixelFootprint(p.depth), 1e-12);
     return true;
 }
 
@@ -82,4 +92,30 @@ bool ssaoSample(SSAOPixel p, int i, out SSAOSample s) {
 #endif
     s.texel = clamp(ivec2(px), ivec2(0), ivec2(gbufferSize.xy) - 1);
     return inFront && all(greaterThanEqual(px, vec2(0.0))) && all(lessThan(px, gbufferSize.xy));
+}
+
+// The depth at sample i's texel. With DEPTH_MIP, a sample whose kernel offset reaches 16
+// pixels or more (its length |kernel[i]| times the radius in pixels: a reflection keeps
+// the length, so neighbouring pixels mostly pick the same level and the branch stays
+// coherent) reads level floor(log2(pixels)) - 3 of the chain, where texels hold one real
+// surface point each, and s.texel becomes that point's full-resolution pixel (so the
+// tangent-plane test is exact).
+float ssaoFetch(SSAOPixel p, int i, inout SSAOSample s) {
+#if DEPTH_MIP
+    int level = clamp(int(log2(max(ssao.kernel[i].w * p.radiusPixels, 1.0))) - 3, 0, ssao.depthLevels - 1);
+    if (level > 0) {
+        // Level l's size and its first row in the atlas (the sum of the heights of 1 .. l-1).
+        ivec2 size = max(ivec2(gbufferSize.xy) / 2, ivec2(1));
+        int row = 0;
+        for (int l = 2; l <= 4; ++l)
+            if (l <= level) {
+                row += size.y;
+                size = max(size / 2, ivec2(1));
+            }
+        vec3 found = texelFetch(depthChain, min(s.texel >> level, size - 1) + ivec2(0, row), 0).xyz;
+        s.texel = ivec2(found.yz);
+        return found.x;
+    }
+#endif
+    return texelFetch(depthMap, s.texel, 0).r;
 }

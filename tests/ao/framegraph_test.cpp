@@ -176,6 +176,17 @@ TEST_F(FrameGraphAllocations, HorizonMethodsAddTheDepthChain) {
     }
 }
 
+// SSAO's depthMip option reads the same chain; off (its default) the graph has none.
+TEST_F(FrameGraphAllocations, SSAODepthMipAddsTheDepthChain) {
+    const std::vector<Alloc> chain = {{"ao.depthChain", 50, 55, Format::RGBA32F, std::size_t(50) * 55 * 16}};
+    AOSettings s{.method = AOMethod::SSAO};
+    s.set("depthMip", 1.0f);
+    expectExactly(s, plus(plus(gbuffer(), chain), {{"ao.raw", W, H, Format::R16F, kPx * 2}}),
+                  {"gbuffer", "depth.mip", "ssao", "composite"});
+    s.set("depthMip", 0.0f);
+    expectExactly(s, plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2}}), {"gbuffer", "ssao", "composite"});
+}
+
 TEST_F(FrameGraphAllocations, SwitchingAtRunTimeRebuildsToTheNewExactSet) {
     const auto ssaoBlur = plus(gbuffer(), {{"ao.raw+ao.blurred", W, H, Format::R16F, kPx * 2},
                                            {"ao.blurH", W, H, Format::R16F, kPx * 2}});

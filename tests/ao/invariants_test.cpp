@@ -3,6 +3,8 @@
 // Plus GPU timer queries per pass.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "AOTestCases.h"
@@ -82,6 +84,36 @@ void cornerScene(COffscreenRenderer& rig) {
     rig.camera().lookAt({3.2f, 2.4f, 3.2f}, {0.8f, 0.3f, 0.8f});
 }
 
+// Mean occlusion within `cornerWithin` of the point where cornerScene's three faces meet,
+// and on the floor beyond `openBeyond` from both walls, with their pixel counts.
+struct CornerMeans {
+    double corner = 0, open = 0;
+    std::size_t cornerPixels = 0, openPixels = 0;
+};
+CornerMeans cornerMeans(const std::vector<float>& a, const std::vector<glm::vec3>& p, float cornerWithin, float openBeyond) {
+    CornerMeans m;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const glm::vec3 q = p[i];
+        if (std::isnan(q.x)) continue;
+        if (glm::length(q) < cornerWithin) m.corner += a[i], ++m.cornerPixels;
+        if (std::abs(q.y) < 1e-3f && q.x > openBeyond && q.z > openBeyond) m.open += a[i], ++m.openPixels;
+    }
+    m.corner /= double(std::max<std::size_t>(m.cornerPixels, 1));
+    m.open /= double(std::max<std::size_t>(m.openPixels, 1));
+    return m;
+}
+
+// SSAO's variants (camera mode, depth MIP chain) against cornerScene: the corner found,
+// the open floor left alone.
+void expectCornerFoundOpenFloorClear(const CornerMeans& m, std::size_t minCorner, std::size_t minOpen, const char* what) {
+    EXPECT_GT(m.cornerPixels, minCorner) << what;
+    EXPECT_GT(m.openPixels, minOpen) << what;
+    EXPECT_GT(m.corner, 0.1) << what << ": corner mean " << m.corner << ", open " << m.open;
+    EXPECT_LE(m.open, 0.02) << what << ": corner mean " << m.corner << ", open " << m.open;
+    std::printf("[ info     ] %s: corner mean %.4f (%zu px), open floor mean %.5f (%zu px)\n", what, m.corner, m.cornerPixels,
+                m.open, m.openPixels);
+}
+
 TEST_P(AOInvariants, InsideCornerIsClearlyDarkerThanAnOpenFace) {
     RTGI_REQUIRE_RENDERER(*rig_);
     cornerScene(**rig_);
@@ -91,21 +123,13 @@ TEST_P(AOInvariants, InsideCornerIsClearlyDarkerThanAnOpenFace) {
     AOSettings s = settings(64);
     s.set("epsilon", 0.05f);
     (*rig_)->render(s);
-    const std::vector<float> a = (*rig_)->occlusion().pixels;
-    const std::vector<glm::vec3> p = worldPositions(**rig_);
-    double cornerSum = 0, openSum = 0;
-    std::size_t corner = 0, open = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        const glm::vec3 q = p[i];
-        if (std::isnan(q.x)) continue;
-        // Within 0.7 radii of the point where the three faces meet.
-        if (glm::length(q) < 0.35f) cornerSum += a[i], ++corner;
-        // The floor more than three radii from either wall.
-        if (std::abs(q.y) < 1e-3f && q.x > 1.5f && q.z > 1.5f) openSum += a[i], ++open;
-    }
+    // Within 0.7 radii of the point where the three faces meet; the floor more than three
+    // radii from either wall.
+    const CornerMeans m = cornerMeans((*rig_)->occlusion().pixels, worldPositions(**rig_), 0.35f, 1.5f);
+    const std::size_t corner = m.cornerPixels, open = m.openPixels;
     ASSERT_GT(corner, 20u);
     ASSERT_GT(open, 200u);
-    const double cornerMean = cornerSum / double(corner), openMean = openSum / double(open);
+    const double cornerMean = m.corner, openMean = m.open;
     EXPECT_GT(cornerMean, 0.1) << GetParam().name << ": corner mean " << cornerMean << ", open " << openMean;
     EXPECT_GT(cornerMean, 3.0 * openMean) << GetParam().name << ": corner mean " << cornerMean << ", open " << openMean;
     EXPECT_LE(openMean, 0.02) << GetParam().name;
@@ -125,30 +149,40 @@ TEST(SSAOCameraModes, OrthographicViewFindsTheCornerAndPerspectiveComesBack) {
     const std::vector<float> before = rig->occlusion().pixels;
     rig->camera().setOrtho(5.0f, 0.05f, 100.0f);
     rig->render(s);
-    const std::vector<float> a = rig->occlusion().pixels, d = rig->depth().pixels;
     // World positions under the orthographic projection (worldPositions is perspective's).
+    const std::vector<float> d = rig->depth().pixels;
     const glm::mat4 proj = rig->camera().projection(1.0f);
     const glm::dmat4 inv = glm::inverse(rig->camera().viewDouble());
-    double cornerSum = 0, openSum = 0;
-    std::size_t corner = 0, open = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
+    std::vector<glm::vec3> p(d.size(), glm::vec3(NAN));
+    for (std::size_t i = 0; i < d.size(); ++i) {
         if (!(d[i] > 0.0f)) continue;
         const std::size_t x = i % 96, y = i / 96;   // rows top first
         const double nx = (double(x) + 0.5) / 96.0 * 2.0 - 1.0, ny = (double(95 - y) + 0.5) / 96.0 * 2.0 - 1.0;
-        const glm::vec3 q(inv * glm::dvec4(nx / proj[0][0], ny / proj[1][1], -double(d[i]), 1.0));
-        if (glm::length(q) < 0.35f) cornerSum += a[i], ++corner;
-        if (std::abs(q.y) < 1e-3f && q.x > 1.5f && q.z > 1.5f) openSum += a[i], ++open;
+        p[i] = glm::vec3(inv * glm::dvec4(nx / proj[0][0], ny / proj[1][1], -double(d[i]), 1.0));
     }
-    ASSERT_GT(corner, 10u);
-    ASSERT_GT(open, 100u);
-    const double cornerMean = cornerSum / double(corner), openMean = openSum / double(open);
-    EXPECT_GT(cornerMean, 0.1) << "corner mean " << cornerMean << ", open " << openMean;
-    EXPECT_LE(openMean, 0.02) << "corner mean " << cornerMean << ", open " << openMean;
-    std::printf("[ info     ] ortho SSAO: corner mean %.4f (%zu px), open floor mean %.5f (%zu px)\n", cornerMean, corner,
-                openMean, open);
+    expectCornerFoundOpenFloorClear(cornerMeans(rig->occlusion().pixels, p, 0.35f, 1.5f), 10, 100, "ortho SSAO");
     cornerScene(*rig);
     rig->render(s);
     EXPECT_EQ(rig->occlusion().pixels, before);
+    EXPECT_EQ(rig->device().validation().count(), 0u);
+}
+
+// SSAO's depthMip option (far samples read a coarser depth level): at a radius that
+// reaches past 16 pixels the picture changes, and it still finds the corner and leaves
+// the open floor alone.
+TEST(SSAODepthMip, CoarseLevelsStillFindTheCornerAndLeaveTheOpenFloor) {
+    TestRenderer rig("gl", 96, 96);
+    RTGI_REQUIRE_RENDERER(rig);
+    cornerScene(*rig);
+    AOSettings s{.method = AOMethod::SSAO, .samples = 32, .radius = 1.0f};
+    rig->render(s);
+    const std::vector<float> off = rig->occlusion().pixels;
+    s.set("depthMip", 1.0f);
+    rig->render(s);
+    const std::vector<float> a = rig->occlusion().pixels;
+    EXPECT_NE(a, off) << "depthMip changed nothing: the chain is not read";
+    // The floor 1.5 radii from the walls.
+    expectCornerFoundOpenFloorClear(cornerMeans(a, worldPositions(*rig), 0.7f, 1.5f), 20, 50, "SSAO depthMip");
     EXPECT_EQ(rig->device().validation().count(), 0u);
 }
 

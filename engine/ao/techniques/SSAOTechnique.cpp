@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <utility>
 
+#include "ao/DepthMipChain.h"
 #include "ao/FullscreenPass.h"
 #include "ao/techniques/AOTechnique.h"
 #include "core/Error.h"
@@ -24,11 +26,15 @@ constexpr ParameterSpec kParameters[] = {
      .fromZero = 0.25f, .snapBelow = 0.01f, .fitGrid = kFalloffGrid, .quickFitGrid = kFalloffQuickGrid},
     {.key = "bias", .help = "SSAO offset along the normal, in radii (default 0.02)", .defaultValue = 0.02f,
      .lo = 0.0f, .hi = 1.0f, .rangeText = "in [0, 1]", .clampLo = 0.0f},
+    {.key = "depthMip", .help = "SSAO: samples far from their pixel read a coarser depth level (default off)",
+     .kind = ParameterKind::Choice, .defaultValue = 0.0f, .lo = 0.0f, .hi = 1.0f, .rangeText = "off or on",
+     .clampLo = 0.0f, .choices = {"off", "on"}, .rebuilds = true},
 };
 const ParameterSpec& kFalloff = kParameters[0];
 const ParameterSpec& kBias = kParameters[1];
+const ParameterSpec& kDepthMip = kParameters[2];
 
-constexpr std::string_view kPasses[] = {"ssao"};
+constexpr std::string_view kPasses[] = {CDepthMipChain::kPass, "ssao"};
 constexpr SweepCase kSweeps[] = {{.variant = 0, .key = "ssao", .name = "SSAO", .tradeoffSamples = {8, 16, 32}, .strength = 1.4f}};
 constexpr BenchmarkCase kBenchmarks[] = {
     {0, "SSAO8", 8}, {0, "SSAO16", 16}, {0, "SSAO32", 32}, {0, "SSAO32blur", 32, true}};
@@ -51,7 +57,7 @@ void fillKernel(glm::vec4 (&kernel)[256]) {
         const float z = 1.0f - 2.0f * halton(i + 1, 2), phi = 6.2831853f * halton(i + 1, 3);
         const float s = std::sqrt(std::max(0.0f, 1.0f - z * z));
         float r = i % 8 == 7 ? 1.0f : 0.1f + 0.9f * halton(i + 1, 5) * halton(i + 1, 5);
-        kernel[i] = glm::vec4(s * std::cos(phi) * r, s * std::sin(phi) * r, z * r, 0.0f);
+        kernel[i] = glm::vec4(s * std::cos(phi) * r, s * std::sin(phi) * r, z * r, r);
     }
 }
 
@@ -65,11 +71,11 @@ void setScalars(SSAOConstants& k, const AOSettings& s) {
 
 class SSAOTechnique final : public AOTechnique {
 public:
-    explicit SSAOTechnique(const TechniqueServices& s) : s_(s) {
+    explicit SSAOTechnique(const TechniqueServices& s) : s_(s), mips_(s.device, s.resources, s.view) {
         constants_ = createConstantBuffer(s.device, sizeof(SSAOConstants), "ao.ssao");
         fillKernel(data_.kernel);
         // The default configuration up front: a shader error shows at start-up.
-        pipeline_ = variant(data_.samples, false);
+        pipeline_ = variant(data_.samples, false, false);
     }
     ~SSAOTechnique() override {
         s_.device.destroyBuffer(constants_);
@@ -80,10 +86,18 @@ public:
     }
 
     FGResource addPasses(const TechniqueGraph& g) override {
+        depthMip_ = g.settings.parameter(kDepthMip.key) > 0.5f;
+        levels_ = 1;
+        chain_ = {};
+        if (depthMip_) {
+            levels_ = CDepthMipChain::layout(g.width, g.height).levels;
+            chain_ = mips_.addPass(g.addPass, g.depth, g.width, g.height);
+        }
         g.addPass("ssao",
             [&](FGBuilder& b) {
                 b.read(g.normal);
                 b.read(g.depth);
+                if (depthMip_) b.read(chain_);
                 normal_ = g.normal, depth_ = g.depth;
                 raw_ = b.create({"ao.raw", g.aoWidth, g.aoHeight, Format::R16F});
             },
@@ -91,7 +105,9 @@ public:
                 c.ctx.setShaderResource(RTGI_TEX_AO_NORMAL, c.srv(normal_), s_.pointSampler);
                 c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(depth_), s_.pointSampler);
                 c.ctx.setShaderResource(RTGI_TEX_AO_NOISE, s_.noise, s_.pointSampler);
+                if (depthMip_) c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH_CHAIN, c.srv(chain_), s_.pointSampler);
                 drawFullscreen(c, pipeline_, c.rtv(raw_), s_.view, constants_);
+                if (depthMip_) c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH_CHAIN, {});
             });
         return raw_;
     }
@@ -100,18 +116,19 @@ public:
         setScalars(data_, f.settings);
         // 7 is prime to 16: frames 0..15 visit every offset, neighbours far apart.
         data_.noiseOffset = f.temporal ? int((f.frameIndex * 7) % 16) : 0;
+        data_.depthLevels = levels_;
         ctx.updateBuffer(constants_, &data_, sizeof data_);
-        pipeline_ = variant(data_.samples, f.view.projectionScale.z > 0.5f);
+        pipeline_ = variant(data_.samples, f.view.projectionScale.z > 0.5f, depthMip_);
     }
 
 private:
     // The program and pipeline for a sample count and camera mode, built on first use.
-    PipelineHandle variant(int samples, bool ortho) {
+    PipelineHandle variant(int samples, bool ortho, bool depthMip) {
         samples = std::clamp(samples, 1, 256);
-        auto& v = variants_[{samples, ortho}];
+        auto& v = variants_[{samples, ortho, depthMip}];
         if (!v.second) {
             v.first = s_.device.createProgram(
-                loadProgramSources(s_.resources, "fullscreen.vert", "ssao.frag", ssaoDefines(samples, ortho)));
+                loadProgramSources(s_.resources, "fullscreen.vert", "ssao.frag", ssaoDefines(samples, ortho, depthMip)));
             if (!v.first) throw Error("ssao.frag (" + std::to_string(samples) + " samples)", "shader program failed to build (see the log)");
             v.second = s_.device.createPipeline(fullscreenPipeline(v.first, "ssao"));
         }
@@ -119,8 +136,12 @@ private:
     }
 
     TechniqueServices s_;
-    std::map<std::pair<int, bool>, std::pair<ProgramHandle, PipelineHandle>> variants_;
+    std::map<std::tuple<int, bool, bool>, std::pair<ProgramHandle, PipelineHandle>> variants_;
     PipelineHandle pipeline_;   // this frame's
+    CDepthMipChain mips_;
+    bool depthMip_ = false;     // of the last build
+    int levels_ = 1;
+    FGResource chain_;
     BufferHandle constants_;
     SSAOConstants data_;
     FGResource normal_, depth_, raw_;
@@ -135,8 +156,9 @@ SSAOConstants ssaoConstants(const AOSettings& s) {
     return k;
 }
 
-std::string ssaoDefines(int samples, bool ortho) {
-    return "#define SAMPLES " + std::to_string(std::clamp(samples, 1, 256)) + "\n#define ORTHO " + (ortho ? "1" : "0") + "\n";
+std::string ssaoDefines(int samples, bool ortho, bool depthMip) {
+    return "#define SAMPLES " + std::to_string(std::clamp(samples, 1, 256)) + "\n#define ORTHO " + (ortho ? "1" : "0") +
+           "\n#define DEPTH_MIP " + (depthMip ? "1" : "0") + "\n";
 }
 
 extern const TechniqueModule kModule_ssao;

@@ -1,7 +1,9 @@
 #pragma once
 // SSAO (thesis 3.1.4): one pass, shaders/ssao.frag, sample points in a sphere of the AO
 // radius compared against the depth buffer. Its parameters: falloff (the k of
-// 1 / (1 + zd^2 k)) and bias (offset along the normal, in radii).
+// 1 / (1 + zd^2 k)), bias (offset along the normal, in radii) and depthMip (off by
+// default: samples far from their pixel read a coarser level of a depth MIP chain,
+// DepthMipChain.h, SAO's trick for keeping fetches close together).
 //
 // The sample count and the camera's mode are compile-time constants of the shader (a loop
 // llvmpipe unrolls, no per-sample branch on the projection): the technique builds the
@@ -26,8 +28,9 @@ struct SSAOConstants {
     // frame under temporal accumulation, so every pixel meets all 16 reflection vectors in
     // 16 frames.
     int noiseOffset = 0;
-    int pad[2]{};
-    glm::vec4 kernel[256]{};   // sample offsets in the unit ball
+    int depthLevels = 1;       // of the depth MIP chain (depthMip on), else 1
+    int pad = 0;
+    glm::vec4 kernel[256]{};   // sample offsets in the unit ball (xyz), w = their length
 };
 static_assert(sizeof(SSAOConstants) == 32 + 256 * 16);
 
@@ -36,7 +39,8 @@ static_assert(sizeof(SSAOConstants) == 32 + 256 * 16);
 SSAOConstants ssaoConstants(const AOSettings& settings);
 
 // The defines ssao.frag (and every shader that includes include/ssaosamples.glsl) is
-// built with: "#define SAMPLES 16\n#define ORTHO 0\n". `samples` is clamped to 1..256.
-std::string ssaoDefines(int samples, bool ortho);
+// built with: "#define SAMPLES 16\n#define ORTHO 0\n#define DEPTH_MIP 0\n". `samples` is
+// clamped to 1..256; depthMip: far samples read the depth MIP chain (the depthMip parameter).
+std::string ssaoDefines(int samples, bool ortho, bool depthMip = false);
 
 } // namespace rtgi::ao
