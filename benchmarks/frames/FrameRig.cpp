@@ -327,6 +327,7 @@ void FrameRig::fetchFloorPass(FGContext& c, const ao::CAORenderer::ProbeInputs& 
     ctx.draw(3);
     ctx.endRenderPass();
     ctx.endTimer(fetchTimer_);
+    for (std::uint32_t slot : {RTGI_TEX_AO_NORMAL, RTGI_TEX_AO_DEPTH, RTGI_TEX_AO_NOISE}) ctx.setShaderResource(slot, {});
 }
 
 double FrameRig::coverage() {
