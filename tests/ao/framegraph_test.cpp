@@ -104,6 +104,30 @@ TEST_F(FrameGraphAllocations, SSAOWithBlurAliasesRawAndBlurred) {
                   {"gbuffer", "ssao", "blur.h", "blur.v", "composite"});
 }
 
+// rtgi-bench's fetch floor runs as a probe pass: inside the frame right after the AO
+// technique's passes, with a target of its own that nothing reads but the graph keeps,
+// and gone again (with its target) once cleared.
+TEST_F(FrameGraphAllocations, ProbePassRunsAfterTheTechniqueAndLeavesWithItsTarget) {
+    int calls = 0;
+    bool inputsValid = false;
+    (*rig_)->ao().setProbePass([&](FGContext& c, const CAORenderer::ProbeInputs& in) {
+        ++calls;
+        inputsValid = in.normal.valid() && in.depth.valid() && c.rtv(in.target).valid() && in.view.valid() &&
+                      in.noise.valid() && in.pointSampler.valid();
+    });
+    expectExactly({.method = AOMethod::SSAO, .blur = true},
+                  plus(gbuffer(), {{"ao.raw+ao.blurred", W, H, Format::R16F, kPx * 2},
+                                   {"ao.blurH", W, H, Format::R16F, kPx * 2},
+                                   {"bench.probe", W, H, Format::R16F, kPx * 2}}),
+                  {"gbuffer", "ssao", "probe", "blur.h", "blur.v", "composite"});
+    EXPECT_EQ(calls, 1);
+    EXPECT_TRUE(inputsValid);
+    (*rig_)->ao().setProbePass({});
+    expectExactly({.method = AOMethod::SSAO}, plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2}}),
+                  {"gbuffer", "ssao", "composite"});
+    EXPECT_EQ(calls, 1);
+}
+
 TEST_F(FrameGraphAllocations, HalfResolutionHalvesTheAOTargets) {
     const std::uint32_t w = W / 2, h = H / 2;
     expectExactly({.method = AOMethod::SSAO, .blur = true, .halfResolution = true},
@@ -150,6 +174,17 @@ TEST_F(FrameGraphAllocations, HorizonMethodsAddTheDepthChain) {
         expectExactly({.method = m, .denoise = false, .temporal = false, .halfResolution = true},
                       plus(plus(gbuffer(), chain), {{"ao.raw", W / 2, H / 2, Format::R16F, kPx / 2}}), passes);
     }
+}
+
+// SSAO's depthMip option reads the same chain; off (its default) the graph has none.
+TEST_F(FrameGraphAllocations, SSAODepthMipAddsTheDepthChain) {
+    const std::vector<Alloc> chain = {{"ao.depthChain", 50, 55, Format::RGBA32F, std::size_t(50) * 55 * 16}};
+    AOSettings s{.method = AOMethod::SSAO};
+    s.set("depthMip", 1.0f);
+    expectExactly(s, plus(plus(gbuffer(), chain), {{"ao.raw", W, H, Format::R16F, kPx * 2}}),
+                  {"gbuffer", "depth.mip", "ssao", "composite"});
+    s.set("depthMip", 0.0f);
+    expectExactly(s, plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2}}), {"gbuffer", "ssao", "composite"});
 }
 
 TEST_F(FrameGraphAllocations, SwitchingAtRunTimeRebuildsToTheNewExactSet) {
