@@ -2,6 +2,8 @@
 # on the GL backend (EGL), scenes from rtgi_model, helpers in benchmarks/frames/.
 target_sources(rtgi-bench PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/frames/FrameRig.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/frames/PassRecord.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/frames/PassTable.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/frames/ThesisTable.cpp)
 target_include_directories(rtgi-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rtgi-bench PRIVATE rtgi_app rtgi_backends rtgi_model rtgi_cli)

@@ -323,6 +323,7 @@ void CApp::createScene() {
     startYaw_ = camera().yaw();
     startPitch_ = camera().pitch();
     collectSelectables();
+    chooseMaterialAnisotropy();
     overlay_ = demo_.overlay.value_or(window().windowed());
     if (demo_.printPaths) {
         std::printf("rtgi-demo: shaders %s\n", resources().resolve(ResourceKind::Shader, "gbuffer.vert").parent_path().c_str());
@@ -331,6 +332,20 @@ void CApp::createScene() {
         for (const auto& d : dataPath()) std::printf("rtgi-demo: data %s\n", d.c_str());
         std::fflush(stdout);
     }
+}
+
+// Material textures' anisotropic filtering: 4x where it is cheap on this device, else
+// off (AnisotropyProbe.h). A probe that cannot run leaves the scene manager's 4x.
+void CApp::chooseMaterialAnisotropy() {
+    try {
+        anisotropyCost_ = measureAnisotropyCost(device(), resources(), viewport().width, viewport().height);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rtgi-demo: anisotropy probe: %s\n", e.what());
+        anisotropyCost_ = {};
+    }
+    scene().setMaterialAnisotropy(chooseAnisotropy(anisotropyCost_));
+    if (!options().quiet)
+        std::printf("rtgi-demo: %s\n", describeAnisotropy(scene().materialAnisotropy(), anisotropyCost_).c_str());
 }
 
 // ---- per frame --------------------------------------------------------------------------
@@ -531,6 +546,10 @@ void CApp::drawOverlay(render::CRenderContext& ctx) {
     double total = 0;
     for (const auto& p : aoRenderer().passTimesMs()) passes += "  " + p.pass + fmt(" %.2f", p.ms), total += p.ms;
     lines.push_back(aoRenderer().passTimesMs().empty() ? "GPU ms: (waiting for timers)" : passes + fmt("  = %.2f", total));
+    lines.push_back("anisotropic filtering " + std::to_string(scene().materialAnisotropy()) + "x" +
+                    (anisotropyCost_.measured ? fmt("  (4x adds %.2f ms a frame here", anisotropyCost_.extraMs()) +
+                                                    fmt("; kept up to %.2f ms)", kAnisotropyBudgetMs)
+                                              : std::string("  (not measured)")));
     // The active method's parameters that have hot keys: numbers on the method's line,
     // choices (by value name) on the switches' line.
     std::string numbers, choices;
@@ -562,7 +581,7 @@ void CApp::drawOverlay(render::CRenderContext& ctx) {
     const float w = std::min(width + 2 * pad, float(viewport().width)), h = std::min(lh * float(lines.size()) + 2 * pad, float(viewport().height));
     font_->addRect(0, 0, w, h, {0.0f, 0.0f, 0.0f, 0.55f});
     for (std::size_t i = 0; i < lines.size(); ++i)
-        font_->addText(pad, pad + lh * float(i), lines[i], i == 4 && selected_ >= 0 ? glm::vec4(1.0f, 0.85f, 0.3f, 1.0f) : glm::vec4(1.0f));
+        font_->addText(pad, pad + lh * float(i), lines[i], i == 5 && selected_ >= 0 ? glm::vec4(1.0f, 0.85f, 0.3f, 1.0f) : glm::vec4(1.0f));
     overlayBox_ = font_->bounds();
     overlayDrawn_ = true;
     font_->draw(ctx, frameRenderTarget(), viewport().width, viewport().height);

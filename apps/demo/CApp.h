@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "AnisotropyProbe.h"
 #include "CommandLine.h"
 #include "ReferenceView.h"
 #include "ao/CAORenderer.h"
@@ -58,6 +59,7 @@ private:
     void hotKeys();
     void saveKeyScreenshot();
     void drawOverlay(render::CRenderContext& ctx);
+    void chooseMaterialAnisotropy();
     std::string selectionText() const;
     std::string currentViewName() const;
     ao::AOSettings& aoSettings() { return aoSettings_; }
@@ -65,6 +67,7 @@ private:
 
     DemoOptions demo_;
     ao::AOSettings aoSettings_;
+    AnisotropyCost anisotropyCost_;   // what 4x costs here, measured at start (AnisotropyProbe.h)
     // The AO frame (G-buffer, AO, blur, Phong composite); made on the first frame.
     std::unique_ptr<ao::CAORenderer> ao_;
     std::vector<NodeAnimation> animations_;

@@ -46,6 +46,17 @@ double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
     return d == 0 ? 0.0 : (double(n) * sxy - sx * sy) / d;
 }
 
+Quartiles quartiles(std::vector<double> v) {
+    if (v.empty()) return {};
+    std::sort(v.begin(), v.end());
+    auto at = [&](double p) {
+        const double pos = p * double(v.size() - 1);
+        const std::size_t lo = std::size_t(pos), hi = std::min(lo + 1, v.size() - 1);
+        return v[lo] + (v[hi] - v[lo]) * (pos - double(lo));
+    };
+    return {at(0.25), at(0.5), at(0.75)};
+}
+
 namespace {
 
 Material colored(const char* name, glm::vec3 diffuse) {
@@ -142,6 +153,7 @@ void buildPark(BenchScene& s, render::CRenderDevice& device) {
     if (s.triangles != kParkTriangles)
         throw Error("park", "built " + std::to_string(s.triangles) + " triangles, expected " + std::to_string(kParkTriangles));
     s.aoRadius = frameScene(b).aoRadius;
+    s.diagonal = frameScene(b).diagonal;
     s.nearPlane = 0.1f;
     s.farPlane = 200.0f;
     // A walk: in through the trees, round the fountain, out past the benches.
@@ -174,6 +186,7 @@ void buildInterior(BenchScene& s, render::CRenderDevice& device, const std::file
               {at(0.50f, 0.55f, 0.60f), at(0.20f, 0.10f, 0.40f)}};
     const SceneFraming framing = frameScene(b);
     s.aoRadius = framing.aoRadius;
+    s.diagonal = framing.diagonal;   // turning Z-up to Y-up keeps it; nothing is rescaled
     s.nearPlane = framing.nearPlane;
     s.farPlane = framing.farPlane;
     addDynamics(s, device, b, b.min.y + 0.02f * size.y);
@@ -359,9 +372,9 @@ double FrameRig::coverage() {
 }
 
 double FrameRig::frame(BenchScene& s, const ao::AOSettings& settings, std::uint32_t w, std::uint32_t h,
-                       std::uint64_t index, std::vector<ao::PassTime>* passes, double* fetchBoundMs) {
+                       std::uint64_t index, std::vector<ao::PassTime>* passes, double* fetchBoundMs, float radius) {
     ao::AOSettings st = settings;
-    st.radius = s.aoRadius;
+    st.radius = radius > 0 ? radius : s.aoRadius;
     offscreen_->ao().setSettings(st);
     current_ = offscreen_->ao().settings();
     curW_ = w, curH_ = h;
@@ -386,18 +399,24 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
     std::map<std::string, std::vector<double>> passes;
     std::vector<ao::PassTime> pt;
     for (int i = 0; i < o.warmup; ++i)
-        frame(s, settings, w, h, o.staticFrame ? o.firstFrame : o.firstFrame + std::uint64_t(i), nullptr, nullptr);
+        frame(s, settings, w, h, o.staticFrame ? o.firstFrame : o.firstFrame + std::uint64_t(i), nullptr, nullptr, o.radius);
     for (int i = 0; i < o.frames; ++i) {
         const std::uint64_t index = o.staticFrame ? o.firstFrame : o.firstFrame + std::uint64_t(i) * std::uint64_t(std::max(1, o.stride));
         double fb = 0;
-        const double ms = frame(s, settings, w, h, index, &pt, o.fetchBound ? &fb : nullptr);
+        const double ms = frame(s, settings, w, h, index, &pt, o.fetchBound ? &fb : nullptr, o.radius);
         if (i % 24 == 0) st.coverage = i == 0 ? coverage() : std::min(st.coverage, coverage());
         wall.push_back(ms);
         if (onFrame) onFrame(ms);
         if (o.fetchBound) fetch.push_back(fb);
-        for (const auto& p : pt) passes[p.pass].push_back(p.ms);
+        for (const auto& p : pt) {
+            if (!passes.count(p.pass)) st.passOrder.push_back(p.pass);
+            passes[p.pass].push_back(p.ms);
+        }
     }
     st.frames = o.frames;
+    st.frameSpread = quartiles(wall);
+    st.fetchSpread = quartiles(fetch);
+    for (const auto& [name, v] : passes) st.passSpread[name] = quartiles(v);
     if (!wall.empty()) {
         st.medianMs = median(wall);
         st.meanMs = std::accumulate(wall.begin(), wall.end(), 0.0) / double(wall.size());

@@ -45,7 +45,8 @@ struct BenchScene {
     std::string source;        // file it came from, or how it was built
     std::unique_ptr<CDefaultSceneManager> manager;
     std::vector<CameraKey> path;   // closed loop, kPathFrames frames long
-    float aoRadius = 1.0f;
+    float aoRadius = 1.0f;         // the scene's own: 3 % of its diagonal (SceneFraming)
+    float diagonal = 0;            // of the model's bounds, in its file's units
     float nearPlane = 0.1f, farPlane = 1000.0f;
     std::size_t triangles = 0;     // everything drawn, the moving object included
     bool animated = true;          // false: a static view (scaling scenes)
@@ -61,11 +62,21 @@ struct RunOptions {
     std::uint64_t firstFrame = 0;
     bool staticFrame = false;      // every frame at firstFrame (scaling: one fixed view)
     int stride = 1;                // frame i measured is path frame firstFrame + i * stride
+    float radius = 0;              // AO radius in scene units; 0: the scene's aoRadius
 };
+
+// A sample's median and its spread (25th and 75th percentiles, linear interpolation).
+struct Quartiles {
+    double q1 = 0, median = 0, q3 = 0;
+};
+Quartiles quartiles(std::vector<double> v);
 
 struct FrameStats {
     double medianMs = 0, meanMs = 0, minMs = 0, maxMs = 0;
     std::map<std::string, double> passMs;   // median GPU ms per pass (timer queries)
+    std::vector<std::string> passOrder;     // the passes in the renderer's order
+    std::map<std::string, Quartiles> passSpread;   // each pass's median and quartiles
+    Quartiles frameSpread, fetchSpread;     // wall-clock frame, fetch-bound pass
     double gpuSumMs = 0;                    // sum of the pass medians
     double fetchBoundMs = 0;                // median, when asked for
     double coverage = 0;                    // least fraction of pixels with a surface (every 24th frame)
@@ -94,8 +105,9 @@ public:
 
     // One frame (for the Google Benchmark loop): renders frame `frame`, waits, returns
     // wall ms; pass times of the last finished frame in `passes`, fetch-bound ms in *fb.
+    // `radius` > 0 replaces the scene's AO radius.
     double frame(BenchScene& s, const ao::AOSettings& settings, std::uint32_t w, std::uint32_t h,
-                 std::uint64_t frame, std::vector<ao::PassTime>* passes, double* fetchBoundMs);
+                 std::uint64_t frame, std::vector<ao::PassTime>* passes, double* fetchBoundMs, float radius = 0);
 
     render::CRenderDevice& device() { return offscreen_->device(); }
     std::string renderer() const;

@@ -4,10 +4,13 @@
 // triangles, pixels and samples (fitted exponents), all in one run.
 //
 //     rtgi-bench --thesis-table [--frames N] [--size WxH] [--no-scaling] [--no-extra]
-//                [--write docs/benchmarks.md]
+//                [--write docs/benchmarks.md] [--save FILE.json] [--before FILE.json]
 //
-// --write replaces only the part of the file between the two rtgi-bench marker comments,
-// so notes written around it survive a re-run.
+// Figure 11 is measured twice: at the thesis's AO radius (15 units on the Sibenik 3DS, the
+// same fraction of the diagonal elsewhere; the headline and the targets) and at our default,
+// 3 % of the diagonal. --write replaces only the part of the file between the two
+// rtgi-bench marker comments, so notes written around it survive a re-run. --save keeps
+// the per-pass numbers (PassRecord.h); --before puts an earlier run's beside this one's.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -25,6 +28,9 @@
 #include "core/Numbers.h"
 #include "ProgramOptions.h"
 #include "frames/FrameRig.h"
+#include "frames/PassRecord.h"
+#include "frames/PassTable.h"
+#include "scene/SceneFraming.h"
 
 namespace rtgi::bench {
 namespace {
@@ -66,7 +72,7 @@ struct Options {
     int frames = kPathFrames;
     std::uint32_t w = 512, h = 512;
     bool scaling = true, extra = true;
-    std::string write;
+    std::string write, save, before;
 };
 
 // std::nullopt when the table should be made, else the exit code (0 after --help, 2 after
@@ -94,14 +100,46 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
                           "leave out the HAAO and 1280x720 tables");
     app.add_option("--write", o.write, "also put the report into FILE, between its rtgi-bench markers")
         ->type_name("FILE");
+    app.add_option("--save", o.save, "also write the per-pass medians and quartiles to FILE (JSON), for a later --before")
+        ->type_name("FILE.json");
+    app.add_option("--before", o.before,
+                   "print each per-pass cell of an earlier --save beside this run's, with the ratio; its frame size and "
+                   "cells must be this run's")
+        ->type_name("FILE.json");
     return cli::parse(app, argc, argv);
 }
 
 std::string verdict(bool ok) { return ok ? "**met**" : "**missed**"; }
 
+// The two AO radii the Figure 11 table is measured at. The thesis's: "Our sphere has
+// radius 15" on the Sibenik 3DS, which our loader keeps in its file's units (turned Z-up
+// to Y-up, not scaled), so 15 units there and the same fraction of the bounding box's
+// diagonal on the other scenes. Ours: 3 % of the diagonal (SceneFraming's default).
+constexpr float kThesisRadius = 15.0f;
+// For a run without the Sibenik file: 15 over its diagonal as our loader measures it
+// (152.8 units; 126 x 32.6 x 80). With the file the fraction is computed from it.
+constexpr float kThesisFractionWithoutSibenik = 15.0f / 152.8f;
+struct RadiusTable {
+    const char* id;        // the key in --save files
+    const char* heading;   // in the report
+};
+constexpr RadiusTable kRadii[] = {{"thesis-radius", "the thesis's AO radius"},
+                                  {"diagonal-3", "an AO radius of 3 % of the diagonal"}};
+constexpr int kTables = int(std::size(kRadii));
+
 int runTable(int argc, char** argv) {
     Options o;
     if (auto exit = parse(argc, argv, o)) return *exit;
+    // An unreadable --before file is refused before any frame is drawn.
+    std::optional<PassRecord> before;
+    if (!o.before.empty()) {
+        try {
+            before = loadPassRecord(o.before);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "rtgi-bench --thesis-table: --before %s\n", e.what());
+            return 1;
+        }
+    }
     FrameRig* rig = nullptr;
     try {
         rig = &FrameRig::get();
@@ -113,83 +151,130 @@ int runTable(int argc, char** argv) {
     const std::string loadStart = loadAvg();
     // Fewer frames than a path loop: spread them over the whole loop (fixed step, strided).
     const int stride = std::max(1, kPathFrames / o.frames);
-    const RunOptions run{.warmup = 5, .frames = o.frames, .fetchBound = true, .stride = stride};
     std::ostringstream md;
     auto progress = [](const std::string& what) { std::fprintf(stderr, "[thesis-table] %s\n", what.c_str()); };
+    const std::string size = std::to_string(o.w) + "×" + std::to_string(o.h);
 
-    // ---- Figure 11 -------------------------------------------------------------------
-    struct Cell { bool have = false; FrameStats st; };
-    Cell cells[3][4];
-    std::size_t triangles[3] = {0, 0, 0};
-    std::string sources[3], absent[3];
-    for (int r = 0; r < 3; ++r) {
-        BenchScene* s = rig->scene(kThesis[r].key);
-        if (!s) { absent[r] = rig->whyAbsent(kThesis[r].key); continue; }
-        triangles[r] = s->triangles;
-        sources[r] = s->source;
-        for (int c = 0; c < 4; ++c) {
-            progress(s->name + " " + kColumns[c]);
-            cells[r][c] = {true, rig->run(*s, column(c), o.w, o.h, run)};
+    // ---- The scenes and their radii ---------------------------------------------------
+    BenchScene* scenes[3] = {};
+    std::string absent[3];
+    for (int r = 0; r < 3; ++r)
+        if (!(scenes[r] = rig->scene(kThesis[r].key))) absent[r] = rig->whyAbsent(kThesis[r].key);
+    const bool sibenikHere = scenes[2] != nullptr;
+    const float thesisFraction = sibenikHere ? kThesisRadius / scenes[2]->diagonal : kThesisFractionWithoutSibenik;
+    auto radius = [&](int t, int r) {
+        return t == 0 ? thesisFraction * scenes[r]->diagonal : kAORadiusOfDiagonal * scenes[r]->diagonal;
+    };
+
+    // This run's cells, known before it starts: a --before file of other cells is refused now.
+    PassRecord now{.size = std::to_string(o.w) + "x" + std::to_string(o.h), .renderer = rig->renderer(), .cells = {}};
+    for (int t = 0; t < kTables; ++t)
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; scenes[r] && c < 4; ++c) now.cells.push_back({kRadii[t].id, kThesis[r].name, kColumns[c], {}, {}, {}});
+    if (before) {
+        try {
+            requireSameCells(o.before, *before, now);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "rtgi-bench --thesis-table: --before %s\n", e.what());
+            return 1;
         }
     }
-    const std::string size = std::to_string(o.w) + "×" + std::to_string(o.h);
-    md << "### Figure 11, reproduced (" << size << ", SSAO, median of " << o.frames << " frames spread along the camera path)\n\n"
-       << "Each cell: **our fps** (our median frame ms) — thesis fps (GeForce 8800GT, 2008) — our / thesis.\n\n"
-       << "| scene (our triangles; thesis polygons) | 8 samples | 16 | 32 | blurred 32 |\n| --- | --- | --- | --- | --- |\n";
-    double worstRatio[3] = {1e9, 1e9, 1e9};
-    for (int r = 0; r < 3; ++r) {
-        md << "| " << kThesis[r].name << " (" << (cells[r][0].have ? thousands(triangles[r]) : "—") << "; "
-           << thousands(std::size_t(kThesis[r].polygons)) << ") |";
-        for (int c = 0; c < 4; ++c) {
-            if (!cells[r][c].have) { md << " n/a — thesis " << kThesis[r].fps[c] << " |"; continue; }
-            const double ms = cells[r][c].st.medianMs, fps = 1000.0 / std::max(ms, 1e-9);
-            const double ratio = fps / kThesis[r].fps[c];
-            worstRatio[r] = std::min(worstRatio[r], ratio);
-            md << " **" << fmt("%.0f", fps) << "** (" << fmt("%.1f ms", ms) << ") — " << kThesis[r].fps[c] << " — "
-               << fmt("%.1fx", ratio) << " |";
+
+    // ---- Figure 11 at both radii -------------------------------------------------------
+    struct Cell { bool have = false; FrameStats st; };
+    Cell cells[kTables][3][4];
+    now.cells.clear();
+    for (int t = 0; t < kTables; ++t)
+        for (int r = 0; r < 3; ++r) {
+            if (!scenes[r]) continue;
+            for (int c = 0; c < 4; ++c) {
+                progress(scenes[r]->name + " " + kColumns[c] + ", " + kRadii[t].heading);
+                RunOptions run{.warmup = 5, .frames = o.frames, .fetchBound = true, .stride = stride, .radius = radius(t, r)};
+                cells[t][r][c] = {true, rig->run(*scenes[r], column(c), o.w, o.h, run)};
+                now.cells.push_back(toCell(kRadii[t].id, kThesis[r].name, kColumns[c], cells[t][r][c].st));
+            }
+        }
+    if (!o.save.empty()) {
+        try {
+            savePassRecord(o.save, now);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "rtgi-bench --thesis-table: --save %s\n", e.what());
+            return 1;
+        }
+        std::fprintf(stderr, "[thesis-table] saved the per-pass numbers to %s\n", o.save.c_str());
+    }
+
+    md << "### AO radius\n\n"
+       << "The thesis: \"Our sphere has radius 15\", on the Sibenik 3DS it measured; our loader keeps that file's units "
+          "(the scene is turned Z-up to Y-up, not scaled), so 15 units there: "
+       << fmt("%.2f %%", 100.0 * thesisFraction) << " of its bounding box's diagonal"
+       << (sibenikHere ? "" : " (Sibenik absent from this run: the fraction measured on it once)")
+       << ". The headline table uses that fraction of every scene's diagonal; the second table uses our default, 3 %.\n\n"
+       << "| scene | diagonal | thesis radius | 3 % radius |\n| --- | --- | --- | --- |\n";
+    for (int r = 0; r < 3; ++r)
+        if (scenes[r])
+            md << "| " << kThesis[r].name << " | " << fmt("%.1f", scenes[r]->diagonal) << " | " << fmt("%.2f", radius(0, r))
+               << " | " << fmt("%.2f", radius(1, r)) << " |\n";
+    md << "\n";
+
+    double worstRatio[kTables][3];
+    for (int t = 0; t < kTables; ++t) {
+        md << "### Figure 11, reproduced" << (t == 0 ? "" : " again") << " at " << kRadii[t].heading << " (" << size
+           << ", SSAO, median of " << o.frames << " frames spread along the camera path)\n\n"
+           << "Each cell: **our fps** (our median frame ms) — thesis fps (GeForce 8800GT, 2008) — our / thesis.\n\n"
+           << "| scene (our triangles; thesis polygons) | 8 samples | 16 | 32 | blurred 32 |\n| --- | --- | --- | --- | --- |\n";
+        for (int r = 0; r < 3; ++r) {
+            worstRatio[t][r] = 1e9;
+            md << "| " << kThesis[r].name << " (" << (scenes[r] ? thousands(scenes[r]->triangles) : "—") << "; "
+               << thousands(std::size_t(kThesis[r].polygons)) << ") |";
+            for (int c = 0; c < 4; ++c) {
+                if (!cells[t][r][c].have) { md << " n/a — thesis " << kThesis[r].fps[c] << " |"; continue; }
+                const double ms = cells[t][r][c].st.medianMs, fps = 1000.0 / std::max(ms, 1e-9);
+                const double ratio = fps / kThesis[r].fps[c];
+                worstRatio[t][r] = std::min(worstRatio[t][r], ratio);
+                md << " **" << fmt("%.0f", fps) << "** (" << fmt("%.1f ms", ms) << ") — " << kThesis[r].fps[c] << " — "
+                   << fmt("%.1fx", ratio) << " |";
+            }
+            md << "\n";
         }
         md << "\n";
+        if (t > 0) continue;
+        for (int r = 0; r < 3; ++r)
+            if (!absent[r].empty()) md << "- " << kThesis[r].name << ": not measured, " << absent[r] << "\n";
+        for (int r = 0; r < 3; ++r)
+            if (scenes[r])
+                md << "- " << kThesis[r].name << ": " << scenes[r]->source
+                   << "; least surface coverage along the path (every 24th frame): "
+                   << fmt("%.0f %%", 100.0 * cells[0][r][0].st.coverage) << "\n";
+        md << "\n";
     }
-    md << "\n";
-    for (int r = 0; r < 3; ++r)
-        if (!absent[r].empty()) md << "- " << kThesis[r].name << ": not measured, " << absent[r] << "\n";
-    for (int r = 0; r < 3; ++r)
-        if (cells[r][0].have) md << "- " << kThesis[r].name << ": " << sources[r] << "; least surface coverage along the path (every 24th frame): "
-                                 << fmt("%.0f %%", 100.0 * cells[r][0].st.coverage) << "\n";
-    md << "\n";
 
-    // ---- Per-pass costs and the fetch-bound limit --------------------------------------
-    md << "### Per-pass GPU time (ms, medians, timer queries) and the fetch-bound limit, " << size << "\n\n"
-       << "`fetch` is shaders/fetchbound.frag: the same texel fetches per pixel as the SSAO pass (depth, normal, noise, "
-          "then one depth texel per sample at a pseudo-random offset inside the projected AO sphere), no other math. "
-          "`ssao / fetch` is how far the AO pass is above its memory-traffic floor. `frame` is wall clock around "
-          "render() + finish().\n\n"
-       << "| scene | config | gbuffer | ssao | blur.h | blur.v | composite | GPU sum | frame | fetch | ssao / fetch |\n"
-       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-    double worstFetch = 0;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c) {
-            if (!cells[r][c].have) continue;
-            const FrameStats& st = cells[r][c].st;
-            const double ratio = st.fetchBoundMs > 0 ? st.pass("ssao") / st.fetchBoundMs : 0.0;
-            worstFetch = std::max(worstFetch, ratio);
-            auto p = [&](const char* n) { return st.passMs.count(n) ? fmt("%.2f", st.pass(n)) : std::string("—"); };
-            md << "| " << kThesis[r].name << " | " << kColumns[c] << " | " << p("gbuffer") << " | " << p("ssao") << " | "
-               << p("blur.h") << " | " << p("blur.v") << " | " << p("composite") << " | " << fmt("%.2f", st.gpuSumMs)
-               << " | " << fmt("%.2f", st.medianMs) << " | " << fmt("%.2f", st.fetchBoundMs) << " | "
-               << fmt("%.2f", ratio) << " |\n";
-        }
-    md << "\n";
+    // ---- Per-pass costs and the fetch-bound limit, both radii ---------------------------
+    for (int t = 0; t < kTables; ++t) {
+        md << "### Per-pass GPU time at " << kRadii[t].heading << " (ms, median (25th–75th percentile) of "
+           << o.frames << " frames, timer queries), " << size << "\n\n";
+        if (t == 0)
+            md << "`fetch` is shaders/fetchbound.frag, SSAO's texel-fetch floor on this rasterizer (not a memory-bandwidth "
+                  "limit): the texel fetches of the SSAO pass without its other math. `ssao / fetch` is how far the AO "
+                  "pass is above that floor. `GPU sum` adds the pass medians; `frame` is wall clock around render() + "
+                  "finish()."
+               << (before ? " `← was B, R`: the same cell in " + o.before + " (renderer: " + before->renderer +
+                                "), R = now / before (below 1: faster now)."
+                          : std::string())
+               << "\n\n";
+        md << passTable(now, kRadii[t].id, before ? &*before : nullptr) << "\n";
+    }
 
-    // ---- Anisotropic filtering: the scene manager's default (4x) against ours (off) ------
-    if (BenchScene* s = rig->scene("sponza"); s && cells[1][0].have) {
+    // ---- Anisotropic filtering: the scene manager's 4x against ours (off) ---------------
+    if (BenchScene* s = scenes[1]) {
         progress("Sponza SSAO 8 with 4x anisotropic material filtering");
         s->manager->setMaterialAnisotropy(4);
-        const FrameStats a4 = rig->run(*s, column(0), o.w, o.h, {.warmup = 5, .frames = o.frames, .stride = stride});
+        const FrameStats a4 =
+            rig->run(*s, column(0), o.w, o.h, {.warmup = 5, .frames = o.frames, .stride = stride, .radius = radius(0, 1)});
         s->manager->setMaterialAnisotropy(1);
-        const FrameStats& a1 = cells[1][0].st;
-        md << "Material textures are sampled trilinear without anisotropic filtering here. With the scene manager's "
-              "default 4x anisotropic filtering, Sponza SSAO 8 at " << size << " costs "
+        const FrameStats& a1 = cells[0][1][0].st;
+        md << "Material textures are sampled trilinear without anisotropic filtering here. With 4x anisotropic "
+              "filtering, Sponza SSAO 8 at " << size << " (thesis radius) costs "
            << fmt("%.1f ms", a4.medianMs) << " a frame (G-buffer " << fmt("%.1f ms", a4.pass("gbuffer")) << ") against "
            << fmt("%.1f ms", a1.medianMs) << " (G-buffer " << fmt("%.1f ms", a1.pass("gbuffer")) << ").\n\n";
     }
@@ -202,23 +287,23 @@ int runTable(int argc, char** argv) {
         for (const ao::TechniqueInfo& t : ao::techniques())
             if (t.method != ao::AOMethod::SSAO) ms.push_back({std::string(t.label), {.method = t.method, .samples = 16}});
         const std::pair<std::uint32_t, std::uint32_t> sizes[] = {{o.w, o.h}, {1280, 720}};
-        md << "### Every method at " << size << " and 1280×720 (fps, median frame ms; HAAO gathers 16 pixels; "
-           << "AO pass GPU ms in brackets)\n\n| scene | size |";
+        md << "### Every method at " << size << " and 1280×720 (thesis radius; fps, median frame ms; HAAO gathers "
+           << "16 pixels; AO pass GPU ms in brackets)\n\n| scene | size |";
         for (const auto& m : ms) md << " " << m.name << " |";
         md << "\n| --- | --- |";
         for (std::size_t i = 0; i < std::size(ms); ++i) md << " --- |";
         md << "\n";
         for (int r = 0; r < 3; ++r) {
-            BenchScene* s = rig->scene(kThesis[r].key);
+            BenchScene* s = scenes[r];
             if (!s) continue;
             for (const auto& [w, h] : sizes) {
                 md << "| " << kThesis[r].name << " | " << w << "×" << h << " |";
                 for (std::size_t i = 0; i < std::size(ms); ++i) {
                     FrameStats st;
-                    if (w == o.w && h == o.h && i < 4) st = cells[r][i].st;
+                    if (w == o.w && h == o.h && i < 4) st = cells[0][r][i].st;
                     else {
                         progress(s->name + " " + ms[i].name + " " + std::to_string(w) + "x" + std::to_string(h));
-                        st = rig->run(*s, ms[i].s, w, h, {.warmup = 5, .frames = o.frames, .stride = stride});
+                        st = rig->run(*s, ms[i].s, w, h, {.warmup = 5, .frames = o.frames, .stride = stride, .radius = radius(0, r)});
                     }
                     double aoMs = 0;   // the technique's own passes
                     for (const auto& [pass, passMs] : st.passMs)
@@ -265,13 +350,15 @@ int runTable(int argc, char** argv) {
         md << "\n";
 
         // (b) pixels and samples: a real view (Sponza, else Park), frame 0 held still.
-        const char* key = rig->scene("sponza") ? "sponza" : "park";
-        BenchScene* s = rig->scene(key);
-        md << "### Scaling with pixels and samples (" << s->name << ", frame 0 held still)\n\n"
+        const int row = scenes[1] ? 1 : 0;
+        BenchScene* s = scenes[row];
+        md << "### Scaling with pixels and samples (" << s->name << ", frame 0 held still, thesis radius "
+           << fmt("%.2f", radius(0, row)) << ")\n\n"
            << "| size | samples | ssao ms | fetch ms | ssao / fetch | frame ms |\n| --- | --- | --- | --- | --- | --- |\n";
         std::vector<double> px, py, pf, sx, sy, sf;
         RunOptions fb = fixed;
         fb.fetchBound = true;
+        fb.radius = radius(0, row);
         for (std::uint32_t d : {256u, 512u, 1024u}) {
             progress("scaling: " + std::to_string(d) + "^2");
             const FrameStats st = rig->run(*s, s16, d, d, fb);
@@ -309,22 +396,42 @@ int runTable(int argc, char** argv) {
            << "| G-buffer, wall clock | triangles | " << fmt("%.3f", triGBWall.exponent) << " | (measured) |\n\n";
     }
 
-    // ---- Targets ------------------------------------------------------------------------
-    md << "### Targets\n\n";
+    // ---- Targets (issue 15), from the thesis-radius cells ------------------------------
+    md << "### Targets (issue 15; the thesis-radius table at " << size << ")\n\n";
     for (int r = 1; r < 3; ++r) {
-        if (!cells[r][0].have) { md << "- " << kThesis[r].name << ": not measured (scene data absent)\n"; continue; }
-        md << "- " << kThesis[r].name << " at " << size << ", every cell ≥ the thesis's fps: "
-           << verdict(worstRatio[r] >= 1.0) << " (worst cell " << fmt("%.2fx", worstRatio[r]) << "; aim 3x: "
-           << (worstRatio[r] >= 3.0 ? "met" : "not met") << ")\n";
+        if (!scenes[r]) { md << "- " << kThesis[r].name << ": not measured (scene data absent)\n"; continue; }
+        md << "- " << kThesis[r].name << ", every Figure 11 cell ≥ 1.5x the thesis's fps: " << verdict(worstRatio[0][r] >= 1.5)
+           << " (worst cell " << fmt("%.2fx", worstRatio[0][r]) << "; aim 3x: " << (worstRatio[0][r] >= 3.0 ? "met" : "not met")
+           << ")\n";
     }
-    md << "- SSAO pass within 1.5x of its fetch-bound limit in every Figure 11 cell: " << verdict(worstFetch <= 1.5 && worstFetch > 0)
-       << " (worst " << fmt("%.2fx", worstFetch) << ")\n\n";
+    struct Worst { double value = 0; std::string where; };
+    Worst gbuffer, composite, fetch;
+    for (const PassCell& c : now.cells) {
+        if (c.table != kRadii[0].id) continue;
+        const std::string where = c.scene + ", " + c.config;
+        auto worse = [&](Worst& w, double v) { if (v > w.value) w = {v, where}; };
+        if (c.scene == kThesis[1].name) worse(gbuffer, passMedian(c, "gbuffer"));
+        worse(composite, passMedian(c, "composite"));
+        const Quartiles* ssao = c.pass("ssao");
+        worse(fetch, ssao && c.fetch.median > 0 ? ssao->median / c.fetch.median : 1e9);
+    }
+    auto worst = [&](const Worst& w, const char* unit) { return " (worst " + fmt(unit, w.value) + ", " + w.where + ")"; };
+    if (scenes[1])
+        md << "- Sponza G-buffer ≤ 5 ms in every cell: " << verdict(gbuffer.value <= 5.0) << worst(gbuffer, "%.2f ms") << "\n";
+    if (!now.cells.empty())
+        md << "- Composite ≤ 2 ms in every cell: " << verdict(composite.value <= 2.0) << worst(composite, "%.2f ms") << "\n"
+           << "- SSAO pass ≤ 1.5x its fetch floor in every cell: " << verdict(fetch.value <= 1.5) << worst(fetch, "%.2fx")
+           << "\n";
+    if (o.scaling)
+        md << "- SSAO cost against samples, exponent 0.9–1.1: " << verdict(smpAO.exponent >= 0.9 && smpAO.exponent <= 1.1)
+           << " (k = " << fmt("%.3f", smpAO.exponent) << ")\n";
+    md << "\n";
 
     // ---- Machine -------------------------------------------------------------------------
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     char date[64];
-    const std::time_t now = std::time(nullptr);
-    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+    const std::time_t clock = std::time(nullptr);
+    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&clock));
     std::string cmd = "rtgi-bench";
     for (int i = 1; i < argc; ++i) cmd += std::string(" ") + argv[i];
     std::ostringstream head;
@@ -339,7 +446,7 @@ int runTable(int argc, char** argv) {
     std::fputs(body.c_str(), stdout);
 
     if (!o.write.empty()) {
-        std::string before, after;
+        std::string above, below;
         {
             std::ifstream in(o.write);
             if (in) {
@@ -348,18 +455,18 @@ int runTable(int argc, char** argv) {
                 const std::string old = ss.str();
                 const auto b = old.find(kBegin), e = old.find(kEnd);
                 if (b != std::string::npos && e != std::string::npos && e > b) {
-                    before = old.substr(0, b);
-                    after = old.substr(e + std::strlen(kEnd));
+                    above = old.substr(0, b);
+                    below = old.substr(e + std::strlen(kEnd));
                 } else {
-                    before = old + "\n";
+                    above = old + "\n";
                 }
             } else {
-                before = "# Benchmarks\n\nGenerated by `rtgi-bench --thesis-table --write docs/benchmarks.md`.\n\n";
+                above = "# Benchmarks\n\nGenerated by `rtgi-bench --thesis-table --write docs/benchmarks.md`.\n\n";
             }
         }
         std::ofstream out(o.write, std::ios::trunc);
-        out << before << kBegin << "\n" << body << kEnd << after;
-        if (after.empty()) out << "\n";
+        out << above << kBegin << "\n" << body << kEnd << below;
+        if (below.empty()) out << "\n";
         if (!out) {
             std::fprintf(stderr, "rtgi-bench --thesis-table: cannot write %s\n", o.write.c_str());
             return 1;

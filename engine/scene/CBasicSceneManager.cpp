@@ -17,11 +17,12 @@ static_assert(sizeof(ObjectConstants) <= kObjectStride);
 } // namespace
 
 CBasicSceneManager::CBasicSceneManager(render::CRenderDevice& device) : device_(device) {
-    materialSampler_ = device_.createSampler({.mipFilter = render::MipFilter::Linear, .maxAnisotropy = 4,
+    materialSampler_ = device_.createSampler({.mipFilter = render::MipFilter::Linear, .maxAnisotropy = materialAnisotropy_,
                                               .label = "material"});
 }
 
 void CBasicSceneManager::setMaterialAnisotropy(std::uint32_t maxAnisotropy) {
+    materialAnisotropy_ = maxAnisotropy;
     if (materialSampler_) device_.destroySampler(materialSampler_);
     materialSampler_ = device_.createSampler({.mipFilter = render::MipFilter::Linear, .maxAnisotropy = maxAnisotropy,
                                               .label = "material"});

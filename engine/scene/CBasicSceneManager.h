@@ -106,8 +106,10 @@ public:
 
     std::size_t triangleCount() const;
     // Anisotropic filtering of material textures (0 or 1: off; default 4). Free on GPUs;
-    // on llvmpipe 4x made Sponza's G-buffer pass 5-8x slower (docs/benchmarks.md).
+    // on llvmpipe 4x made Sponza's G-buffer pass about 3x slower (docs/benchmarks.md); the
+    // demo picks the level by measuring it (apps/demo/AnisotropyProbe.h).
     void setMaterialAnisotropy(std::uint32_t maxAnisotropy);
+    std::uint32_t materialAnisotropy() const { return materialAnisotropy_; }
     glm::vec3 ambient{1.0f};
     float ambientStrength = 0.35f;
 
@@ -117,6 +119,7 @@ protected:
     std::vector<CLight> lights_;
 
 private:
+    std::uint32_t materialAnisotropy_ = 4;
     void ensureObjectCapacity(std::size_t objects);
     render::BufferHandle objects_;
     std::size_t objectCapacity_ = 0;

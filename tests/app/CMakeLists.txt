@@ -1,7 +1,8 @@
 # Tests of the programs as a user runs them (separate processes).
 rtgi_add_gtest(rtgi_app_tests
-  SOURCES demo_test.cpp demo_formats_test.cpp interactive_test.cpp reference_key_test.cpp RunProgram.cpp
-  LIBS rtgi_image_compare
+  SOURCES demo_test.cpp demo_formats_test.cpp interactive_test.cpp reference_key_test.cpp
+          anisotropy_choice_test.cpp RunProgram.cpp
+  LIBS rtgi_image_compare rtgi_demo_anisotropy
   LABELS app)
 target_compile_definitions(rtgi_app_tests PRIVATE RTGI_DEMO_PATH="$<TARGET_FILE:rtgi-demo>"
                                                   RTGI_CONVERT_PATH="$<TARGET_FILE:rtgi-convert>")

@@ -20,3 +20,8 @@ set_tests_properties(bench.thesis_table.quick PROPERTIES LABELS "bench" TIMEOUT 
 add_test(NAME bench.thesis_table.command_line
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/thesis_table_cli.sh $<TARGET_FILE:rtgi-bench>)
 set_tests_properties(bench.thesis_table.command_line PROPERTIES LABELS "bench" TIMEOUT 60)
+
+# --save and --before: one run's per-pass numbers beside another's, other cells refused.
+add_test(NAME bench.thesis_table.before_after
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/before_after.sh $<TARGET_FILE:rtgi-bench> ${CMAKE_CURRENT_BINARY_DIR}/before-after)
+set_tests_properties(bench.thesis_table.before_after PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -8,7 +8,7 @@ bench="$1"
 fail() { echo "FAIL: $*"; exit 1; }
 
 help="$("$bench" --thesis-table --help 2>&1)" || fail "--thesis-table --help exited with $?"
-for option in --help --thesis-table --frames --size --no-scaling --no-extra --write; do
+for option in --help --thesis-table --frames --size --no-scaling --no-extra --write --save --before; do
   grep -qF -- "$option" <<<"$help" || fail "--help does not list $option"
 done
 
@@ -25,6 +25,19 @@ expect_usage_error() {  # NAMED ARGS...: exit 2 and a message naming NAMED
 expect_usage_error --bogus --thesis-table --bogus
 expect_usage_error --size --write unused.md --size 2 --thesis-table
 expect_usage_error --frames --frames 0 --thesis-table --no-extra
+
+# A --before file that is missing or not JSON is refused before any GL work, naming it.
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+printf '{"format": "rtgi-bench --thesis-table passes 1", "size": ' >"$tmp/broken.json"
+printf '{"format": "something else", "size": "64x64", "renderer": "x", "cells": []}' >"$tmp/other.json"
+for bad in "$tmp/missing.json" "$tmp/broken.json" "$tmp/other.json"; do
+  out="$("$bench" --thesis-table --before "$bad" 2>&1)"
+  rc=$?
+  ((rc == 1)) || fail "--before $bad exited with $rc, not 1: $out"
+  grep -qF -- "--before $bad" <<<"$out" || fail "--before $bad: the message does not name the file: $out"
+done
+grep -qF -- "/format" <<<"$("$bench" --thesis-table --before "$tmp/other.json" 2>&1)" || fail "a foreign file's message does not name /format"
 
 list="$("$bench" --benchmark_list_tests=true --benchmark_filter='^Frame/Smoke/' 2>&1)" ||
   fail "Google Benchmark's own flags were refused"
