@@ -7,13 +7,14 @@
 //     const AnisotropyCost cost = measureAnisotropyCost(device(), resources(), 1280, 720);
 //     scene().setMaterialAnisotropy(chooseAnisotropy(cost));
 //
-// The probe draws one full-screen triangle (at the frame's size, at most 256x256) that reads a mipmapped
-// texture with footprints 8 times longer than wide (shaders/anisotropy_probe.frag), once
-// with the material sampler at 1x and once at 4x, alternating, and takes the median time
-// of each, wall clock from an idle device to the draw's end (AnisotropyProbe.cpp says why
-// not timer queries). The difference is what 4x adds to one full screen of steeply seen
+// The probe draws one full-screen triangle (at the frame's size, at most 256x256) that
+// reads a mipmapped texture with footprints 8 times longer than wide
+// (shaders/anisotropy_probe.frag), with the material sampler at 1x and at 4x in turn, and
+// takes the median time of each, wall clock from an idle device to the draw's end
+// (AnisotropyProbe.cpp says why not timer queries). The difference is what 4x adds to one full screen of steeply seen
 // texture, scaled to the frame's pixels: about what it adds to a G-buffer pass with
-// little overdraw. It takes about 80 ms at start on llvmpipe, well under 1 ms on a GPU.
+// little overdraw. On llvmpipe it takes a few tenths of a second at start, most of it
+// compiling the two shader variants.
 #include <cstdint>
 #include <string>
 
