@@ -56,8 +56,9 @@ AnisotropyCost measureAnisotropyCost(CRenderDevice& device, const CResourceManag
     // Wall clock from an idle device to the draw's end (finish()), not timer queries:
     // llvmpipe's timestamps around this lone draw read 0.05 ms at every size where the
     // wall clock read 0.85 ms (256x256, 1x) and 2.5 ms (512x512), and 1-3 ms against
-    // 20-90 ms at 4x (an RGBA16F target changed nothing). What the fixed part (submission,
-    // the wait) adds to both levels cancels in their difference.
+    // 20-90 ms at 4x (an RGBA16F target changed nothing; rtgi-bench's fetch-bound pass,
+    // timed alike, agrees with its wall clock: why this draw does not is not known). What
+    // the fixed part (submission, the wait) adds to both levels cancels in their difference.
     for (int round = 0; round < kRounds && program && pipeline && rtv; ++round)
         for (int s = 0; s < 2; ++s) {
             ctx.finish();
