@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <ctime>
 #include <fstream>
 #include <optional>
@@ -110,6 +111,11 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
 }
 
 std::string verdict(bool ok) { return ok ? "**met**" : "**missed**"; }
+
+// An absolute path as its file name: the report is committed, so no machine's folders go in it.
+std::string fileName(const std::string& arg) {
+    return !arg.empty() && arg[0] == '/' ? std::filesystem::path(arg).filename().string() : arg;
+}
 
 // The two AO radii the Figure 11 table is measured at. The thesis's: "Our sphere has
 // radius 15" on the Sibenik 3DS, which our loader keeps in its file's units (turned Z-up
@@ -258,7 +264,7 @@ int runTable(int argc, char** argv) {
                   "limit): the texel fetches of the SSAO pass without its other math. `ssao / fetch` is how far the AO "
                   "pass is above that floor. `GPU sum` adds the pass medians; `frame` is wall clock around render() + "
                   "finish()."
-               << (before ? " `← was B, R`: the same cell in " + o.before + " (renderer: " + before->renderer +
+               << (before ? " `← was B, R`: the same cell in " + fileName(o.before) + " (renderer: " + before->renderer +
                                 "), R = now / before (below 1: faster now)."
                           : std::string())
                << "\n\n";
@@ -433,7 +439,7 @@ int runTable(int argc, char** argv) {
     const std::time_t clock = std::time(nullptr);
     std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&clock));
     std::string cmd = "rtgi-bench";
-    for (int i = 1; i < argc; ++i) cmd += std::string(" ") + argv[i];
+    for (int i = 1; i < argc; ++i) cmd += " " + fileName(argv[i]);
     std::ostringstream head;
     head << "### Machine and run\n\n"
          << "- CPU: " << cpuModel() << ", " << std::thread::hardware_concurrency() << " logical cores\n"
