@@ -157,8 +157,10 @@ public:
 
     std::size_t triangleCount() const;
     // Anisotropic filtering of material textures (0 or 1: off; default 4). Free on GPUs;
-    // on llvmpipe 4x made Sponza's G-buffer pass 5-8x slower (docs/benchmarks.md).
+    // on llvmpipe 4x made Sponza's G-buffer pass about 3x slower (docs/benchmarks.md); the
+    // demo picks the level by measuring it (apps/demo/AnisotropyProbe.h).
     void setMaterialAnisotropy(std::uint32_t maxAnisotropy);
+    std::uint32_t materialAnisotropy() const { return materialAnisotropy_; }
     glm::vec3 ambient{1.0f};
     float ambientStrength = 0.35f;
 
@@ -168,6 +170,7 @@ protected:
     std::vector<CLight> lights_;
 
 private:
+    std::uint32_t materialAnisotropy_ = 4;
     void ensureObjectCapacity(std::size_t objects);
     void drawAnimatedItems(render::CRenderContext& ctx, std::span<const DrawItem> items, const glm::dmat4* view,
                            render::PipelineHandle gpuPipeline, render::PipelineHandle cpuPipeline,

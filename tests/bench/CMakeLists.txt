@@ -33,3 +33,7 @@ add_test(NAME bench.culling_ab.quick
   COMMAND ${run_bench} "| culled, near first |" $<TARGET_FILE:rtgi-bench>
           --culling-ab --scene park --rounds 1 --frames 1 --size 64x64)
 set_tests_properties(bench.culling_ab.quick PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# --save and --before: one run's per-pass numbers beside another's, other cells refused.
+add_test(NAME bench.thesis_table.before_after
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/before_after.sh $<TARGET_FILE:rtgi-bench> ${CMAKE_CURRENT_BINARY_DIR}/before-after)
+set_tests_properties(bench.thesis_table.before_after PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)
