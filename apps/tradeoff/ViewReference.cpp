@@ -115,9 +115,8 @@ reference::GBufferSamples gbufferSamples(const GBufferReadback& readback, const 
     return g;
 }
 
-std::vector<float> readOcclusion(render::CRenderDevice& device, const ao::CAORenderer& renderer, int width,
-                                 int height) {
-    const auto tex = renderer.occlusionTexture();
+std::vector<float> readOcclusion(render::CRenderDevice& device, ao::CAORenderer& renderer, int width, int height) {
+    const auto tex = renderer.fullResolutionOcclusion();
     const auto* rec = device.texture(tex);
     if (!rec) throw Error("tradeoff", "no occlusion buffer (AO method none?)");
     const int aw = int(rec->width), ah = int(rec->height);

@@ -73,11 +73,11 @@ reference::GBufferSamples gbufferSamples(render::CRenderDevice& device, const ao
                                          const CCamera& camera, int width, int height,
                                          const reference::ReferenceScene& scene, SampleStats* stats = nullptr);
 
-// The final occlusion buffer at width x height (rows bottom first); a half-resolution
-// buffer is upsampled bilinearly at pixel centres, clamped at the border, as the
-// composite pass's linear sampler reads it.
-std::vector<float> readOcclusion(render::CRenderDevice& device, const ao::CAORenderer& renderer, int width,
-                                 int height);
+// The final occlusion at width x height (rows bottom first) as the composite applied it:
+// at half resolution the renderer's joint-bilateral upsample
+// (CAORenderer::fullResolutionOcclusion). A buffer of another size (a frame of another
+// size than the G-buffer) is resampled bilinearly at pixel centres, clamped at the border.
+std::vector<float> readOcclusion(render::CRenderDevice& device, ao::CAORenderer& renderer, int width, int height);
 
 struct ViewReference {
     EyeGeometry geometry;

@@ -19,18 +19,24 @@ glm::vec4 sizeOf(std::uint32_t x, std::uint32_t y) { return {float(x), float(y),
 // The AO buffer's size: the G-buffer's, or half of it.
 std::uint32_t aoSide(std::uint32_t side, bool half) { return half ? std::max(1u, side / 2) : side; }
 
+// The blur's depth sharpness (blur.frag's blurDirection.z; the composite's BLUR_SHARPNESS).
+constexpr float kBlurSharpness = 8.0f;
+
 } // namespace
 
-CAORenderer::CAORenderer(CRenderDevice& device, const CResourceManager& res) : device_(device), graph_(device) {
+CAORenderer::CAORenderer(CRenderDevice& device, const CResourceManager& res)
+    : device_(device), graph_(device), resources_(res) {
     gbufferProgram_ = buildProgram(device, res, "gbuffer.vert", "gbuffer.frag");
-    blurProgram_ = buildFullscreenProgram(device, res, "blur.frag");
-    compositeProgram_ = buildFullscreenProgram(device, res, "composite.frag");
+    blurHProgram_ = buildFullscreenProgram(device, res, "blur.frag", "#define BLUR_HORIZONTAL 1\n");
+    blurVProgram_ = buildFullscreenProgram(device, res, "blur.frag");
+    upsampleProgram_ = buildFullscreenProgram(device, res, "upsample.frag");
     gbufferPipeline_ = device.createPipeline({.program = gbufferProgram_, .layout = staticMeshLayout(), .label = "gbuffer"});
     // MD2 models: keyframes interpolated in the vertex shader, instanced (CAnimatedMesh.h).
     gbufferMd2Program_ = buildProgram(device, res, "gbuffer_md2.vert", "gbuffer.frag");
     gbufferMd2Pipeline_ = device.createPipeline({.program = gbufferMd2Program_, .layout = animatedMeshLayout(), .label = "gbuffer.md2"});
-    blurPipeline_ = device.createPipeline(fullscreenPipeline(blurProgram_, "blur"));
-    compositePipeline_ = device.createPipeline(fullscreenPipeline(compositeProgram_, "composite"));
+    blurHPipeline_ = device.createPipeline(fullscreenPipeline(blurHProgram_, "blur.h"));
+    blurVPipeline_ = device.createPipeline(fullscreenPipeline(blurVProgram_, "blur.v"));
+    upsamplePipeline_ = device.createPipeline(fullscreenPipeline(upsampleProgram_, "upsample"));
 
     frameConstants_ = createConstantBuffer(device, sizeof(FrameConstants), "ao.frame");
     viewConstants_ = createConstantBuffer(device, sizeof(AOViewConstants), "ao.view");
@@ -71,6 +77,7 @@ CAORenderer::~CAORenderer() {
     graph_.clear();
     techniques_.clear();
     denoiser_.reset();
+    releaseReadbacks();
     for (auto& t : timers_)
         for (auto q : t.query) device_.destroyTimerQuery(q);
     for (auto b : {frameConstants_, viewConstants_, blurHConstants_, blurVConstants_, compositeConstants_})
@@ -79,8 +86,12 @@ CAORenderer::~CAORenderer() {
     device_.destroyTexture(noise_);
     device_.destroySampler(pointSampler_);
     device_.destroySampler(linearSampler_);
-    for (auto p : {gbufferPipeline_, gbufferMd2Pipeline_, blurPipeline_, compositePipeline_}) device_.destroyPipeline(p);
-    for (auto p : {gbufferProgram_, gbufferMd2Program_, blurProgram_, compositeProgram_}) device_.destroyProgram(p);
+    for (auto p : {gbufferPipeline_, gbufferMd2Pipeline_, blurHPipeline_, blurVPipeline_, upsamplePipeline_}) device_.destroyPipeline(p);
+    for (auto p : {gbufferProgram_, gbufferMd2Program_, blurHProgram_, blurVProgram_, upsampleProgram_}) device_.destroyProgram(p);
+    for (auto& [key, c] : composites_) {
+        device_.destroyPipeline(c.pipeline);
+        device_.destroyProgram(c.program);
+    }
 }
 
 void CAORenderer::setSettings(const AOSettings& in) {
@@ -89,7 +100,36 @@ void CAORenderer::setSettings(const AOSettings& in) {
     settings_ = s;
 }
 
-TextureHandle CAORenderer::occlusionTexture() const { return graph_.texture(r_.occlusion); }
+void CAORenderer::setFusedPasses(bool fused) {
+    if (fused != fused_) dirty_ = true;
+    fused_ = fused;
+}
+
+TextureHandle CAORenderer::occlusionTexture() {
+    if (r_.occlusion.valid()) return graph_.texture(r_.occlusion);
+    if (aoSource_ != AOSource::BlurPairs || !graph_.alive(r_.blurH)) return {};
+    // The vertical blur the composite did in its own taps, as blur.v does it.
+    CRenderContext& ctx = device_.context();
+    ctx.setShaderResource(RTGI_TEX_BLUR_INPUT, graph_.srv(r_.blurH), pointSampler_);
+    const TextureHandle t = runReadback(blurred_, "ao.blurred", r_.blurH, blurVPipeline_, blurVConstants_);
+    ctx.setShaderResource(RTGI_TEX_BLUR_INPUT, {});
+    return t;
+}
+
+TextureHandle CAORenderer::fullResolutionOcclusion() {
+    if (!settings_.halfResolution || aoSource_ == AOSource::None) return occlusionTexture();
+    if (r_.full.valid()) return graph_.texture(r_.full);
+    const TextureHandle half = occlusionTexture();
+    if (!half.valid() || !graph_.alive(r_.normal)) return {};
+    CRenderContext& ctx = device_.context();
+    ctx.setShaderResource(RTGI_TEX_UPSAMPLE_AO, graph_.srv(r_.occlusion), pointSampler_);
+    ctx.setShaderResource(RTGI_TEX_UPSAMPLE_DEPTH, graph_.srv(r_.depth), pointSampler_);
+    ctx.setShaderResource(RTGI_TEX_UPSAMPLE_NORMAL, graph_.srv(r_.normal), pointSampler_);
+    const TextureHandle t = runReadback(upsampled_, "ao.upsampled", r_.depth, upsamplePipeline_, {});
+    for (std::uint32_t slot : {RTGI_TEX_UPSAMPLE_AO, RTGI_TEX_UPSAMPLE_DEPTH, RTGI_TEX_UPSAMPLE_NORMAL})
+        ctx.setShaderResource(slot, {});
+    return t;
+}
 
 void CAORenderer::resetHistory() {
     denoiser_->resetHistory();
@@ -97,8 +137,36 @@ void CAORenderer::resetHistory() {
     sequence_ = 0;
 }
 
+TextureHandle CAORenderer::runReadback(Readback& rb, const char* label, FGResource sizeOf, PipelineHandle pipeline,
+                                       BufferHandle own) {
+    const auto* size = device_.texture(graph_.texture(sizeOf));
+    if (!size) return {};
+    if (!rb.texture) {
+        rb.texture = device_.createTexture({.width = size->width, .height = size->height, .format = Format::R16F,
+                                            .bind = Bind::RenderTarget | Bind::ShaderResource, .label = label});
+        rb.rtv = device_.createRenderTargetView({.texture = rb.texture});
+    }
+    if (rb.frame != frameIndex_) {
+        drawFullscreen(device_.context(), pipeline, rb.rtv, viewConstants_, own);
+        rb.frame = frameIndex_;
+    }
+    return rb.texture;
+}
+
+void CAORenderer::releaseReadbacks() {
+    for (Readback* rb : {&blurred_, &upsampled_}) {
+        if (rb->rtv) device_.destroyRenderTargetView(rb->rtv);
+        if (rb->texture) device_.destroyTexture(rb->texture);
+        *rb = {};
+    }
+}
+
 std::vector<FGAllocation> CAORenderer::allocations() const {
     std::vector<FGAllocation> a = graph_.allocations();
+    for (const Readback* rb : {&blurred_, &upsampled_})
+        if (const auto* t = device_.texture(rb->texture))
+            a.push_back({rb == &blurred_ ? "ao.blurred" : "ao.upsampled", t->width, t->height, Format::R16F,
+                         std::size_t(t->width) * t->height * 2});
     for (FGAllocation& h : denoiser_->allocations()) a.push_back(std::move(h));
     return a;
 }
@@ -171,21 +239,58 @@ void CAORenderer::addGBufferPass(std::uint32_t w, std::uint32_t h) {
         });
 }
 
-// The separable blur: horizontal into blurH, then vertical into blurV.
-void CAORenderer::addBlurPasses(std::uint32_t aw, std::uint32_t ah) {
-    auto blurPass = [&](const char* pass, const char* label, FGResource Resources::*in, FGResource Resources::*out,
-                        BufferHandle constants) {
-        addTimedPass(pass,
-            [&, label, in, out](FGBuilder& b) { b.read(r_.*in); b.read(r_.depth); r_.*out = b.create({label, aw, ah, Format::R16F}); },
-            [this, in, out, constants](FGContext& c) {
-                c.ctx.setShaderResource(RTGI_TEX_BLUR_INPUT, c.srv(r_.*in), pointSampler_);
-                c.ctx.setShaderResource(RTGI_TEX_BLUR_DEPTH, c.srv(r_.depth), pointSampler_);
-                drawFullscreen(c, blurPipeline_, c.rtv(r_.*out), viewConstants_, constants);
-            });
-    };
-    blurPass("blur.h", "ao.blurH", &Resources::raw, &Resources::blurH, blurHConstants_);
-    blurPass("blur.v", "ao.blurred", &Resources::blurH, &Resources::blurV, blurVConstants_);
+// The separable blur: horizontal into blurH ((occlusion, depth) pairs), then, unless the
+// composite does the vertical taps itself, vertical into blurV.
+void CAORenderer::addBlurPasses(std::uint32_t aw, std::uint32_t ah, bool vertical) {
+    addTimedPass("blur.h",
+        [&, aw, ah](FGBuilder& b) { b.read(r_.raw); b.read(r_.depth); r_.blurH = b.create({"ao.blurH", aw, ah, Format::RG16F}); },
+        [this](FGContext& c) {
+            c.ctx.setShaderResource(RTGI_TEX_BLUR_INPUT, c.srv(r_.raw), pointSampler_);
+            c.ctx.setShaderResource(RTGI_TEX_BLUR_DEPTH, c.srv(r_.depth), pointSampler_);
+            drawFullscreen(c, blurHPipeline_, c.rtv(r_.blurH), viewConstants_, blurHConstants_);
+        });
+    r_.occlusion = {};
+    if (!vertical) return;
+    addTimedPass("blur.v",
+        [&, aw, ah](FGBuilder& b) { b.read(r_.blurH); r_.blurV = b.create({"ao.blurred", aw, ah, Format::R16F}); },
+        [this](FGContext& c) {
+            c.ctx.setShaderResource(RTGI_TEX_BLUR_INPUT, c.srv(r_.blurH), pointSampler_);
+            drawFullscreen(c, blurVPipeline_, c.rtv(r_.blurV), viewConstants_, blurVConstants_);
+        });
     r_.occlusion = r_.blurV;
+}
+
+// The unfused graph's joint-bilateral upsample of the half-resolution AO into "ao.full".
+void CAORenderer::addUpsamplePass(std::uint32_t w, std::uint32_t h) {
+    addTimedPass("upsample",
+        [&, w, h](FGBuilder& b) {
+            b.read(r_.occlusion);
+            b.read(r_.depth);
+            b.read(r_.normal);
+            r_.full = b.create({"ao.full", w, h, Format::R16F});
+        },
+        [this](FGContext& c) {
+            c.ctx.setShaderResource(RTGI_TEX_UPSAMPLE_AO, c.srv(r_.occlusion), pointSampler_);
+            c.ctx.setShaderResource(RTGI_TEX_UPSAMPLE_DEPTH, c.srv(r_.depth), pointSampler_);
+            c.ctx.setShaderResource(RTGI_TEX_UPSAMPLE_NORMAL, c.srv(r_.normal), pointSampler_);
+            drawFullscreen(c, upsamplePipeline_, c.rtv(r_.full), viewConstants_);
+            for (std::uint32_t slot : {RTGI_TEX_UPSAMPLE_AO, RTGI_TEX_UPSAMPLE_DEPTH, RTGI_TEX_UPSAMPLE_NORMAL})
+                c.ctx.setShaderResource(slot, {});
+        });
+}
+
+PipelineHandle CAORenderer::compositePipeline() {
+    const AOSettings& s = settings_;
+    const std::string key = "#define VIEW_MODE " + std::to_string(int(s.view)) + "\n#define AO_SOURCE " +
+                            std::to_string(int(aoSource_)) + "\n#define LIGHT_COUNT " + std::to_string(compositeLights_) +
+                            "\n#define AO_ON_ALL_LIGHT " + (s.aoOnAllLight ? "1" : "0") + "\n#define MULTI_BOUNCE " +
+                            (s.multiBounce ? "1" : "0") + "\n#define BLUR_SHARPNESS " + std::to_string(kBlurSharpness) + "\n";
+    auto it = composites_.find(key);
+    if (it == composites_.end()) {
+        const ProgramHandle p = buildFullscreenProgram(device_, resources_, "composite.frag", key);
+        it = composites_.emplace(key, CompositeProgram{p, device_.createPipeline(fullscreenPipeline(p, "composite"))}).first;
+    }
+    return it->second.pipeline;
 }
 
 void CAORenderer::addCompositePass() {
@@ -194,7 +299,7 @@ void CAORenderer::addCompositePass() {
             b.read(r_.albedo);
             b.read(r_.normal);
             b.read(r_.depth);
-            if (r_.occlusion.valid()) b.read(r_.occlusion);
+            if (r_.compositeAO.valid()) b.read(r_.compositeAO);
             b.write(r_.out);
         },
         [this](FGContext& c) {
@@ -202,9 +307,10 @@ void CAORenderer::addCompositePass() {
             c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_ALBEDO, c.srv(r.albedo), pointSampler_);
             c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_NORMAL, c.srv(r.normal), pointSampler_);
             c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_DEPTH, c.srv(r.depth), pointSampler_);
-            c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_AO, r.occlusion.valid() ? c.srv(r.occlusion) : ShaderResourceViewHandle{}, linearSampler_);
+            c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_AO, r.compositeAO.valid() ? c.srv(r.compositeAO) : ShaderResourceViewHandle{},
+                                    pointSampler_);
             c.ctx.setUniformBuffer(kCompositeBlock, compositeConstants_);
-            drawFullscreen(c, compositePipeline_, c.rtv(r.out), viewConstants_);
+            drawFullscreen(c, compositePipeline(), c.rtv(r.out), viewConstants_);
             for (std::uint32_t slot : {RTGI_TEX_COMPOSITE_ALBEDO, RTGI_TEX_COMPOSITE_NORMAL, RTGI_TEX_COMPOSITE_DEPTH, RTGI_TEX_COMPOSITE_AO})
                 c.ctx.setShaderResource(slot, {});
         });
@@ -212,12 +318,14 @@ void CAORenderer::addCompositePass() {
 
 void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& frame) {
     graph_.clear();
+    releaseReadbacks();
     for (auto& t : timers_)
         for (auto q : t.query) device_.destroyTimerQuery(q);
     timers_.clear();
     times_.clear();
     r_ = {};
     active_ = nullptr;
+    aoSource_ = AOSource::None;
     const AOSettings& s = settings_;
     const std::uint32_t aw = aoSide(w, s.halfResolution), ah = aoSide(h, s.halfResolution);
 
@@ -231,10 +339,24 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
         AddPass add = [this](const std::string& name, std::function<void(FGBuilder&)> setup,
                              std::function<void(FGContext&)> execute) { addTimedPass(name, std::move(setup), std::move(execute)); };
         r_.raw = r_.occlusion = active_->addPasses({s, variant_, r_.normal, r_.depth, w, h, aw, ah, add});
-        if (s.blur) addBlurPasses(aw, ah);
+        // The composite does the vertical blur taps where the blur is the last stage at full
+        // resolution (at half resolution it upsamples instead: taps of taps cost more).
+        const bool fuseBlur = fused_ && s.blur && !s.halfResolution && !s.temporalOn() && !s.denoiseOn();
+        if (s.blur) addBlurPasses(aw, ah, !fuseBlur);
         const DenoiseInputs in{r_.normal, r_.depth, r_.motion};
         if (s.temporalOn()) r_.occlusion = denoiser_->addTemporalPass(add, r_.occlusion, in, aw, ah);
         if (s.denoiseOn()) r_.occlusion = denoiser_->addSpatialPasses(add, r_.occlusion, in, aw, ah);
+        if (fuseBlur) {
+            aoSource_ = AOSource::BlurPairs;
+            r_.compositeAO = r_.blurH;
+        } else if (s.halfResolution && fused_) {
+            aoSource_ = AOSource::Upsample;
+            r_.compositeAO = r_.occlusion;
+        } else {
+            if (s.halfResolution) addUpsamplePass(w, h);
+            aoSource_ = AOSource::Buffer;
+            r_.compositeAO = s.halfResolution ? r_.full : r_.occlusion;
+        }
     }
     if (!s.temporalOn()) denoiser_->releaseHistory();
     resetHistory();
@@ -252,6 +374,7 @@ void CAORenderer::updateComposite(CRenderContext& ctx, CBasicSceneManager& scene
     const auto& lights = scene.lights();
     const int n = std::min<int>(int(lights.size()), kMaxLights);
     cc.lightCount = {n, 0, 0, 0};
+    compositeLights_ = n;
     for (int i = 0; i < n; ++i) {
         const auto& l = lights[std::size_t(i)];
         const glm::dvec4 p = view_ * glm::dvec4(glm::dvec3(l.position), 1.0);
@@ -259,7 +382,7 @@ void CAORenderer::updateComposite(CRenderContext& ctx, CBasicSceneManager& scene
         cc.lightColor[i] = glm::vec4(l.color * l.intensity, 1.0f);
     }
     cc.ambient = glm::vec4(scene.ambient, scene.ambientStrength);
-    cc.flags = {occlusionTexture().valid() ? 1 : 0, settings_.aoOnAllLight ? 1 : 0, int(settings_.view),
+    cc.flags = {aoSource_ != AOSource::None ? 1 : 0, settings_.aoOnAllLight ? 1 : 0, int(settings_.view),
                 settings_.multiBounce ? 1 : 0};
     cc.background = {background.r, background.g, background.b, background.a};
     ctx.updateBuffer(compositeConstants_, &cc, sizeof cc);
@@ -289,7 +412,7 @@ void CAORenderer::render(CRenderContext& ctx, CBasicSceneManager& scene, const C
     v.targetSize = sizeOf(aoSide(w, s.halfResolution), aoSide(h, s.halfResolution));
     ctx.updateBuffer(viewConstants_, &v, sizeof v);
     if (active_) active_->update(ctx, {s, variant_, v, sequence_, s.temporalOn()});
-    const BlurConstants blurH{{1, 0, 8.0f, 0}}, blurV{{0, 1, 8.0f, 0}};
+    const BlurConstants blurH{{1, 0, kBlurSharpness, 0}}, blurV{{0, 1, kBlurSharpness, 0}};
     ctx.updateBuffer(blurHConstants_, &blurH, sizeof blurH);
     ctx.updateBuffer(blurVConstants_, &blurV, sizeof blurV);
     updateComposite(ctx, scene);

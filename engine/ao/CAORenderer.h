@@ -13,6 +13,18 @@
 // Settings change at run time: parameters take effect next frame; method, blur, denoise,
 // temporal, precision and resolution rebuild the graph (and its targets) first.
 //
+// Fewer full-screen passes: the composite does the AO's last step itself where it can.
+// With the blur as the AO's last stage at full resolution it does the vertical blur taps
+// (no blur.v pass, no ao.blurred target); at half resolution it upsamples the AO with a
+// joint-bilateral filter (depth- and normal-aware, shaders/include/upsample.glsl). Readers
+// of the AO buffer lose nothing: occlusionTexture() and fullResolutionOcclusion() run the
+// step the composite fused (blur.v, or the upsample) on demand, after the frame, with the
+// same shader code, into a target kept for them. setFusedPasses(false) builds every step
+// as a pass of its own (the composite then only fetches the final AO), for comparisons:
+//
+//     ao.render(...);                      // gbuffer, ssao, blur.h, composite
+//     ao.occlusionTexture();               // runs blur.v now: the buffer the composite used
+//
 // With temporal accumulation the G-buffer also writes motion vectors (gbuffer.motion,
 // RGBA16F: xy = uv - last uv, z = last depth / depth) from the last frame's camera and
 // each entity's last transform and MD2 frames (MotionHistory in CBasicSceneManager.h), and
@@ -70,8 +82,20 @@ public:
     // Frames rendered since the last rebuild, resize or resetHistory() (what techniques
     // get as TechniqueFrame::frameIndex).
     std::uint64_t sequenceFrame() const { return sequence_; }
-    // The final AO buffer (after blur, if any); invalid with AOMethod::None.
-    render::TextureHandle occlusionTexture() const;
+    // The final AO buffer (after blur, if any) at the AO's resolution; invalid with
+    // AOMethod::None. Where the composite fused the blur's vertical pass, the first call
+    // after a frame runs that pass into a target of its own (then kept until the next
+    // rebuild).
+    render::TextureHandle occlusionTexture();
+    // The AO at the G-buffer's resolution as the composite applied it: occlusionTexture()
+    // at full resolution; at half resolution its joint-bilateral upsample (run on demand
+    // like the fused blur, or the unfused graph's upsample pass). What rtgi-tradeoff
+    // measures.
+    render::TextureHandle fullResolutionOcclusion();
+    // On (the default): the composite fuses the blur's vertical pass and the half-resolution
+    // upsample. Off: each is a pass and a target of its own. Rebuilds the graph.
+    void setFusedPasses(bool fused);
+    bool fusedPasses() const { return fused_; }
     // Read-only access to the ND-buffer targets of the last compiled graph, for tests and
     // debug tools that check them (no NaN, no Inf); a handle is invalid where its resource
     // was culled or the method does not make it (coarse: the technique's first
@@ -97,9 +121,21 @@ private:
     void addTimedPass(const std::string& name, std::function<void(FGBuilder&)> setup,
                       std::function<void(FGContext&)> execute);
     void addGBufferPass(std::uint32_t width, std::uint32_t height);
-    void addBlurPasses(std::uint32_t aoWidth, std::uint32_t aoHeight);
+    void addBlurPasses(std::uint32_t aoWidth, std::uint32_t aoHeight, bool vertical);
+    void addUpsamplePass(std::uint32_t width, std::uint32_t height);
     void addCompositePass();
     void updateComposite(render::CRenderContext& ctx, CBasicSceneManager& scene);
+    // The composite's program for this frame's view, AO source, lights and options.
+    render::PipelineHandle compositePipeline();
+    // A pass the composite fused, run on demand into `readback` (made at w x h on first use).
+    struct Readback {
+        render::TextureHandle texture;
+        render::RenderTargetViewHandle rtv;
+        std::size_t frame = ~std::size_t(0);   // frameIndex_ it was run for
+    };
+    render::TextureHandle runReadback(Readback& readback, const char* label, FGResource sizeOf,
+                                      render::PipelineHandle pipeline, render::BufferHandle own);
+    void releaseReadbacks();
     void collectTimes();
 
     render::CRenderDevice& device_;
@@ -113,8 +149,20 @@ private:
     CBasicSceneManager* scene_ = nullptr;
     glm::dmat4 view_{1.0};
 
-    render::ProgramHandle gbufferProgram_, gbufferMd2Program_, blurProgram_, compositeProgram_;
-    render::PipelineHandle gbufferPipeline_, gbufferMd2Pipeline_, blurPipeline_, compositePipeline_;
+    render::ProgramHandle gbufferProgram_, gbufferMd2Program_, blurHProgram_, blurVProgram_, upsampleProgram_;
+    render::PipelineHandle gbufferPipeline_, gbufferMd2Pipeline_, blurHPipeline_, blurVPipeline_, upsamplePipeline_;
+    const CResourceManager& resources_;
+    // One composite program per combination of compile-time options met so far.
+    struct CompositeProgram {
+        render::ProgramHandle program;
+        render::PipelineHandle pipeline;
+    };
+    std::map<std::string, CompositeProgram> composites_;
+    int compositeLights_ = 0;
+    // Where the composite's AO comes from (composite.frag's AO_SOURCE).
+    enum class AOSource { None = 0, Buffer = 1, BlurPairs = 2, Upsample = 3 } aoSource_ = AOSource::None;
+    bool fused_ = true;
+    Readback blurred_, upsampled_;
     render::BufferHandle frameConstants_, viewConstants_, blurHConstants_, blurVConstants_, compositeConstants_;
     render::TextureHandle noise_;
     render::ShaderResourceViewHandle noiseView_;
@@ -128,7 +176,10 @@ private:
     // so a field a later pass reassigns (occlusion: the last stage's output) is never
     // what an earlier pass reads: the blur reads raw, the technique's own output.
     struct Resources {
-        FGResource out, normal, depth, albedo, zbuffer, motion, raw, blurH, blurV, occlusion;
+        // blurH: (occlusion, depth) pairs; occlusion: the final AO buffer, invalid where the
+        // composite fuses the blur's vertical pass; full: the unfused half-resolution upsample;
+        // compositeAO: what the composite reads.
+        FGResource out, normal, depth, albedo, zbuffer, motion, raw, blurH, blurV, occlusion, full, compositeAO;
     } r_;
     std::unique_ptr<CAODenoiser> denoiser_;
     // The last frame, for motion vectors; forgotten on every rebuild.

@@ -7,14 +7,16 @@
 namespace rtgi::ao {
 using namespace render;
 
-ProgramHandle buildProgram(CRenderDevice& device, const CResourceManager& res, const char* vs, const char* fs) {
-    ProgramHandle p = device.createProgram(loadProgramSources(res, vs, fs));
+ProgramHandle buildProgram(CRenderDevice& device, const CResourceManager& res, const char* vs, const char* fs,
+                           const std::string& defines) {
+    ProgramHandle p = device.createProgram(loadProgramSources(res, vs, fs, defines));
     if (!p) throw Error(std::string(vs) + " + " + fs, "shader program failed to build (see the log)");
     return p;
 }
 
-ProgramHandle buildFullscreenProgram(CRenderDevice& device, const CResourceManager& res, const char* fs) {
-    return buildProgram(device, res, "fullscreen.vert", fs);
+ProgramHandle buildFullscreenProgram(CRenderDevice& device, const CResourceManager& res, const char* fs,
+                                     const std::string& defines) {
+    return buildProgram(device, res, "fullscreen.vert", fs, defines);
 }
 
 PipelineDesc fullscreenPipeline(ProgramHandle p, const char* label) {
@@ -27,12 +29,17 @@ PipelineDesc fullscreenPipeline(ProgramHandle p, const char* label) {
 
 void drawFullscreen(FGContext& c, PipelineHandle pipeline, RenderTargetViewHandle target, BufferHandle view,
                     BufferHandle own) {
-    c.ctx.beginRenderPass({.colors = {{.view = target}}});
-    c.ctx.setPipeline(pipeline);
-    c.ctx.setUniformBuffer(kViewBlock, view);
-    if (own) c.ctx.setUniformBuffer(kPassBlock, own);
-    c.ctx.draw(3);
-    c.ctx.endRenderPass();
+    drawFullscreen(c.ctx, pipeline, target, view, own);
+}
+
+void drawFullscreen(CRenderContext& ctx, PipelineHandle pipeline, RenderTargetViewHandle target, BufferHandle view,
+                    BufferHandle own) {
+    ctx.beginRenderPass({.colors = {{.view = target}}});
+    ctx.setPipeline(pipeline);
+    ctx.setUniformBuffer(kViewBlock, view);
+    if (own) ctx.setUniformBuffer(kPassBlock, own);
+    ctx.draw(3);
+    ctx.endRenderPass();
 }
 
 BufferHandle createConstantBuffer(CRenderDevice& device, std::size_t size, const char* label) {

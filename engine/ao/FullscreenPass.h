@@ -16,16 +16,20 @@
 namespace rtgi::ao {
 
 // Throws rtgi::Error naming the shaders when the program does not build.
+// `defines` ("#define X 1\n") go after each #version line (render/CShaderSource.h).
 render::ProgramHandle buildProgram(render::CRenderDevice& device, const CResourceManager& resources, const char* vs,
-                                   const char* fs);
+                                   const char* fs, const std::string& defines = {});
 render::ProgramHandle buildFullscreenProgram(render::CRenderDevice& device, const CResourceManager& resources,
-                                             const char* fs);
+                                             const char* fs, const std::string& defines = {});
 render::PipelineDesc fullscreenPipeline(render::ProgramHandle program, const char* label);
 
 // Draws into `target` (its contents kept: the triangle covers it) with AOView (`view`) at
 // kViewBlock and the pass's own block (`own`, if valid) at kPassBlock. The pass's samplers
 // are set before.
 void drawFullscreen(FGContext& c, render::PipelineHandle pipeline, render::RenderTargetViewHandle target,
+                    render::BufferHandle view, render::BufferHandle own = {});
+// The same outside a frame graph's pass (a pass run on demand after the frame).
+void drawFullscreen(render::CRenderContext& ctx, render::PipelineHandle pipeline, render::RenderTargetViewHandle target,
                     render::BufferHandle view, render::BufferHandle own = {});
 
 // A dynamic uniform buffer of `size` bytes.

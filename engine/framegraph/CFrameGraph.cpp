@@ -178,4 +178,7 @@ namespace rtgi {
 render::TextureHandle CFrameGraph::texture(FGResource r) const {
     return alive(r) ? resources_[r.index].texture : render::TextureHandle{};
 }
+render::ShaderResourceViewHandle CFrameGraph::srv(FGResource r) const {
+    return alive(r) ? resources_[r.index].srv : render::ShaderResourceViewHandle{};
+}
 } // namespace rtgi

@@ -101,6 +101,9 @@ public:
     bool alive(FGResource r) const;
     // The texture behind a surviving resource (invalid when culled).
     render::TextureHandle texture(FGResource r) const;
+    // Its shader-resource view (invalid when culled): a pass run after the frame, on what
+    // the frame left (a readback of a buffer the frame did not need), reads it.
+    render::ShaderResourceViewHandle srv(FGResource r) const;
 
 private:
     friend class FGBuilder;

@@ -71,6 +71,11 @@
 #define RTGI_TEX_COMPOSITE_DEPTH 2
 #define RTGI_TEX_COMPOSITE_AO 3
 
+// upsample.frag (and the composite's joint-bilateral upsample: the composite's own slots)
+#define RTGI_TEX_UPSAMPLE_AO 0
+#define RTGI_TEX_UPSAMPLE_DEPTH 1
+#define RTGI_TEX_UPSAMPLE_NORMAL 2
+
 // text.frag
 #define RTGI_TEX_TEXT_ATLAS 0
 // image.frag

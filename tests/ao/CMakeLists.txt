@@ -2,6 +2,7 @@
 # invariants, golden images and GPU timing through the GL backend on EGL.
 rtgi_add_gtest(rtgi_ao_tests SOURCES
     framegraph_test.cpp
+    fused_passes_test.cpp
     stability_test.cpp
     invariants_test.cpp
     golden_test.cpp

@@ -95,21 +95,45 @@ TEST_F(FrameGraphAllocations, SSAOWithoutBlurAddsTheRawTarget) {
                   {"gbuffer", "ssao", "composite"});
 }
 
-TEST_F(FrameGraphAllocations, SSAOWithBlurAliasesRawAndBlurred) {
+TEST_F(FrameGraphAllocations, SSAOWithBlurFusesTheVerticalPassIntoTheComposite) {
+    // The composite does the vertical taps over blur.h's (occlusion, depth) pairs: no
+    // blur.v pass and no ao.blurred target, until a reader asks for the AO buffer.
+    const std::vector<Alloc> fused = plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2},
+                                                      {"ao.blurH", W, H, Format::RG16F, kPx * 4}});
+    expectExactly({.method = AOMethod::SSAO, .blur = true}, fused, {"gbuffer", "ssao", "blur.h", "composite"});
+    // The readback runs blur.v on demand into a target of its own, kept until the next rebuild.
+    EXPECT_TRUE((*rig_)->ao().occlusionTexture().valid());
+    const std::vector<Alloc> read = plus(fused, {{"ao.blurred", W, H, Format::R16F, kPx * 2}});
+    EXPECT_EQ(actual((*rig_)->ao().allocations()), read);
+    EXPECT_EQ((*rig_)->device().stats().textureBytes, baseBytes_ + total(read));
+    EXPECT_EQ((*rig_)->ao().occlusionTexture(), (*rig_)->ao().fullResolutionOcclusion());
+}
+
+TEST_F(FrameGraphAllocations, SSAOWithBlurUnfusedAliasesRawAndBlurred) {
     // ao.raw lives from ssao to blur.h, ao.blurred from blur.v on: disjoint lifetimes and
     // equal descriptions, so they share one texture; ao.blurH overlaps both and does not.
+    (*rig_)->ao().setFusedPasses(false);
     expectExactly({.method = AOMethod::SSAO, .blur = true},
                   plus(gbuffer(), {{"ao.raw+ao.blurred", W, H, Format::R16F, kPx * 2},
-                                   {"ao.blurH", W, H, Format::R16F, kPx * 2}}),
+                                   {"ao.blurH", W, H, Format::RG16F, kPx * 4}}),
                   {"gbuffer", "ssao", "blur.h", "blur.v", "composite"});
 }
 
 TEST_F(FrameGraphAllocations, HalfResolutionHalvesTheAOTargets) {
+    // The composite upsamples the half-resolution AO itself (blur.v stays: it runs at half
+    // resolution); a reader of the full-resolution AO gets the upsample on demand.
     const std::uint32_t w = W / 2, h = H / 2;
-    expectExactly({.method = AOMethod::SSAO, .blur = true, .halfResolution = true},
-                  plus(gbuffer(), {{"ao.raw+ao.blurred", w, h, Format::R16F, std::size_t(w) * h * 2},
-                                   {"ao.blurH", w, h, Format::R16F, std::size_t(w) * h * 2}}),
+    const std::vector<Alloc> half = plus(gbuffer(), {{"ao.raw+ao.blurred", w, h, Format::R16F, std::size_t(w) * h * 2},
+                                                     {"ao.blurH", w, h, Format::RG16F, std::size_t(w) * h * 4}});
+    expectExactly({.method = AOMethod::SSAO, .blur = true, .halfResolution = true}, half,
                   {"gbuffer", "ssao", "blur.h", "blur.v", "composite"});
+    EXPECT_TRUE((*rig_)->ao().fullResolutionOcclusion().valid());
+    EXPECT_EQ(actual((*rig_)->ao().allocations()), plus(half, {{"ao.upsampled", W, H, Format::R16F, kPx * 2}}));
+    // Unfused, the upsample is a pass and a target of the graph.
+    (*rig_)->ao().setFusedPasses(false);
+    expectExactly({.method = AOMethod::SSAO, .blur = true, .halfResolution = true},
+                  plus(half, {{"ao.full", W, H, Format::R16F, kPx * 2}}),
+                  {"gbuffer", "ssao", "blur.h", "blur.v", "upsample", "composite"});
 }
 
 TEST_F(FrameGraphAllocations, Fp32StoresNormalsInRGBA32F) {
@@ -153,9 +177,9 @@ TEST_F(FrameGraphAllocations, HorizonMethodsAddTheDepthChain) {
 }
 
 TEST_F(FrameGraphAllocations, SwitchingAtRunTimeRebuildsToTheNewExactSet) {
-    const auto ssaoBlur = plus(gbuffer(), {{"ao.raw+ao.blurred", W, H, Format::R16F, kPx * 2},
-                                           {"ao.blurH", W, H, Format::R16F, kPx * 2}});
-    expectExactly({.method = AOMethod::SSAO, .blur = true}, ssaoBlur, {"gbuffer", "ssao", "blur.h", "blur.v", "composite"});
+    const auto ssaoBlur = plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2},
+                                           {"ao.blurH", W, H, Format::RG16F, kPx * 4}});
+    expectExactly({.method = AOMethod::SSAO, .blur = true}, ssaoBlur, {"gbuffer", "ssao", "blur.h", "composite"});
     expectExactly({.method = AOMethod::None}, gbuffer(), {"gbuffer", "composite"});
     expectExactly({.method = AOMethod::HAAOFar, .fp32 = true},
                   plus(gbuffer(Format::RGBA32F), {{"haao.coarse", 25, 15, Format::RGBA32F, 25 * 15 * 16},
@@ -166,7 +190,7 @@ TEST_F(FrameGraphAllocations, SwitchingAtRunTimeRebuildsToTheNewExactSet) {
                   plus(gbuffer(Format::RGBA32F), {{"haao.coarse", 25, 15, Format::RGBA32F, 25 * 15 * 16},
                                                   {"ao.raw", W, H, Format::R16F, kPx * 2}}),
                   {"gbuffer", "haao.coarse", "haao", "composite"});
-    expectExactly({.method = AOMethod::SSAO, .blur = true}, ssaoBlur, {"gbuffer", "ssao", "blur.h", "blur.v", "composite"});
+    expectExactly({.method = AOMethod::SSAO, .blur = true}, ssaoBlur, {"gbuffer", "ssao", "blur.h", "composite"});
     // A new viewport size rebuilds too (the frame target is remade at the new size).
     (*rig_)->resize(40, 20);
     (*rig_)->render({.method = AOMethod::SSAO});
@@ -216,12 +240,14 @@ TEST_F(FrameGraphAllocations, DenoiseAddsTwoLevelsThatShareATargetWithTheRaw) {
 }
 
 TEST_F(FrameGraphAllocations, BlurTemporalAndDenoiseTogether) {
-    // Each stage reads the one before it; two R16F textures serve all six AO buffers (and
-    // no pass samples the texture it renders to: the fixture checks validation).
+    // Each stage reads the one before it; two R16F textures serve five AO buffers, the
+    // blur's RG16F pairs one of their own (and no pass samples the texture it renders to:
+    // the fixture checks validation). The blur is not the last stage: blur.v stays a pass.
     expectExactly({.method = AOMethod::HAAONear, .blur = true, .denoise = true, .temporal = true},
                   plus(plus(gbuffer(), {kMotion,
                                         {"ao.raw+ao.blurred+ao.denoise1", W, H, Format::R16F, kPx * 2},
-                                        {"ao.blurH+ao.temporal+ao.denoised", W, H, Format::R16F, kPx * 2}}),
+                                        {"ao.blurH", W, H, Format::RG16F, kPx * 4},
+                                        {"ao.temporal+ao.denoised", W, H, Format::R16F, kPx * 2}}),
                        {temporalTargets(W, H)[1], temporalTargets(W, H)[2]}),
                   {"gbuffer", "haao", "blur.h", "blur.v", "temporal", "denoise.1", "denoise.2", "composite"});
 }

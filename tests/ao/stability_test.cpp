@@ -192,7 +192,9 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, AOStability, ::testing::ValuesIn(methodCase
                          [](const auto& i) { return std::string(i.param.name); });
 
 // The largest viewport, for one method (SSAO, fp16, blurred): finite, bounded, and within
-// llvmpipe's time and memory (the graph holds w*h*(8+4+4+4+2+2) bytes: 384 MiB here).
+// llvmpipe's time and memory (the graph holds w*h*(8+4+4+4+2+4) bytes: 416 MiB here; the
+// blur's pairs are RG16F, and the composite does the vertical pass, so no ao.blurred
+// until the readback asks for it).
 TEST(AOStabilityLarge, Viewport4096x4096) {
     TestRenderer made("gl", 4096, 4096);
     RTGI_REQUIRE_RENDERER(made);
@@ -205,7 +207,7 @@ TEST(AOStabilityLarge, Viewport4096x4096) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::size_t bytes = 0;
     for (const auto& a : rig.ao().allocations()) bytes += a.bytes;
-    EXPECT_EQ(bytes, std::size_t(4096) * 4096 * (8 + 4 + 4 + 4 + 2 + 2));
+    EXPECT_EQ(bytes, std::size_t(4096) * 4096 * (8 + 4 + 4 + 4 + 2 + 4));
     const auto t1 = std::chrono::steady_clock::now();
     checkBuffers(rig, "SSAO 4096x4096");
     const double check = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
