@@ -276,8 +276,12 @@ struct Bench : COffscreenRenderer {
         : COffscreenRenderer({.width = std::uint32_t(width), .height = std::uint32_t(height), .debug = false,
                               .label = "tradeoff.frame"}) {}
 
-    // Renders warm-up then timed frames; GPU times are sums of passTimesMs.
+    // Renders warm-up then timed frames; GPU times are sums of passTimesMs. Every AO step
+    // runs as a timed pass of its own (the renderer unfused): fused, the composite would do
+    // the blur's vertical taps and the half-resolution upsample, and their cost would not
+    // count as the AO's. The AO buffers are the same either way (tests/ao/fused_passes_test.cpp).
     Timing run(const AOSettings& s, int warmup, int frames) {
+        ao().setFusedPasses(false);
         ao().setSettings(s);
         // A setting that needs no rebuild (strength, a parameter) keeps the temporal history:
         // each measurement starts its own, so no frame of the last setting is blended in.

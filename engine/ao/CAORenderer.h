@@ -63,6 +63,8 @@ struct PassTime {
 
 class CAORenderer {
 public:
+    // `resources` must outlive the renderer: the composite's program for a combination of
+    // view, AO source and light count is built from it when a frame first needs it.
     CAORenderer(render::CRenderDevice& device, const CResourceManager& resources);
     ~CAORenderer();
     CAORenderer(const CAORenderer&) = delete;
