@@ -10,13 +10,16 @@
 //   VIEW_MODE        0 final, 1 AO only, 2 normals, 3 depth, 4 albedo (DebugView)
 //   AO_SOURCE        0 none; 1 a full-resolution AO buffer; 2 the blur's horizontal pairs,
 //                    the vertical taps done here (include/blurtaps.glsl); 3 a
-//                    half-resolution AO buffer, upsampled here (include/upsample.glsl)
+//                    half-resolution AO buffer, upsampled here (include/upsample.glsl); 4 the
+//                    denoise's last-but-one level, the last level's taps done here
+//                    (include/denoisetaps.glsl, DENOISE_STEP, DENOISE_TOLERANCE)
 //   LIGHT_COUNT      0 .. MAX_LIGHTS
 //   AO_ON_ALL_LIGHT, MULTI_BOUNCE   0 or 1
 //   BLUR_SHARPNESS   the blur's depth sharpness (AO_SOURCE 2)
 #include "include/aoparams.glsl"
 #include "include/blurtaps.glsl"
 #include "include/upsample.glsl"
+#include "include/denoisetaps.glsl"
 
 #define MAX_LIGHTS 8
 layout(std140, binding = RTGI_BLOCK_COMPOSITE) uniform Composite {
@@ -52,6 +55,8 @@ float occlusionAt(ivec2 g, float depth, vec4 nm) {
     return clamp(texelFetch(aoMap, g, 0).r, 0.0, 1.0);
 #elif AO_SOURCE == 2
     return clamp(blurPairs(aoMap, g, BLUR_SHARPNESS), 0.0, 1.0);
+#elif AO_SOURCE == 4
+    return clamp(denoiseTaps(aoMap, depthMap, normalMap, g, DENOISE_STEP, DENOISE_TOLERANCE), 0.0, 1.0);
 #elif AO_SOURCE == 3
     if (!(depth > 0.0)) return clamp(texelFetch(aoMap, clamp(g / 2, ivec2(0), textureSize(aoMap, 0) - 1), 0).r, 0.0, 1.0);
     vec3 P = reconstructPosition((vec2(g) + 0.5) * gbufferSize.zw, depth);

@@ -133,11 +133,12 @@ FGResource CAODenoiser::addTemporalPass(const AddPass& add, FGResource occlusion
 }
 
 FGResource CAODenoiser::addSpatialPasses(const AddPass& add, FGResource occlusion, const DenoiseInputs& in,
-                                         std::uint32_t aw, std::uint32_t ah) {
+                                         std::uint32_t aw, std::uint32_t ah, bool lastInComposite) {
     spatial_[0] = occlusion;
     normal_ = in.normal;
     depth_ = in.depth;
-    for (int i = 0; i < kLevels; ++i)
+    const int passes = lastInComposite ? kLevels - 1 : kLevels;
+    for (int i = 0; i < passes; ++i)
         add(kSpatialPass[i],
             [&, i](FGBuilder& b) {
                 for (FGResource r : {spatial_[i], normal_, depth_}) b.read(r);
@@ -149,7 +150,22 @@ FGResource CAODenoiser::addSpatialPasses(const AddPass& add, FGResource occlusio
                 c.ctx.setShaderResource(RTGI_TEX_DENOISE_NORMAL, c.srv(normal_), s_.pointSampler);
                 drawFullscreen(c, denoisePipeline_, c.rtv(spatial_[i + 1]), s_.view, denoiseConstants_[i]);
             });
-    return spatial_[kLevels];
+    return spatial_[passes];
+}
+
+std::string CAODenoiser::lastLevelDefines() {
+    return "#define DENOISE_STEP " + std::to_string(kSteps[kLevels - 1]) + "\n#define DENOISE_TOLERANCE " +
+           std::to_string(kPlaneTolerance) + "\n";
+}
+
+void CAODenoiser::drawLastLevel(CRenderContext& ctx, ShaderResourceViewHandle input, ShaderResourceViewHandle depth,
+                                ShaderResourceViewHandle normal, RenderTargetViewHandle target) {
+    ctx.setShaderResource(RTGI_TEX_DENOISE_INPUT, input, s_.pointSampler);
+    ctx.setShaderResource(RTGI_TEX_DENOISE_DEPTH, depth, s_.pointSampler);
+    ctx.setShaderResource(RTGI_TEX_DENOISE_NORMAL, normal, s_.pointSampler);
+    drawFullscreen(ctx, denoisePipeline_, target, s_.view, denoiseConstants_[kLevels - 1]);
+    for (std::uint32_t slot : {RTGI_TEX_DENOISE_INPUT, RTGI_TEX_DENOISE_DEPTH, RTGI_TEX_DENOISE_NORMAL})
+        ctx.setShaderResource(slot, {});
 }
 
 void CAODenoiser::update(CRenderContext& ctx, const glm::dmat4& view, const glm::dmat4& previousView) {

@@ -22,6 +22,7 @@
 // The history is forgotten (resetHistory) on every rebuild, resize and method change, and
 // whenever a caller wants a fresh accumulation.
 #include <cstdint>
+#include <string>
 
 #include <glm/glm.hpp>
 
@@ -49,9 +50,19 @@ public:
     // Adds the "temporal" pass; allocates the history at this size (freed by releaseHistory).
     FGResource addTemporalPass(const AddPass& add, FGResource occlusion, const DenoiseInputs& in, std::uint32_t aoWidth,
                                std::uint32_t aoHeight);
-    // Adds "denoise.1" and "denoise.2" (named by their tap spacing).
+    // Adds "denoise.1" and "denoise.2" (named by their tap spacing); with lastInComposite
+    // only "denoise.1", and returns its output: the composite does the last level's taps
+    // itself (composite.frag's AO_SOURCE 4, with lastLevelDefines()), and drawLastLevel
+    // makes the denoised buffer for a reader.
     FGResource addSpatialPasses(const AddPass& add, FGResource occlusion, const DenoiseInputs& in, std::uint32_t aoWidth,
-                                std::uint32_t aoHeight);
+                                std::uint32_t aoHeight, bool lastInComposite = false);
+    // "#define DENOISE_STEP 2\n#define DENOISE_TOLERANCE ...\n": the last level's constants.
+    static std::string lastLevelDefines();
+    // The last level into `target` from the level before's output and the G-buffer, outside
+    // the graph (the shaders' resources bound here, unbound after).
+    void drawLastLevel(render::CRenderContext& ctx, render::ShaderResourceViewHandle input,
+                       render::ShaderResourceViewHandle depth, render::ShaderResourceViewHandle normal,
+                       render::RenderTargetViewHandle target);
 
     // Frees the history textures (temporal off); the next addTemporalPass makes them again.
     void releaseHistory();

@@ -107,13 +107,19 @@ void CAORenderer::setFusedPasses(bool fused) {
 
 TextureHandle CAORenderer::occlusionTexture() {
     if (r_.occlusion.valid()) return graph_.texture(r_.occlusion);
-    if (aoSource_ != AOSource::BlurPairs || !graph_.alive(r_.blurH)) return {};
-    // The vertical blur the composite did in its own taps, as blur.v does it.
+    if (!r_.compositeAO.valid() || !graph_.alive(r_.compositeAO)) return {};
     CRenderContext& ctx = device_.context();
-    ctx.setShaderResource(RTGI_TEX_BLUR_INPUT, graph_.srv(r_.blurH), pointSampler_);
-    const TextureHandle t = runReadback(blurred_, "ao.blurred", r_.blurH, blurVPipeline_, blurVConstants_);
-    ctx.setShaderResource(RTGI_TEX_BLUR_INPUT, {});
-    return t;
+    if (aoSource_ == AOSource::BlurPairs)   // the vertical blur the composite did in its own taps, as blur.v does it
+        return runReadback(blurred_, "ao.blurred", r_.compositeAO, [&](RenderTargetViewHandle rtv) {
+            ctx.setShaderResource(RTGI_TEX_BLUR_INPUT, graph_.srv(r_.compositeAO), pointSampler_);
+            drawFullscreen(ctx, blurVPipeline_, rtv, viewConstants_, blurVConstants_);
+            ctx.setShaderResource(RTGI_TEX_BLUR_INPUT, {});
+        });
+    if (aoSource_ == AOSource::Denoise)     // the last denoise level, as denoise.2 does it
+        return runReadback(denoised_, "ao.denoised", r_.compositeAO, [&](RenderTargetViewHandle rtv) {
+            denoiser_->drawLastLevel(ctx, graph_.srv(r_.compositeAO), graph_.srv(r_.depth), graph_.srv(r_.normal), rtv);
+        });
+    return {};
 }
 
 TextureHandle CAORenderer::fullResolutionOcclusion() {
@@ -122,13 +128,14 @@ TextureHandle CAORenderer::fullResolutionOcclusion() {
     const TextureHandle half = occlusionTexture();
     if (!half.valid() || !graph_.alive(r_.normal)) return {};
     CRenderContext& ctx = device_.context();
-    ctx.setShaderResource(RTGI_TEX_UPSAMPLE_AO, graph_.srv(r_.occlusion), pointSampler_);
-    ctx.setShaderResource(RTGI_TEX_UPSAMPLE_DEPTH, graph_.srv(r_.depth), pointSampler_);
-    ctx.setShaderResource(RTGI_TEX_UPSAMPLE_NORMAL, graph_.srv(r_.normal), pointSampler_);
-    const TextureHandle t = runReadback(upsampled_, "ao.upsampled", r_.depth, upsamplePipeline_, {});
-    for (std::uint32_t slot : {RTGI_TEX_UPSAMPLE_AO, RTGI_TEX_UPSAMPLE_DEPTH, RTGI_TEX_UPSAMPLE_NORMAL})
-        ctx.setShaderResource(slot, {});
-    return t;
+    return runReadback(upsampled_, "ao.upsampled", r_.depth, [&](RenderTargetViewHandle rtv) {
+        ctx.setShaderResource(RTGI_TEX_UPSAMPLE_AO, graph_.srv(r_.occlusion), pointSampler_);
+        ctx.setShaderResource(RTGI_TEX_UPSAMPLE_DEPTH, graph_.srv(r_.depth), pointSampler_);
+        ctx.setShaderResource(RTGI_TEX_UPSAMPLE_NORMAL, graph_.srv(r_.normal), pointSampler_);
+        drawFullscreen(ctx, upsamplePipeline_, rtv, viewConstants_);
+        for (std::uint32_t slot : {RTGI_TEX_UPSAMPLE_AO, RTGI_TEX_UPSAMPLE_DEPTH, RTGI_TEX_UPSAMPLE_NORMAL})
+            ctx.setShaderResource(slot, {});
+    });
 }
 
 void CAORenderer::resetHistory() {
@@ -137,8 +144,8 @@ void CAORenderer::resetHistory() {
     sequence_ = 0;
 }
 
-TextureHandle CAORenderer::runReadback(Readback& rb, const char* label, FGResource sizeOf, PipelineHandle pipeline,
-                                       BufferHandle own) {
+TextureHandle CAORenderer::runReadback(Readback& rb, const char* label, FGResource sizeOf,
+                                       const std::function<void(RenderTargetViewHandle)>& draw) {
     const auto* size = device_.texture(graph_.texture(sizeOf));
     if (!size) return {};
     if (!rb.texture) {
@@ -147,14 +154,14 @@ TextureHandle CAORenderer::runReadback(Readback& rb, const char* label, FGResour
         rb.rtv = device_.createRenderTargetView({.texture = rb.texture});
     }
     if (rb.frame != frameIndex_) {
-        drawFullscreen(device_.context(), pipeline, rb.rtv, viewConstants_, own);
+        draw(rb.rtv);
         rb.frame = frameIndex_;
     }
     return rb.texture;
 }
 
 void CAORenderer::releaseReadbacks() {
-    for (Readback* rb : {&blurred_, &upsampled_}) {
+    for (Readback* rb : {&blurred_, &denoised_, &upsampled_}) {
         if (rb->rtv) device_.destroyRenderTargetView(rb->rtv);
         if (rb->texture) device_.destroyTexture(rb->texture);
         *rb = {};
@@ -163,10 +170,11 @@ void CAORenderer::releaseReadbacks() {
 
 std::vector<FGAllocation> CAORenderer::allocations() const {
     std::vector<FGAllocation> a = graph_.allocations();
-    for (const Readback* rb : {&blurred_, &upsampled_})
+    const std::pair<const Readback*, const char*> readbacks[] = {
+        {&blurred_, "ao.blurred"}, {&denoised_, "ao.denoised"}, {&upsampled_, "ao.upsampled"}};
+    for (const auto& [rb, name] : readbacks)
         if (const auto* t = device_.texture(rb->texture))
-            a.push_back({rb == &blurred_ ? "ao.blurred" : "ao.upsampled", t->width, t->height, Format::R16F,
-                         std::size_t(t->width) * t->height * 2});
+            a.push_back({name, t->width, t->height, Format::R16F, std::size_t(t->width) * t->height * 2});
     for (FGAllocation& h : denoiser_->allocations()) a.push_back(std::move(h));
     return a;
 }
@@ -284,7 +292,8 @@ PipelineHandle CAORenderer::compositePipeline() {
     const std::string key = "#define VIEW_MODE " + std::to_string(int(s.view)) + "\n#define AO_SOURCE " +
                             std::to_string(int(aoSource_)) + "\n#define LIGHT_COUNT " + std::to_string(compositeLights_) +
                             "\n#define AO_ON_ALL_LIGHT " + (s.aoOnAllLight ? "1" : "0") + "\n#define MULTI_BOUNCE " +
-                            (s.multiBounce ? "1" : "0") + "\n#define BLUR_SHARPNESS " + std::to_string(kBlurSharpness) + "\n";
+                            (s.multiBounce ? "1" : "0") + "\n#define BLUR_SHARPNESS " + std::to_string(kBlurSharpness) + "\n" +
+                            (aoSource_ == AOSource::Denoise ? CAODenoiser::lastLevelDefines() : std::string());
     auto it = composites_.find(key);
     if (it == composites_.end()) {
         const ProgramHandle p = buildFullscreenProgram(device_, resources_, "composite.frag", key);
@@ -341,14 +350,20 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
         r_.raw = r_.occlusion = active_->addPasses({s, variant_, r_.normal, r_.depth, w, h, aw, ah, add});
         // The composite does the vertical blur taps where the blur is the last stage at full
         // resolution (at half resolution it upsamples instead: taps of taps cost more).
+        // Likewise the last denoise level.
         const bool fuseBlur = fused_ && s.blur && !s.halfResolution && !s.temporalOn() && !s.denoiseOn();
+        const bool fuseDenoise = fused_ && s.denoiseOn() && !s.halfResolution;
         if (s.blur) addBlurPasses(aw, ah, !fuseBlur);
         const DenoiseInputs in{r_.normal, r_.depth, r_.motion};
         if (s.temporalOn()) r_.occlusion = denoiser_->addTemporalPass(add, r_.occlusion, in, aw, ah);
-        if (s.denoiseOn()) r_.occlusion = denoiser_->addSpatialPasses(add, r_.occlusion, in, aw, ah);
+        if (s.denoiseOn()) r_.occlusion = denoiser_->addSpatialPasses(add, r_.occlusion, in, aw, ah, fuseDenoise);
         if (fuseBlur) {
             aoSource_ = AOSource::BlurPairs;
             r_.compositeAO = r_.blurH;
+        } else if (fuseDenoise) {
+            aoSource_ = AOSource::Denoise;
+            r_.compositeAO = r_.occlusion;
+            r_.occlusion = {};
         } else if (s.halfResolution && fused_) {
             aoSource_ = AOSource::Upsample;
             r_.compositeAO = r_.occlusion;

@@ -15,7 +15,8 @@
 //
 // Fewer full-screen passes: the composite does the AO's last step itself where it can.
 // With the blur as the AO's last stage at full resolution it does the vertical blur taps
-// (no blur.v pass, no ao.blurred target); at half resolution it upsamples the AO with a
+// (no blur.v pass, no ao.blurred target), with the edge-aware denoise as the last stage
+// the last à-trous level (no denoise.2, no ao.denoised); at half resolution it upsamples the AO with a
 // joint-bilateral filter (depth- and normal-aware, shaders/include/upsample.glsl). Readers
 // of the AO buffer lose nothing: occlusionTexture() and fullResolutionOcclusion() run the
 // step the composite fused (blur.v, or the upsample) on demand, after the frame, with the
@@ -85,9 +86,9 @@ public:
     // get as TechniqueFrame::frameIndex).
     std::uint64_t sequenceFrame() const { return sequence_; }
     // The final AO buffer (after blur, if any) at the AO's resolution; invalid with
-    // AOMethod::None. Where the composite fused the blur's vertical pass, the first call
-    // after a frame runs that pass into a target of its own (then kept until the next
-    // rebuild).
+    // AOMethod::None. Where the composite fused the blur's vertical pass or the last
+    // denoise level, the first call after a frame runs that pass into a target of its own
+    // (then kept until the next rebuild).
     render::TextureHandle occlusionTexture();
     // The AO at the G-buffer's resolution as the composite applied it: occlusionTexture()
     // at full resolution; at half resolution its joint-bilateral upsample (run on demand
@@ -136,7 +137,7 @@ private:
         std::size_t frame = ~std::size_t(0);   // frameIndex_ it was run for
     };
     render::TextureHandle runReadback(Readback& readback, const char* label, FGResource sizeOf,
-                                      render::PipelineHandle pipeline, render::BufferHandle own);
+                                      const std::function<void(render::RenderTargetViewHandle)>& draw);
     void releaseReadbacks();
     void collectTimes();
 
@@ -162,9 +163,9 @@ private:
     std::map<std::string, CompositeProgram> composites_;
     int compositeLights_ = 0;
     // Where the composite's AO comes from (composite.frag's AO_SOURCE).
-    enum class AOSource { None = 0, Buffer = 1, BlurPairs = 2, Upsample = 3 } aoSource_ = AOSource::None;
+    enum class AOSource { None = 0, Buffer = 1, BlurPairs = 2, Upsample = 3, Denoise = 4 } aoSource_ = AOSource::None;
     bool fused_ = true;
-    Readback blurred_, upsampled_;
+    Readback blurred_, denoised_, upsampled_;
     render::BufferHandle frameConstants_, viewConstants_, blurHConstants_, blurVConstants_, compositeConstants_;
     render::TextureHandle noise_;
     render::ShaderResourceViewHandle noiseView_;

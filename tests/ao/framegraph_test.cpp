@@ -232,7 +232,17 @@ TEST_F(FrameGraphAllocations, TemporalAddsMotionVectorsAndTheHistory) {
 }
 
 TEST_F(FrameGraphAllocations, DenoiseAddsTwoLevelsThatShareATargetWithTheRaw) {
-    // ao.raw (ssao .. denoise.1) and ao.denoised (denoise.2 on) never live at once.
+    // Fused (the default), the composite does the second level: no denoise.2, no ao.denoised
+    // until a reader asks for the AO buffer.
+    expectExactly({.method = AOMethod::SSAO, .denoise = true},
+                  plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2}, {"ao.denoise1", W, H, Format::R16F, kPx * 2}}),
+                  {"gbuffer", "ssao", "denoise.1", "composite"});
+    EXPECT_TRUE((*rig_)->ao().occlusionTexture().valid());
+    EXPECT_EQ(actual((*rig_)->ao().allocations()),
+              plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2}, {"ao.denoise1", W, H, Format::R16F, kPx * 2},
+                               {"ao.denoised", W, H, Format::R16F, kPx * 2}}));
+    // Unfused: ao.raw (ssao .. denoise.1) and ao.denoised (denoise.2 on) never live at once.
+    (*rig_)->ao().setFusedPasses(false);
     expectExactly({.method = AOMethod::SSAO, .denoise = true},
                   plus(gbuffer(), {{"ao.raw+ao.denoised", W, H, Format::R16F, kPx * 2},
                                    {"ao.denoise1", W, H, Format::R16F, kPx * 2}}),
@@ -240,16 +250,17 @@ TEST_F(FrameGraphAllocations, DenoiseAddsTwoLevelsThatShareATargetWithTheRaw) {
 }
 
 TEST_F(FrameGraphAllocations, BlurTemporalAndDenoiseTogether) {
-    // Each stage reads the one before it; two R16F textures serve five AO buffers, the
+    // Each stage reads the one before it; two R16F textures serve four AO buffers, the
     // blur's RG16F pairs one of their own (and no pass samples the texture it renders to:
-    // the fixture checks validation). The blur is not the last stage: blur.v stays a pass.
+    // the fixture checks validation). The blur is not the last stage: blur.v stays a pass;
+    // the composite does the denoise's second level.
     expectExactly({.method = AOMethod::HAAONear, .blur = true, .denoise = true, .temporal = true},
                   plus(plus(gbuffer(), {kMotion,
                                         {"ao.raw+ao.blurred+ao.denoise1", W, H, Format::R16F, kPx * 2},
                                         {"ao.blurH", W, H, Format::RG16F, kPx * 4},
-                                        {"ao.temporal+ao.denoised", W, H, Format::R16F, kPx * 2}}),
+                                        {"ao.temporal", W, H, Format::R16F, kPx * 2}}),
                        {temporalTargets(W, H)[1], temporalTargets(W, H)[2]}),
-                  {"gbuffer", "haao", "blur.h", "blur.v", "temporal", "denoise.1", "denoise.2", "composite"});
+                  {"gbuffer", "haao", "blur.h", "blur.v", "temporal", "denoise.1", "composite"});
 }
 
 TEST_F(FrameGraphAllocations, TheMethodsDefaultDecidesWhenUnset) {

@@ -1,6 +1,7 @@
 // The composite's fused steps on the GL backend, pixels read back from a real context:
-//  - the fused frame (vertical blur taps, or the joint-bilateral upsample, done in the
-//    composite) against the unfused one (blur.v and upsample as passes of their own) and
+//  - the fused frame (vertical blur taps, the last denoise level or the joint-bilateral
+//    upsample done in the composite) against the unfused one (blur.v, denoise.2 and
+//    upsample as passes of their own) and
 //    the AO buffer a reader gets from each;
 //  - the joint-bilateral upsample on a depth edge (a box in front of a far wall): closer to
 //    the full-resolution AO than a bilinear upsample of the same half-resolution buffer.
@@ -66,11 +67,14 @@ TEST_F(FusedPasses, TheFusedFrameMatchesTheUnfusedOneAndReadersGetTheSameAO) {
     const AOSettings blurred{.method = AOMethod::SSAO, .samples = 16, .radius = 0.5f, .blur = true};
     const AOSettings half{.method = AOMethod::SSAO, .samples = 16, .radius = 0.5f, .halfResolution = true};
     const AOSettings halfBlurred{.method = AOMethod::SSAO, .samples = 16, .radius = 0.5f, .blur = true, .halfResolution = true};
-    for (const AOSettings& base : {blurred, half, halfBlurred})
+    // GTAO's defaults: temporal accumulation, then the two-level denoise (the composite does
+    // the second level).
+    const AOSettings gtao{.method = AOMethod::GTAO, .samples = 16, .radius = 0.5f};
+    for (const AOSettings& base : {blurred, half, halfBlurred, gtao})
         for (DebugView view : {DebugView::Final, DebugView::AOOnly}) {
             AOSettings s = base;
             s.view = view;
-            SCOPED_TRACE(std::string(s.blur ? "blur " : "") + (s.halfResolution ? "half " : "full ") +
+            SCOPED_TRACE(std::string(toString(s.method)) + (s.blur ? " blur " : " ") + (s.halfResolution ? "half " : "full ") +
                          (view == DebugView::Final ? "final" : "AO only"));
             const Render fused = renderWith(r, s, true);
             const std::vector<std::string> fusedPasses = r.ao().executedPasses();
