@@ -4,7 +4,7 @@
 //   target 0: normal.xyz (view space, unit), w = Phong exponent / 1000
 //   target 1: linear depth = distance along -Z in view space (0 means "no surface")
 //   target 2: albedo.rgb, a = specular strength
-//   target 3 (when the frame has one: temporal AO): motion. xy = the texture-space offset
+//   target 3 (MOTION 1: the frame has one, for temporal AO): motion. xy = the texture-space offset
 //            from where this surface was the last frame to where it is (uv - previous
 //            uv), z = its last linear depth over this one (1: no change in depth)
 // Linear depth goes to its own 32-bit float target whatever the normal precision: it is
@@ -14,16 +14,20 @@
 in vec3 viewPosition;
 in vec3 viewNormal;
 in vec2 texcoord;
+#if MOTION
 in vec4 currentClip;
 in vec4 previousClip;
 in float previousDepth;
+#endif
 
 layout(binding = RTGI_TEX_DIFFUSE) uniform sampler2D diffuseMap;
 
 layout(location = 0) out vec4 outNormal;
 layout(location = 1) out float outDepth;
 layout(location = 2) out vec4 outAlbedo;
+#if MOTION
 layout(location = 3) out vec4 outMotion;
+#endif
 
 void main() {
     vec3 N = viewNormal;
@@ -36,9 +40,11 @@ void main() {
     outNormal = vec4(N, clamp(specularShininess.a, 0.0, 1000.0) / 1000.0);
     outDepth = max(-viewPosition.z, 1e-30);
     outAlbedo = vec4(albedo, clamp(dot(specularShininess.rgb, vec3(0.3333)), 0.0, 1.0));
+#if MOTION
     // A point behind the last frame's camera has no previous position: no motion, the
     // history's depth test rejects it.
     vec2 now = currentClip.xy / currentClip.w;
     vec2 before = previousClip.w > 1e-20 ? previousClip.xy / previousClip.w : now;
     outMotion = vec4((now - before) * 0.5, clamp(previousDepth / outDepth, 0.0, 1e4), 0.0);
+#endif
 }

@@ -18,9 +18,11 @@ layout(location = 3) in vec4 instancePreviousFrames;
 out vec3 viewPosition;
 out vec3 viewNormal;
 out vec2 texcoord;
+#if MOTION   // set by CAORenderer: the frame has a motion target (gbuffer.vert)
 out vec4 currentClip;
 out vec4 previousClip;
 out float previousDepth;
+#endif
 
 void main() {
     vec3 p, n;
@@ -30,6 +32,7 @@ void main() {
     viewNormal = mat3(instanceNormal0.xyz, instanceNormal1.xyz, instanceNormal2.xyz) * n;
     texcoord = uv;
     gl_Position = projection * vp;
+#if MOTION
     currentClip = gl_Position;
     // The last frame's pose: its keyframes interpolated, through its model-view.
     vec3 pp = p;
@@ -40,4 +43,5 @@ void main() {
     vec4 before = instancePreviousModelView * vec4(pp, 1.0);
     previousClip = previousProjection * before;
     previousDepth = -before.z;
+#endif
 }

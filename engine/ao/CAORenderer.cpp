@@ -26,14 +26,20 @@ constexpr float kBlurSharpness = 8.0f;
 
 CAORenderer::CAORenderer(CRenderDevice& device, const CResourceManager& res)
     : device_(device), graph_(device), resources_(res) {
-    gbufferProgram_ = buildProgram(device, res, "gbuffer.vert", "gbuffer.frag");
+    for (int motion = 0; motion < 2; ++motion) {
+        GBufferPrograms& g = gbuffer_[motion];
+        const std::string defines = "#define MOTION " + std::to_string(motion) + "\n";
+        const char* label = motion ? "gbuffer.motion" : "gbuffer";
+        g.program = buildProgram(device, res, "gbuffer.vert", "gbuffer.frag", defines);
+        g.pipeline = device.createPipeline({.program = g.program, .layout = staticMeshLayout(), .label = label});
+        // MD2 models: keyframes interpolated in the vertex shader, instanced (CAnimatedMesh.h).
+        g.md2Program = buildProgram(device, res, "gbuffer_md2.vert", "gbuffer.frag", defines);
+        g.md2Pipeline = device.createPipeline({.program = g.md2Program, .layout = animatedMeshLayout(),
+                                               .label = motion ? "gbuffer.md2.motion" : "gbuffer.md2"});
+    }
     blurHProgram_ = buildFullscreenProgram(device, res, "blur.frag", "#define BLUR_HORIZONTAL 1\n");
     blurVProgram_ = buildFullscreenProgram(device, res, "blur.frag");
     upsampleProgram_ = buildFullscreenProgram(device, res, "upsample.frag");
-    gbufferPipeline_ = device.createPipeline({.program = gbufferProgram_, .layout = staticMeshLayout(), .label = "gbuffer"});
-    // MD2 models: keyframes interpolated in the vertex shader, instanced (CAnimatedMesh.h).
-    gbufferMd2Program_ = buildProgram(device, res, "gbuffer_md2.vert", "gbuffer.frag");
-    gbufferMd2Pipeline_ = device.createPipeline({.program = gbufferMd2Program_, .layout = animatedMeshLayout(), .label = "gbuffer.md2"});
     blurHPipeline_ = device.createPipeline(fullscreenPipeline(blurHProgram_, "blur.h"));
     blurVPipeline_ = device.createPipeline(fullscreenPipeline(blurVProgram_, "blur.v"));
     upsamplePipeline_ = device.createPipeline(fullscreenPipeline(upsampleProgram_, "upsample"));
@@ -86,8 +92,12 @@ CAORenderer::~CAORenderer() {
     device_.destroyTexture(noise_);
     device_.destroySampler(pointSampler_);
     device_.destroySampler(linearSampler_);
-    for (auto p : {gbufferPipeline_, gbufferMd2Pipeline_, blurHPipeline_, blurVPipeline_, upsamplePipeline_}) device_.destroyPipeline(p);
-    for (auto p : {gbufferProgram_, gbufferMd2Program_, blurHProgram_, blurVProgram_, upsampleProgram_}) device_.destroyProgram(p);
+    for (const GBufferPrograms& g : gbuffer_) {
+        for (auto p : {g.pipeline, g.md2Pipeline}) device_.destroyPipeline(p);
+        for (auto p : {g.program, g.md2Program}) device_.destroyProgram(p);
+    }
+    for (auto p : {blurHPipeline_, blurVPipeline_, upsamplePipeline_}) device_.destroyPipeline(p);
+    for (auto p : {blurHProgram_, blurVProgram_, upsampleProgram_}) device_.destroyProgram(p);
     for (auto& [key, c] : composites_) {
         device_.destroyPipeline(c.pipeline);
         device_.destroyProgram(c.program);
@@ -237,15 +247,16 @@ void CAORenderer::addGBufferPass(std::uint32_t w, std::uint32_t h) {
                                 .depth = {.view = c.dsv(r.zbuffer), .load = LoadAction::Clear, .clearDepth = 1.0f}};
             MotionHistory* motion = r.motion.valid() ? &motion_ : nullptr;
             if (motion) pass.colors.push_back({.view = c.rtv(r.motion), .load = LoadAction::Clear, .clear = {0, 0, 1, 0}});
+            const GBufferPrograms& g = gbuffer_[motion ? 1 : 0];
             c.ctx.beginRenderPass(pass);
-            c.ctx.setPipeline(gbufferPipeline_);
+            c.ctx.setPipeline(g.pipeline);
             c.ctx.setUniformBuffer(Slot::FrameBlock, frameConstants_);
             const Frustum frustum(clipFromWorld_);
             const DrawOptions options{.frustum = frustumCulling ? &frustum : nullptr, .order = drawOrder};
             auto items = scene_->collect(Pass::Geometry);
             scene_->draw(c.ctx, items, &view_, motion, options);
             auto animated = scene_->collectAnimated(Pass::Geometry);
-            scene_->drawAnimated(c.ctx, animated, &view_, gbufferMd2Pipeline_, gbufferPipeline_, motion, options);
+            scene_->drawAnimated(c.ctx, animated, &view_, g.md2Pipeline, g.pipeline, motion, options);
             c.ctx.endRenderPass();
             if (motion) {
                 motion->view = view_;

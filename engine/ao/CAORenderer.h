@@ -175,8 +175,15 @@ private:
     glm::dmat4 view_{1.0};
     glm::dmat4 clipFromWorld_{1.0};   // this frame's projection * view, for culling
 
-    render::ProgramHandle gbufferProgram_, gbufferMd2Program_, blurHProgram_, blurVProgram_, upsampleProgram_;
-    render::PipelineHandle gbufferPipeline_, gbufferMd2Pipeline_, blurHPipeline_, blurVPipeline_, upsamplePipeline_;
+    // The G-buffer's programs, [0] without and [1] with the motion target (MOTION in
+    // gbuffer.vert/.frag): a frame without temporal AO computes no last pose.
+    struct GBufferPrograms {
+        render::ProgramHandle program, md2Program;
+        render::PipelineHandle pipeline, md2Pipeline;
+    };
+    GBufferPrograms gbuffer_[2];
+    render::ProgramHandle blurHProgram_, blurVProgram_, upsampleProgram_;
+    render::PipelineHandle blurHPipeline_, blurVPipeline_, upsamplePipeline_;
     const CResourceManager& resources_;
     // One composite program per combination of compile-time options met so far.
     struct CompositeProgram {
