@@ -130,11 +130,12 @@ TEST_F(FrameGraphAllocations, ProbePassRunsAfterTheTechniqueAndLeavesWithItsTarg
         inputsValid = in.normal.valid() && in.depth.valid() && c.rtv(in.target).valid() && in.view.valid() &&
                       in.noise.valid() && in.pointSampler.valid();
     });
+    // The blurred frame: the composite does the vertical taps (no blur.v, no ao.blurred).
     expectExactly({.method = AOMethod::SSAO, .blur = true},
-                  plus(gbuffer(), {{"ao.raw+ao.blurred", W, H, Format::R16F, kPx * 2},
-                                   {"ao.blurH", W, H, Format::R16F, kPx * 2},
+                  plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2},
+                                   {"ao.blurH", W, H, Format::RG16F, kPx * 4},
                                    {"bench.probe", W, H, Format::R16F, kPx * 2}}),
-                  {"gbuffer", "ssao", "probe", "blur.h", "blur.v", "composite"});
+                  {"gbuffer", "ssao", "probe", "blur.h", "composite"});
     EXPECT_EQ(calls, 1);
     EXPECT_TRUE(inputsValid);
     (*rig_)->ao().setProbePass({});
