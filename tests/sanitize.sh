@@ -73,7 +73,11 @@ asan_part() {
   run_binary "$build" tests/convert/rtgi_convert_tests
   run_binary "$build" tests/render/rtgi_image_compare_tests
   run_binary "$build" tests/app/rtgi_input_script_tests
-  run_binary "$build" tests/backend/rtgi_backend_tests '*null*:*Null*'
+  # The null backend's cases only: the GL instance of a case named for null handles
+  # (Conformance.NullHandleIsReportedNotCrashed/gl) matched too, and with Mesa
+  # 22.3.6-1+deb12u2 every GL context leaks 128 bytes inside eglInitialize, through JIT
+  # frames LeakSanitizer's fast unwinder cannot name (so no suppression can match them).
+  run_binary "$build" tests/backend/rtgi_backend_tests '*null*:*Null*-*/gl'
   if ((${#replay[@]})); then
     if (cd "$build" && ctest -R '^fuzz\.replay\.' --output-on-failure >"$build/replay.log" 2>&1); then
       say "  fuzz corpus replay: $(grep -E 'tests passed' "$build/replay.log")"
