@@ -14,7 +14,6 @@
 // Scenes load once per process (FrameRig caches them). A scene whose data is absent is
 // skipped with SkipWithError naming the file; RTGI_SCENES overrides the scenes folder.
 #include <benchmark/benchmark.h>
-#include <sys/resource.h>
 
 #include <map>
 #include <string>
@@ -22,6 +21,7 @@
 
 #include "ao/techniques/TechniqueRegistry.h"
 #include "frames/FrameRig.h"
+#include "frames/ProcessStats.h"
 
 namespace rtgi::bench {
 namespace {
@@ -39,15 +39,6 @@ const std::vector<MethodCase>& methods() {
         return out;
     }();
     return m;
-}
-
-// CPU time of the whole process, every thread (llvmpipe's rasterizer threads included), ms.
-// On a shared machine it moves less with the load than wall time does.
-double processCpuMs() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    auto ms = [](const timeval& t) { return double(t.tv_sec) * 1e3 + double(t.tv_usec) * 1e-3; };
-    return ms(u.ru_utime) + ms(u.ru_stime);
 }
 
 // The rig and a scene, or nullptr after marking the benchmark skipped (no EGL, no data).

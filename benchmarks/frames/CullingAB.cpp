@@ -13,36 +13,18 @@
 #include <cstdint>
 #include <cstdio>
 #include <exception>
-#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <sys/resource.h>
 
 #include "BenchExtensions.h"
 #include "ProgramOptions.h"
 #include "core/Numbers.h"
 #include "frames/FrameRig.h"
+#include "frames/ProcessStats.h"
 
 namespace rtgi::bench {
 namespace {
-
-// CPU seconds this process has used (every thread: llvmpipe's rasterizer threads too).
-// Under load the wall clock and timer queries also count time spent waiting for a core;
-// CPU time counts only the work, so it separates configurations on a busy machine.
-double cpuSeconds() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-std::string loadAverage() {
-    std::ifstream in("/proc/loadavg");
-    std::string a, b, c;
-    in >> a >> b >> c;
-    return a + " " + b + " " + c;
-}
 
 struct Config {
     const char* name;
@@ -99,9 +81,9 @@ int runCullingAB(int argc, char** argv) {
             for (const Config& c : kConfigs) {
                 const RunOptions run{.frames = frames, .stride = std::max(1, kPathFrames / frames),
                                      .frustumCulling = c.cull, .drawOrder = c.order};
-                const double cpu0 = cpuSeconds();
+                const double cpu0 = processCpuMs();
                 const FrameStats st = rig.run(*s, ssao, w, h, run);
-                const double cpuMs = 1e3 * (cpuSeconds() - cpu0) / double(run.warmup + run.frames);
+                const double cpuMs = (processCpuMs() - cpu0) / double(run.warmup + run.frames);
                 cpu[c.name].push_back(cpuMs);
                 gbuffer[c.name].push_back(st.pass("gbuffer"));
                 frame[c.name].push_back(st.medianMs);

@@ -29,6 +29,7 @@
 #include "core/Numbers.h"
 #include "ProgramOptions.h"
 #include "frames/FrameRig.h"
+#include "frames/ProcessStats.h"
 #include "frames/PassRecord.h"
 #include "frames/PassTable.h"
 #include "scene/SceneFraming.h"
@@ -60,13 +61,6 @@ std::string thousands(std::size_t n) {
     std::string s = std::to_string(n);
     for (int i = int(s.size()) - 3; i > 0; i -= 3) s.insert(std::size_t(i), ",");
     return s;
-}
-
-std::string loadAvg() {
-    std::ifstream in("/proc/loadavg");
-    std::string a, b, c;
-    in >> a >> b >> c;
-    return a + " " + b + " " + c;
 }
 
 struct Options {
@@ -154,7 +148,7 @@ int runTable(int argc, char** argv) {
         return 1;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const std::string loadStart = loadAvg();
+    const std::string loadStart = loadAverage();
     // Fewer frames than a path loop: spread them over the whole loop (fixed step, strided).
     const int stride = std::max(1, kPathFrames / o.frames);
     std::ostringstream md;
@@ -446,7 +440,7 @@ int runTable(int argc, char** argv) {
     head << "### Machine and run\n\n"
          << "- CPU: " << cpuModel() << ", " << std::thread::hardware_concurrency() << " logical cores\n"
          << "- Renderer: " << rig->renderer() << " — OpenGL " << rig->rendererVersion() << " (EGL, headless)\n"
-         << "- Load average (1/5/15 min) at start: " << loadStart << "; at end: " << loadAvg() << "\n"
+         << "- Load average (1/5/15 min) at start: " << loadStart << "; at end: " << loadAverage() << "\n"
          << "- Run: `" << cmd << "`, " << date << ", " << fmt("%.0f s", secs) << "; warm-up 5 frames, then "
          << o.frames << " frames, every " << stride << (stride == 1 ? "st" : "th") << " frame of the camera path (scene time 1/60 s a frame, path " << kPathFrames << " frames a loop, one "
          << "animated node, one moving light); each frame ends with finish()\n\n";
