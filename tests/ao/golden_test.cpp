@@ -62,7 +62,7 @@ TEST(AOGolden, CornellBox) {
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
     const C3DModel model = loadModel(path);
-    rig.scene().root().addChild("cornell").addEntity({.mesh = CMesh::create(rig.device(), model, "cornell")});
+    rig.add(model, "cornell");
     // Looking in through the open front, a little above the boxes' tops.
     rig.camera().setPerspective(glm::radians(60.0f), 0.01f, 20.0f);
     rig.camera().lookAt({0.0f, 1.0f, 3.0f}, {0.0f, 0.9f, 0.0f});
@@ -78,7 +78,7 @@ TEST(AOGolden, Sponza) {
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
     const C3DModel model = loadModel(path);
-    rig.scene().root().addChild("sponza").addEntity({.mesh = CMesh::create(rig.device(), model, "sponza")});
+    rig.add(model, "sponza");
     // Inside the atrium, along its length, looking at the far arcades (as rtgi-demo does).
     const Bounds b = model.bounds();
     const glm::vec3 size = b.max - b.min, centre = (b.min + b.max) * 0.5f;

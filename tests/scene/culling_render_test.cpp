@@ -77,7 +77,7 @@ TEST(CullingRender, SponzaFromInsideIsUnchanged) {
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
     const C3DModel model = loadModel(path);
-    rig.scene().root().addChild("sponza").addEntity({.mesh = CMesh::create(rig.device(), model, "sponza")});
+    rig.add(model, "sponza");
     const Bounds b = model.bounds();
     const glm::vec3 size = b.max - b.min, centre = (b.min + b.max) * 0.5f;
     const float extent = std::max({size.x, size.y, size.z});
@@ -110,7 +110,7 @@ TEST(CullingRender, CornellBoxIsUnchanged) {
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
     const C3DModel model = loadModel(path);
-    rig.scene().root().addChild("cornell").addEntity({.mesh = CMesh::create(rig.device(), model, "cornell")});
+    rig.add(model, "cornell");
     rig.scene().lights().push_back({.name = "ceiling", .position = {0.0f, 1.85f, 0.0f}, .color = {1.0f, 0.95f, 0.85f},
                                    .intensity = 1.0f, .range = 5.0f});
     rig.camera().setPerspective(glm::radians(60.0f), 0.01f, 20.0f);
