@@ -15,6 +15,10 @@
 // The sample placement and those skips are include/ssaosamples.glsl, shared with the
 // benchmarks' fetch floor. SAMPLES and ORTHO are compile-time (SSAOTechnique builds one
 // program per pair): the loop unrolls and no sample branches on the camera's mode.
+// DEINTERLEAVE 1 or 2 (engine/ao/Deinterleave.h): the target is the AO buffer as 16
+// layers, texel q of layer l the AO pixel 4q + l, so the fragments one draw shades side by
+// side share one reflection vector and fetch close together; the pixel and its samples
+// are the interleaved pass's (1: read from the depth layers, 2: from the full depth).
 #include "include/aoparams.glsl"
 #include "include/ssaoparams.glsl"
 #include "include/ssaosamples.glsl"
@@ -23,8 +27,19 @@ in vec2 uv;
 out float occlusion;
 
 void main() {
+#if DEINTERLEAVE
+    ivec2 aoSize = ivec2(targetSize.xy);
+    ivec2 layerSize = (aoSize + 3) >> 2;
+    ivec2 t = ivec2(gl_FragCoord.xy);
+    ivec2 layer = t / layerSize;
+    ivec2 a = 4 * (t - layer * layerSize) + layer;
+    if (any(greaterThanEqual(a, aoSize))) { occlusion = 0.0; return; }   // past the edge (odd sizes)
+    vec2 fragCoord = vec2(a) + 0.5;
+#else
+    vec2 fragCoord = gl_FragCoord.xy;
+#endif
     SSAOPixel p;
-    if (!ssaoPixel(p)) { occlusion = 0.0; return; }   // background, or NaN guard
+    if (!ssaoPixel(fragCoord, p)) { occlusion = 0.0; return; }   // background, or NaN guard
 
     // The falloff 1 / (1 + (zd / radius)^2 k) with k / radius^2 taken once.
     float falloff = ssao.falloff / (ssao.radius * ssao.radius);

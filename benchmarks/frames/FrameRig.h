@@ -148,6 +148,16 @@ private:
     bool fetchFloorOn_ = false, fetchRan_ = false;
 };
 
+// The thesis's AO radius as a fraction of a scene's diagonal: "Our sphere has radius 15",
+// on the Sibenik 3DS it measured, which our loader keeps in its file's units (turned Z-up
+// to Y-up, not scaled), so 15 over that model's diagonal, the same fraction on the other
+// scenes. `sibenik`: the loaded Sibenik scene, or nullptr without the file, when the
+// fraction is the one measured on it once (15 / 152.8; 126 x 32.6 x 80 units).
+inline float thesisRadiusFraction(const BenchScene* sibenik) {
+    constexpr float kThesisRadius = 15.0f;
+    return sibenik ? kThesisRadius / sibenik->diagonal : kThesisRadius / 152.8f;
+}
+
 // Where the shared scenes are: $RTGI_SCENES, else the build's RTGI_DEFAULT_SCENES_DIR.
 std::string scenesDir();
 // Least-squares slope of log(y) on log(x).

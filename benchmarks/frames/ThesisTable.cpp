@@ -111,14 +111,8 @@ std::string fileName(const std::string& arg) {
     return !arg.empty() && arg[0] == '/' ? std::filesystem::path(arg).filename().string() : arg;
 }
 
-// The two AO radii the Figure 11 table is measured at. The thesis's: "Our sphere has
-// radius 15" on the Sibenik 3DS, which our loader keeps in its file's units (turned Z-up
-// to Y-up, not scaled), so 15 units there and the same fraction of the bounding box's
-// diagonal on the other scenes. Ours: 3 % of the diagonal (SceneFraming's default).
-constexpr float kThesisRadius = 15.0f;
-// For a run without the Sibenik file: 15 over its diagonal as our loader measures it
-// (152.8 units; 126 x 32.6 x 80). With the file the fraction is computed from it.
-constexpr float kThesisFractionWithoutSibenik = 15.0f / 152.8f;
+// The two AO radii the Figure 11 table is measured at: the thesis's (thesisRadiusFraction,
+// FrameRig.h) and ours, 3 % of the diagonal (SceneFraming's default).
 struct RadiusTable {
     const char* id;        // the key in --save files
     const char* heading;   // in the report
@@ -160,8 +154,7 @@ int runTable(int argc, char** argv) {
     std::string absent[3];
     for (int r = 0; r < 3; ++r)
         if (!(scenes[r] = rig->scene(kThesis[r].key))) absent[r] = rig->whyAbsent(kThesis[r].key);
-    const bool sibenikHere = scenes[2] != nullptr;
-    const float thesisFraction = sibenikHere ? kThesisRadius / scenes[2]->diagonal : kThesisFractionWithoutSibenik;
+    const float thesisFraction = thesisRadiusFraction(scenes[2]);
     auto radius = [&](int t, int r) {
         return t == 0 ? thesisFraction * scenes[r]->diagonal : kAORadiusOfDiagonal * scenes[r]->diagonal;
     };
@@ -208,7 +201,7 @@ int runTable(int argc, char** argv) {
        << "The thesis: \"Our sphere has radius 15\", on the Sibenik 3DS it measured; our loader keeps that file's units "
           "(the scene is turned Z-up to Y-up, not scaled), so 15 units there: "
        << fmt("%.2f %%", 100.0 * thesisFraction) << " of its bounding box's diagonal"
-       << (sibenikHere ? "" : " (Sibenik absent from this run: the fraction measured on it once)")
+       << (scenes[2] ? "" : " (Sibenik absent from this run: the fraction measured on it once)")
        << ". The headline table uses that fraction of every scene's diagonal; the second table uses our default, 3 %.\n\n"
        << "| scene | diagonal | thesis radius | 3 % radius |\n| --- | --- | --- | --- |\n";
     for (int r = 0; r < 3; ++r)

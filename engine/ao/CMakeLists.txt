@@ -10,6 +10,7 @@ add_library(rtgi_ao
   AOOverrides.cpp
   CAORenderer.cpp
   DepthMipChain.cpp
+  Deinterleave.cpp
   CAODenoiser.cpp
   FullscreenPass.cpp
   techniques/TechniqueRegistry.cpp

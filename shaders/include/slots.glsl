@@ -45,6 +45,12 @@
 #define RTGI_TEX_AO_COARSE 3
 // horizon.frag: the depth MIP chain's atlas of levels 1.. (level 0 is RTGI_TEX_AO_DEPTH)
 #define RTGI_TEX_AO_DEPTH_CHAIN 4
+// ssao.frag with DEINTERLEAVE 1: the G-buffer depth split into 16 layers (Deinterleave.h)
+#define RTGI_TEX_AO_DEPTH_LAYERS 5
+
+// deinterleave.frag and reinterleave.frag (engine/ao/Deinterleave.h)
+#define RTGI_TEX_DEINTERLEAVE_SOURCE 0
+#define RTGI_TEX_REINTERLEAVE_LAYERS 0
 
 // depthmip.frag
 #define RTGI_TEX_DEPTH_MIP_SOURCE 0

@@ -7,9 +7,13 @@
 //   ORTHO    1 for an orthographic camera, 0 for a perspective one;
 //   DEPTH_MIP (optional, 0 if absent) 1: far samples read the depth MIP chain
 //            (DepthMipChain.h) at RTGI_TEX_AO_DEPTH_CHAIN, ssao.depthLevels levels.
+//   DEINTERLEAVE (optional, 0 if absent) 1: samples read the depth layer of their pixel's
+//            4x4 position (Deinterleave.h) at RTGI_TEX_AO_DEPTH_LAYERS, so they land on
+//            the pixels (4x + i, 4y + j) of the pixel's own (i, j) = g & 3; 2 (or 0): the
+//            full-resolution depth. (Which pixel a fragment is, is the caller's: ssao.frag.)
 //
 //     SSAOPixel p;
-//     if (!ssaoPixel(p)) { background: no samples }
+//     if (!ssaoPixel(p)) { background: no samples }      // or ssaoPixel(fragCoord, p)
 //     for (int i = 0; i < SAMPLES; ++i) {
 //         SSAOSample s;
 //         bool valid = ssaoSample(p, i, s);              // false: behind the camera or off the screen
@@ -24,12 +28,18 @@
 #ifndef DEPTH_MIP
 #define DEPTH_MIP 0
 #endif
+#ifndef DEINTERLEAVE
+#define DEINTERLEAVE 0
+#endif
 
 layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
 layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
 layout(binding = RTGI_TEX_AO_NOISE) uniform sampler2D noiseMap;
 #if DEPTH_MIP
 layout(binding = RTGI_TEX_AO_DEPTH_CHAIN) uniform sampler2D depthChain;   // levels 1.. (DepthMipChain.h)
+#endif
+#if DEINTERLEAVE == 1
+layout(binding = RTGI_TEX_AO_DEPTH_LAYERS) uniform sampler2D depthLayers;   // 16 layers (Deinterleave.h)
 #endif
 
 struct SSAOPixel {
@@ -47,10 +57,12 @@ struct SSAOSample {
     float depth;      // its own linear depth, -Q.z
 };
 
-// false for background (depth 0, or NaN): such a pixel takes no samples.
-bool ssaoPixel(out SSAOPixel p) {
+// false for background (depth 0, or NaN): such a pixel takes no samples. fragCoord: the
+// centre of the AO target's pixel (gl_FragCoord.xy unless the caller renders in another
+// order, as deinterleaved SSAO does).
+bool ssaoPixel(vec2 fragCoord, out SSAOPixel p) {
     ivec2 gsize = ivec2(gbufferSize.xy);
-    p.g = clamp(ivec2(gl_FragCoord.xy * gbufferSize.xy * targetSize.zw), ivec2(0), gsize - 1);
+    p.g = clamp(ivec2(fragCoord * gbufferSize.xy * targetSize.zw), ivec2(0), gsize - 1);
     p.depth = texelFetch(depthMap, p.g, 0).r;
     if (!(p.depth > 0.0)) return false;
     p.P = reconstructPosition((vec2(p.g) + 0.5) * gbufferSize.zw, p.depth);
@@ -65,6 +77,7 @@ bool ssaoPixel(out SSAOPixel p) {
     p.radiusPixels = ssao.radius / max(pixelFootprint(p.depth), 1e-12);
     return true;
 }
+bool ssaoPixel(out SSAOPixel p) { return ssaoPixel(gl_FragCoord.xy, p); }
 
 // Sample i of the kernel, reflected about the pixel's random vector and into the normal's
 // hemisphere, projected to a G-buffer texel. false when it lands behind the camera or off
@@ -99,7 +112,9 @@ bool ssaoSample(SSAOPixel p, int i, out SSAOSample s) {
 // the length, so neighbouring pixels mostly pick the same level and the branch stays
 // coherent) reads level floor(log2(pixels)) - 3 of the chain, where texels hold one real
 // surface point each, and s.texel becomes that point's full-resolution pixel (so the
-// tangent-plane test is exact).
+// tangent-plane test is exact). With DEINTERLEAVE 1 the other samples read the pixel's
+// depth layer at the layer pixel nearest s.texel (at most 2 pixels away in x and in y),
+// and s.texel becomes that pixel, for the same reason.
 float ssaoFetch(SSAOPixel p, int i, inout SSAOSample s) {
 #if DEPTH_MIP
     int level = clamp(int(log2(max(ssao.kernel[i].w * p.radiusPixels, 1.0))) - 3, 0, ssao.depthLevels - 1);
@@ -117,5 +132,13 @@ float ssaoFetch(SSAOPixel p, int i, inout SSAOSample s) {
         return found.x;
     }
 #endif
+#if DEINTERLEAVE == 1
+    ivec2 gsize = ivec2(gbufferSize.xy);
+    ivec2 layer = p.g & 3;
+    ivec2 q = clamp((s.texel - layer + 2) >> 2, ivec2(0), (gsize - 1 - layer) >> 2);
+    s.texel = 4 * q + layer;
+    return texelFetch(depthLayers, layer * ((gsize + 3) >> 2) + q, 0).r;
+#else
     return texelFetch(depthMap, s.texel, 0).r;
+#endif
 }

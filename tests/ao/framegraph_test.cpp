@@ -212,6 +212,26 @@ TEST_F(FrameGraphAllocations, SSAODepthMipAddsTheDepthChain) {
     expectExactly(s, plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2}}), {"gbuffer", "ssao", "composite"});
 }
 
+// SSAO's deinterleave option (ao/Deinterleave.h): "layers" splits the depth into 16 layers
+// (an atlas of 4 x ceil(side / 4) texels a side) and renders the AO buffer's layers, which a
+// pass after it puts back together; "order" renders the layers from the full depth.
+TEST_F(FrameGraphAllocations, SSAODeinterleaveAddsTheLayersAndTheirPasses) {
+    const Alloc depthLayers{"ao.depthLayers", W, H, Format::R32F, kPx * 4};
+    const Alloc raw{"ao.raw", W, H, Format::R16F, kPx * 2}, rawHalf{"ao.raw", W / 2, H / 2, Format::R16F, kPx / 2};
+    const Alloc layers{"ao.layers", W, H, Format::R16F, kPx * 2};
+    const Alloc layersHalf{"ao.layers", 52, 32, Format::R16F, std::size_t(52) * 32 * 2};   // 50 x 30 rounded up
+    AOSettings s{.method = AOMethod::SSAO};
+    s.set("deinterleave", 1.0f);
+    expectExactly(s, plus(gbuffer(), {depthLayers, layers, raw}),
+                  {"gbuffer", "ssao.deinterleave", "ssao", "ssao.reinterleave", "composite"});
+    s.halfResolution = true;
+    expectExactly(s, plus(gbuffer(), {depthLayers, layersHalf, rawHalf}),
+                  {"gbuffer", "ssao.deinterleave", "ssao", "ssao.reinterleave", "composite"});
+    s.halfResolution = false;
+    s.set("deinterleave", 2.0f);
+    expectExactly(s, plus(gbuffer(), {layers, raw}), {"gbuffer", "ssao", "ssao.reinterleave", "composite"});
+}
+
 TEST_F(FrameGraphAllocations, SwitchingAtRunTimeRebuildsToTheNewExactSet) {
     const auto ssaoBlur = plus(gbuffer(), {{"ao.raw", W, H, Format::R16F, kPx * 2},
                                            {"ao.blurH", W, H, Format::RG16F, kPx * 4}});

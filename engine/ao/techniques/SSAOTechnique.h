@@ -3,7 +3,10 @@
 // radius compared against the depth buffer. Its parameters: falloff (the k of
 // 1 / (1 + zd^2 k)), bias (offset along the normal, in radii) and depthMip (off by
 // default: samples far from their pixel read a coarser level of a depth MIP chain,
-// DepthMipChain.h, SAO's trick for keeping fetches close together).
+// DepthMipChain.h, SAO's trick for keeping fetches close together) and deinterleave (off
+// by default: the pass renders 16 layers of one noise vector each, Deinterleave.h; "layers"
+// also reads the depth of the pixel's own layer, a grid 4 pixels coarser, "order" the full
+// depth, so its picture is the interleaved pass's).
 //
 // The sample count and the camera's mode are compile-time constants of the shader (a loop
 // llvmpipe unrolls, no per-sample branch on the projection): the technique builds the
