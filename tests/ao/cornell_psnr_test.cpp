@@ -14,11 +14,9 @@
 #include <string>
 
 #include "AOTestCases.h"
+#include "CornellView.h"
 #include "TestData.h"
-#include "ViewReference.h"
-#include "model/ModelFactory.h"
 #include "reference/Metrics.h"
-#include "scene/SceneFraming.h"
 
 namespace rtgi::test {
 namespace {
@@ -41,26 +39,16 @@ constexpr std::uint32_t kSize = 256;
 constexpr int kSamples = 16;   // each method's sample count (AOSettings::samples)
 // Frames rendered before reading back: a method that accumulates over frames settles.
 constexpr int kFrames = 8;
-// rtgi-tradeoff's middle radius (apps/tradeoff/views.json): 5% of the scene's diagonal.
-constexpr float kRadiusOfDiagonal = 0.05f;
 
 TEST(CornellPSNR, EveryMethodStaysAboveItsFloor) {
     RTGI_REQUIRE_SCENE(path, "cornell-box/CornellBox-Original.obj");
     TestRenderer made("gl", kSize, kSize);
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
-    const SceneFraming framing = frameScene(rig.add(loadModel(path)));
-    const float radius = kRadiusOfDiagonal * framing.diagonal;
-    // From above the open front, looking down past the tall box to the short one.
-    rig.camera().setPerspective(glm::radians(60.0f), framing.nearPlane, framing.farPlane);
-    rig.camera().lookAt({0.6f, 1.6f, 2.0f}, {-0.4f, 0.5f, 0.0f});
-
     const auto t0 = std::chrono::steady_clock::now();
-    rig.render({.method = AOMethod::SSAO, .radius = radius});
-    reference::ReferenceOptions o;
-    o.radius = radius;
-    const tradeoff::ViewReference v =
-        tradeoff::computeViewReference(rig.device(), rig.ao(), rig.scene(), rig.camera(), int(kSize), int(kSize), o);
+    const CornellView view = setUpCornellView(rig, path, kSize);
+    const float radius = view.radius;
+    const tradeoff::ViewReference& v = view.reference;
     const double referenceSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_GT(v.stats.covered, std::size_t(kSize) * kSize / 2) << "the box should fill most of the view";
     EXPECT_EQ(v.result.invalidPixels, 0u);

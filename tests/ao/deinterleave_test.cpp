@@ -93,10 +93,31 @@ TEST(DeinterleavedSSAO, EqualsTheInterleavedPass) {
         EXPECT_EQ(o.nonFinite + l.nonFinite, 0u);
         EXPECT_LE(o.max, kOrderMaxDifference);
         EXPECT_LE(l.mean, kLayersMeanDifference);
+        EXPECT_NE(layers.pixels, off.pixels) << "layers changed nothing: the depth layers are not read";
         std::printf("[ info     ] %s: order max |diff| %.5f; layers mean |diff| %.5f, max %.3f\n", name(c).c_str(), o.max,
                     l.mean, l.max);
         EXPECT_EQ(made->device().validation().count(), 0u);
     }
+}
+
+// With SSAO's depthMip on as well: far samples read the chain, the others the layers.
+TEST(DeinterleavedSSAO, CombinesWithTheDepthChain) {
+    TestRenderer made("gl", 257, 131);
+    RTGI_REQUIRE_RENDERER(made);
+    cornerScene(*made, false);
+    AOSettings s = ssao("off", false, false);
+    s.samples = 32, s.radius = 1.0f;   // reaches past 16 pixels: the chain's levels are read
+    s.set("depthMip", 1.0f);
+    made->render(s);
+    const FloatImage off = made->occlusion();
+    for (const float mode : {1.0f, 2.0f}) {
+        s.set("deinterleave", mode);
+        made->render(s);
+        const Difference d = compare(off, made->occlusion());
+        EXPECT_EQ(d.nonFinite, 0u);
+        EXPECT_LE(mode == 2.0f ? d.max : d.mean, mode == 2.0f ? kOrderMaxDifference : kLayersMeanDifference) << mode;
+    }
+    EXPECT_EQ(made->device().validation().count(), 0u);
 }
 
 // The invariant of AOInvariants.UnoccludedPlaneShowsNoOcclusion..., for both builds.
