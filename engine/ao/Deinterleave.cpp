@@ -23,33 +23,13 @@ CDeinterleave::~CDeinterleave() {
 }
 
 FGResource CDeinterleave::addDepthLayers(const AddPass& add, FGResource depth, std::uint32_t w, std::uint32_t h) {
-    depth_ = depth;
-    add(std::string(kSplitPass),
-        [&, w, h](FGBuilder& b) {
-            b.read(depth_);
-            depthLayers_ = b.create({"ao.depthLayers", atlasSide(w), atlasSide(h), Format::R32F});
-        },
-        [this](FGContext& c) {
-            c.ctx.setShaderResource(RTGI_TEX_DEINTERLEAVE_SOURCE, c.srv(depth_));
-            drawFullscreen(c, splitPipeline_, c.rtv(depthLayers_), view_);
-            c.ctx.setShaderResource(RTGI_TEX_DEINTERLEAVE_SOURCE, {});
-        });
-    return depthLayers_;
+    return addTexturePass(add, std::string(kSplitPass), depth, RTGI_TEX_DEINTERLEAVE_SOURCE,
+                          {"ao.depthLayers", atlasSide(w), atlasSide(h), Format::R32F}, splitPipeline_, view_);
 }
 
 FGResource CDeinterleave::addReinterleave(const AddPass& add, FGResource layers, std::uint32_t aw, std::uint32_t ah) {
-    aoLayers_ = layers;
-    add(std::string(kJoinPass),
-        [&, aw, ah](FGBuilder& b) {
-            b.read(aoLayers_);
-            ao_ = b.create({"ao.raw", aw, ah, Format::R16F});
-        },
-        [this](FGContext& c) {
-            c.ctx.setShaderResource(RTGI_TEX_REINTERLEAVE_LAYERS, c.srv(aoLayers_));
-            drawFullscreen(c, joinPipeline_, c.rtv(ao_), view_);
-            c.ctx.setShaderResource(RTGI_TEX_REINTERLEAVE_LAYERS, {});
-        });
-    return ao_;
+    return addTexturePass(add, std::string(kJoinPass), layers, RTGI_TEX_REINTERLEAVE_LAYERS,
+                          {"ao.raw", aw, ah, Format::R16F}, joinPipeline_, view_);
 }
 
 } // namespace rtgi::ao

@@ -47,7 +47,6 @@ private:
     render::ProgramHandle splitProgram_, joinProgram_;
     render::PipelineHandle splitPipeline_, joinPipeline_;
     render::BufferHandle view_;
-    FGResource depth_, depthLayers_, aoLayers_, ao_;
 };
 
 } // namespace rtgi::ao

@@ -33,20 +33,10 @@ CDepthMipChain::Layout CDepthMipChain::layout(std::uint32_t w, std::uint32_t h) 
 }
 
 FGResource CDepthMipChain::addPass(const AddPass& add, FGResource depth, std::uint32_t w, std::uint32_t h) {
-    depth_ = depth;
     const Layout l = layout(w, h);
     if (l.levels == 1) return depth;
-    add(std::string(kPass),
-        [&](FGBuilder& b) {
-            b.read(depth_);
-            atlas_ = b.create({"ao.depthChain", l.atlasWidth, l.atlasHeight, Format::RGBA32F});
-        },
-        [this](FGContext& c) {
-            c.ctx.setShaderResource(RTGI_TEX_DEPTH_MIP_SOURCE, c.srv(depth_));
-            drawFullscreen(c, pipeline_, c.rtv(atlas_), view_);
-            c.ctx.setShaderResource(RTGI_TEX_DEPTH_MIP_SOURCE, {});
-        });
-    return atlas_;
+    return addTexturePass(add, std::string(kPass), depth, RTGI_TEX_DEPTH_MIP_SOURCE,
+                          {"ao.depthChain", l.atlasWidth, l.atlasHeight, Format::RGBA32F}, pipeline_, view_);
 }
 
 } // namespace rtgi::ao

@@ -50,7 +50,6 @@ private:
     render::ProgramHandle program_;
     render::PipelineHandle pipeline_;
     render::BufferHandle view_;
-    FGResource depth_, atlas_;
 };
 
 } // namespace rtgi::ao

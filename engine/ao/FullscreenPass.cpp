@@ -1,5 +1,8 @@
 #include "ao/FullscreenPass.h"
 
+#include <array>
+#include <memory>
+
 #include "ao/AOConstants.h"
 #include "core/Error.h"
 #include "render/CShaderSource.h"
@@ -40,6 +43,25 @@ void drawFullscreen(CRenderContext& ctx, PipelineHandle pipeline, RenderTargetVi
     if (own) ctx.setUniformBuffer(kPassBlock, own);
     ctx.draw(3);
     ctx.endRenderPass();
+}
+
+FGResource addTexturePass(const AddPass& add, const std::string& name, FGResource input, std::uint32_t slot,
+                          const FGTextureDesc& out, PipelineHandle pipeline, BufferHandle view) {
+    // The pass's input and target, shared by its set-up (which runs inside add) and its
+    // execution (each frame, for as long as the graph lives).
+    auto io = std::make_shared<std::array<FGResource, 2>>(std::array<FGResource, 2>{input, {}});
+    add(
+        name,
+        [io, out](FGBuilder& b) {
+            b.read((*io)[0]);
+            (*io)[1] = b.create(out);
+        },
+        [io, slot, pipeline, view](FGContext& c) {
+            c.ctx.setShaderResource(slot, c.srv((*io)[0]));
+            drawFullscreen(c, pipeline, c.rtv((*io)[1]), view);
+            c.ctx.setShaderResource(slot, {});
+        });
+    return (*io)[1];
 }
 
 BufferHandle createConstantBuffer(CRenderDevice& device, std::size_t size, const char* label) {

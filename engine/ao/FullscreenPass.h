@@ -7,9 +7,15 @@
 //     PipelineHandle pipe = device.createPipeline(fullscreenPipeline(p, "ssao"));
 //     c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(depth), pointSampler);
 //     drawFullscreen(c, pipe, c.rtv(target), viewConstants, ssaoConstants);
+//
+// A pass that turns one texture into a new one (a depth chain, a layer split) in one call:
+//
+//     FGResource out = addTexturePass(add, "depth.mip", depth, RTGI_TEX_DEPTH_MIP_SOURCE,
+//                                     {"ao.depthChain", w, h, Format::RGBA32F}, pipe, viewConstants);
 #include <string>
 
 #include "framegraph/CFrameGraph.h"
+#include "ao/techniques/AOTechnique.h"
 #include "core/CResourceManager.h"
 #include "render/CRenderDevice.h"
 
@@ -31,6 +37,11 @@ void drawFullscreen(FGContext& c, render::PipelineHandle pipeline, render::Rende
 // The same outside a frame graph's pass (a pass run on demand after the frame).
 void drawFullscreen(render::CRenderContext& ctx, render::PipelineHandle pipeline, render::RenderTargetViewHandle target,
                     render::BufferHandle view, render::BufferHandle own = {});
+
+// Adds a pass named `name` that reads `input` at sampler slot `slot` and draws `pipeline`
+// over a new target `out` with AOView (`view`); returns the target.
+FGResource addTexturePass(const AddPass& add, const std::string& name, FGResource input, std::uint32_t slot,
+                          const FGTextureDesc& out, render::PipelineHandle pipeline, render::BufferHandle view);
 
 // A dynamic uniform buffer of `size` bytes.
 render::BufferHandle createConstantBuffer(render::CRenderDevice& device, std::size_t size, const char* label);
