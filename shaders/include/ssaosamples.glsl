@@ -113,8 +113,8 @@ bool ssaoSample(SSAOPixel p, int i, out SSAOSample s) {
 // coherent) reads level floor(log2(pixels)) - 3 of the chain, where texels hold one real
 // surface point each, and s.texel becomes that point's full-resolution pixel (so the
 // tangent-plane test is exact). With DEINTERLEAVE 1 the other samples read the pixel's
-// depth layer at the layer pixel nearest s.texel (at most 2 pixels away in x and in y),
-// and s.texel becomes that pixel, for the same reason.
+// depth layer at the layer pixel nearest s.texel (at most 2 pixels away in x and in y, 3
+// in the outermost pixels), and s.texel becomes that pixel, for the same reason.
 float ssaoFetch(SSAOPixel p, int i, inout SSAOSample s) {
 #if DEPTH_MIP
     int level = clamp(int(log2(max(ssao.kernel[i].w * p.radiusPixels, 1.0))) - 3, 0, ssao.depthLevels - 1);
