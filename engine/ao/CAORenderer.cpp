@@ -39,10 +39,13 @@ CAORenderer::CAORenderer(CRenderDevice& device, const CResourceManager& res)
     }
     blurHProgram_ = buildFullscreenProgram(device, res, "blur.frag", "#define BLUR_HORIZONTAL 1\n");
     blurVProgram_ = buildFullscreenProgram(device, res, "blur.frag");
-    upsampleProgram_ = buildFullscreenProgram(device, res, "upsample.frag");
+    for (int smooth = 0; smooth < 2; ++smooth) {
+        upsamplePrograms_[smooth] =
+            buildFullscreenProgram(device, res, "upsample.frag", "#define UPSAMPLE_SMOOTH " + std::to_string(smooth) + "\n");
+        upsamplePipelines_[smooth] = device.createPipeline(fullscreenPipeline(upsamplePrograms_[smooth], "upsample"));
+    }
     blurHPipeline_ = device.createPipeline(fullscreenPipeline(blurHProgram_, "blur.h"));
     blurVPipeline_ = device.createPipeline(fullscreenPipeline(blurVProgram_, "blur.v"));
-    upsamplePipeline_ = device.createPipeline(fullscreenPipeline(upsampleProgram_, "upsample"));
 
     frameConstants_ = createConstantBuffer(device, sizeof(FrameConstants), "ao.frame");
     viewConstants_ = createConstantBuffer(device, sizeof(AOViewConstants), "ao.view");
@@ -96,8 +99,8 @@ CAORenderer::~CAORenderer() {
         for (auto p : {g.pipeline, g.md2Pipeline}) device_.destroyPipeline(p);
         for (auto p : {g.program, g.md2Program}) device_.destroyProgram(p);
     }
-    for (auto p : {blurHPipeline_, blurVPipeline_, upsamplePipeline_}) device_.destroyPipeline(p);
-    for (auto p : {blurHProgram_, blurVProgram_, upsampleProgram_}) device_.destroyProgram(p);
+    for (auto p : {blurHPipeline_, blurVPipeline_, upsamplePipelines_[0], upsamplePipelines_[1]}) device_.destroyPipeline(p);
+    for (auto p : {blurHProgram_, blurVProgram_, upsamplePrograms_[0], upsamplePrograms_[1]}) device_.destroyProgram(p);
     for (auto& [key, c] : composites_) {
         device_.destroyPipeline(c.pipeline);
         device_.destroyProgram(c.program);
@@ -147,7 +150,7 @@ TextureHandle CAORenderer::fullResolutionOcclusion() {
         ctx.setShaderResource(RTGI_TEX_UPSAMPLE_AO, graph_.srv(r_.occlusion), pointSampler_);
         ctx.setShaderResource(RTGI_TEX_UPSAMPLE_DEPTH, graph_.srv(r_.depth), pointSampler_);
         ctx.setShaderResource(RTGI_TEX_UPSAMPLE_NORMAL, graph_.srv(r_.normal), pointSampler_);
-        drawFullscreen(ctx, upsamplePipeline_, rtv, viewConstants_);
+        drawFullscreen(ctx, upsamplePipelines_[upsampleSmooth()], rtv, viewConstants_);
         for (std::uint32_t slot : {RTGI_TEX_UPSAMPLE_AO, RTGI_TEX_UPSAMPLE_DEPTH, RTGI_TEX_UPSAMPLE_NORMAL})
             ctx.setShaderResource(slot, {});
     });
@@ -299,10 +302,15 @@ void CAORenderer::addUpsamplePass(std::uint32_t w, std::uint32_t h) {
             c.ctx.setShaderResource(RTGI_TEX_UPSAMPLE_AO, c.srv(r_.occlusion), pointSampler_);
             c.ctx.setShaderResource(RTGI_TEX_UPSAMPLE_DEPTH, c.srv(r_.depth), pointSampler_);
             c.ctx.setShaderResource(RTGI_TEX_UPSAMPLE_NORMAL, c.srv(r_.normal), pointSampler_);
-            drawFullscreen(c, upsamplePipeline_, c.rtv(r_.full), viewConstants_);
+            drawFullscreen(c, upsamplePipelines_[upsampleSmooth()], c.rtv(r_.full), viewConstants_);
             for (std::uint32_t slot : {RTGI_TEX_UPSAMPLE_AO, RTGI_TEX_UPSAMPLE_DEPTH, RTGI_TEX_UPSAMPLE_NORMAL})
                 c.ctx.setShaderResource(slot, {});
         });
+}
+
+int CAORenderer::upsampleSmooth() const {
+    const AOSettings& s = settings_;
+    return !s.blur && !s.denoiseOn() && !s.temporalOn() ? 1 : 0;
 }
 
 PipelineHandle CAORenderer::compositePipeline() {
@@ -311,7 +319,9 @@ PipelineHandle CAORenderer::compositePipeline() {
                             std::to_string(int(aoSource_)) + "\n#define LIGHT_COUNT " + std::to_string(compositeLights_) +
                             "\n#define AO_ON_ALL_LIGHT " + (s.aoOnAllLight ? "1" : "0") + "\n#define MULTI_BOUNCE " +
                             (s.multiBounce ? "1" : "0") + "\n#define BLUR_SHARPNESS " + std::to_string(kBlurSharpness) + "\n" +
-                            (aoSource_ == AOSource::Denoise ? CAODenoiser::lastLevelDefines() : std::string());
+                            (aoSource_ == AOSource::Denoise ? CAODenoiser::lastLevelDefines() : std::string()) +
+                            (aoSource_ == AOSource::Upsample ? "#define UPSAMPLE_SMOOTH " + std::to_string(upsampleSmooth()) + "\n"
+                                                             : std::string());
     auto it = composites_.find(key);
     if (it == composites_.end()) {
         const ProgramHandle p = buildFullscreenProgram(device_, resources_, "composite.frag", key);

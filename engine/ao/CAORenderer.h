@@ -182,8 +182,12 @@ private:
         render::PipelineHandle pipeline, md2Pipeline;
     };
     GBufferPrograms gbuffer_[2];
-    render::ProgramHandle blurHProgram_, blurVProgram_, upsampleProgram_;
-    render::PipelineHandle blurHPipeline_, blurVPipeline_, upsamplePipeline_;
+    render::ProgramHandle blurHProgram_, blurVProgram_;
+    render::PipelineHandle blurHPipeline_, blurVPipeline_;
+    // The joint-bilateral upsample, [0] for smoothed AO and [1] for raw AO (upsample.glsl's
+    // UPSAMPLE_SMOOTH; upsampleSmooth() picks).
+    render::ProgramHandle upsamplePrograms_[2];
+    render::PipelineHandle upsamplePipelines_[2];
     const CResourceManager& resources_;
     // One composite program per combination of compile-time options met so far.
     struct CompositeProgram {
@@ -195,6 +199,9 @@ private:
     // Where the composite's AO comes from (composite.frag's AO_SOURCE).
     enum class AOSource { None = 0, Buffer = 1, BlurPairs = 2, Upsample = 3, Denoise = 4 } aoSource_ = AOSource::None;
     bool fused_ = true;
+    // 1 where the AO reaches the upsample raw (no blur, no denoise, no history): the upsample
+    // then smooths over 3x3 texels instead of 2x2 (shaders/include/upsample.glsl).
+    int upsampleSmooth() const;
     Readback blurred_, denoised_, upsampled_;
     render::BufferHandle frameConstants_, viewConstants_, blurHConstants_, blurVConstants_, compositeConstants_;
     render::TextureHandle noise_;

@@ -1,17 +1,31 @@
 // The joint-bilateral upsample of a half-resolution AO buffer to a full-resolution pixel,
 // shared by the composite and upsample.frag (the full-resolution AO for readers).
-// Needs include/aoparams.glsl first.
+// Needs include/aoparams.glsl first, and optionally UPSAMPLE_SMOOTH (0 if absent).
 //
 // Half-resolution AO texel q was computed at G-buffer pixel 2q + 1 (the passes map a
 // target pixel to the G-buffer pixel under its centre). A full-resolution pixel takes
-// the 4 texels around it, each weighted by
-//  - its bilinear weight (pixel 2q + 1 gets its own texel alone),
+// the texels around it, each weighted by
+//  - a spatial tent: UPSAMPLE_SMOOTH 0 is the bilinear one over the 2x2 texels around the
+//    pixel (pixel 2q + 1 gets its own texel alone), for AO a blur or denoise has already
+//    smoothed; UPSAMPLE_SMOOTH 1 reaches 1.5 texels over 3x3 of them, for raw AO (no blur,
+//    no denoise, no history), whose per-texel noise outweighs the detail a wider tent
+//    loses (measured with rtgi-tradeoff: docs/benchmarks.md, "Accuracy before and after");
 //  - plane distance: how far the texel's G-buffer point lies off this pixel's tangent
 //    plane, in pixel footprints (a slanted floor keeps full weight, a wall behind a
 //    box's edge gets none),
 //  - normal agreement: pow(max(dot(N, Nq), 0), 16), so a crease does not smear.
-// Texels without a surface get no weight. Where all four weights vanish (a thin sliver
+// Texels without a surface get no weight. Where all weights vanish (a thin sliver
 // none of the texels saw) the texel whose point lies nearest the plane is taken.
+#ifndef UPSAMPLE_SMOOTH
+#define UPSAMPLE_SMOOTH 0
+#endif
+#if UPSAMPLE_SMOOTH
+const int kUpsampleSide = 3;        // texels a side
+const float kUpsampleReach = 1.5;   // where the tent reaches 0, in texels
+#else
+const int kUpsampleSide = 2;
+const float kUpsampleReach = 1.0;
+#endif
 
 vec3 upsampleTexelPoint(sampler2D depthMap, ivec2 gp, out float depth) {
     depth = texelFetch(depthMap, gp, 0).r;
@@ -23,13 +37,17 @@ float upsampleOcclusion(sampler2D aoMap, sampler2D depthMap, sampler2D normalMap
     ivec2 asize = textureSize(aoMap, 0);
     ivec2 gsize = ivec2(gbufferSize.xy);
     vec2 s = (vec2(g) - 1.0) * 0.5;              // in texel units: texel q sits at 2q + 1
+#if UPSAMPLE_SMOOTH
+    ivec2 q0 = ivec2(floor(s + 0.5)) - 1;         // every texel within 1.5 of s
+#else
     ivec2 q0 = ivec2(floor(s));
-    vec2 f = s - vec2(q0);
+#endif
     float footprint = pixelFootprint(-P.z);
     float sum = 0.0, weight = 0.0;
     float bestDistance = 1e30, best = 0.0;
-    for (int k = 0; k < 4; ++k) {
-        ivec2 o = ivec2(k & 1, k >> 1);
+    for (int k = 0; k < kUpsampleSide * kUpsampleSide; ++k) {
+        ivec2 o = ivec2(k % kUpsampleSide, k / kUpsampleSide);
+        vec2 tent = max(1.0 - abs(vec2(q0 + o) - s) * (1.0 / kUpsampleReach), 0.0);
         ivec2 q = clamp(q0 + o, ivec2(0), asize - 1);
         ivec2 gq = clamp(q * 2 + 1, ivec2(0), gsize - 1);
         float dq;
@@ -43,8 +61,7 @@ float upsampleOcclusion(sampler2D aoMap, sampler2D depthMap, sampler2D normalMap
         agree *= agree; agree *= agree; agree *= agree; agree *= agree;   // ^16
         float tolerance = 1.0 + 0.25 * length(vec2(gq - g));
         float plane = distance / tolerance;
-        float bilinear = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
-        float w = bilinear * agree * exp(-plane * plane);
+        float w = tent.x * tent.y * agree * exp(-plane * plane);
         sum += a * w;
         weight += w;
     }

@@ -37,6 +37,20 @@ const std::map<std::string, double, std::less<>> kFloors = {
 };
 constexpr double kFloorMargin = 0.5;
 
+// Raw half-resolution AO (no blur, no denoise, no history) reaches the upsample noisy, and
+// the upsample then smooths over 3x3 texels instead of 2x2 (shaders/include/upsample.glsl,
+// UPSAMPLE_SMOOTH). These floors sit between what each case measures with the 3x3 tent and
+// with the 2x2 bilinear one (both given), so losing the wider tent fails.
+struct HalfResolutionFloor {
+    const char* name;   // a sweep case
+    int samples;
+    double floor;
+};
+constexpr HalfResolutionFloor kHalfResolutionRawFloors[] = {
+    {"SSAO", 8, 21.9},             // measured: 3x3 tent 22.01, 2x2 bilinear 21.82
+    {"HAAONearRandom", 16, 22.4},  // measured: 3x3 tent 22.85, 2x2 bilinear 22.06
+};
+
 constexpr std::uint32_t kSize = 256;
 constexpr int kSamples = 16;   // each method's sample count (AOSettings::samples)
 // Frames rendered before reading back: a method that accumulates over frames settles.
@@ -87,6 +101,22 @@ TEST(CornellPSNR, EveryMethodStaysAboveItsFloor) {
         EXPECT_GE(metrics.psnrLinear, entry->second) << m.name << " on the Cornell box: " << metrics.psnrLinear
                                                      << " dB linear, below its floor " << entry->second;
     }
+
+    for (const HalfResolutionFloor& h : kHalfResolutionRawFloors) {
+        const MethodCase m = methodCase(h.name);
+        AOSettings raw = m.applied({.samples = h.samples, .radius = radius, .blur = false});
+        raw.denoise = false;
+        raw.temporal = false;
+        raw.halfResolution = true;
+        rig.render(raw, 0.0, kFrames);
+        const std::vector<float> ao = tradeoff::readOcclusion(rig.device(), rig.ao(), int(kSize), int(kSize));
+        const reference::AoMetrics metrics = reference::compareAO(ao, v.result.ao, v.samples.covered, int(kSize), int(kSize));
+        std::printf("[ info     ] %-16s half resolution, raw, %d samples: PSNR %.2f dB linear\n", h.name, h.samples,
+                    metrics.psnrLinear);
+        EXPECT_EQ(metrics.nanPixels, 0u) << h.name;
+        EXPECT_GE(metrics.psnrLinear, h.floor) << h.name << " at half resolution, raw, on the Cornell box: "
+                                               << metrics.psnrLinear << " dB linear, below its floor " << h.floor;
+    }
     EXPECT_EQ(rig.device().validation().count(), 0u);
 }
 
@@ -97,6 +127,7 @@ TEST(CornellPSNR, EveryFloorNamesASweepCase) {
         for (const MethodCase& m : methodCases()) found = found || name == m.name;
         EXPECT_TRUE(found) << name << " (floor " << floor << " dB) is no sweep case of the technique registry";
     }
+    for (const HalfResolutionFloor& h : kHalfResolutionRawFloors) EXPECT_NO_THROW(methodCase(h.name)) << h.name;
 }
 
 } // namespace
