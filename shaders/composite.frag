@@ -7,7 +7,9 @@
 // Specialised at compile time (CAORenderer keeps one program per combination it meets),
 // because on a CPU rasterizer every branch and loop bound left to run time is paid per
 // pixel:
-//   VIEW_MODE        0 final, 1 AO only, 2 normals, 3 depth, 4 albedo (DebugView)
+//   VIEW_MODE        0 final, 1 AO only, 2 normals, 3 depth, 4 albedo, 5 bent normals (DebugView)
+//   BENT_SOURCE      1: the AO texture is the technique's bent normals (VIEW_MODE 5), 0: none
+//                    are made and view 5 shows the normals
 //   AO_SOURCE        0 none; 1 a full-resolution AO buffer; 2 the blur's horizontal pairs,
 //                    the vertical taps done here (include/blurtaps.glsl); 3 a
 //                    half-resolution AO buffer, upsampled here (include/upsample.glsl); 4 the
@@ -87,6 +89,13 @@ void main() {
     fragColor = vec4(vec3(1.0 / (1.0 + depth * 0.05)), 1.0);      // depth
 #elif VIEW_MODE == 4
     fragColor = vec4(texelFetch(albedoMap, g, 0).rgb, 1.0);       // albedo
+#elif VIEW_MODE == 5 && BENT_SOURCE
+    // Bent normals, at the AO's resolution (the texel under this pixel).
+    ivec2 bsize = textureSize(aoMap, 0);
+    vec4 bent = texelFetch(aoMap, clamp(g * bsize / ivec2(gbufferSize.xy), ivec2(0), bsize - 1), 0);
+    fragColor = vec4((bent.w > 0.5 ? bent.xyz : N) * 0.5 + 0.5, 1.0);
+#elif VIEW_MODE == 5
+    fragColor = vec4(N * 0.5 + 0.5, 1.0);                         // no bent normals made: the normals
 #else
     vec4 albedo = texelFetch(albedoMap, g, 0);
     float ao = occlusionAt(g, depth, nm);

@@ -18,6 +18,15 @@
 // occluded to the unoccluded integral summed over its slices (each weighted by the
 // projected normal's length). An unoccluded surface so reads exactly 0 with any number of
 // slices, and the ratio tends to the cosine-weighted occluded fraction as slices grow.
+//
+// BENT_NORMALS 1 (the bentNormals parameter) adds a second target: the bent normal, the
+// mean direction of the unoccluded cosine-weighted directions (view space, unit; w 1 where
+// there is a surface). Over the whole hemisphere that mean is N * 2 pi / 3 exactly, so the
+// bent normal is that minus what each slice's occluded arcs hold: an unoccluded surface
+// gets exactly N with any number of slices.
+#ifndef BENT_NORMALS
+#define BENT_NORMALS 0
+#endif
 #include "include/aoparams.glsl"
 #include "include/horizonparams.glsl"
 
@@ -26,7 +35,10 @@ layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthLevel0;
 layout(binding = RTGI_TEX_AO_DEPTH_CHAIN) uniform sampler2D depthChain;   // levels 1..4 (DepthMipChain.h)
 
 in vec2 uv;
-out float occlusion;
+layout(location = 0) out float occlusion;
+#if BENT_NORMALS
+layout(location = 1) out vec4 bentNormal;
+#endif
 
 const float PI = 3.14159265;
 const float HALF_PI = 1.57079633;
@@ -50,15 +62,29 @@ float sliceIntegral(float theta, float n, vec2 cs) {
     return theta < 0.0 ? -g : g;
 }
 
-// The cosine weight of the sectors set in `mask` (sector k spans lo + k pi / 32 ..).
-float coveredWeight(uint mask, float lo, float n, vec2 cs) {
+// The cosine-weighted directions from 0 to theta, signed as theta: the integral of
+// (cos t, sin t) cos(t - n) |sin t|, in the slice's (V, across) coordinates.
+vec2 sliceDirections(float theta, float n, vec2 cs) {
+    float c = cos(theta), s = sin(theta);
+    float c3 = c * c * c, s3 = s * s * s;
+    vec2 h = vec2(cs.x * (1.0 - c3) + cs.y * s3, cs.x * s3 + cs.y * (2.0 - 3.0 * c + c3)) * (1.0 / 3.0);
+    return theta < 0.0 ? -h : h;
+}
+
+// The cosine weight of the sectors set in `mask` (sector k spans lo + k pi / 32 ..); with
+// BENT_NORMALS also their directions' integral (sliceDirections) in `directions`.
+float coveredWeight(uint mask, float lo, float n, vec2 cs, out vec2 directions) {
     float sum = 0.0;
+    directions = vec2(0.0);
     while (mask != 0u) {
         int first = findLSB(mask);
         uint rest = ~mask & ~((1u << first) - 1u);   // free sectors at or after `first`
         int end = rest == 0u ? SECTORS : findLSB(rest);
-        sum += sliceIntegral(lo + float(end) * (PI / float(SECTORS)), n, cs) -
-               sliceIntegral(lo + float(first) * (PI / float(SECTORS)), n, cs);
+        float a = lo + float(first) * (PI / float(SECTORS)), b = lo + float(end) * (PI / float(SECTORS));
+        sum += sliceIntegral(b, n, cs) - sliceIntegral(a, n, cs);
+#if BENT_NORMALS
+        directions += sliceDirections(b, n, cs) - sliceDirections(a, n, cs);
+#endif
         mask = end >= SECTORS ? 0u : mask & ~((1u << end) - 1u);
     }
     return sum;
@@ -81,6 +107,9 @@ void main() {
     ivec2 gsize = ivec2(gbufferSize.xy);
     ivec2 g = clamp(ivec2(gl_FragCoord.xy * gbufferSize.xy * targetSize.zw), ivec2(0), gsize - 1);
     float depth = texelFetch(depthLevel0, g, 0).r;
+#if BENT_NORMALS
+    bentNormal = vec4(0.0);
+#endif
     if (!(depth > 0.0)) { occlusion = 0.0; return; }   // background, or NaN guard
     vec3 P = reconstructPosition((vec2(g) + 0.5) * gbufferSize.zw, depth);
     vec3 N = texelFetch(normalMap, g, 0).xyz;
@@ -88,6 +117,9 @@ void main() {
     bool ortho = projectionScale.z > 0.5;
     vec3 V = ortho ? vec3(0.0, 0.0, 1.0) : normalize(-P);
 
+#if BENT_NORMALS
+    bentNormal = vec4(N, 1.0);
+#endif
     float radius = horizon.radius;
     float radiusPixels = radius / pixelFootprint(depth);
     if (!(radiusPixels >= 1.0)) { occlusion = 0.0; return; }   // no other pixel within the radius
@@ -117,6 +149,7 @@ void main() {
 
     vec2 centre = vec2(g) + 0.5;
     float occluded = 0.0, unoccluded = 0.0;
+    vec3 occludedDirections = vec3(0.0);   // sum over slices of projectedLength * the occluded arcs' directions
     for (int i = 0; i < slices; ++i) {
         float phi = (float(i) + rotation) * (PI / float(slices));
         vec2 dir = vec2(cos(phi), sin(phi));   // on screen, in pixels; the slice plane holds V and (dir, 0)
@@ -137,6 +170,7 @@ void main() {
         float whole = atHi - atLo;
         uint mask = 0u;
         float sliceOccluded = 0.0;
+        vec2 sliceDirs = vec2(0.0);   // the occluded arcs' directions, (V, across)
         for (int side = -1; side <= 1; side += 2) {
             float s = float(side);
             float limitCos = -s * cs.y;   // cos(n + s pi/2), the tangent direction: nothing below it occludes
@@ -171,13 +205,28 @@ void main() {
                 float h = s * acos(clamp(horizonCos, -1.0, 1.0));
                 h = n + clamp(h - n, -HALF_PI, HALF_PI);
                 sliceOccluded += side > 0 ? atHi - sliceIntegral(h, n, cs) : sliceIntegral(h, n, cs) - atLo;
+#if BENT_NORMALS
+                sliceDirs += side > 0 ? sliceDirections(n + HALF_PI, n, cs) - sliceDirections(h, n, cs)
+                                      : sliceDirections(h, n, cs) - sliceDirections(n - HALF_PI, n, cs);
+#endif
             }
         }
-        if (bitmask) sliceOccluded = coveredWeight(mask, lo, n, cs);
+        if (bitmask) sliceOccluded = coveredWeight(mask, lo, n, cs, sliceDirs);
+#if BENT_NORMALS
+        occludedDirections += projectedLength * (sliceDirs.x * V + sliceDirs.y * across);
+#endif
         occluded += projectedLength * clamp(sliceOccluded, 0.0, whole);
         unoccluded += projectedLength * whole;
     }
     float fraction = unoccluded > 1e-6 ? clamp(occluded / unoccluded, 0.0, 1.0) : 0.0;
     float visibility = pow(1.0 - fraction, max(horizon.finalPower, 1e-3));
     occlusion = clamp(horizon.strength * (1.0 - visibility), 0.0, 1.0);
+#if BENT_NORMALS
+    // Slices are spread over pi of screen angle, each standing for pi / slices of it: the
+    // hemisphere's 2 pi / 3 N over pi is 2/3 N against a slice mean of the occluded part.
+    vec3 bent = (2.0 / 3.0) * N - occludedDirections / float(slices);
+    float bentLength = length(bent);
+    // Fully occluded (nothing left to point at): the normal itself.
+    bentNormal = vec4(bentLength > 1e-6 ? bent / bentLength : N, 1.0);
+#endif
 }

@@ -47,6 +47,7 @@ const char* viewName(ao::DebugView v) {
     case ao::DebugView::Normals: return "normals";
     case ao::DebugView::Depth: return "depth";
     case ao::DebugView::Albedo: return "albedo";
+    case ao::DebugView::BentNormals: return "bent normals";
     }
     return "?";
 }

@@ -216,8 +216,10 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
                                    {"ao", ao::DebugView::AOOnly},
                                    {"normals", ao::DebugView::Normals},
                                    {"depth", ao::DebugView::Depth},
-                                   {"albedo", ao::DebugView::Albedo}},
-                                  [&](ao::DebugView v) { g.view = v; }, "final (default) | ao | normals | depth | albedo")
+                                   {"albedo", ao::DebugView::Albedo},
+                                   {"bent", ao::DebugView::BentNormals}},
+                                  [&](ao::DebugView v) { g.view = v; },
+                                  "final (default) | ao | normals | depth | albedo | bent (GTAO/bitmask with --bentNormals on)")
         ->type_name("V")
         ->group(aoGroup);
     app.add_option("--ao-out", o.aoOut, "also write the occlusion buffer alone (EXR: float; PNG: 16-bit)")

@@ -12,7 +12,7 @@ namespace {
 
 constexpr std::pair<const char*, DebugView> kViews[] = {{"final", DebugView::Final}, {"ao", DebugView::AOOnly},
                                                         {"normals", DebugView::Normals}, {"depth", DebugView::Depth},
-                                                        {"albedo", DebugView::Albedo}};
+                                                        {"albedo", DebugView::Albedo}, {"bent", DebugView::BentNormals}};
 
 // The section's own keys, before the technique parameters'.
 constexpr const char* kSharedKeys[] = {"method", "samples", "radius", "strength", "blur", "denoise", "temporal",

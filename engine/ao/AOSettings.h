@@ -33,7 +33,9 @@ enum class AOMethod : std::uint8_t {
 #undef RTGI_AO_ENUMERATOR
 };
 
-enum class DebugView : std::uint8_t { Final = 0, AOOnly = 1, Normals = 2, Depth = 3, Albedo = 4 };
+// BentNormals: the technique's bent normals where it makes them (GTAO and the bitmask with
+// bentNormals on), else the normals.
+enum class DebugView : std::uint8_t { Final = 0, AOOnly = 1, Normals = 2, Depth = 3, Albedo = 4, BentNormals = 5 };
 
 struct AOSettings {
     AOMethod method = AOMethod::SSAO;

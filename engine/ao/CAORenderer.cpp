@@ -140,6 +140,10 @@ TextureHandle CAORenderer::occlusionTexture() {
     return {};
 }
 
+TextureHandle CAORenderer::bentNormalTexture() const {
+    return r_.bent.valid() && graph_.alive(r_.bent) ? graph_.texture(r_.bent) : TextureHandle{};
+}
+
 TextureHandle CAORenderer::fullResolutionOcclusion() {
     if (!settings_.halfResolution || aoSource_ == AOSource::None) return occlusionTexture();
     if (r_.full.valid()) return graph_.texture(r_.full);
@@ -308,6 +312,8 @@ void CAORenderer::addUpsamplePass(std::uint32_t w, std::uint32_t h) {
         });
 }
 
+bool CAORenderer::showsBent() const { return settings_.view == DebugView::BentNormals && r_.bent.valid(); }
+
 int CAORenderer::upsampleSmooth() const {
     const AOSettings& s = settings_;
     return !s.blur && !s.denoiseOn() && !s.temporalOn() ? 1 : 0;
@@ -320,6 +326,7 @@ PipelineHandle CAORenderer::compositePipeline() {
                             "\n#define AO_ON_ALL_LIGHT " + (s.aoOnAllLight ? "1" : "0") + "\n#define MULTI_BOUNCE " +
                             (s.multiBounce ? "1" : "0") + "\n#define BLUR_SHARPNESS " + std::to_string(kBlurSharpness) + "\n" +
                             (aoSource_ == AOSource::Denoise ? CAODenoiser::lastLevelDefines() : std::string()) +
+                            "#define BENT_SOURCE " + (showsBent() ? "1" : "0") + "\n" +
                             (aoSource_ == AOSource::Upsample ? "#define UPSAMPLE_SMOOTH " + std::to_string(upsampleSmooth()) + "\n"
                                                              : std::string());
     auto it = composites_.find(key);
@@ -337,6 +344,7 @@ void CAORenderer::addCompositePass() {
             b.read(r_.normal);
             b.read(r_.depth);
             if (r_.compositeAO.valid()) b.read(r_.compositeAO);
+            if (showsBent()) b.read(r_.bent);
             b.write(r_.out);
         },
         [this](FGContext& c) {
@@ -344,8 +352,9 @@ void CAORenderer::addCompositePass() {
             c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_ALBEDO, c.srv(r.albedo), pointSampler_);
             c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_NORMAL, c.srv(r.normal), pointSampler_);
             c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_DEPTH, c.srv(r.depth), pointSampler_);
-            c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_AO, r.compositeAO.valid() ? c.srv(r.compositeAO) : ShaderResourceViewHandle{},
-                                    pointSampler_);
+            // The bent-normal view reads the bent normals where the AO would be.
+            const FGResource ao = showsBent() ? r.bent : r.compositeAO;
+            c.ctx.setShaderResource(RTGI_TEX_COMPOSITE_AO, ao.valid() ? c.srv(ao) : ShaderResourceViewHandle{}, pointSampler_);
             c.ctx.setUniformBuffer(kCompositeBlock, compositeConstants_);
             drawFullscreen(c, compositePipeline(), c.rtv(r.out), viewConstants_);
             for (std::uint32_t slot : {RTGI_TEX_COMPOSITE_ALBEDO, RTGI_TEX_COMPOSITE_NORMAL, RTGI_TEX_COMPOSITE_DEPTH, RTGI_TEX_COMPOSITE_AO})
@@ -389,6 +398,8 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
         AddPass add = [this](const std::string& name, std::function<void(FGBuilder&)> setup,
                              std::function<void(FGContext&)> execute) { addTimedPass(name, std::move(setup), std::move(execute)); };
         r_.raw = r_.occlusion = active_->addPasses({s, variant_, r_.normal, r_.depth, w, h, aw, ah, add});
+        r_.bent = active_->bentNormals();
+        if (r_.bent.valid()) graph_.markOutput(r_.bent);
         addProbePass(aw, ah);
         // The composite does the vertical blur taps where the blur is the last stage at full
         // resolution (at half resolution it upsamples instead: taps of taps cost more).

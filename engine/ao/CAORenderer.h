@@ -95,6 +95,10 @@ public:
     // like the fused blur, or the unfused graph's upsample pass). What rtgi-tradeoff
     // measures.
     render::TextureHandle fullResolutionOcclusion();
+    // The technique's bent normals at the AO's resolution (RGBA16F: view-space unit
+    // direction, w 1 where there is a surface): GTAO and the bitmask with their bentNormals
+    // parameter on; invalid otherwise. Not blurred, denoised or accumulated.
+    render::TextureHandle bentNormalTexture() const;
     // On (the default): the composite fuses the blur's vertical pass and the half-resolution
     // upsample. Off: each is a pass and a target of its own. Rebuilds the graph.
     void setFusedPasses(bool fused);
@@ -202,6 +206,8 @@ private:
     // 1 where the AO reaches the upsample raw (no blur, no denoise, no history): the upsample
     // then smooths over 3x3 texels instead of 2x2 (shaders/include/upsample.glsl).
     int upsampleSmooth() const;
+    // The composite shows the technique's bent normals (DebugView::BentNormals, and it makes them).
+    bool showsBent() const;
     Readback blurred_, denoised_, upsampled_;
     render::BufferHandle frameConstants_, viewConstants_, blurHConstants_, blurVConstants_, compositeConstants_;
     render::TextureHandle noise_;
@@ -219,7 +225,8 @@ private:
         // blurH: (occlusion, depth) pairs; occlusion: the final AO buffer, invalid where the
         // composite fuses the blur's vertical pass; full: the unfused half-resolution upsample;
         // compositeAO: what the composite reads.
-        FGResource out, normal, depth, albedo, zbuffer, motion, raw, blurH, blurV, occlusion, full, compositeAO;
+        // bent: the technique's bent normals, if it makes them.
+        FGResource out, normal, depth, albedo, zbuffer, motion, raw, blurH, blurV, occlusion, full, compositeAO, bent;
     } r_;
     std::unique_ptr<CAODenoiser> denoiser_;
     // The last frame, for motion vectors; forgotten on every rebuild.

@@ -37,6 +37,15 @@ std::size_t checkBuffers(COffscreenRenderer& rig, const std::string& what) {
         for (std::size_t i = 0; i < c.size(); ++i)
             if (!std::isfinite(c[i])) report("coarse", i, c[i]);
     }
+    if (const render::TextureHandle bent = rig.ao().bentNormalTexture(); bent.valid()) {
+        // Unit directions where there is a surface, zero elsewhere.
+        const std::vector<float> b = rig.readFloat(bent, 4).pixels;
+        for (std::size_t i = 0; i + 3 < b.size(); i += 4) {
+            const float length = std::sqrt(b[i] * b[i] + b[i + 1] * b[i + 1] + b[i + 2] * b[i + 2]);
+            const bool surface = b[i + 3] > 0.5f;
+            if (!std::isfinite(length) || (surface ? std::abs(length - 1.0f) > 0.01f : length != 0.0f)) report("bent normal", i / 4, length);
+        }
+    }
     if (rig.ao().settings().method != AOMethod::None) {
         const std::vector<float> a = rig.occlusion().pixels;
         const auto* rec = rig.device().texture(rig.ao().occlusionTexture());
@@ -142,6 +151,8 @@ TEST_P(AOStability, NoNaNInfOrUnboundedValuesAtTheExtremes) {
         const bool blur = config & 1, fp32 = config & 2, half = config & 4;
         for (const Extreme& e : extremes()) {
             AOSettings s = m.applied({.samples = 16, .radius = 0.5f, .blur = blur, .fp32 = fp32, .halfResolution = half});
+            // Half the configurations with bent normals on (GTAO and the bitmask write them).
+            if (fp32) s.set("bentNormals", 1.0f);
             (*rig_)->resize(64, 64);
             e.setup(**rig_, s);
             (*rig_)->render(s);

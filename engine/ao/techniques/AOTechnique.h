@@ -75,6 +75,10 @@ public:
     // Resources of the last build besides the result, for tests that check them (HAAO's
     // coarse buffer); empty by default.
     virtual std::vector<FGResource> intermediates() const { return {}; }
+    // The bent normals of the last build (RGBA16F, aoWidth x aoHeight: view-space unit
+    // direction, w 1 where there is a surface), for techniques and settings that make them;
+    // invalid otherwise. The renderer keeps the resource alive (a graph output).
+    virtual FGResource bentNormals() const { return {}; }
 };
 
 // One configuration that tests, benchmarks and rtgi-tradeoff sweep.

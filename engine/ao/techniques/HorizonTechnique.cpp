@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <string>
 
 #include "ao/DepthMipChain.h"
 #include "ao/FullscreenPass.h"
@@ -49,6 +50,10 @@ constexpr ParameterSpec kParameters[] = {
     {.key = "finalPower", .help = "GTAO/bitmask: visibility raised to this power (default 1: the cosine-weighted value)",
      .defaultValue = 1.0f, .lo = 0.0f, .hi = 10.0f, .loOpen = true, .rangeText = "in (0, 10]", .clampLo = 0.01f,
      .up = Key::Num0, .down = Key::End, .variants = kGTAO | kBitmask},
+    {.key = "bentNormals",
+     .help = "GTAO/bitmask: also write bent normals, the mean unoccluded direction (--view bent shows them; default off)",
+     .kind = ParameterKind::Choice, .defaultValue = 0.0f, .lo = 0.0f, .hi = 1.0f, .rangeText = "off or on",
+     .clampLo = 0.0f, .choices = {"off", "on"}, .up = Key::Enter, .rebuilds = true, .variants = kGTAO | kBitmask},
 };
 const ParameterSpec& kSlices = kParameters[0];
 const ParameterSpec& kFalloffRange = kParameters[1];
@@ -56,6 +61,7 @@ const ParameterSpec& kThinOccluder = kParameters[2];
 const ParameterSpec& kThickness = kParameters[3];
 const ParameterSpec& kRadiusMultiplier = kParameters[4];
 const ParameterSpec& kFinalPower = kParameters[5];
+const ParameterSpec& kBentNormals = kParameters[6];
 
 constexpr std::string_view kPasses[] = {CDepthMipChain::kPass, "horizon"};
 constexpr SweepCase kSweeps[] = {
@@ -67,36 +73,55 @@ constexpr BenchmarkCase kBenchmarks[] = {{0, "GTAO16", 16}, {0, "GTAO32", 32}, {
 class HorizonTechnique final : public AOTechnique {
 public:
     explicit HorizonTechnique(const TechniqueServices& s) : s_(s), mips_(s.device, s.resources, s.view) {
-        program_ = buildFullscreenProgram(s.device, s.resources, "horizon.frag");
-        pipeline_ = s.device.createPipeline(fullscreenPipeline(program_, "horizon"));
+        for (int bent = 0; bent < 2; ++bent) {
+            programs_[bent] =
+                buildFullscreenProgram(s.device, s.resources, "horizon.frag", "#define BENT_NORMALS " + std::to_string(bent) + "\n");
+            pipelines_[bent] = s.device.createPipeline(fullscreenPipeline(programs_[bent], "horizon"));
+        }
         constants_ = createConstantBuffer(s.device, sizeof(HorizonConstants), "ao.horizon");
     }
     ~HorizonTechnique() override {
         s_.device.destroyBuffer(constants_);
-        s_.device.destroyPipeline(pipeline_);
-        s_.device.destroyProgram(program_);
+        for (int bent = 0; bent < 2; ++bent) {
+            s_.device.destroyPipeline(pipelines_[bent]);
+            s_.device.destroyProgram(programs_[bent]);
+        }
     }
 
     FGResource addPasses(const TechniqueGraph& g) override {
         normal_ = g.normal, depth_ = g.depth;
         levels_ = CDepthMipChain::layout(g.width, g.height).levels;
         chain_ = mips_.addPass(g.addPass, g.depth, g.width, g.height);
+        const bool bent = g.settings.parameter(kBentNormals.key) > 0.5f;
+        bent_ = {};
         g.addPass("horizon",
-            [&](FGBuilder& b) {
+            [&, bent](FGBuilder& b) {
                 b.read(normal_);
                 b.read(depth_);
                 if (chain_.index != depth_.index) b.read(chain_);
                 raw_ = b.create({"ao.raw", g.aoWidth, g.aoHeight, Format::R16F});
+                if (bent) bent_ = b.create({"ao.bentNormals", g.aoWidth, g.aoHeight, Format::RGBA16F});
             },
             [this](FGContext& c) {
                 c.ctx.setShaderResource(RTGI_TEX_AO_NORMAL, c.srv(normal_), s_.pointSampler);
                 c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(depth_), s_.pointSampler);
                 c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH_CHAIN, c.srv(chain_), s_.pointSampler);
-                drawFullscreen(c, pipeline_, c.rtv(raw_), s_.view, constants_);
+                if (bent_.valid()) {   // two targets: drawFullscreen's pass has one
+                    c.ctx.beginRenderPass({.colors = {{.view = c.rtv(raw_)}, {.view = c.rtv(bent_)}}});
+                    c.ctx.setPipeline(pipelines_[1]);
+                    c.ctx.setUniformBuffer(kViewBlock, s_.view);
+                    c.ctx.setUniformBuffer(kPassBlock, constants_);
+                    c.ctx.draw(3);
+                    c.ctx.endRenderPass();
+                } else {
+                    drawFullscreen(c, pipelines_[0], c.rtv(raw_), s_.view, constants_);
+                }
                 c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH_CHAIN, {});
             });
         return raw_;
     }
+
+    FGResource bentNormals() const override { return bent_; }
 
     void update(CRenderContext& ctx, const TechniqueFrame& f) override {
         const HorizonConstants k = horizonConstants(f.settings, f.variant, f.frameIndex, levels_);
@@ -106,10 +131,10 @@ public:
 private:
     TechniqueServices s_;
     CDepthMipChain mips_;
-    ProgramHandle program_;
-    PipelineHandle pipeline_;
+    ProgramHandle programs_[2];     // [BENT_NORMALS]
+    PipelineHandle pipelines_[2];
     BufferHandle constants_;
-    FGResource normal_, depth_, chain_, raw_;
+    FGResource normal_, depth_, chain_, raw_, bent_;
     int levels_ = 1;
 };
 
