@@ -62,7 +62,7 @@ float occlusionAt(ivec2 g, float depth, vec4 nm) {
 #elif AO_SOURCE == 3
     if (!(depth > 0.0)) return clamp(texelFetch(aoMap, clamp(g / 2, ivec2(0), textureSize(aoMap, 0) - 1), 0).r, 0.0, 1.0);
     vec3 P = reconstructPosition((vec2(g) + 0.5) * gbufferSize.zw, depth);
-    return clamp(upsampleOcclusion(aoMap, depthMap, normalMap, g, P, unitNormal(nm)), 0.0, 1.0);
+    return clamp(upsampleOcclusion(aoMap, depthMap, g, P, unitNormal(nm)), 0.0, 1.0);
 #else
     return 0.0;
 #endif

@@ -20,5 +20,5 @@ void main() {
     if (!(depth > 0.0)) { occlusion = texelFetch(aoMap, clamp(g / 2, ivec2(0), textureSize(aoMap, 0) - 1), 0).r; return; }
     vec3 N = dot(nm.xyz, nm.xyz) > 1e-12 ? normalize(nm.xyz) : vec3(0.0, 0.0, 1.0);
     vec3 P = reconstructPosition((vec2(g) + 0.5) * gbufferSize.zw, depth);
-    occlusion = upsampleOcclusion(aoMap, depthMap, normalMap, g, P, N);
+    occlusion = upsampleOcclusion(aoMap, depthMap, g, P, N);
 }

@@ -12,8 +12,10 @@
 //    loses (measured with rtgi-tradeoff: docs/benchmarks.md, "Accuracy before and after");
 //  - plane distance: how far the texel's G-buffer point lies off this pixel's tangent
 //    plane, in pixel footprints (a slanted floor keeps full weight, a wall behind a
-//    box's edge gets none),
-//  - normal agreement: pow(max(dot(N, Nq), 0), 16), so a crease does not smear.
+//    box's edge gets none).
+// There is no normal-agreement weight: occlusion is continuous across a crease (a floor
+// and a wall meet with the same AO), so mixing across it loses nothing, and without it
+// every method's half-resolution PSNR rose on the tradeoff's views (docs/benchmarks.md).
 // Texels without a surface get no weight. Where all weights vanish (a thin sliver
 // none of the texels saw) the texel whose point lies nearest the plane is taken.
 #ifndef UPSAMPLE_SMOOTH
@@ -33,7 +35,7 @@ vec3 upsampleTexelPoint(sampler2D depthMap, ivec2 gp, out float depth) {
 }
 
 // g: the full-resolution pixel; P, N: its view-space point and unit normal.
-float upsampleOcclusion(sampler2D aoMap, sampler2D depthMap, sampler2D normalMap, ivec2 g, vec3 P, vec3 N) {
+float upsampleOcclusion(sampler2D aoMap, sampler2D depthMap, ivec2 g, vec3 P, vec3 N) {
     ivec2 asize = textureSize(aoMap, 0);
     ivec2 gsize = ivec2(gbufferSize.xy);
     vec2 s = (vec2(g) - 1.0) * 0.5;              // in texel units: texel q sits at 2q + 1
@@ -56,12 +58,9 @@ float upsampleOcclusion(sampler2D aoMap, sampler2D depthMap, sampler2D normalMap
         float a = texelFetch(aoMap, q, 0).r;
         float distance = abs(dot(N, Pq - P)) / footprint;
         if (distance < bestDistance) { bestDistance = distance; best = a; }
-        vec4 nq = texelFetch(normalMap, gq, 0);
-        float agree = max(dot(N, nq.xyz), 0.0);
-        agree *= agree; agree *= agree; agree *= agree; agree *= agree;   // ^16
         float tolerance = 1.0 + 0.25 * length(vec2(gq - g));
         float plane = distance / tolerance;
-        float w = tent.x * tent.y * agree * exp(-plane * plane);
+        float w = tent.x * tent.y * exp(-plane * plane);
         sum += a * w;
         weight += w;
     }

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "AOTestCases.h"
+#include "WallScene.h"
 
 namespace rtgi::test {
 namespace {
@@ -122,22 +123,14 @@ TEST(BentNormals, UnoccludedPlaneBendsNothingAtAnyPitch) {
             }
 }
 
-// Floor y = 0 (z from 0 towards the camera), wall z = 0 facing +z: the wall-profile scene.
 constexpr float kRadius = 1.0f;
-void wallScene(COffscreenRenderer& rig) {
-    rig.resetScene();
-    rig.add(makePlane(40 * kRadius, 40 * kRadius, 4), {0, 0, 20 * kRadius});
-    rig.add(makePlane(40 * kRadius, 4 * kRadius, 4), {0, 2 * kRadius, 0}, rotationX(90.0f));
-    rig.camera().setPerspective(glm::radians(60.0f), 0.05f * kRadius, 100.0f * kRadius);
-    rig.camera().lookAt(glm::vec3(0, 2.0f, 2.6f) * kRadius, glm::vec3(0, 0, 0.6f) * kRadius);
-}
 
 TEST(BentNormals, FloorNearAWallTiltsAwayByTheClosedFormAngle) {
     constexpr std::uint32_t kSize = 128;
     TestRenderer made("gl", kSize, kSize);
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
-    wallScene(rig);
+    wallScene(rig, kRadius);
     // Bands of d / R; past 1 nothing is occluded and the tilt is 0.
     constexpr double kBands[] = {0.1, 0.3, 0.5, 0.7, 0.9, 1.2};
     constexpr double kHalfBand = 0.05;
@@ -182,7 +175,7 @@ TEST(BentNormals, BentViewShowsThem) {
     TestRenderer made("gl", 64, 64);
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
-    wallScene(rig);
+    wallScene(rig, kRadius);
     AOSettings s = bentSettings(AOMethod::GTAO, 32, kRadius);
     s.view = DebugView::BentNormals;
     rig.render(s);

@@ -45,8 +45,8 @@ struct HalfResolutionFloor {
     double floor;
 };
 constexpr HalfResolutionFloor kHalfResolutionRawFloors[] = {
-    {"SSAO", 8, 21.9},             // measured: 3x3 tent 22.01, 2x2 bilinear 21.82
-    {"HAAONearRandom", 16, 22.4},  // measured: 3x3 tent 22.85, 2x2 bilinear 22.06
+    {"SSAO", 8, 22.1},             // measured: 3x3 tent 22.20, 2x2 bilinear 21.96
+    {"HAAONearRandom", 16, 22.6},  // measured: 3x3 tent 22.90, 2x2 bilinear 22.14
 };
 
 constexpr std::uint32_t kSize = 256;

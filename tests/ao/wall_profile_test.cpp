@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "AOTestCases.h"
+#include "WallScene.h"
 #include "TestScenes.h"   // wallAO: the closed form
 #include "ViewReference.h"
 #include "core/ImageRows.h"
@@ -57,16 +58,6 @@ constexpr double kFirst = 0.05, kLast = 1.5, kBand = 0.05;
 // Floor pixels within this of the wall's middle line (x = 0) are used.
 constexpr float kHalfStrip = 0.6f;
 constexpr std::size_t kMinPixelsPerBand = 20;
-
-// Floor y = 0 (z from 0 towards the camera), wall z = 0 facing +z, 4 R tall, 40 R wide.
-void wallScene(COffscreenRenderer& rig) {
-    rig.resetScene();
-    rig.add(makePlane(40 * kRadius, 40 * kRadius, 4), {0, 0, 20 * kRadius});
-    rig.add(makePlane(40 * kRadius, 4 * kRadius, 4), {0, 2 * kRadius, 0}, rotationX(90.0f));
-    rig.camera().setPerspective(glm::radians(60.0f), 0.05f * kRadius, 100.0f * kRadius);
-    // 45 degrees down; the wall is seen up to 1.3 R above the floor.
-    rig.camera().lookAt(glm::vec3(0, 2.0f, 2.6f) * kRadius, glm::vec3(0, 0, 0.6f) * kRadius);
-}
 
 struct Band {
     double sum = 0, exact = 0, variance = 0;   // sums over the band's pixels
@@ -130,7 +121,7 @@ TEST(WallProfileReference, RayTracedReferenceFollowsTheClosedForm) {
     TestRenderer made("gl", kSize, kSize);
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
-    wallScene(rig);
+    wallScene(rig, kRadius);
     rig.render({.method = AOMethod::SSAO, .radius = kRadius});
     reference::ReferenceOptions o;
     o.radius = kRadius;
@@ -159,7 +150,7 @@ TEST(WallProfileReference, RayTracedReferenceFollowsTheClosedForm) {
 
 // The profile error of one render of the wall scene with `settings`.
 ProfileError renderedProfileError(COffscreenRenderer& rig, const AOSettings& settings) {
-    wallScene(rig);
+    wallScene(rig, kRadius);
     rig.render(settings, 0.0, kFrames);
     const FloatImage ao = rig.occlusion();
     EXPECT_EQ(ao.pixels.size(), std::size_t(kSize) * kSize) << "the occlusion buffer is not full size";
