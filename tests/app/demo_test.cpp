@@ -91,7 +91,7 @@ TEST(DemoTest, EnumeratedValuesListWhatIsAccepted) {
     EXPECT_NE(context.output.find("{egl,osmesa,glfw}"), std::string::npos) << context.output;
     auto view = runProgram(kDemo, {"--view", "heat"});
     EXPECT_EQ(view.exitCode, 2);
-    EXPECT_NE(view.output.find("{final,ao,normals,depth,albedo}"), std::string::npos) << view.output;
+    EXPECT_NE(view.output.find("{final,ao,normals,depth,albedo,bent}"), std::string::npos) << view.output;
 }
 
 TEST(DemoTest, HelpListsEveryOption) {
