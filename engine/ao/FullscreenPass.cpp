@@ -37,7 +37,14 @@ void drawFullscreen(FGContext& c, PipelineHandle pipeline, RenderTargetViewHandl
 
 void drawFullscreen(CRenderContext& ctx, PipelineHandle pipeline, RenderTargetViewHandle target, BufferHandle view,
                     BufferHandle own) {
-    ctx.beginRenderPass({.colors = {{.view = target}}});
+    drawFullscreen(ctx, pipeline, {target}, view, own);
+}
+
+void drawFullscreen(CRenderContext& ctx, PipelineHandle pipeline, std::initializer_list<RenderTargetViewHandle> targets,
+                    BufferHandle view, BufferHandle own) {
+    RenderPassDesc pass;
+    for (RenderTargetViewHandle t : targets) pass.colors.push_back({.view = t});
+    ctx.beginRenderPass(pass);
     ctx.setPipeline(pipeline);
     ctx.setUniformBuffer(kViewBlock, view);
     if (own) ctx.setUniformBuffer(kPassBlock, own);

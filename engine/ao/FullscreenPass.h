@@ -12,6 +12,7 @@
 //
 //     FGResource out = addTexturePass(add, "depth.mip", depth, RTGI_TEX_DEPTH_MIP_SOURCE,
 //                                     {"ao.depthChain", w, h, Format::RGBA32F}, pipe, viewConstants);
+#include <initializer_list>
 #include <string>
 
 #include "framegraph/CFrameGraph.h"
@@ -37,6 +38,10 @@ void drawFullscreen(FGContext& c, render::PipelineHandle pipeline, render::Rende
 // The same outside a frame graph's pass (a pass run on demand after the frame).
 void drawFullscreen(render::CRenderContext& ctx, render::PipelineHandle pipeline, render::RenderTargetViewHandle target,
                     render::BufferHandle view, render::BufferHandle own = {});
+// Into several targets at once (the shader's outputs 0, 1, ... in this order, all one size).
+void drawFullscreen(render::CRenderContext& ctx, render::PipelineHandle pipeline,
+                    std::initializer_list<render::RenderTargetViewHandle> targets, render::BufferHandle view,
+                    render::BufferHandle own = {});
 
 // Adds a pass named `name` that reads `input` at sampler slot `slot` and draws `pipeline`
 // over a new target `out` with AOView (`view`); returns the target.

@@ -73,18 +73,14 @@ constexpr BenchmarkCase kBenchmarks[] = {{0, "GTAO16", 16}, {0, "GTAO32", 32}, {
 class HorizonTechnique final : public AOTechnique {
 public:
     explicit HorizonTechnique(const TechniqueServices& s) : s_(s), mips_(s.device, s.resources, s.view) {
-        for (int bent = 0; bent < 2; ++bent) {
-            programs_[bent] =
-                buildFullscreenProgram(s.device, s.resources, "horizon.frag", "#define BENT_NORMALS " + std::to_string(bent) + "\n");
-            pipelines_[bent] = s.device.createPipeline(fullscreenPipeline(programs_[bent], "horizon"));
-        }
+        pipeline(false);
         constants_ = createConstantBuffer(s.device, sizeof(HorizonConstants), "ao.horizon");
     }
     ~HorizonTechnique() override {
         s_.device.destroyBuffer(constants_);
         for (int bent = 0; bent < 2; ++bent) {
-            s_.device.destroyPipeline(pipelines_[bent]);
-            s_.device.destroyProgram(programs_[bent]);
+            if (pipelines_[bent]) s_.device.destroyPipeline(pipelines_[bent]);
+            if (programs_[bent]) s_.device.destroyProgram(programs_[bent]);
         }
     }
 
@@ -106,16 +102,10 @@ public:
                 c.ctx.setShaderResource(RTGI_TEX_AO_NORMAL, c.srv(normal_), s_.pointSampler);
                 c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(depth_), s_.pointSampler);
                 c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH_CHAIN, c.srv(chain_), s_.pointSampler);
-                if (bent_.valid()) {   // two targets: drawFullscreen's pass has one
-                    c.ctx.beginRenderPass({.colors = {{.view = c.rtv(raw_)}, {.view = c.rtv(bent_)}}});
-                    c.ctx.setPipeline(pipelines_[1]);
-                    c.ctx.setUniformBuffer(kViewBlock, s_.view);
-                    c.ctx.setUniformBuffer(kPassBlock, constants_);
-                    c.ctx.draw(3);
-                    c.ctx.endRenderPass();
-                } else {
-                    drawFullscreen(c, pipelines_[0], c.rtv(raw_), s_.view, constants_);
-                }
+                if (bent_.valid())
+                    drawFullscreen(c.ctx, pipeline(true), {c.rtv(raw_), c.rtv(bent_)}, s_.view, constants_);
+                else
+                    drawFullscreen(c, pipeline(false), c.rtv(raw_), s_.view, constants_);
                 c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH_CHAIN, {});
             });
         return raw_;
@@ -123,12 +113,24 @@ public:
 
     FGResource bentNormals() const override { return bent_; }
 
+private:
+    // The horizon pass's pipeline with or without the bent-normal target, built on first use
+    // (most frames never ask for bent normals).
+    PipelineHandle pipeline(bool bent) {
+        const int i = bent ? 1 : 0;
+        if (!pipelines_[i]) {
+            programs_[i] = buildFullscreenProgram(s_.device, s_.resources, "horizon.frag",
+                                                  "#define BENT_NORMALS " + std::to_string(i) + "\n");
+            pipelines_[i] = s_.device.createPipeline(fullscreenPipeline(programs_[i], "horizon"));
+        }
+        return pipelines_[i];
+    }
+
     void update(CRenderContext& ctx, const TechniqueFrame& f) override {
         const HorizonConstants k = horizonConstants(f.settings, f.variant, f.frameIndex, levels_);
         ctx.updateBuffer(constants_, &k, sizeof k);
     }
 
-private:
     TechniqueServices s_;
     CDepthMipChain mips_;
     ProgramHandle programs_[2];     // [BENT_NORMALS]
