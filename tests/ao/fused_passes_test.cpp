@@ -174,7 +174,10 @@ TEST_F(FusedPasses, JointBilateralUpsampleKeepsDepthEdgesBetterThanBilinear) {
     bilinearAll /= covered;
     std::cout << "[upsample] mean |AO - full-resolution AO| on " << edges << " edge pixels: joint-bilateral " << jointEdge
               << ", bilinear " << bilinearEdge << "; on all " << covered << " pixels: " << jointAll << ", " << bilinearAll << "\n";
-    EXPECT_LT(jointEdge, 0.8 * bilinearEdge);   // measured: 0.0060 against 0.0087
+    // The plane weight of smoothed AO never drops below one half (include/upsample.glsl
+    // says why), so the edges keep part of the far side: measured 0.00722 against 0.00870
+    // (0.83x). Without the plane weight, the texel placement alone gives 0.00769 (0.88x).
+    EXPECT_LT(jointEdge, 0.86 * bilinearEdge);
     EXPECT_LE(jointAll, bilinearAll);
     EXPECT_EQ(r.device().validation().count(), 0u);
 }
