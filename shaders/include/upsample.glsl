@@ -16,7 +16,7 @@
 //    plane, in pixel footprints (a slanted floor keeps full weight, a wall behind a box's
 //    edge gets little). For smoothed AO that weight never drops below one half: on a
 //    silhouette the near surface's texels carry the method's own error there (a horizon
-//    method over-occludes silhouette pixels), and letting the far side in halves it.
+//    method over-occludes silhouette pixels), and letting the far side in dilutes it.
 // Each choice is the one that lost least against plain bilinear upsampling on
 // rtgi-tradeoff's fitting views (docs/benchmarks.md, "Accuracy before and after").
 // There is no normal-agreement weight: occlusion is continuous across a crease (a floor
