@@ -211,14 +211,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
     app.add_flag_function("--multi-bounce", [&](std::int64_t) { g.multiBounce = true; },
                           "the composite brightens AO by GTAO's multi-bounce fit to the albedo")
         ->group(aoGroup);
-    cli::addChoice<ao::DebugView>(app, "--view",
-                                  {{"final", ao::DebugView::Final},
-                                   {"ao", ao::DebugView::AOOnly},
-                                   {"normals", ao::DebugView::Normals},
-                                   {"depth", ao::DebugView::Depth},
-                                   {"albedo", ao::DebugView::Albedo},
-                                   {"bent", ao::DebugView::BentNormals}},
-                                  [&](ao::DebugView v) { g.view = v; },
+    cli::addChoice<ao::DebugView>(app, "--view", ao::debugViewNames(), [&](ao::DebugView v) { g.view = v; },
                                   "final (default) | ao | normals | depth | albedo | bent (GTAO/bitmask with --bentNormals on)")
         ->type_name("V")
         ->group(aoGroup);

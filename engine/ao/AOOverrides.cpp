@@ -26,6 +26,12 @@ std::optional<DebugView> debugViewFromName(std::string_view name) {
     return std::nullopt;
 }
 
+std::vector<std::pair<std::string, DebugView>> debugViewNames() {
+    std::vector<std::pair<std::string, DebugView>> names;
+    for (auto& [n, v] : kViews) names.emplace_back(n, v);
+    return names;
+}
+
 void AOOverrides::applyTo(AOSettings& s) const {
     if (method) {
         s.method = *method;

@@ -14,6 +14,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -44,5 +46,7 @@ AOOverrides readAOSection(const nlohmann::json& section, const std::filesystem::
 
 // "none", "ssao", ... / "final", "ao", ...: the names --view and scene files use.
 std::optional<DebugView> debugViewFromName(std::string_view name);
+// Every debug view's name with its view, in menu order ("final" first): what --view offers.
+std::vector<std::pair<std::string, DebugView>> debugViewNames();
 
 } // namespace rtgi::ao
