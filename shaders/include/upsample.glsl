@@ -54,6 +54,12 @@ float upsampleOcclusion(sampler2D aoMap, sampler2D depthMap, ivec2 g, vec3 P, ve
 #else
     ivec2 q0 = ivec2(floor(s));
 #endif
+#if !UPSAMPLE_SMOOTH
+    // The 2x2 texels in one gather (its components: q0 + (0,1), (1,1), (1,0), (0,0)); the
+    // clamp-to-edge sampler clamps them as the loop clamps q.
+    vec4 gathered = textureGather(aoMap, (vec2(q0) + 1.0) / vec2(asize));
+    float texelAO[4] = float[4](gathered.w, gathered.z, gathered.x, gathered.y);
+#endif
     float footprint = pixelFootprint(-P.z);
     float sum = 0.0, weight = 0.0;
     float bestDistance = 1e30, best = 0.0;
@@ -65,7 +71,11 @@ float upsampleOcclusion(sampler2D aoMap, sampler2D depthMap, ivec2 g, vec3 P, ve
         float dq;
         vec3 Pq = upsampleTexelPoint(depthMap, gq, dq);
         if (!(dq > 0.0)) continue;
+#if UPSAMPLE_SMOOTH
         float a = texelFetch(aoMap, q, 0).r;
+#else
+        float a = texelAO[k];
+#endif
         float distance = abs(dot(N, Pq - P)) / footprint;
         if (distance < bestDistance) { bestDistance = distance; best = a; }
         float tolerance = 1.0 + 0.25 * length(vec2(gq - g));
