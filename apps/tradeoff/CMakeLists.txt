@@ -1,10 +1,11 @@
 # rtgi-tradeoff: AO error versus GPU time against the ray-traced reference.
 # rtgi_tradeoff is the reusable part (a frame's reference: ViewReference.h, the views and their
-# fit/test split, the fitted defaults, and the plot with FreeType text);
+# fit/test split, the fitted defaults, the comparison with a baseline run, and the plot with
+# FreeType text);
 # the tool renders through the engine's offscreen renderer (app/COffscreenRenderer.h).
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Freetype REQUIRED)
-add_library(rtgi_tradeoff ViewReference.cpp ViewSet.cpp FittedDefaults.cpp Plot.cpp TextRaster.cpp)
+add_library(rtgi_tradeoff ViewReference.cpp ViewSet.cpp FittedDefaults.cpp Baseline.cpp Plot.cpp TextRaster.cpp)
 target_include_directories(rtgi_tradeoff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rtgi_tradeoff PUBLIC rtgi_app rtgi_ao rtgi_reference rtgi_scene rtgi_render rtgi_backends nlohmann_json::nlohmann_json
                                     PRIVATE Freetype::Freetype)

@@ -1,22 +1,14 @@
 #include "ViewSet.h"
 
-#include <fstream>
-
 #include <nlohmann/json.hpp>
 
+#include "JsonFile.h"
 #include "core/Error.h"
 
 namespace rtgi::tradeoff {
 
 ViewSet loadViewSet(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    if (!in) throw Error(file.string(), "cannot open the views file");
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-        throw Error(file.string(), std::string("not JSON: ") + e.what());
-    }
+    const nlohmann::json j = readJsonFile(file, "the views file");
     ViewSet set;
     try {
         set.radiusFractions = j.at("radiusFractions").get<std::vector<float>>();

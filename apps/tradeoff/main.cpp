@@ -34,6 +34,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include "Baseline.h"
 #include "BuiltinBackends.h"
 #include "FittedDefaults.h"
 #include "Plot.h"
@@ -83,6 +84,8 @@ struct Options {
     int warmup = 3, frames = 7;
     fs::path viewsFile = RTGI_TRADEOFF_VIEWS;
     fs::path scenesDir, cacheDir;
+    fs::path baseline;   // an earlier run's tradeoff.json to compare with (empty: none)
+    fs::path compare;    // a finished run's tradeoff.json to compare with the baseline instead of running
     std::string command;
 };
 
@@ -92,24 +95,24 @@ struct UsageError : std::runtime_error {
 
 // Fills `o` from the command line; std::nullopt when there is work to do, else the exit
 // code (0 after --help, 2 after a bad command line, its message printed).
+// A path as a report prints it: inside the working folder, relative to it, so a committed
+// report does not carry the machine's folders.
+std::string shownPath(const std::string& arg) {
+    if (const fs::path p(arg); p.is_absolute())
+        if (const fs::path r = p.lexically_relative(fs::current_path()); !r.empty() && *r.begin() != "..") return r.string();
+    return arg;
+}
+
 std::optional<int> parse(int argc, char** argv, Options& o) {
-    // The command as the report prints it: paths inside the working folder relative to it,
-    // so a committed report does not carry the machine's folders.
-    for (int i = 0; i < argc; ++i) {
-        std::string arg = argv[i];
-        if (const fs::path p(arg); p.is_absolute())
-            if (const fs::path r = p.lexically_relative(fs::current_path()); !r.empty() && *r.begin() != "..") arg = r.string();
-        o.command += (i ? " " : "") + arg;
-    }
+    for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + shownPath(argv[i]);
     CLI::App app{"Sweeps every AO method and setting over fixed views of Sponza, Sibenik and a Cornell\n"
                  "box, timing each on the GPU and comparing it with a ray-traced reference and with the\n"
                  "screen-space limit (what the G-buffer alone can give).",
                  "rtgi-tradeoff"};
     cli::setUp(app);
     app.footer("exit codes: 0 done, 1 failure, 2 bad command line");
-    app.add_option("--out", o.out, "output folder (tradeoff.md/.json/.png, fitted-defaults.json, heatmaps/)")
-        ->required()
-        ->type_name("DIR");
+    CLI::Option* out = app.add_option("--out", o.out, "output folder (tradeoff.md/.json/.png, fitted-defaults.json, heatmaps/); required unless --compare")
+                           ->type_name("DIR");
     app.add_option_function<std::string>(
            "--size",
            [&](const std::string& s) {
@@ -149,6 +152,16 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     app.add_flag("--integrate-only", o.integrateOnly, "fill the cache (references and limits of every view and target cell) and stop")
         ->excludes(fitOnly);
     app.add_option("--cache", o.cacheDir, "reference and screen-space limit cache (default DIR/cache)")->type_name("DIR");
+    CLI::Option* baseline =
+        app.add_option("--baseline", o.baseline,
+                       "an earlier run's tradeoff.json: report how every PSNR moved against it (refused if its --frames, --warmup or radii differ)")
+            ->excludes(fitOnly)
+            ->type_name("FILE");
+    app.add_option("--compare", o.compare,
+                   "a finished run's tradeoff.json: compare it with --baseline, print the comparison and stop (renders nothing)")
+        ->needs(baseline)
+        ->excludes(out)
+        ->type_name("FILE");
     app.add_option("--threads", o.threads, "reference threads (default 0 = all)")
         ->check(cli::atLeast(0))
         ->type_name("N");
@@ -171,6 +184,7 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     app.add_option("--scenes-dir", o.scenesDir, "scene folder (default $RTGI_SCENES or ../shared/scenes)")
         ->type_name("DIR");
     auto check = [&] {
+        if (o.out.empty() && o.compare.empty()) cli::usageError("--out is required (or --compare with --baseline)");
         if (o.minRays < 1 || o.maxRays < o.minRays || o.maxRays > 65535)
             cli::usageError("need 1 <= --min-rays <= --max-rays <= 65535");
     };
@@ -545,6 +559,15 @@ int runAll(const Options& o) {
     const auto start = std::chrono::steady_clock::now();
     const ViewSet set = loadViewSet(o.viewsFile);
     const std::vector<float>& fractions = set.radiusFractions;
+    // The baseline is read and checked before any work, so a comparison that cannot be made
+    // costs nothing.
+    std::optional<BaselineRun> baseline;
+    if (!o.baseline.empty()) {
+        baseline = loadBaseline(o.baseline);
+        baseline->file = shownPath(baseline->file);
+        const std::vector<double> radii(fractions.begin(), fractions.end());
+        if (auto why = baselineMismatch(*baseline, {o.warmup, o.frames, radii})) throw UsageError("--baseline: " + *why);
+    }
     std::vector<SceneDef> chosen;
     for (const auto& name : o.scenes) {
         auto it = std::find_if(set.scenes.begin(), set.scenes.end(), [&](const SceneDef& d) { return d.name == name; });
@@ -832,6 +855,8 @@ int runAll(const Options& o) {
     for (const ViewData& v : targetViews) viewsJson.push_back(v.info);
     json temporalJson = {{"frames", temporalFrames}, {"views", temporalViews}, {"methods", json::object()}};
     for (std::size_t fi = 0; fi < fams.size(); ++fi) temporalJson["methods"][fams[fi].key] = temporalDb[fi];
+    std::optional<BaselineComparison> against;
+    if (baseline) against = compareWithBaseline(*baseline, measurementsOf({&jr, &jt}));
     json root = {{"tool", "rtgi-tradeoff"}, {"command", o.command},
                  {"machine", {{"cpu", cpuModel()}, {"hardwareThreads", std::thread::hardware_concurrency()}, {"renderer", renderer}}},
                  {"options", {{"width", o.width}, {"height", o.height}, {"targetWidth", o.targetWidth}, {"targetHeight", o.targetHeight},
@@ -841,6 +866,7 @@ int runAll(const Options& o) {
                  {"split", set.splitReason}, {"seconds", seconds}, {"integrateSeconds", integrateSeconds}, {"fit", fitJson},
                  {"fittedDefaults", fittedDefaults}, {"views", viewsJson}, {"results", jr}, {"targetResults", jt},
                  {"aggregate", aggJson(agg)}, {"aggregateFitViews", aggJson(aggFit)}, {"temporal", temporalJson}};
+    if (against) root["baseline"] = baselineJson(*against);
     {
         std::ofstream out(o.out / "tradeoff.json");
         out << root.dump(1) << "\n";
@@ -905,6 +931,12 @@ int runAll(const Options& o) {
         for (const ViewData& v : views)
             if (v.fit) md << (first ? "" : ", ") << scenes[v.scene].def.name << " " << v.view, first = false;
         md << ". Every table below is over the test views unless it says otherwise.\n\n";
+    }
+    if (against) {
+        md << baselineMarkdown(*against);
+        progress("against " + against->file + ": " + std::to_string(against->matched) + " measurements in both, " +
+                 std::to_string(against->loss) + " worse by more than " + fmt(BaselineComparison::kSmallLossDb) + " dB, " +
+                 std::to_string(against->smallLoss) + " by less");
     }
 
     md << "## Screen-space limit per view\n\n";
@@ -1019,10 +1051,22 @@ int runAll(const Options& o) {
 
 } // namespace
 
+// --compare: two finished runs, nothing rendered. The comparison goes to standard output.
+int compareRuns(const Options& o) {
+    BaselineRun old = loadBaseline(o.baseline);
+    const BaselineRun now = loadBaseline(o.compare);
+    old.file = shownPath(old.file);
+    if (auto why = baselineMismatch(old, now.options)) throw UsageError("--baseline: " + *why + " (--compare's run)");
+    std::cout << "Compared: " << shownPath(o.compare) << (now.command.empty() ? "" : " (made by `" + now.command + "`)") << "\n\n"
+              << baselineMarkdown(compareWithBaseline(old, now.measurements));
+    return 0;
+}
+
 int main(int argc, char** argv) {
     Options options;
     if (auto exit = parse(argc, argv, options)) return *exit;
     try {
+        if (!options.compare.empty()) return compareRuns(options);
         return runAll(options);
     } catch (const UsageError& e) {
         std::cerr << "rtgi-tradeoff: " << e.what() << " (see rtgi-tradeoff --help)\n";

@@ -2,10 +2,15 @@
 // options in any order. Nothing here renders: each run stops at its command line.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "RunProgram.h"
+#include "TestData.h"
 
 namespace rtgi::test {
 namespace {
@@ -18,7 +23,7 @@ TEST(TradeoffCommandLine, HelpListsEveryOption) {
     for (const char* option : {"--help", "--out", "--size", "--scenes", "--views", "--quick", "--threads", "--min-rays",
                                "--max-rays", "--target-error", "--warmup", "--frames", "--views-file", "--scenes-dir",
                                "--target-size", "--fit-only", "--integrate-only", "--cache", "--limit-rays",
-                               "exit codes"})
+                               "--baseline", "--compare", "exit codes"})
         EXPECT_NE(help.output.find(option), std::string::npos) << option;
 }
 
@@ -33,6 +38,8 @@ TEST(TradeoffCommandLine, BadOptionsAreUsageErrorsNamingTheOption) {
         {{"--out", "x", "--target-size", "4x4"}, "--target-size"},
         {{"--out", "x", "--limit-rays", "-1"}, "--limit-rays"},
         {{"--out", "x", "--fit-only", "--integrate-only"}, "--integrate-only"},
+        {{"--compare", "new.json"}, "--baseline"},   // --compare needs a baseline
+        {{"--out", "x", "--baseline", "old.json", "--compare", "new.json"}, "--compare"},   // and renders nothing
     };
     for (const auto& [args, named] : cases) {
         auto r = runProgram(kTradeoff, args);
@@ -49,6 +56,36 @@ TEST(TradeoffCommandLine, OptionsComeInAnyOrder) {
         EXPECT_EQ(r.exitCode, 2) << r.output;
         EXPECT_NE(r.output.find("rtgi-tradeoff: --size: each side must be 8 to 4096 pixels"), std::string::npos) << r.output;
     }
+}
+
+// A finished run compared with a baseline: the comparison on standard output, nothing
+// rendered; runs of other --frames are refused (exit 2) saying so.
+TEST(TradeoffCommandLine, CompareTwoFinishedRuns) {
+    auto runJson = [](int frames, double linear) {
+        nlohmann::json r = {{"scene", "cornell"}, {"view", 2}, {"width", 64}, {"method", "ssao"}, {"settings", "8 spl, no blur, r1, fp16, full"},
+                            {"metrics", {{"psnrLinear", linear}, {"psnrSrgbVisibility", 20.0}}}};
+        return nlohmann::json{{"tool", "rtgi-tradeoff"},
+                              {"options", {{"timedFrames", frames}, {"warmupFrames", 2}, {"radiusFractions", {0.02, 0.05, 0.1}}}},
+                              {"results", {r}}};
+    };
+    const std::filesystem::path dir = outputDir("tradeoff-compare");
+    std::ofstream(dir / "old.json") << runJson(5, 15.0).dump();
+    std::ofstream(dir / "new.json") << runJson(5, 14.5).dump();
+    std::ofstream(dir / "other.json") << runJson(7, 15.0).dump();
+
+    auto same = runProgram(kTradeoff, {"--baseline", (dir / "old.json").string(), "--compare", (dir / "new.json").string()});
+    EXPECT_EQ(same.exitCode, 0) << same.output;
+    EXPECT_NE(same.output.find("## Against the baseline"), std::string::npos) << same.output;
+    EXPECT_NE(same.output.find("| 0 | 0 | 0 | 1 |"), std::string::npos) << same.output;
+    EXPECT_NE(same.output.find("ssao: 8 spl, no blur, r1, fp16, full | -0.500 | +0.000 |"), std::string::npos) << same.output;
+
+    auto other = runProgram(kTradeoff, {"--baseline", (dir / "old.json").string(), "--compare", (dir / "other.json").string()});
+    EXPECT_EQ(other.exitCode, 2) << other.output;
+    EXPECT_NE(other.output.find("--frames 7"), std::string::npos) << other.output;
+
+    auto missing = runProgram(kTradeoff, {"--baseline", (dir / "absent.json").string(), "--compare", (dir / "new.json").string()});
+    EXPECT_EQ(missing.exitCode, 1) << missing.output;
+    EXPECT_NE(missing.output.find("absent.json: cannot open the baseline"), std::string::npos) << missing.output;
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // The whole sweep on the three small Cornell-box views (two fitting, one test): the files
 // exist and are well formed, the fit saw only the fitting views, the tables report the
-// test view, the limit columns and min/median/max times are there, the plot drew its labels.
+// test view, the limit columns and min/median/max times are there, the plot drew its labels;
+// and a second run compared with the first (--baseline) finds every measurement unchanged.
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -109,6 +110,26 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
         EXPECT_NE(drawn.find(piece), std::string::npos) << piece;
     for (const auto& c : rtgi::ao::techniqueCases()) EXPECT_NE(drawn.find(" " + c.key + "\n"), std::string::npos) << c.key;
     EXPECT_TRUE(std::filesystem::exists(out / "heatmaps" / "cornell-v0-ssao.png"));
+
+    // The same run again against the first as its baseline (--baseline): every measurement is
+    // found in both and none moved, as the frames are rendered the same way each time.
+    const std::filesystem::path again = out.string() + "-again";
+    std::filesystem::remove_all(again);
+    const std::string cmd2 = std::string("\"") + RTGI_TRADEOFF_EXE + "\" --quick --scenes cornell --size 64x64 --max-rays 256 --scenes-dir \"" +
+                             rtgi::test::scenesDir().string() + "\" --cache \"" + (out / "cache").string() + "\" --baseline \"" +
+                             (out / "tradeoff.json").string() + "\" --out \"" + again.string() + "\" 2> \"" + (again.string() + ".log") + "\"";
+    ASSERT_EQ(std::system(cmd2.c_str()), 0) << "see " << again.string() << ".log";
+    std::ifstream js2(again / "tradeoff.json");
+    const nlohmann::json j2 = nlohmann::json::parse(js2);
+    ASSERT_TRUE(j2.contains("baseline"));
+    EXPECT_EQ(j2["baseline"]["matched"].get<std::size_t>(), j["results"].size() + j["targetResults"].size());
+    EXPECT_EQ(j2["baseline"]["onlyHere"], 0);
+    EXPECT_EQ(j2["baseline"]["onlyInBaseline"], 0);
+    EXPECT_EQ(j2["baseline"]["unchanged"], j2["baseline"]["matched"]) << j2["baseline"].dump(1);
+    std::ifstream md2(again / "tradeoff.md");
+    const std::string text2((std::istreambuf_iterator<char>(md2)), {});
+    EXPECT_NE(text2.find("## Against the baseline"), std::string::npos);
+    EXPECT_NE(text2.find("No measurement is less accurate than in the baseline."), std::string::npos);
 }
 
 } // namespace
