@@ -93,8 +93,6 @@ struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Fills `o` from the command line; std::nullopt when there is work to do, else the exit
-// code (0 after --help, 2 after a bad command line, its message printed).
 // A path as a report prints it: inside the working folder, relative to it, so a committed
 // report does not carry the machine's folders.
 std::string shownPath(const std::string& arg) {
@@ -103,6 +101,8 @@ std::string shownPath(const std::string& arg) {
     return arg;
 }
 
+// Fills `o` from the command line; std::nullopt when there is work to do, else the exit
+// code (0 after --help, 2 after a bad command line, its message printed).
 std::optional<int> parse(int argc, char** argv, Options& o) {
     for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + shownPath(argv[i]);
     CLI::App app{"Sweeps every AO method and setting over fixed views of Sponza, Sibenik and a Cornell\n"
@@ -149,13 +149,15 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
         ->type_name("N");
     app.add_flag("--quick", o.quick, "middle radius only, a coarse parameter fit, fewer frames, no target cells, short temporal table");
     CLI::Option* fitOnly = app.add_flag("--fit-only", o.fitOnly, "integrate and fit only: write fitted-defaults.json and stop");
-    app.add_flag("--integrate-only", o.integrateOnly, "fill the cache (references and limits of every view and target cell) and stop")
-        ->excludes(fitOnly);
+    CLI::Option* integrateOnly =
+        app.add_flag("--integrate-only", o.integrateOnly, "fill the cache (references and limits of every view and target cell) and stop")
+            ->excludes(fitOnly);
     app.add_option("--cache", o.cacheDir, "reference and screen-space limit cache (default DIR/cache)")->type_name("DIR");
     CLI::Option* baseline =
         app.add_option("--baseline", o.baseline,
                        "an earlier run's tradeoff.json: report how every PSNR moved against it (refused if its --frames, --warmup or radii differ)")
             ->excludes(fitOnly)
+            ->excludes(integrateOnly)
             ->type_name("FILE");
     app.add_option("--compare", o.compare,
                    "a finished run's tradeoff.json: compare it with --baseline, print the comparison and stop (renders nothing)")
@@ -1049,8 +1051,6 @@ int runAll(const Options& o) {
     return 0;
 }
 
-} // namespace
-
 // --compare: two finished runs, nothing rendered. The comparison goes to standard output.
 int compareRuns(const Options& o) {
     BaselineRun old = loadBaseline(o.baseline);
@@ -1061,6 +1061,8 @@ int compareRuns(const Options& o) {
               << baselineMarkdown(compareWithBaseline(old, now.measurements));
     return 0;
 }
+
+} // namespace
 
 int main(int argc, char** argv) {
     Options options;
