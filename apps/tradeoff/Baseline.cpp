@@ -45,7 +45,7 @@ BaselineRun loadBaseline(const std::filesystem::path& file) {
     run.file = file.string();
     std::string where = "options";
     try {
-        if (j.value("tool", std::string()) != "rtgi-tradeoff")
+        if (!j.is_object() || j.value("tool", std::string()) != "rtgi-tradeoff")
             throw Error(file.string(), "not an rtgi-tradeoff tradeoff.json (no \"tool\": \"rtgi-tradeoff\")");
         run.command = j.value("command", std::string());
         const nlohmann::json& o = j.at("options");

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Baseline.h"
+#include "JsonFile.h"
 #include "TestData.h"
 #include "core/Error.h"
 
@@ -114,6 +115,29 @@ TEST(TradeoffBaseline, BadFilesNameThemselvesAndThePlace) {
     EXPECT_NE(e.find("settings"), std::string::npos) << e;
 
     EXPECT_NE(errorOf(write("empty.json", run(json::array()))).find("no results"), std::string::npos);
+
+    // Truncated: a run cut off part-way, as an interrupted copy leaves it.
+    const std::string whole = run({result("ssao", "a", 20.0, 25.0)}).dump();
+    std::ofstream(dir / "truncated.json") << whole.substr(0, whole.size() / 2);
+    EXPECT_NE(errorOf(dir / "truncated.json").find("truncated.json: not JSON"), std::string::npos) << errorOf(dir / "truncated.json");
+    // Valid JSON of another shape.
+    std::ofstream(dir / "array.json") << "[1, 2, 3]";
+    EXPECT_NE(errorOf(dir / "array.json").find("array.json: not an rtgi-tradeoff"), std::string::npos) << errorOf(dir / "array.json");
+}
+
+TEST(TradeoffBaseline, AFileLargerThanTheLimitIsRefusedUnread) {
+    const std::filesystem::path p = write("large.json", run({result("ssao", "a", 20.0, 25.0)}));
+    const auto size = std::filesystem::file_size(p);
+    EXPECT_NO_THROW(readJsonFile(p, "the baseline", size));
+    try {
+        readJsonFile(p, "the baseline", size - 1);
+        FAIL() << "read a file over the limit";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("large.json: " + std::to_string(size) + " bytes, more than the"), std::string::npos) << e.what();
+    }
+    // The committed full run is far inside the limit.
+    const std::filesystem::path fullRun = std::filesystem::path(RTGI_FITTED_DEFAULTS).parent_path() / "tradeoff.json";
+    EXPECT_GT(kMaxJsonFileBytes, 20u * std::filesystem::file_size(fullRun));
 }
 
 } // namespace
