@@ -201,6 +201,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
         o.scenesDir = env && *env ? fs::path(env) : fs::path(RTGI_DEFAULT_SCENES);
     }
     if (o.cacheDir.empty()) o.cacheDir = o.out / "cache";
+    // Reports name the runs they compare as the command line does.
+    for (fs::path* p : {&o.baseline, &o.compare})
+        if (!p->empty()) *p = shownPath(p->string());
     return std::nullopt;
 }
 
@@ -566,7 +569,6 @@ int runAll(const Options& o) {
     std::optional<BaselineRun> baseline;
     if (!o.baseline.empty()) {
         baseline = loadBaseline(o.baseline);
-        baseline->file = shownPath(baseline->file);
         const std::vector<double> radii(fractions.begin(), fractions.end());
         if (auto why = baselineMismatch(*baseline, {o.warmup, o.frames, radii})) throw UsageError("--baseline: " + *why);
     }
@@ -1053,11 +1055,10 @@ int runAll(const Options& o) {
 
 // --compare: two finished runs, nothing rendered. The comparison goes to standard output.
 int compareRuns(const Options& o) {
-    BaselineRun old = loadBaseline(o.baseline);
+    const BaselineRun old = loadBaseline(o.baseline);
     const BaselineRun now = loadBaseline(o.compare);
-    old.file = shownPath(old.file);
     if (auto why = baselineMismatch(old, now.options)) throw UsageError("--baseline: " + *why + " (--compare's run)");
-    std::cout << "Compared: " << shownPath(o.compare) << (now.command.empty() ? "" : " (made by `" + now.command + "`)") << "\n\n"
+    std::cout << "Compared: " << now.file << (now.command.empty() ? "" : " (made by `" + now.command + "`)") << "\n\n"
               << baselineMarkdown(compareWithBaseline(old, now.measurements));
     return 0;
 }

@@ -53,8 +53,6 @@ float upsampleOcclusion(sampler2D aoMap, sampler2D depthMap, ivec2 g, vec3 P, ve
     ivec2 q0 = ivec2(floor(s + 0.5)) - 1;         // every texel within 1.5 of s
 #else
     ivec2 q0 = ivec2(floor(s));
-#endif
-#if !UPSAMPLE_SMOOTH
     // The 2x2 texels in one gather (its components: q0 + (0,1), (1,1), (1,0), (0,0)); the
     // clamp-to-edge sampler clamps them as the loop clamps q.
     vec4 gathered = textureGather(aoMap, (vec2(q0) + 1.0) / vec2(asize));
