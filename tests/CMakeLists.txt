@@ -3,12 +3,22 @@ include(GoogleTest)
 # Test data: the shared scenes beside the checkout, overridable with RTGI_SCENES.
 set(RTGI_DEFAULT_SCENES_DIR "${PROJECT_SOURCE_DIR}/../shared/scenes")
 
-add_library(rtgi_test_common INTERFACE)
-target_include_directories(rtgi_test_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_compile_definitions(rtgi_test_common INTERFACE
+# The build's paths live in TestPaths.cpp alone (TestPaths.h says why). The programs' paths
+# are generator expressions that need no target to exist yet; the tests that run a program
+# depend on it themselves.
+add_library(rtgi_test_paths STATIC common/TestPaths.cpp)
+target_include_directories(rtgi_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_compile_definitions(rtgi_test_paths PRIVATE
   RTGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RTGI_DEFAULT_SCENES_DIR="${RTGI_DEFAULT_SCENES_DIR}"
-  RTGI_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+  RTGI_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+  RTGI_DEMO_PATH="$<TARGET_FILE:rtgi-demo>"
+  RTGI_CONVERT_PATH="$<TARGET_FILE:rtgi-convert>"
+  RTGI_TRADEOFF_PATH="$<TARGET_FILE:rtgi-tradeoff>")
+rtgi_warnings(rtgi_test_paths)
+add_library(rtgi_test_common INTERFACE)
+target_include_directories(rtgi_test_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(rtgi_test_common INTERFACE rtgi_test_paths)
 
 # rtgi_add_gtest(NAME SOURCES a.cpp b.cpp LIBS rtgi_model [LABELS render] [CHECK_LOGGED_ERRORS])
 # One executable per area; every TEST becomes its own ctest entry. CHECK_LOGGED_ERRORS:

@@ -4,8 +4,6 @@ rtgi_add_gtest(rtgi_app_tests
           anisotropy_choice_test.cpp RunProgram.cpp
   LIBS rtgi_image_compare rtgi_demo_anisotropy
   LABELS app)
-target_compile_definitions(rtgi_app_tests PRIVATE RTGI_DEMO_PATH="$<TARGET_FILE:rtgi-demo>"
-                                                  RTGI_CONVERT_PATH="$<TARGET_FILE:rtgi-convert>")
 add_dependencies(rtgi_app_tests rtgi-demo rtgi-convert)
 
 # The installer: `cmake --install` into a staging prefix, then the installed demo alone.

@@ -7,6 +7,7 @@
 
 #include "AnisotropyProbe.h"
 #include "RunProgram.h"
+#include "TestPaths.h"
 
 namespace rtgi::test {
 namespace {
@@ -44,7 +45,7 @@ TEST(AnisotropyChoice, UnmeasuredKeepsTheSceneManagersDefault) {
 }
 
 TEST(AnisotropyChoice, DemoStartsWithTheLevelItsMeasurementPicks) {
-    const auto r = runProgram(RTGI_DEMO_PATH, {"--headless", "--size", "512x512", "--frames", "2"});
+    const auto r = runProgram(rtgi::test::demoPath(), {"--headless", "--size", "512x512", "--frames", "2"});
     ASSERT_EQ(r.exitCode, 0) << r.output;
     std::smatch m;
     // The level printed is the scene manager's after the choice (CApp::chooseMaterialAnisotropy).

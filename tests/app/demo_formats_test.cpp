@@ -17,8 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kDemo = RTGI_DEMO_PATH;
-const std::string kConvert = RTGI_CONVERT_PATH;
+const std::string kDemo = rtgi::test::demoPath();
+const std::string kConvert = rtgi::test::convertPath();
 
 // The Cornell box: an interior, as the demo frames a single model (the camera inside it).
 const char* kBox = "cornell-box/CornellBox-Original.obj";

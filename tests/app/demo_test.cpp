@@ -13,7 +13,7 @@
 namespace rtgi::test {
 namespace {
 
-const std::string kDemo = RTGI_DEMO_PATH;
+const std::string kDemo = rtgi::test::demoPath();
 
 // llvmpipe's rasteriser is deterministic; the margin covers EGL/OSMesa differences in
 // rounding at triangle edges (seen: none, but a driver update may add some).

@@ -17,7 +17,7 @@ namespace rtgi::test {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kDemo = RTGI_DEMO_PATH;
+const std::string kDemo = rtgi::test::demoPath();
 
 bool haveDisplay() {
     const char* d = std::getenv("DISPLAY");

@@ -16,7 +16,7 @@ namespace rtgi::test {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kDemo = RTGI_DEMO_PATH;
+const std::string kDemo = rtgi::test::demoPath();
 
 fs::path writeScript(const std::string& name, const std::string& text) {
     const fs::path p = outputDir("ReferenceKeyTest") / name;

@@ -15,9 +15,9 @@
 #include <optional>
 #include <string>
 
-namespace rtgi::test {
+#include "TestPaths.h"
 
-inline std::filesystem::path sourceDir() { return RTGI_SOURCE_DIR; }
+namespace rtgi::test {
 
 // RTGI_STRICT=1 (set by .ci/run): everything a test needs must be there.
 inline bool strict() {
@@ -27,7 +27,7 @@ inline bool strict() {
 
 inline std::filesystem::path scenesDir() {
     if (const char* env = std::getenv("RTGI_SCENES"); env && *env) return env;
-    return RTGI_DEFAULT_SCENES_DIR;
+    return defaultScenesDir();
 }
 
 // The path of a file under the scenes folder, or nothing when it is not there.
@@ -48,7 +48,7 @@ inline std::optional<std::filesystem::path> systemFile(const std::string& absolu
 // two tests that wrote into one folder would race (one read a file the other was still
 // writing); the running test's own subfolder makes that impossible whatever `name` is.
 inline std::filesystem::path outputDir(const std::string& name) {
-    auto p = std::filesystem::path(RTGI_TEST_OUTPUT_DIR) / name;
+    auto p = testOutputRoot() / name;
     if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info())
         p /= std::string(info->test_suite_name()) + "." + info->name();
     std::filesystem::create_directories(p);

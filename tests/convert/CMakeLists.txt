@@ -6,5 +6,4 @@ rtgi_add_gtest(rtgi_convert_tests
   SOURCES convert_tool_test.cpp convert_exit_codes_test.cpp scene_and_writers_test.cpp convert_limits_test.cpp
   LIBS rtgi_model rtgi_export rtgi_scene rtgi::openmesh nlohmann_json::nlohmann_json)
 target_include_directories(rtgi_convert_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../model)
-target_compile_definitions(rtgi_convert_tests PRIVATE RTGI_CONVERT_EXE="$<TARGET_FILE:rtgi-convert>")
 add_dependencies(rtgi_convert_tests rtgi-convert)

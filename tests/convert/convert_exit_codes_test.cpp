@@ -13,7 +13,7 @@
 namespace {
 struct Run { int rc; std::string out; };
 Run run(const std::string& args) {
-    std::string cmd = std::string(RTGI_CONVERT_EXE) + " " + args + " 2>&1";
+    std::string cmd = rtgi::test::convertPath() + " " + args + " 2>&1";
     Run r{0, {}};
     FILE* p = popen(cmd.c_str(), "r");
     if (!p) return {-1, {}};

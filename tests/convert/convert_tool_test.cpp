@@ -40,7 +40,7 @@ struct Run {
 
 // Spawns rtgi-convert with `args`; extra environment entries appended to ours.
 pid_t spawnTool(const std::vector<std::string>& args, const fs::path& errFile, const std::vector<std::string>& env = {}) {
-    std::vector<std::string> argv{RTGI_CONVERT_EXE};
+    std::vector<std::string> argv{rtgi::test::convertPath()};
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<char*> cargv;
     for (auto& a : argv) cargv.push_back(a.data());

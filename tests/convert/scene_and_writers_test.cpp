@@ -65,7 +65,7 @@ Run run(const std::vector<std::string>& args) {
     static int n = 0;
     const fs::path errFile = rtgi::test::outputDir("convert-scene") /
                              ("stderr-" + std::to_string(::getpid()) + "-" + std::to_string(n++) + ".txt");
-    std::string cmd = shellQuote(RTGI_CONVERT_EXE);
+    std::string cmd = shellQuote(rtgi::test::convertPath());
     for (const auto& a : args) cmd += " " + shellQuote(a);
     cmd += " > " + shellQuote(errFile.string()) + " 2>&1";
     Run r;

@@ -8,6 +8,7 @@
 #include "core/Error.h"
 #include "reference/HeatMap.h"
 #include "reference/Metrics.h"
+#include "TestPaths.h"
 
 using namespace rtgi::reference;
 
@@ -98,7 +99,7 @@ TEST(ReferenceHeatMap, DivergingColours) {
     EXPECT_EQ(std::vector<std::uint8_t>(rgb.begin() + 6, rgb.begin() + 9), (std::vector<std::uint8_t>{0, 0, 255}));
     EXPECT_EQ(std::vector<std::uint8_t>(rgb.begin() + 9, rgb.end()), (std::vector<std::uint8_t>{0, 0, 0}));
 
-    const auto dir = std::filesystem::path(RTGI_TEST_OUTPUT_DIR) / "reference";
+    const auto dir = rtgi::test::testOutputRoot() / "reference";
     writeErrorHeatMap(dir / "heatmap.png", est, ref, mask, 2, 2);
     writeVisibilityImage(dir / "visibility.png", ref, mask, 2, 2);
     EXPECT_GT(std::filesystem::file_size(dir / "heatmap.png"), 0u);

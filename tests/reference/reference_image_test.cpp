@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "TestPaths.h"
 #include "TestScenes.h"
 #include "core/Error.h"
 #include "core/Log.h"
@@ -48,7 +49,7 @@ GBufferSamples wallGBuffer(int w, int h) {
 }
 
 fs::path freshDir(const std::string& name) {
-    const fs::path dir = fs::path(RTGI_TEST_OUTPUT_DIR) / "reference" / name;
+    const fs::path dir = rtgi::test::testOutputRoot() / "reference" / name;
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;

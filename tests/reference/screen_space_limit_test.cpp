@@ -9,6 +9,7 @@
 #include <fstream>
 #include <vector>
 
+#include "TestPaths.h"
 #include "TestScenes.h"
 #include "core/Error.h"
 #include "reference/ReferenceAO.h"
@@ -176,7 +177,7 @@ TEST(ScreenSpaceLimit, ThicknessesAreOrdered) {
 }
 
 TEST(ScreenSpaceLimit, CacheRoundTripsAndRejectsDamage) {
-    const fs::path dir = fs::path(RTGI_TEST_OUTPUT_DIR) / "reference" / "ssl-cache";
+    const fs::path dir = rtgi::test::testOutputRoot() / "reference" / "ssl-cache";
     fs::remove_all(dir);
     Mesh m;
     addFloor(m);

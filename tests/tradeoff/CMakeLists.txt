@@ -10,6 +10,3 @@ rtgi_add_gtest(rtgi_tradeoff_tests
   LABELS tradeoff CHECK_LOGGED_ERRORS)
 target_include_directories(rtgi_tradeoff_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../app)   # RunProgram.h
 add_dependencies(rtgi_tradeoff_tests rtgi-tradeoff)
-target_compile_definitions(rtgi_tradeoff_tests PRIVATE RTGI_TRADEOFF_EXE="$<TARGET_FILE:rtgi-tradeoff>"
-  RTGI_FITTED_DEFAULTS="${PROJECT_SOURCE_DIR}/docs/tradeoff/fitted-defaults.json"
-  RTGI_TRADEOFF_VIEWS="${PROJECT_SOURCE_DIR}/apps/tradeoff/views.json")

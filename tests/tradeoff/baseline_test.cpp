@@ -136,7 +136,7 @@ TEST(TradeoffBaseline, AFileLargerThanTheLimitIsRefusedUnread) {
         EXPECT_NE(std::string(e.what()).find("large.json: " + std::to_string(size) + " bytes, more than the"), std::string::npos) << e.what();
     }
     // The committed full run is far inside the limit.
-    const std::filesystem::path fullRun = std::filesystem::path(RTGI_FITTED_DEFAULTS).parent_path() / "tradeoff.json";
+    const std::filesystem::path fullRun = rtgi::test::sourceDir() / "docs/tradeoff/tradeoff.json";
     EXPECT_GT(kMaxJsonFileBytes, 20u * std::filesystem::file_size(fullRun));
 }
 

@@ -15,7 +15,7 @@
 namespace rtgi::test {
 namespace {
 
-const std::string kTradeoff = RTGI_TRADEOFF_EXE;
+const std::string kTradeoff = rtgi::test::tradeoffPath();
 
 TEST(TradeoffCommandLine, HelpListsEveryOption) {
     auto help = runProgram(kTradeoff, {"--help"});

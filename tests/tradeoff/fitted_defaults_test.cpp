@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "FittedDefaults.h"
+#include "TestPaths.h"
 #include "ao/AOOverrides.h"
 #include "ao/techniques/TechniqueRegistry.h"
 
@@ -15,8 +16,9 @@ namespace rtgi::tradeoff {
 namespace {
 
 nlohmann::json committed() {
-    std::ifstream in(RTGI_FITTED_DEFAULTS);
-    EXPECT_TRUE(in.good()) << RTGI_FITTED_DEFAULTS;
+    const std::filesystem::path file = rtgi::test::sourceDir() / "docs/tradeoff/fitted-defaults.json";
+    std::ifstream in(file);
+    EXPECT_TRUE(in.good()) << file;
     return nlohmann::json::parse(in);
 }
 

@@ -23,7 +23,7 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
     if (!rtgi::test::sceneFile("cornell-box/CornellBox-Original.obj")) RTGI_SKIP_MISSING() << "no Cornell box in the scenes folder";
     const std::filesystem::path out = rtgi::test::outputDir("tradeoff-smoke");
     std::filesystem::remove_all(out);
-    const std::string cmd = std::string("\"") + RTGI_TRADEOFF_EXE + "\" --quick --scenes cornell --size 64x64 --max-rays 256 --scenes-dir \"" +
+    const std::string cmd = "\"" + rtgi::test::tradeoffPath() + "\" --quick --scenes cornell --size 64x64 --max-rays 256 --scenes-dir \"" +
                             rtgi::test::scenesDir().string() + "\" --out \"" + out.string() + "\" 2> \"" + (out.string() + ".log") + "\"";
     const int rc = std::system(cmd.c_str());
     if (rc != 0) {
@@ -48,7 +48,7 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
     EXPECT_EQ(methods.size(), rtgi::ao::techniqueCases().size());
 
     // The split: views.json says Cornell 0 and 1 fit, 2 tests; the fit saw exactly those two.
-    const rtgi::tradeoff::ViewSet set = rtgi::tradeoff::loadViewSet(RTGI_TRADEOFF_VIEWS);
+    const rtgi::tradeoff::ViewSet set = rtgi::tradeoff::loadViewSet(rtgi::test::sourceDir() / "apps/tradeoff/views.json");
     std::set<int> fitWanted, fitSeen;
     for (const auto& sc : set.scenes)
         if (sc.name == "cornell")
@@ -115,7 +115,7 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
     // found in both and none moved, as the frames are rendered the same way each time.
     const std::filesystem::path again = out.string() + "-again";
     std::filesystem::remove_all(again);
-    const std::string cmd2 = std::string("\"") + RTGI_TRADEOFF_EXE + "\" --quick --scenes cornell --size 64x64 --max-rays 256 --scenes-dir \"" +
+    const std::string cmd2 = "\"" + rtgi::test::tradeoffPath() + "\" --quick --scenes cornell --size 64x64 --max-rays 256 --scenes-dir \"" +
                              rtgi::test::scenesDir().string() + "\" --cache \"" + (out / "cache").string() + "\" --baseline \"" +
                              (out / "tradeoff.json").string() + "\" --out \"" + again.string() + "\" 2> \"" + (again.string() + ".log") + "\"";
     ASSERT_EQ(std::system(cmd2.c_str()), 0) << "see " << again.string() << ".log";

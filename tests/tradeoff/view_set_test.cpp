@@ -13,7 +13,7 @@ namespace rtgi::tradeoff {
 namespace {
 
 TEST(TradeoffViewSet, SplitHoldsOutViewsAndAScene) {
-    const ViewSet set = loadViewSet(RTGI_TRADEOFF_VIEWS);
+    const ViewSet set = loadViewSet(rtgi::test::sourceDir() / "apps/tradeoff/views.json");
     int test = 0, fitScenes = 0, unseenScenes = 0;
     for (const SceneDef& s : set.scenes) {
         int fit = 0;
