@@ -54,6 +54,8 @@ endif()
 if(RTGI_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  include(cmake/Layers.cmake)
+  rtgi_write_layers(${CMAKE_BINARY_DIR}/layers.tsv)   # read by Layers.IncludesPointDown
 endif()
 if(RTGI_BUILD_FUZZERS)
   add_subdirectory(fuzz)
