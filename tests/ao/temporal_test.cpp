@@ -5,6 +5,10 @@
 //    than one frame does;
 //  - a moving sphere leaves no trail: where it was two frames ago, the accumulated AO is
 //    the crease's own since it came out, as renders without history give it;
+//  - a panning camera's history follows its surfaces through the motion vectors;
+//  - each history check holds alone: a card sliding in front of a crease (same normal as
+//    the wall it uncovers: the depth check) and a card that tips over in place (same depth
+//    as its history: the normal check);
 //  - motion vectors are zero for a still scene and equal the screen displacement of a
 //    translated object and of a moved camera;
 //  - the denoise keeps depth edges (a far wall beside a pillar keeps its occlusion) and
@@ -160,6 +164,256 @@ TEST_F(Temporal, AMovingSphereLeavesNoTrail) {
     // fp16 storage of the raw frames, fp32 history: a few 1e-4.
     EXPECT_LT(worst, 0.002) << "the sphere's history stayed behind it";
     EXPECT_LT(worstNow, 0.002) << "the sphere's history stayed behind it";
+}
+
+// HAAO near is the same every frame for the same view: what an accumulated frame differs from
+// a frame rendered without history by is what the history carried over.
+const AOSettings kSteadyTemporal{.method = AOMethod::HAAONear, .samples = 32, .radius = 0.6f, .temporal = true};
+
+AOSettings withoutHistory(AOSettings s) {
+    s.temporal = false;
+    return s;
+}
+
+struct Accumulation {
+    std::vector<float> accumulated;   // the last frame, with its history
+    std::vector<float> raw;           // the same frame without history
+    std::vector<float> frames;        // the history's frame count per pixel (0: background)
+};
+
+TEST_F(Temporal, AMovingCameraReprojectsItsHistory) {
+    // An orthographic camera pans sideways past the corner scene by exactly 4 pixels a frame
+    // (the noise tile's period): each surface point is then seen with the same samples every
+    // frame, so the frames without history are the same picture shifted, and the history,
+    // reprojected through the motion vectors, must hold the pixel's own surface: the
+    // accumulation equals the average of that point's frames. A history read where the pixel
+    // is now, not where its surface was, averages what the pixel swept over instead.
+    cornerScene(*r_);
+    constexpr int kFrames = 8, kShift = 4;
+    constexpr float kUnitsPerPixel = 0.05f;
+    r_->camera().setOrtho(kUnitsPerPixel * float(kSize), 0.1f, 50.0f);
+    auto look = [&](int k) {
+        const glm::vec3 step(kUnitsPerPixel * float(kShift * k), 0.0f, 0.0f);
+        r_->camera().lookAt(glm::vec3(-0.6f, 1.6f, 2.6f) + step, glm::vec3(-0.6f, 0.4f, -0.8f) + step);
+    };
+    r_->ao().setSettings(kSteadyTemporal);
+    r_->ao().resetHistory();
+    r_->scene().update(0.0);
+    std::vector<float> accumulated;
+    for (int k = 0; k < kFrames; ++k) {
+        look(k);
+        r_->renderFrame(0.0);
+        accumulated = occlusion();
+    }
+    const FloatImage history = r_->readFloat(r_->ao().historyTexture(), 4);
+    std::vector<std::vector<float>> raw;
+    for (int k = 0; k < kFrames; ++k) {
+        look(k);
+        r_->render(withoutHistory(kSteadyTemporal));
+        raw.push_back(occlusion());
+    }
+    // The scene moves left on screen: what is at x now was at x + kShift a frame ago.
+    const int n = int(kSize), last = kFrames - 1;
+    auto at = [&](int frame, int x, int y) { return raw[std::size_t(frame)][std::size_t(y) * kSize + std::size_t(x)]; };
+    double worst = 0, swept = 0;
+    std::size_t pixels = 0;
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x + kShift * last < n; ++x) {
+            const std::size_t i = std::size_t(y) * kSize + std::size_t(x);
+            if (history.pixels[i * 4 + 1] < float(kFrames) - 0.5f) continue;   // background, or history restarted
+            double followed = 0, stayed = 0;
+            for (int f = 0; f < kFrames; ++f) {
+                followed += at(f, x + kShift * (last - f), y) / double(kFrames);
+                stayed += at(f, x, y) / double(kFrames);
+            }
+            worst = std::max(worst, std::abs(double(accumulated[i]) - followed));
+            swept += std::abs(stayed - followed);
+            ++pixels;
+        }
+    ASSERT_GT(pixels, 1000u) << "the pan must keep the history of what stays in view";
+    swept /= double(pixels);
+    std::printf("[ info     ] %zu pixels in view for all %d frames of the pan: worst |accumulated - the average of "
+                "their surface's frames| %.4f; a history left at its pixel: %.4f off on average\n",
+                pixels, kFrames, worst, swept);
+    EXPECT_GT(swept, 0.01) << "the pan must sweep pixels over AO that differs";
+    // fp16 motion and AO, fp32 history: measured 0.003 at most.
+    EXPECT_LT(worst, 0.008) << "the history did not follow its surface";
+}
+
+TEST_F(Temporal, ACardSlidingInFrontOfACreaseLeavesNoTrailOnTheWallBehind) {
+    // A card parallel to the wall, 0.3 in front of it, slides sideways over the floor-wall
+    // crease, 4 pixels a frame under an orthographic camera (as the pan above). The wall it
+    // uncovers faces the way the card did, so only the depth check can tell that its
+    // history (the card's) is another surface's; the card's own pixels keep the card's.
+    r_->resetScene();
+    r_->add(makePlane(8, 8, 2));
+    r_->add(makePlane(8, 4, 2), {0, 2, -0.5f}, rotationX(90));
+    CSceneNode& card = r_->add(makeBox({1.0f, 0.6f, 0.02f}), {100, 0, 0});
+    constexpr int kFrames = 8, kShift = 4;
+    constexpr float kUnitsPerPixel = 0.05f;
+    r_->camera().setOrtho(kUnitsPerPixel * float(kSize), 0.1f, 50.0f);
+    r_->camera().lookAt({0, 0.8f, 2.5f}, {0, 0.2f, -0.5f});
+    r_->render(withoutHistory(kSteadyTemporal));
+    const std::vector<float> background = r_->depth().pixels;
+    auto place = [&](int k) {
+        card.setTranslation({-1.4f + kUnitsPerPixel * float(kShift * k), 0.35f, -0.2f});
+        r_->scene().update(double(k));
+    };
+    r_->ao().setSettings(kSteadyTemporal);
+    r_->ao().resetHistory();
+    std::vector<std::vector<float>> depth;
+    std::vector<float> accumulated;
+    for (int k = 0; k < kFrames; ++k) {
+        place(k);
+        r_->renderFrame(double(k));
+        depth.push_back(r_->depth().pixels);
+        accumulated = occlusion();
+    }
+    const FloatImage history = r_->readFloat(r_->ao().historyTexture(), 4);
+    std::vector<std::vector<float>> raw;
+    for (int k = 0; k < kFrames; ++k) {
+        place(k);
+        r_->render(withoutHistory(kSteadyTemporal), double(k));
+        raw.push_back(occlusion());
+    }
+    auto onCard = [&](int f, std::size_t i) { return depth[std::size_t(f)][i] < background[i] - 0.1f; };
+    const int last = kFrames - 1, n = int(kSize);
+    std::size_t uncovered = 0, cardPixels = 0;
+    double worst = 0, carried = 0, worstCard = 0;
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const std::size_t i = std::size_t(y) * kSize + std::size_t(x);
+            const double now = raw[std::size_t(last)][i];
+            if (onCard(last, i) && history.pixels[i * 4 + 1] >= float(kFrames) - 0.5f) {
+                // On the card since the first frame: the average of that card point's frames
+                // (it was kShift pixels to the left a frame ago).
+                double followed = 0;
+                for (int f = 0; f < kFrames; ++f)
+                    followed += raw[std::size_t(f)][i - std::size_t(kShift * (last - f))] / double(kFrames);
+                worstCard = std::max(worstCard, std::abs(double(accumulated[i]) - followed));
+                ++cardPixels;
+            }
+            if (onCard(last, i) || !onCard(last - 1, i)) continue;
+            ++uncovered;
+            worst = std::max(worst, std::abs(double(accumulated[i]) - now));
+            carried = std::max(carried, std::abs(double(raw[std::size_t(last - 1)][i]) - now));
+        }
+    ASSERT_GT(uncovered, 30u) << "the card must uncover a band of the wall";
+    ASSERT_GT(cardPixels, 100u) << "the card must keep its own history";
+    std::printf("[ info     ] %zu wall pixels uncovered this frame: worst |accumulated - this frame| %.4f (a trail: up "
+                "to %.4f); %zu card pixels: worst |accumulated - the average of their frames| %.4f\n",
+                uncovered, worst, carried, cardPixels, worstCard);
+    EXPECT_GT(carried, 0.1) << "the card's occlusion must differ from the crease's for a trail to show";
+    EXPECT_LT(worst, 0.002) << "the card's history stayed on the wall behind it";
+    EXPECT_LT(worstCard, 0.008) << "the card lost or mixed its own history";
+}
+
+TEST_F(Temporal, ACardThatTurnsInPlaceStartsItsHistoryAgain) {
+    // A card stands upright in front of a floor for a few frames, then tips forward: every
+    // point of it stays where it was, at the depth its motion says, so only the normal check
+    // can tell that the occlusion it had upright (open sky) is not what it has now (the floor).
+    const AOSettings kTip{.method = AOMethod::HAAOCombined, .samples = 32, .radius = 0.6f, .temporal = true};
+    r_->resetScene();
+    r_->add(makePlane(8, 8, 2));
+    CSceneNode& card = r_->add(makeBox({0.9f, 0.9f, 0.02f}), {0, 0.6f, 0});
+    r_->camera().setPerspective(glm::radians(60.0f), 0.1f, 50.0f);
+    r_->camera().lookAt({0, 0.9f, 2.2f}, {0, 0.45f, 0});
+    r_->render(withoutHistory(kTip));
+    const std::vector<float> background = r_->depth().pixels;
+    r_->ao().setSettings(kTip);
+    r_->ao().resetHistory();
+    constexpr int kUpright = 6;
+    for (int k = 0; k <= kUpright; ++k) {
+        card.setRotation(rotationX(k == kUpright ? 50.0f : 0.0f));
+        r_->scene().update(double(k));
+        r_->renderFrame(double(k));
+    }
+    const std::vector<float> accumulated = occlusion(), depth = r_->depth().pixels;
+    r_->render(withoutHistory(kTip), double(kUpright));
+    const std::vector<float> now = occlusion();
+    card.setRotation(rotationX(0.0f));
+    r_->scene().update(double(kUpright - 1));
+    r_->render(withoutHistory(kTip), double(kUpright - 1));
+    const std::vector<float> upright = occlusion();
+    std::size_t pixels = 0;
+    double worst = 0, change = 0;
+    for (std::size_t i = 0; i < now.size(); ++i) {
+        if (!(depth[i] < background[i] - 0.05f) || !(background[i] > 0)) continue;   // the card, over the floor
+        ++pixels;
+        worst = std::max(worst, std::abs(double(accumulated[i]) - now[i]));
+        change += std::abs(double(upright[i]) - now[i]);
+    }
+    ASSERT_GT(pixels, 200u);
+    change /= double(pixels);
+    std::printf("[ info     ] %zu card pixels after it tipped: worst |accumulated - this frame| %.4f; its occlusion "
+                "changed by %.4f on average\n",
+                pixels, worst, change);
+    EXPECT_GT(change, 0.05) << "tipping the card must change its occlusion";
+    EXPECT_LT(worst, 0.002) << "the card kept the history of how it stood";
+}
+
+// The history's frame count over the pixels of a surface picked by `keep` (its depth, its
+// pixel), after the last frame: the fraction that holds at least `frames`.
+double fractionHolding(const FloatImage& history, const std::vector<float>& depth, float frames,
+                       const std::function<bool(std::size_t, float)>& keep) {
+    std::size_t pixels = 0, holding = 0;
+    for (std::size_t i = 0; i < depth.size(); ++i) {
+        if (!(depth[i] > 0) || !keep(i, depth[i])) continue;
+        ++pixels;
+        if (history.pixels[i * 4 + 1] >= frames - 0.5f) ++holding;
+    }
+    EXPECT_GT(pixels, 200u);
+    return pixels ? double(holding) / double(pixels) : 0.0;
+}
+
+TEST_F(Temporal, ABoxComingTowardsTheCameraKeepsItsHistory) {
+    // A box nears the camera 5 % of its distance a frame, more than the depth tolerance: only
+    // the depth its motion says it had (the motion target's z) matches its history.
+    cornerScene(*r_);
+    CSceneNode& box = r_->add(makeBox({0.6f, 0.6f, 0.6f}), {0.0f, 1.2f, 0.0f});
+    r_->ao().setSettings(kSteadyTemporal);
+    r_->ao().resetHistory();
+    constexpr int kFrames = 6;
+    const glm::vec3 eye(0, 1.6f, 2.6f), start(0.0f, 1.2f, 0.0f);
+    for (int k = 0; k < kFrames; ++k) {
+        box.setTranslation(eye + (start - eye) * std::pow(0.95f, float(k)));
+        r_->scene().update(double(k));
+        r_->renderFrame(double(k));
+    }
+    const FloatImage history = r_->readFloat(r_->ao().historyTexture(), 4);
+    const std::vector<float> depth = r_->depth().pixels;
+    const float boxDepth = glm::length(box.translation() - eye);
+    const double holding = fractionHolding(history, depth, float(kFrames),
+                                           [&](std::size_t, float d) { return d < boxDepth; });
+    std::printf("[ info     ] %.1f %% of the box's pixels hold all %d frames\n", 100.0 * holding, kFrames);
+    EXPECT_GT(holding, 0.8) << "the box's history was taken for another surface's";
+}
+
+TEST_F(Temporal, ATurningCameraKeepsTheHistoryOfWhatItStillSees) {
+    // The camera swings 40 degrees around the corner scene in one frame: every view-space
+    // normal turns by as much, so the history's normals must be compared in one view.
+    cornerScene(*r_);
+    r_->ao().setSettings(kSteadyTemporal);
+    r_->ao().resetHistory();
+    r_->scene().update(0.0);
+    constexpr int kFrames = 5;
+    const glm::vec3 target(0, 0.4f, -0.8f);
+    for (int k = 0; k < kFrames; ++k) {
+        const float yaw = glm::radians(k == kFrames - 1 ? 20.0f : -20.0f);
+        r_->camera().lookAt(target + glm::vec3(3.4f * std::sin(yaw), 1.2f, 3.4f * std::cos(yaw)), target);
+        r_->renderFrame(0.0);
+    }
+    const FloatImage history = r_->readFloat(r_->ao().historyTexture(), 4);
+    const std::vector<float> depth = r_->depth().pixels;
+    const std::vector<glm::vec3> world = worldPositions(*r_);
+    // The back wall's middle, in view from both sides. (The floor would not do: a turn about
+    // the vertical leaves its view-space normal as it was.)
+    const double holding = fractionHolding(history, depth, float(kFrames), [&](std::size_t i, float) {
+        const glm::vec3 p = world[i];
+        return !std::isnan(p.x) && std::abs(p.z + 1.5f) < 1e-3f && std::abs(p.x) < 1.2f && p.y > 0.9f;
+    });
+    std::printf("[ info     ] %.1f %% of the wall's pixels hold all %d frames after the swing\n", 100.0 * holding, kFrames);
+    EXPECT_GT(holding, 0.6) << "the history of surfaces still in view was dropped";
 }
 
 // Screen displacement in texture space of a world point between two view-projections.
