@@ -1,6 +1,9 @@
 #pragma once
 // What a scene node draws (thesis 4.2.2: "render mode, pass, shader, 3D model, FBO"):
-// a mesh on the GPU, its material, which passes it takes part in, and where it is drawn.
+// a mesh on the GPU, its material and which passes it takes part in. Where it is drawn is
+// the caller's: the thesis's entity carried its FBO, here the renderer is handed the target
+// of each view it draws (CAORenderer::render(..., target), a CFBO's views), so one entity
+// can appear in several views and none holds a target nobody renders into.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -14,7 +17,6 @@ namespace rtgi {
 
 class CMesh;
 class CAnimatedMesh;
-class CFBO;
 
 namespace Pass {
 // Bit flags of the passes an entity takes part in.
@@ -40,9 +42,6 @@ struct CEntity {
     std::uint32_t passes = Pass::Default;
     RenderMode mode = RenderMode::Perspective;
     bool selectable = true;
-    // The off-screen target this entity is drawn into, with its camera (scene/CFBO.h); a
-    // pass that draws off screen picks the entities that carry one. Empty: the frame.
-    std::shared_ptr<CFBO> fbo;
 };
 
 } // namespace rtgi

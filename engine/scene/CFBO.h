@@ -2,9 +2,10 @@
 // An off-screen render target (thesis 4.2.2's CFBO: "frame buffer object, render buffer,
 // camera and textures associated with this FBO"), over the backend interface: it owns its
 // colour textures, their render-target and shader-resource views, an optional depth
-// buffer, and knows the camera that renders into it. An entity that draws off screen
-// carries one (CEntity::fbo); the offscreen renderer's frame is one. The backend turns
-// the views into its own framebuffer objects (the GL backend's framebuffer cache).
+// buffer, and knows the camera that renders into it. A view drawn off screen renders into
+// one (CAORenderer::render with its camera, viewport and views); the offscreen renderer's
+// frame is one. The backend turns the views into its own framebuffer objects (the GL
+// backend's framebuffer cache).
 //
 //     CFBO fbo(device, {.width = 256, .height = 256, .colour = {Format::RGBA8}, .depth = true});
 //     fbo.setCamera(&mirrorCamera);
