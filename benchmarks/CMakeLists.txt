@@ -3,8 +3,9 @@
 file(GLOB RTGI_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(rtgi-bench ${RTGI_BENCH_SOURCES})
 target_link_libraries(rtgi-bench PRIVATE benchmark::benchmark rtgi_core)
-target_compile_definitions(rtgi-bench PRIVATE
-  RTGI_DEFAULT_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/scenes")
+# The build's paths, in one object only (BenchPaths.h says why).
+set_property(SOURCE BenchPaths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  RTGI_DEFAULT_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/scenes" RTGI_CONVERT_PATH="$<TARGET_FILE:rtgi-convert>")
 rtgi_warnings(rtgi-bench)
 # Each part of the engine that has benchmarks adds its libraries below.
 include(${CMAKE_CURRENT_SOURCE_DIR}/loaders.cmake)

@@ -24,14 +24,13 @@
 
 extern char** environ;
 
+#include "BenchPaths.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scenesDir() {
-    if (const char* e = std::getenv("RTGI_SCENES"); e && *e) return e;
-    return RTGI_DEFAULT_SCENES_DIR;
-}
+fs::path scenesDir() { return rtgi::bench::scenesDir(); }
 
 struct Timing {
     bool ok = false;
@@ -77,7 +76,7 @@ void convertBench(benchmark::State& state, const std::string& relIn, const std::
     const fs::path dir = fs::temp_directory_path() / ("rtgi-bench-convert-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const std::string ours = (dir / ("ours" + outExt)).string(), theirs = (dir / ("assimp" + outExt)).string();
-    const std::vector<std::string> oursArgs{RTGI_CONVERT_PATH, in.string(), ours, "--force", "--quiet"};
+    const std::vector<std::string> oursArgs{rtgi::bench::convertPath(), in.string(), ours, "--force", "--quiet"};
     const std::vector<std::string> theirArgs{assimp, "export", in.string(), theirs};
     // Warm the page cache and check both work.
     if (!spawnTimed(oursArgs).ok || !spawnTimed(theirArgs).ok) {

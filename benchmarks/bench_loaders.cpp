@@ -36,6 +36,7 @@
 #include <string>
 
 #include "BenchExtensions.h"
+#include "BenchPaths.h"
 
 #include "core/Log.h"
 #include "model/ModelFactory.h"
@@ -51,10 +52,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scenes() {
-    if (const char* e = std::getenv("RTGI_SCENES"); e && *e) return e;
-    return RTGI_DEFAULT_SCENES_DIR;
-}
+fs::path scenes() { return rtgi::bench::scenesDir(); }
 
 double bestMs(const std::function<void()>& f, int runs = 5) {
     double best = 1e300;

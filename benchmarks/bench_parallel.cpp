@@ -34,14 +34,13 @@
 #include "core/ParallelFor.h"
 #include "model/ModelFactory.h"
 
+#include "BenchPaths.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scenes() {
-    if (const char* e = std::getenv("RTGI_SCENES"); e && *e) return e;
-    return RTGI_DEFAULT_SCENES_DIR;
-}
+fs::path scenes() { return rtgi::bench::scenesDir(); }
 
 // parallelFor's contract on oneTBB: at most `threads` threads (an arena of that size when
 // it is below TBB's own), one task a piece, and the lowest failing piece's exception:

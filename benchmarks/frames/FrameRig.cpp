@@ -10,6 +10,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "BenchPaths.h"
 #include "BuiltinBackends.h"
 #include "ao/AOConstants.h"
 #include "ao/techniques/SSAOTechnique.h"
@@ -22,17 +23,8 @@
 #include "slots.glsl"
 #include "scene/SceneFraming.h"
 
-#ifndef RTGI_DEFAULT_SCENES_DIR
-#define RTGI_DEFAULT_SCENES_DIR "../shared/scenes"
-#endif
-
 namespace rtgi::bench {
 using namespace render;
-
-std::string scenesDir() {
-    const char* env = std::getenv("RTGI_SCENES");
-    return env && *env ? env : RTGI_DEFAULT_SCENES_DIR;
-}
 
 double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
     const std::size_t n = std::min(x.size(), y.size());

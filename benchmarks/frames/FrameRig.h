@@ -158,8 +158,6 @@ inline float thesisRadiusFraction(const BenchScene* sibenik) {
     return sibenik ? kThesisRadius / sibenik->diagonal : kThesisRadius / 152.8f;
 }
 
-// Where the shared scenes are: $RTGI_SCENES, else the build's RTGI_DEFAULT_SCENES_DIR.
-std::string scenesDir();
 // Least-squares slope of log(y) on log(x).
 double logLogSlope(const std::vector<double>& x, const std::vector<double>& y);
 

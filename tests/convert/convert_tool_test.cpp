@@ -482,20 +482,24 @@ static void killMidWrite(int sig) {
     pid_t pid = spawnTool({(dir / "in.obj").string(), (dir / "big.obj").string(), "--force", "--quiet", "--scale", "2"},
                           errFile, {"RTGI_CONVERT_SLOW_WRITE=1"});
     ASSERT_GT(pid, 0);
-    const fs::path tmp = rtgi::AtomicOutput::temporaryFor(dir / "big.obj", long(pid));
-    // Wait until the new OBJ is part-written (the MTL is written first, in one chunk).
+    // The temporary's name as AtomicOutput.h documents it, spelled out here: a tool that
+    // wrote elsewhere (into big.obj itself) must not pass for one that did not start.
+    const fs::path tmp = dir / (".big.tmp-" + std::to_string(pid) + ".obj");
+    // Wait until the new OBJ is part-written (the MTL is written first, in one chunk), or
+    // until the old output changes under its final name, which fails below.
     const auto start = std::chrono::steady_clock::now();
     std::error_code ec;
-    while (!(fs::exists(tmp, ec) && fs::file_size(tmp, ec) > 100000) &&
+    while (!(fs::exists(tmp, ec) && fs::file_size(tmp, ec) > 100000) && fs::file_size(dir / "big.obj", ec) == old.size() &&
            std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    ASSERT_TRUE(fs::exists(tmp)) << "the writer never started: " << slurp(errFile);
+    const bool started = fs::exists(tmp, ec);
     ::kill(pid, sig);
     int st = 0;
     waitpid(pid, &st, 0);
     ASSERT_TRUE(WIFSIGNALED(st)) << "the tool finished before the kill landed";
     EXPECT_EQ(WTERMSIG(st), sig);
     EXPECT_TRUE(slurp(dir / "big.obj") == old) << "old output changed";
+    ASSERT_TRUE(started) << "the writer never wrote its temporary: " << slurp(errFile);
     EXPECT_TRUE(slurp(dir / "big.mtl") == oldMtl) << "old MTL changed";
     auto left = temporaries(dir);
     if (sig == SIGKILL) {
