@@ -115,6 +115,24 @@ TEST_F(FusedPasses, DebugViewsStillShowTheirBuffers) {
     EXPECT_GT(n.pixels[px + 1], n.pixels[px + 2]);
 }
 
+TEST_F(FusedPasses, TheAOViewIsTheVisibilityTheAOBufferHolds) {
+    // Every pixel of the AO-only view is grey at 1 - occlusion (white: unoccluded), as the
+    // occlusion buffer holds it, within 8-bit rounding.
+    COffscreenRenderer& r = **made_;
+    r.render({.method = AOMethod::SSAO, .samples = 16, .radius = 0.5f, .view = DebugView::AOOnly});
+    const CImage view = r.frameImage();
+    const FloatImage occlusion = r.occlusion();
+    ASSERT_EQ(view.pixels.size(), occlusion.pixels.size() * 4);
+    double worst = 0, darkest = 1;
+    for (std::size_t i = 0; i < occlusion.pixels.size(); ++i) {
+        const double visibility = 1.0 - std::clamp(double(occlusion.pixels[i]), 0.0, 1.0);
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(view.pixels[i * 4 + std::size_t(c)] / 255.0 - visibility));
+        darkest = std::min(darkest, visibility);
+    }
+    EXPECT_LT(darkest, 0.8) << "the scene must have occlusion for the view to show";
+    EXPECT_LT(worst, 1.5 / 255.0) << "the AO view is not 1 - occlusion";
+}
+
 // Bilinear upsample of a half-resolution buffer at full-resolution pixel centres, clamped
 // at the border (what the composite did before the joint-bilateral upsample).
 float bilinearAt(const FloatImage& a, int x, int y, int width, int height) {
