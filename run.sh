@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # rtgi's two commands.
 #   ./run.sh demo [rtgi-demo options]   install what is missing, build (Release), run the demo
-#   ./run.sh test                        the same set-up, then every test; exit code = result
-# Other verbs for developers: setup (install + build only), build, bench [rtgi-bench options].
+#   ./run.sh test                        the same set-up, then every test and the mutation run;
+#                                        exit code = result
+# Other verbs for developers: setup (install + build only), build, bench [rtgi-bench options],
+# mutations [NAME...] (break the code on purpose, the tests must notice: tests/mutations/).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -78,6 +80,9 @@ run_tests() {
     say "sanitizer runs (ASan + UBSan + leaks, TSan) and fuzz smoke"
     "$root/tests/sanitize.sh" "$build-sanitize" || status=1
   fi
+  # Last, the suite's own test: every break in tests/mutations/ must make its tests fail.
+  say "mutation run (tests/mutations/README.md)"
+  "$root/tests/mutations/mutate.sh" || status=1
   return $status
 }
 
@@ -108,8 +113,12 @@ case "$verb" in
     exec "$build/benchmarks/rtgi-bench" "$@"
     ;;
   fuzz) exec "$root/fuzz/long.sh" "$@" ;;
+  mutations)
+    install_packages
+    exec "$root/tests/mutations/mutate.sh" "$@"
+    ;;
   *)
-    echo "usage: ./run.sh demo [rtgi-demo options] | ./run.sh test | ./run.sh setup | ./run.sh bench [options] | ./run.sh fuzz [SECONDS]" >&2
+    echo "usage: ./run.sh demo [rtgi-demo options] | ./run.sh test | ./run.sh setup | ./run.sh bench [options] | ./run.sh fuzz [SECONDS] | ./run.sh mutations [NAME...]" >&2
     exit 2
     ;;
 esac
