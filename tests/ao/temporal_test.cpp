@@ -64,6 +64,35 @@ protected:
         }
     }
     std::vector<float> occlusion() { return r_->occlusion().pixels; }
+    // Frames 0 .. frames - 1 with history from the first, place(k) setting the scene and
+    // camera of frame k: each frame's depth, and the last frame's accumulated occlusion.
+    struct Accumulated {
+        std::vector<std::vector<float>> depth;
+        std::vector<float> occlusion;
+    };
+    Accumulated accumulate(const AOSettings& s, int frames, const std::function<void(int)>& place) {
+        r_->ao().setSettings(s);
+        r_->ao().resetHistory();
+        Accumulated a;
+        for (int k = 0; k < frames; ++k) {
+            place(k);
+            r_->renderFrame(double(k));
+            a.depth.push_back(r_->depth().pixels);
+            a.occlusion = occlusion();
+        }
+        return a;
+    }
+    // The same frames each rendered without history: what they hold of their own.
+    std::vector<std::vector<float>> withoutHistory(AOSettings s, int frames, const std::function<void(int)>& place) {
+        s.temporal = false;
+        std::vector<std::vector<float>> raw;
+        for (int k = 0; k < frames; ++k) {
+            place(k);
+            r_->render(s, double(k));
+            raw.push_back(occlusion());
+        }
+        return raw;
+    }
 
     std::unique_ptr<TestRenderer> rig_;
     COffscreenRenderer* r_ = nullptr;
@@ -119,22 +148,8 @@ TEST_F(Temporal, AMovingSphereLeavesNoTrail) {
         sphere.setTranslation({-1.2f + 0.12f * float(k), 0.4f, 0.1f});
         r_->scene().update(double(k));
     };
-    r_->ao().setSettings(on);
-    r_->ao().resetHistory();
-    std::vector<std::vector<float>> depth, raw;
-    std::vector<float> accumulated;
-    for (int k = 0; k < kFrames; ++k) {
-        place(k);
-        r_->renderFrame(double(k));
-        depth.push_back(r_->depth().pixels);
-        accumulated = occlusion();
-    }
-    // Each frame's occlusion without history, for the same sphere positions.
-    for (int k = 0; k < kFrames; ++k) {
-        place(k);
-        r_->render(off, double(k));
-        raw.push_back(occlusion());
-    }
+    const auto [depth, accumulated] = accumulate(on, kFrames, place);
+    const std::vector<std::vector<float>> raw = withoutHistory(on, kFrames, place);
     auto onSphere = [&](int f, std::size_t i) { return depth[std::size_t(f)][i] < background[i] - 0.05f; };
     // Where the sphere was two frames ago, and not since, the history must have started
     // again when the crease came out: the last two frames of the crease, averaged, with
@@ -170,16 +185,10 @@ TEST_F(Temporal, AMovingSphereLeavesNoTrail) {
 // a frame rendered without history by is what the history carried over.
 const AOSettings kSteadyTemporal{.method = AOMethod::HAAONear, .samples = 32, .radius = 0.6f, .temporal = true};
 
-AOSettings withoutHistory(AOSettings s) {
+AOSettings historyOff(AOSettings s) {
     s.temporal = false;
     return s;
 }
-
-struct Accumulation {
-    std::vector<float> accumulated;   // the last frame, with its history
-    std::vector<float> raw;           // the same frame without history
-    std::vector<float> frames;        // the history's frame count per pixel (0: background)
-};
 
 TEST_F(Temporal, AMovingCameraReprojectsItsHistory) {
     // An orthographic camera pans sideways past the corner scene by exactly 4 pixels a frame
@@ -196,22 +205,10 @@ TEST_F(Temporal, AMovingCameraReprojectsItsHistory) {
         const glm::vec3 step(kUnitsPerPixel * float(kShift * k), 0.0f, 0.0f);
         r_->camera().lookAt(glm::vec3(-0.6f, 1.6f, 2.6f) + step, glm::vec3(-0.6f, 0.4f, -0.8f) + step);
     };
-    r_->ao().setSettings(kSteadyTemporal);
-    r_->ao().resetHistory();
     r_->scene().update(0.0);
-    std::vector<float> accumulated;
-    for (int k = 0; k < kFrames; ++k) {
-        look(k);
-        r_->renderFrame(0.0);
-        accumulated = occlusion();
-    }
+    const std::vector<float> accumulated = accumulate(kSteadyTemporal, kFrames, look).occlusion;
     const FloatImage history = r_->readFloat(r_->ao().historyTexture(), 4);
-    std::vector<std::vector<float>> raw;
-    for (int k = 0; k < kFrames; ++k) {
-        look(k);
-        r_->render(withoutHistory(kSteadyTemporal));
-        raw.push_back(occlusion());
-    }
+    const std::vector<std::vector<float>> raw = withoutHistory(kSteadyTemporal, kFrames, look);
     // The scene moves left on screen: what is at x now was at x + kShift a frame ago.
     const int n = int(kSize), last = kFrames - 1;
     auto at = [&](int frame, int x, int y) { return raw[std::size_t(frame)][std::size_t(y) * kSize + std::size_t(x)]; };
@@ -253,29 +250,15 @@ TEST_F(Temporal, ACardSlidingInFrontOfACreaseLeavesNoTrailOnTheWallBehind) {
     constexpr float kUnitsPerPixel = 0.05f;
     r_->camera().setOrtho(kUnitsPerPixel * float(kSize), 0.1f, 50.0f);
     r_->camera().lookAt({0, 0.8f, 2.5f}, {0, 0.2f, -0.5f});
-    r_->render(withoutHistory(kSteadyTemporal));
+    r_->render(historyOff(kSteadyTemporal));
     const std::vector<float> background = r_->depth().pixels;
     auto place = [&](int k) {
         card.setTranslation({-1.4f + kUnitsPerPixel * float(kShift * k), 0.35f, -0.2f});
         r_->scene().update(double(k));
     };
-    r_->ao().setSettings(kSteadyTemporal);
-    r_->ao().resetHistory();
-    std::vector<std::vector<float>> depth;
-    std::vector<float> accumulated;
-    for (int k = 0; k < kFrames; ++k) {
-        place(k);
-        r_->renderFrame(double(k));
-        depth.push_back(r_->depth().pixels);
-        accumulated = occlusion();
-    }
+    const auto [depth, accumulated] = accumulate(kSteadyTemporal, kFrames, place);
     const FloatImage history = r_->readFloat(r_->ao().historyTexture(), 4);
-    std::vector<std::vector<float>> raw;
-    for (int k = 0; k < kFrames; ++k) {
-        place(k);
-        r_->render(withoutHistory(kSteadyTemporal), double(k));
-        raw.push_back(occlusion());
-    }
+    const std::vector<std::vector<float>> raw = withoutHistory(kSteadyTemporal, kFrames, place);
     auto onCard = [&](int f, std::size_t i) { return depth[std::size_t(f)][i] < background[i] - 0.1f; };
     const int last = kFrames - 1, n = int(kSize);
     std::size_t uncovered = 0, cardPixels = 0;
@@ -318,7 +301,7 @@ TEST_F(Temporal, ACardThatTurnsInPlaceStartsItsHistoryAgain) {
     CSceneNode& card = r_->add(makeBox({0.9f, 0.9f, 0.02f}), {0, 0.6f, 0});
     r_->camera().setPerspective(glm::radians(60.0f), 0.1f, 50.0f);
     r_->camera().lookAt({0, 0.9f, 2.2f}, {0, 0.45f, 0});
-    r_->render(withoutHistory(kTip));
+    r_->render(historyOff(kTip));
     const std::vector<float> background = r_->depth().pixels;
     r_->ao().setSettings(kTip);
     r_->ao().resetHistory();
@@ -329,11 +312,11 @@ TEST_F(Temporal, ACardThatTurnsInPlaceStartsItsHistoryAgain) {
         r_->renderFrame(double(k));
     }
     const std::vector<float> accumulated = occlusion(), depth = r_->depth().pixels;
-    r_->render(withoutHistory(kTip), double(kUpright));
+    r_->render(historyOff(kTip), double(kUpright));
     const std::vector<float> now = occlusion();
     card.setRotation(rotationX(0.0f));
     r_->scene().update(double(kUpright - 1));
-    r_->render(withoutHistory(kTip), double(kUpright - 1));
+    r_->render(historyOff(kTip), double(kUpright - 1));
     const std::vector<float> upright = occlusion();
     std::size_t pixels = 0;
     double worst = 0, change = 0;
