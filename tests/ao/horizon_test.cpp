@@ -159,5 +159,60 @@ TEST(HorizonMultiBounce, BrightensTheFrameAndLeavesTheAOBufferAlone) {
     EXPECT_GT(brighter, 100u) << "occluded pixels near the wall should brighten";
 }
 
+// With aoOnAllLight the composite multiplies the direct light by the visibility too: the
+// frame is darker where there is occlusion and the same where there is none; the AO buffer
+// is the technique's either way.
+TEST(CompositeOptions, AOOnAllLightDarkensTheDirectLightWhereOccluded) {
+    auto render = [](COffscreenRenderer& rig, bool allLight) {
+        wallScene(rig);
+        rig.scene().lights().push_back({.name = "key", .position = {0.0f, 3.0f, 3.0f}, .intensity = 0.6f, .range = 10.0f});
+        rig.render({.method = AOMethod::GTAO, .radius = kRadius, .aoOnAllLight = allLight});
+        EXPECT_EQ(rig.device().validation().count(), 0u);
+        return std::pair(rig.occlusion().pixels, rig.frameImage());
+    };
+    TestRenderer first("gl", 96, 96), second("gl", 96, 96);
+    RTGI_REQUIRE_RENDERER(first);
+    RTGI_REQUIRE_RENDERER(second);
+    const auto [ambientAO, ambientOnly] = render(*first, false);
+    const auto [allAO, all] = render(*second, true);
+    EXPECT_EQ(allAO, ambientAO);
+    std::size_t darker = 0, brighter = 0, openChanged = 0;
+    for (std::size_t i = 0; i < all.pixels.size(); ++i) {
+        if (i % 4 == 3) continue;
+        const float ao = ambientAO[i / 4];
+        if (all.pixels[i] > ambientOnly.pixels[i]) ++brighter;
+        if (ao > 0.2f && all.pixels[i] + 2 < ambientOnly.pixels[i]) ++darker;
+        if (ao == 0.0f && all.pixels[i] != ambientOnly.pixels[i]) ++openChanged;
+    }
+    EXPECT_EQ(brighter, 0u);
+    EXPECT_EQ(openChanged, 0u) << "unoccluded pixels changed";
+    EXPECT_GT(darker, 100u) << "occluded pixels should lose direct light too";
+}
+
+// finalPower raises GTAO's visibility to that power, pixel by pixel (the AO before any
+// denoise or accumulation: both off here).
+TEST(HorizonAnalytic, FinalPowerRaisesTheVisibility) {
+    TestRenderer made("gl", 96, 96);
+    RTGI_REQUIRE_RENDERER(made);
+    wallScene(*made);
+    AOSettings s{.method = AOMethod::GTAO, .radius = kRadius, .denoise = false, .temporal = false};
+    made->render(s);
+    const std::vector<float> linear = made->occlusion().pixels;
+    s.set("finalPower", 2.0f);
+    made->render(s);
+    const std::vector<float> squared = made->occlusion().pixels;
+    ASSERT_EQ(linear.size(), squared.size());
+    double worst = 0;
+    std::size_t occluded = 0;
+    for (std::size_t i = 0; i < linear.size(); ++i) {
+        const double v = 1.0 - linear[i];
+        worst = std::max(worst, std::abs((1.0 - squared[i]) - v * v));
+        if (linear[i] > 0.1f) ++occluded;
+    }
+    EXPECT_GT(occluded, 100u) << "the wall must occlude the floor";
+    EXPECT_LT(worst, 2e-3) << "fp16 AO: a few 1e-4";
+    EXPECT_EQ(made->device().validation().count(), 0u);
+}
+
 } // namespace
 } // namespace rtgi::test

@@ -137,6 +137,31 @@ TEST_P(AOInvariants, InsideCornerIsClearlyDarkerThanAnOpenFace) {
                 corner, openMean, open);
 }
 
+TEST_P(AOInvariants, StrengthScalesTheOcclusion) {
+    // strength multiplies the occlusion before it is clamped to [0, 1]: half the strength,
+    // half the occlusion, pixel by pixel (the AO of one frame: no denoise, no accumulation).
+    RTGI_REQUIRE_RENDERER(*rig_);
+    cornerScene(**rig_);
+    AOSettings s = settings(32);
+    s.denoise = false;
+    s.temporal = false;
+    (*rig_)->render(s);
+    const std::vector<float> full = (*rig_)->occlusion().pixels;
+    s.strength = 0.5f;
+    (*rig_)->render(s);
+    const std::vector<float> half = (*rig_)->occlusion().pixels;
+    ASSERT_EQ(full.size(), half.size());
+    double worst = 0;
+    std::size_t checked = 0;
+    for (std::size_t i = 0; i < full.size(); ++i) {
+        if (!(full[i] > 0.05f) || full[i] >= 1.0f) continue;   // unoccluded, or clamped at full strength
+        worst = std::max(worst, std::abs(double(half[i]) - 0.5 * full[i]));
+        ++checked;
+    }
+    EXPECT_GT(checked, 100u) << GetParam().name << ": the corner must be occluded";
+    EXPECT_LT(worst, 2e-3) << GetParam().name << ": fp16 AO, a few 1e-4";
+}
+
 // SSAO's shader is built per camera mode (ORTHO, include/ssaosamples.glsl) and picked per
 // frame: an orthographic view of the corner still finds it and leaves the open floor
 // alone, and going back to the perspective camera gives back the perspective picture.

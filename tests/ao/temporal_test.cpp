@@ -19,6 +19,7 @@
 #include <cstdio>
 
 #include "AOTestCases.h"
+#include "ao/CAODenoiser.h"
 
 namespace rtgi::test {
 namespace {
@@ -333,6 +334,39 @@ TEST_F(Temporal, ACardThatTurnsInPlaceStartsItsHistoryAgain) {
                 pixels, worst, change);
     EXPECT_GT(change, 0.05) << "tipping the card must change its occlusion";
     EXPECT_LT(worst, 0.002) << "the card kept the history of how it stood";
+}
+
+TEST_F(Temporal, AShadowThatAppearsInAStillViewFadesInWithinAFewCaps) {
+    // A still view accumulates kTemporalFrameCap frames and more; then a box is put down on
+    // the floor. The floor keeps its history (the same surface, where it was), so its new
+    // contact shadow fades in as an exponential average over about the cap's frames, not as
+    // the average of every frame since the start, which would take as long again to show.
+    cornerScene(*r_);
+    CSceneNode& box = r_->add(makeBox({0.6f, 0.6f, 0.6f}), {100, 0, 0});
+    constexpr int kBefore = 2 * ao::kTemporalFrameCap, kAfter = 3 * ao::kTemporalFrameCap;
+    auto place = [&](int k) {
+        box.setTranslation(k < kBefore ? glm::vec3(100, 0, 0) : glm::vec3(0.3f, 0.3f, 0.4f));
+        r_->scene().update(double(k));
+    };
+    const std::vector<float> accumulated = accumulate(kSteadyTemporal, kBefore + kAfter, place).occlusion;
+    const std::vector<float> floorBefore = withoutHistory(kSteadyTemporal, 1, place)[0];
+    place(kBefore);
+    r_->render(historyOff(kSteadyTemporal), double(kBefore));
+    const std::vector<float> after = occlusion();
+    const std::vector<glm::vec3> world = worldPositions(*r_);
+    double worstLeft = 0;
+    std::size_t shadowed = 0;
+    for (std::size_t i = 0; i < after.size(); ++i) {
+        const double change = double(after[i]) - floorBefore[i];
+        if (std::isnan(world[i].x) || std::abs(world[i].y) > 1e-3f || change < 0.05) continue;   // the floor's new shadow
+        ++shadowed;
+        worstLeft = std::max(worstLeft, std::abs(double(accumulated[i]) - after[i]) / change);
+    }
+    ASSERT_GT(shadowed, 50u) << "the box must shadow the floor";
+    // (1 - 1/32)^96 = 0.047 of the change is left; an average of all 160 frames leaves 0.4.
+    std::printf("[ info     ] %zu floor pixels in the new shadow: at most %.3f of the change still to come after %d frames\n",
+                shadowed, worstLeft, kAfter);
+    EXPECT_LT(worstLeft, 0.1) << "the history is not capped: a still view stops responding to change";
 }
 
 // The history's frame count over the pixels of a surface picked by `keep` (its depth, its

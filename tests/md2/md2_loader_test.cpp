@@ -117,6 +117,15 @@ TEST(Md2, HeaderChecks) {
         b[ofsTris + 6] = std::byte{9};
         EXPECT_NE(errorMd2(b).find("texture index 9"), std::string::npos);
     }
+    // GL commands (the last 44 bytes: a count of 3, three (s, t, index), a 0): broken ones
+    // are refused though nothing draws from them.
+    {
+        const std::size_t gl = base.size() - 44;
+        EXPECT_NE(with(gl + 12, 7).find("GL command vertex index 7 out of range"), std::string::npos);
+        EXPECT_NE(with(gl + 24, 0xFFFFFFFF).find("GL command vertex index -1 out of range"), std::string::npos);
+        EXPECT_NE(with(gl, 100).find("GL command of 100 vertices runs past its section"), std::string::npos);
+        EXPECT_EQ(with(gl + 12, 2), "") << "a command naming the last vertex is fine";
+    }
     Md2Spec s;
     s.normalIndex = 200;
     EXPECT_NE(errorMd2(makeMd2(s)).find("normal index 200"), std::string::npos);
