@@ -23,12 +23,13 @@ grep -q "shaders $prefix/share/rtgi/shaders" <<<"$out" || { echo "FAIL: shaders 
 grep -q "rtgi-demo: 2 frames 64x48" <<<"$out" || { echo "FAIL: no statistics line"; exit 1; }
 [[ -s "$prefix/shot.png" ]] || { echo "FAIL: no screenshot"; exit 1; }
 
-# idiff (openimageio-tools) exits 0 when the pictures agree within -fail and -failpercent.
+# idiff (openimageio-tools) exits 0 when the pictures agree within -fail and -failpercent
+# (-warn 1: no warning level, only the failure thresholds decide).
 command -v idiff >/dev/null || { echo "FAIL: idiff not installed (openimageio-tools)"; exit 1; }
 same_picture() {   # same_picture WHAT ACTUAL EXPECTED [idiff thresholds]
   local what="$1" actual="$2" expected="$3"
   shift 3
-  idiff -q "$@" "$actual" "$expected" >"$actual.idiff" 2>&1 && return 0
+  idiff -q -warn 1 "$@" "$actual" "$expected" >"$actual.idiff" 2>&1 && return 0
   cat "$actual.idiff"
   echo "FAIL: $what: $actual differs from $expected"
   exit 1

@@ -4,6 +4,7 @@
 # A mutation they do not catch "survived": the suite would have let that break land.
 #
 #   tests/mutations/mutate.sh [NAME...]     every entry, or only those named
+#   tests/mutations/mutate.sh --check       only read the entries and check each applies
 #
 # How, and why this way:
 #  - The scratch tree is $RTGI_MUTATION_DIR (default build-mutations/ beside the checkout's
@@ -18,12 +19,19 @@
 #    other entry rebuilds the executables its tests run (or the `build:` targets it names),
 #    and again after the file is restored, so that no later entry runs a mutated binary.
 #  - A mutation that does not build is an error: it tests the compiler, not the suite.
-# Environment: RTGI_MUTATION_DIR, JOBS (default nproc), RTGI_SCENES (default ../shared/scenes).
+# Environment: RTGI_MUTATION_DIR, JOBS (default nproc), RTGI_SCENES (default ../shared/scenes),
+# RTGI_MUTATION_ENTRIES (the folder of *.txt entries; default tests/mutations).
 # Exit status: 0 when every mutation was caught, 1 when one survived or an entry is wrong.
 set -uo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 work="${RTGI_MUTATION_DIR:-$root/build-mutations}"
+entries="${RTGI_MUTATION_ENTRIES:-$root/tests/mutations}"
+check_only=0
+if [[ "${1:-}" == --check ]]; then
+  check_only=1
+  shift
+fi
 src="$work/src"
 # The build sits inside the copy as build/ does in the checkout: ccache hashes the paths
 # relative to CCACHE_BASEDIR, so the same layout gives the checkout's objects back.
@@ -59,7 +67,8 @@ add_entry() {
 
 parse_entries() {
   local list line key value at name file find replace test why targets
-  for list in "$root"/tests/mutations/*.txt; do
+  for list in "$entries"/*.txt; do
+    [[ -f "$list" ]] || continue
     local n=0
     name="" file="" find="" replace="" test="" why="" targets="" at=""
     while IFS= read -r line || [[ -n "$line" ]]; do
@@ -70,11 +79,11 @@ parse_entries() {
         continue
       fi
       [[ "$line" == \#* ]] && continue
-      [[ "$line" == *:* ]] || die "${list#$root/}:$n: expected 'key: value', got: $line"
+      [[ "$line" == *:* ]] || die "${list#"$root"/}:$n: expected 'key: value', got: $line"
       key="${line%%:*}"
       value="${line#*:}"
       value="${value# }"
-      [[ -n "$at" ]] || at="${list#$root/}:$n"
+      [[ -n "$at" ]] || at="${list#"$root"/}:$n"
       case "$key" in
         mutation) name="$value" ;;
         file) file="$value" ;;
@@ -83,7 +92,7 @@ parse_entries() {
         test) test="$value" ;;
         why) why="$value" ;;
         build) targets="$value" ;;
-        *) die "${list#$root/}:$n: unknown key '$key' (mutation, file, find, replace, test, why, build)" ;;
+        *) die "${list#"$root"/}:$n: unknown key '$key' (mutation, file, find, replace, test, why, build)" ;;
       esac
     done <"$list"
     add_entry "$at" "$name" "$file" "$find" "$replace" "$test" "$why" "$targets"
@@ -103,7 +112,7 @@ occurrences() {
 read_file() { IFS= read -r -d '' "$1" <"$2" || true; }
 
 parse_entries
-((${#names[@]})) || die "no entries in tests/mutations/*.txt"
+((${#names[@]})) || die "no entries in $entries/*.txt"
 
 selected=()
 if (($#)); then
@@ -126,14 +135,20 @@ for i in "${selected[@]}"; do
   [[ "${finds[$i]}" != "${replaces[$i]}" ]] || die "${wheres[$i]}: ${names[$i]}: find and replace are the same"
 done
 say "${#selected[@]} of ${#names[@]} entries apply to today's code"
+((check_only)) && exit 0
 
 # --- the scratch tree ---------------------------------------------------------------------
 mkdir -p "$src" "$build"
 # A run that was stopped mid-mutation left that file's object built from the mutation; the
 # copy below restores the file with its old time, which make would take for "unchanged".
 dirty="$work/mutated-file"
+listed="$work/files.txt"
 (cd "$root" && git ls-files -z --cached --others --exclude-standard --deduplicate |
-  tar --null --ignore-failed-read -T - -cf -) | tar -xf - -C "$src" || die "cannot copy the tree into $src"
+  while IFS= read -r -d '' f; do [[ -e "$f" ]] && printf '%s\n' "$f"; done | sort) >"$listed"
+(cd "$root" && tar --verbatim-files-from -T "$listed" -cf -) | tar -xf - -C "$src" || die "cannot copy the tree into $src"
+# Files the tree no longer has go from the copy too (a glob of sources would still find them).
+(cd "$src" && find . -path ./build -prune -o -type f -print | sed 's|^\./||' | sort) |
+  comm -23 - "$listed" | (cd "$src" && xargs -r -d '\n' rm -f --)
 if [[ -f "$dirty" ]]; then
   touch "$src/$(cat "$dirty")"
   rm -f "$dirty"

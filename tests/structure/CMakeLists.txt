@@ -11,3 +11,9 @@ add_test(NAME Layers.IncludesPointDown
   COMMAND rtgi-layers-check ${CMAKE_BINARY_DIR}/layers.tsv ${PROJECT_SOURCE_DIR})
 set_tests_properties(Layers.IncludesPointDown PROPERTIES LABELS unit)
 rtgi_add_gtest(rtgi_structure_tests SOURCES layers_check_test.cpp LIBS rtgi_layer_check)
+# The mutation list (tests/mutations/README.md): every entry applies to today's code, and bad
+# entries are refused. The mutation run itself is ./run.sh mutations, after the suite.
+add_test(NAME Mutations.EntriesApplyAndBadOnesAreRefused
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mutations/entries_test.sh ${PROJECT_SOURCE_DIR}
+    ${CMAKE_BINARY_DIR}/test-output/mutations)
+set_tests_properties(Mutations.EntriesApplyAndBadOnesAreRefused PROPERTIES LABELS unit)
