@@ -99,6 +99,7 @@ void LayerMap::add(const std::string& target, const fs::path& folder, const std:
     }
     it->targets.push_back(target);
     it->links.insert(links.begin(), links.end());
+    reach_.clear();
     for (const fs::path& d : includePath) it->includePath.push_back(fs::weakly_canonical(d, ec));
 }
 
@@ -116,24 +117,27 @@ int LayerMap::layerOf(const fs::path& file) const {
 }
 
 bool LayerMap::mayInclude(int from, int to) const {
-    if (from == to) return true;
-    // Every target reachable through the links of `from`'s targets.
-    std::map<std::string, int> layerOfTarget;
-    for (std::size_t i = 0; i < layers_.size(); ++i)
-        for (const std::string& t : layers_[i].targets) layerOfTarget[t] = int(i);
-    std::set<int> seen{from};
-    std::vector<int> open{from};
-    while (!open.empty()) {
-        const int l = open.back();
-        open.pop_back();
-        for (const std::string& t : layers_[std::size_t(l)].links) {
-            auto it = layerOfTarget.find(t);
-            if (it == layerOfTarget.end() || !seen.insert(it->second).second) continue;
-            if (it->second == to) return true;
-            open.push_back(it->second);
+    if (reach_.empty()) {
+        // Each layer itself and every layer reachable through its targets' links.
+        std::map<std::string, int> layerOfTarget;
+        for (std::size_t i = 0; i < layers_.size(); ++i)
+            for (const std::string& t : layers_[i].targets) layerOfTarget[t] = int(i);
+        reach_.resize(layers_.size());
+        for (std::size_t from0 = 0; from0 < layers_.size(); ++from0) {
+            std::set<int>& seen = reach_[from0];
+            seen.insert(int(from0));
+            std::vector<int> open{int(from0)};
+            while (!open.empty()) {
+                const int l = open.back();
+                open.pop_back();
+                for (const std::string& t : layers_[std::size_t(l)].links) {
+                    auto it = layerOfTarget.find(t);
+                    if (it != layerOfTarget.end() && seen.insert(it->second).second) open.push_back(it->second);
+                }
+            }
         }
     }
-    return false;
+    return reach_[std::size_t(from)].count(to) > 0;
 }
 
 std::string LayerMap::describe(int layer, const fs::path& root) const {

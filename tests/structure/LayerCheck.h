@@ -48,6 +48,8 @@ public:
 
 private:
     std::vector<Layer> layers_;
+    // reach_[l]: the layers l may include, worked out on the first question after an add().
+    mutable std::vector<std::set<int>> reach_;
 };
 
 struct LayerReport {
