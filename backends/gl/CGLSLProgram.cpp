@@ -1,24 +1,41 @@
 #include "gl/CGLSLProgram.h"
 
+#include <algorithm>
+
 namespace rtgi::gl {
 
+namespace {
+
+std::vector<std::string> fileNames(const std::string& name, const std::vector<std::string>& includes) {
+    std::vector<std::string> files{name};
+    files.insert(files.end(), includes.begin(), includes.end());
+    return files;
+}
+
+} // namespace
+
 CGLSLProgram::CGLSLProgram(const render::ProgramDesc& desc) {
+    if (!desc.computeSource.empty()) {
+        const std::string csName = desc.computeName.empty() ? desc.label + ".comp" : desc.computeName;
+        CGLSLShader cs(GL_COMPUTE_SHADER, desc.computeSource, fileNames(csName, desc.computeIncludes));
+        errors_ = cs.errors();
+        if (cs.shader()) link({cs.shader()}, csName);
+        return;
+    }
     const std::string vsName = desc.vertexName.empty() ? desc.label + ".vert" : desc.vertexName;
     const std::string fsName = desc.fragmentName.empty() ? desc.label + ".frag" : desc.fragmentName;
-    std::vector<std::string> vsFiles{vsName}, fsFiles{fsName};
-    vsFiles.insert(vsFiles.end(), desc.vertexIncludes.begin(), desc.vertexIncludes.end());
-    fsFiles.insert(fsFiles.end(), desc.fragmentIncludes.begin(), desc.fragmentIncludes.end());
-    CGLSLShader vs(GL_VERTEX_SHADER, desc.vertexSource, vsFiles);
-    CGLSLShader fs(GL_FRAGMENT_SHADER, desc.fragmentSource, fsFiles);
+    CGLSLShader vs(GL_VERTEX_SHADER, desc.vertexSource, fileNames(vsName, desc.vertexIncludes));
+    CGLSLShader fs(GL_FRAGMENT_SHADER, desc.fragmentSource, fileNames(fsName, desc.fragmentIncludes));
     errors_ = vs.errors() + fs.errors();
     if (!vs.shader() || !fs.shader()) return;
+    link({vs.shader(), fs.shader()}, vsName + " + " + fsName);
+}
 
+void CGLSLProgram::link(std::initializer_list<GLuint> shaders, const std::string& names) {
     GLuint p = glCreateProgram();
-    glAttachShader(p, vs.shader());
-    glAttachShader(p, fs.shader());
+    for (GLuint s : shaders) glAttachShader(p, s);
     glLinkProgram(p);
-    glDetachShader(p, vs.shader());
-    glDetachShader(p, fs.shader());
+    for (GLuint s : shaders) glDetachShader(p, s);
     GLint ok = GL_FALSE;
     glGetProgramiv(p, GL_LINK_STATUS, &ok);
     if (!ok) {
@@ -26,7 +43,7 @@ CGLSLProgram::CGLSLProgram(const render::ProgramDesc& desc) {
         glGetProgramiv(p, GL_INFO_LOG_LENGTH, &length);
         std::string log(std::size_t(std::max(length, 1)), '\0');
         glGetProgramInfoLog(p, GLsizei(log.size()), nullptr, log.data());
-        errors_ += vsName + " + " + fsName + ": link: " + log.c_str();
+        errors_ += names + ": link: " + log.c_str();
         glDeleteProgram(p);
         return;
     }

@@ -5,8 +5,11 @@
 // Uniforms travel in uniform blocks bound to numbered slots, and samplers to numbered
 // texture units, the way Direct3D binds cbuffers and textures to registers. The shaders
 // (GLSL 4.50) name those slots themselves with `layout(binding = N)`, so linking is all
-// there is to do: nothing is looked up by name.
+// there is to do: nothing is looked up by name. Storage buffers likewise name their slots
+// (`layout(std430, binding = N) buffer`). A compute program links its one stage alone.
+#include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "gl/CGLSLShader.h"
 #include "render/Descriptions.h"
@@ -26,6 +29,8 @@ public:
     GLuint release() { GLuint p = program_; program_ = 0; return p; }
 
 private:
+    void link(std::initializer_list<GLuint> shaders, const std::string& names);
+
     GLuint program_ = 0;
     std::string errors_;
 };

@@ -49,6 +49,17 @@ GLDriver::GLDriver(const GLDriverOptions& options) : options_(options) {
     info_.limits.maxTextureSize = std::uint32_t(std::max(maxSize, 1));
     info_.limits.maxRenderTargets = std::uint32_t(std::clamp(std::min(maxDraw, maxColor), 1, int(kMaxRenderTargets)));
     info_.timerQueries = true;   // ARB_timer_query is core in GL 3.3
+    GLint64 storageRange = 0;
+    GLint storageAlignment = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &storageRange);
+    glGetIntegerv(GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, &storageAlignment);
+    info_.limits.maxStorageBufferRange = std::uint64_t(std::max<GLint64>(storageRange, 0));
+    info_.limits.storageBufferOffsetAlignment = std::uint32_t(std::max(storageAlignment, 1));
+    for (GLuint i = 0; i < 3; ++i) {
+        GLint groups = 0;
+        glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, i, &groups);
+        info_.limits.maxComputeWorkGroups[i] = std::uint32_t(std::max(groups, 0));
+    }
 
     // Core profiles draw nothing without a vertex array object; one serves every draw.
     glGenVertexArrays(1, &vao_);
@@ -105,10 +116,13 @@ void GLDriver::destroyBuffer(NativeId buffer) {
     if (lastIndexBuffer_ == buffer) lastIndexBuffer_ = 0;
     for (auto& u : lastUniform_)
         if (u.native == buffer) u = {};
+    for (auto& u : lastStorage_)
+        if (u.native == buffer) u = {};
     lastVertexPipeline_ = 0;
 }
 
 void GLDriver::updateBuffer(NativeId buffer, std::size_t offset, const void* data, std::size_t size) {
+    syncStorageWrites();
     glBindBuffer(GL_COPY_WRITE_BUFFER, GLuint(buffer));
     glBufferSubData(GL_COPY_WRITE_BUFFER, GLintptr(offset), GLsizeiptr(size), data);
     glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
@@ -177,11 +191,14 @@ NativeId GLDriver::createProgram(const ProgramDesc& desc, std::string& errorLog)
 }
 
 void GLDriver::destroyProgram(NativeId program) {
-    if (lastProgram_ == GLuint(program)) {
-        glUseProgram(0);
-        lastProgram_ = 0;
-    }
+    if (lastProgram_ == GLuint(program)) useProgram(0);
     glDeleteProgram(GLuint(program));
+}
+
+void GLDriver::useProgram(GLuint program) {
+    if (lastProgram_ == program) return;
+    glUseProgram(program);
+    lastProgram_ = program;
 }
 
 // Pipeline state is applied from its description at draw time; the id only lets the
@@ -191,6 +208,10 @@ void GLDriver::destroyPipeline(NativeId pipeline) {
     if (lastPipeline_ == pipeline) lastPipeline_ = 0;
     if (lastVertexPipeline_ == pipeline) lastVertexPipeline_ = 0;
 }
+
+// A compute pipeline is its program: GL keeps no other compute state.
+NativeId GLDriver::createComputePipeline(const ComputePipelineDesc&, NativeId program) { return program; }
+void GLDriver::destroyComputePipeline(NativeId) {}
 
 // A timer is a pair of GL_TIMESTAMP queries (start in the low 32 bits of the id, end in
 // the high): llvmpipe returns nonsense for GL_TIME_ELAPSED (about 9e11 ns for one draw,
@@ -307,10 +328,7 @@ void GLDriver::invalidateShadow() { lastPipeline_ = 0; }
 // ---- drawing -------------------------------------------------------------------------
 
 void GLDriver::applyPipeline(const DrawState& s) {
-    if (lastProgram_ != GLuint(s.program)) {
-        glUseProgram(GLuint(s.program));
-        lastProgram_ = GLuint(s.program);
-    }
+    useProgram(GLuint(s.program));
     if (lastPipeline_ == s.pipeline) return;
     lastPipeline_ = s.pipeline;
     const PipelineDesc& p = *s.pipelineDesc;
@@ -376,7 +394,21 @@ void GLDriver::applyVertexInput(const DrawState& s, std::uint32_t firstInstance)
         lastVertex_[b] = {s.vertexBuffers[b].native, s.vertexBuffers[b].offset, firstInstance};
 }
 
-void GLDriver::applyResources(const DrawState& s) {
+void GLDriver::syncStorageWrites() {
+    if (!storageWritesPending_) return;
+    glMemoryBarrier(GL_ALL_BARRIER_BITS);
+    storageWritesPending_ = false;
+}
+
+void GLDriver::applyResources(const ShaderBindings& s) {
+    for (std::uint32_t u = 0; u < kMaxStorageSlots; ++u) {
+        const BoundBuffer& b = s.storageBuffers[u];
+        if (!b.native) continue;
+        BoundBuffer& last = lastStorage_[u];
+        if (last.native == b.native && last.offset == b.offset && last.size == b.size) continue;
+        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, u, GLuint(b.native), GLintptr(b.offset), GLsizeiptr(b.size));
+        last = b;
+    }
     for (std::uint32_t u = 0; u < kMaxUniformSlots; ++u) {
         const BoundBuffer& b = s.uniformBuffers[u];
         if (!b.native) continue;
@@ -401,9 +433,10 @@ void GLDriver::applyResources(const DrawState& s) {
 }
 
 void GLDriver::draw(const DrawState& s, const DrawCall& c) {
+    syncStorageWrites();
     applyPipeline(s);
     applyVertexInput(s, c.firstInstance);
-    applyResources(s);
+    applyResources(s.bindings);
     const GLenum mode = glTopology(s.pipelineDesc->topology);
     if (c.indexed) {
         if (lastIndexBuffer_ != s.indexBuffer.native) {
@@ -417,6 +450,15 @@ void GLDriver::draw(const DrawState& s, const DrawCall& c) {
     } else {
         glDrawArraysInstanced(mode, GLint(c.first), GLsizei(c.count), GLsizei(c.instanceCount));
     }
+    storageWritesPending_ = s.bindings.anyStorage();
+}
+
+void GLDriver::dispatch(const DispatchState& s, const std::uint32_t groups[3]) {
+    syncStorageWrites();
+    useProgram(GLuint(s.program));
+    applyResources(s.bindings);
+    glDispatchCompute(groups[0], groups[1], groups[2]);
+    storageWritesPending_ = s.bindings.anyStorage();
 }
 
 // ---- copies and readback -------------------------------------------------------------
@@ -440,6 +482,7 @@ GLuint GLDriver::singleTextureFbo(const TextureRecord& t, std::uint32_t mip) {
 }
 
 void GLDriver::copyTexture(const TextureRecord& dst, const TextureRecord& src) {
+    syncStorageWrites();
     GLuint read = singleTextureFbo(src, 0), drawFbo = singleTextureFbo(dst, 0);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, read);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFbo);
@@ -452,6 +495,7 @@ void GLDriver::copyTexture(const TextureRecord& dst, const TextureRecord& src) {
 }
 
 bool GLDriver::readPixels(const TextureRecord& t, std::uint32_t mip, const Rect& r, ReadFormat format, void* out) {
+    syncStorageWrites();
     GLuint fbo = singleTextureFbo(t, mip);
     const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     if (complete) {
@@ -471,7 +515,16 @@ bool GLDriver::readPixels(const TextureRecord& t, std::uint32_t mip, const Rect&
     return complete;
 }
 
+bool GLDriver::readBuffer(NativeId buffer, std::size_t offset, std::size_t size, void* out) {
+    syncStorageWrites();
+    glBindBuffer(GL_COPY_READ_BUFFER, GLuint(buffer));
+    glGetBufferSubData(GL_COPY_READ_BUFFER, GLintptr(offset), GLsizeiptr(size), out);
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    return true;
+}
+
 bool GLDriver::readSwapChain(void* out) {
+    syncStorageWrites();
     const GLuint fbo = swapChainFbo();
     const SwapChainRecord size = swapChain();
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -483,6 +536,7 @@ bool GLDriver::readSwapChain(void* out) {
 }
 
 void GLDriver::blitToSwapChain(const TextureRecord& t) {
+    syncStorageWrites();
     const GLuint target = swapChainFbo();
     const SwapChainRecord size = swapChain();
     GLuint read = singleTextureFbo(t, 0);

@@ -6,6 +6,11 @@
 // a glGetError check and KHR_debug messages go to the engine log (GLDebug.h); errors
 // surface through takeError() as RTGI-V-BACKEND-FAILURE, which render tests treat as
 // failures.
+//
+// Storage buffers are GL shader storage buffers and compute is glDispatchCompute (both core
+// in GL 4.3). GL does not order storage writes against later reads by itself, so after a draw
+// or dispatch that had a storage buffer bound, the next command that could read what it wrote
+// first issues glMemoryBarrier (GL_ALL_BARRIER_BITS: one barrier, whatever reads next).
 #include <unordered_map>
 
 #include "gl/GLFramebufferCache.h"
@@ -42,6 +47,8 @@ public:
     void destroyProgram(render::NativeId program) override;
     render::NativeId createPipeline(const render::PipelineDesc& desc, render::NativeId program) override;
     void destroyPipeline(render::NativeId pipeline) override;
+    render::NativeId createComputePipeline(const render::ComputePipelineDesc& desc, render::NativeId program) override;
+    void destroyComputePipeline(render::NativeId pipeline) override;
     render::NativeId createTimerQuery() override;
     void destroyTimerQuery(render::NativeId query) override;
 
@@ -52,9 +59,11 @@ public:
     void endRenderPass() override;
     void setViewport(const render::Viewport& viewport) override;
     void draw(const render::DrawState& state, const render::DrawCall& call) override;
+    void dispatch(const render::DispatchState& state, const std::uint32_t groups[3]) override;
     void copyTexture(const render::TextureRecord& dst, const render::TextureRecord& src) override;
     bool readPixels(const render::TextureRecord& texture, std::uint32_t mip, const render::Rect& rect,
                     render::ReadFormat format, void* out) override;
+    bool readBuffer(render::NativeId buffer, std::size_t offset, std::size_t size, void* out) override;
     bool readSwapChain(void* out) override;
     void blitToSwapChain(const render::TextureRecord& texture) override;
     void beginTimer(render::NativeId query) override;
@@ -66,7 +75,10 @@ public:
 private:
     void applyPipeline(const render::DrawState& s);
     void applyVertexInput(const render::DrawState& s, std::uint32_t firstInstance);
-    void applyResources(const render::DrawState& s);
+    void useProgram(GLuint program);
+    void applyResources(const render::ShaderBindings& b);
+    // The barrier owed to storage writes of an earlier draw or dispatch, if any.
+    void syncStorageWrites();
     GLuint swapChainFbo();
     void releaseOffscreenSwapChain();
     GLuint singleTextureFbo(const render::TextureRecord& t, std::uint32_t mip);   // caller deletes
@@ -82,6 +94,7 @@ private:
     struct { GLuint fbo = 0, texture = 0; std::uint32_t width = 0, height = 0; } offscreen_;   // headless swap chain
     render::Viewport viewport_;
     std::string pendingError_;
+    bool storageWritesPending_ = false;
 
     // Shadow of what GL has bound now.
     render::NativeId lastPipeline_ = 0;
@@ -94,6 +107,7 @@ private:
     render::NativeId lastTexture_[render::kMaxTextureSlots] = {};
     render::NativeId lastSampler_[render::kMaxTextureSlots] = {};
     render::BoundBuffer lastUniform_[render::kMaxUniformSlots] = {};
+    render::BoundBuffer lastStorage_[render::kMaxStorageSlots] = {};
 };
 
 } // namespace rtgi::gl

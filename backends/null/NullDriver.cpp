@@ -15,6 +15,7 @@ DeviceInfo NullDriver::info() const {
     i.renderer = "null (draws nothing)";
     i.version = "1";
     i.timerQueries = true;
+    i.limits = limits_;
     return i;
 }
 
@@ -27,8 +28,27 @@ namespace {
 std::uint8_t unorm8(float v) { return std::uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
 } // namespace
 
-NullDriver::NullDriver(std::uint32_t swapChainWidth, std::uint32_t swapChainHeight)
-    : swapWidth_(swapChainWidth), swapHeight_(swapChainHeight) {}
+NullDriver::NullDriver(std::uint32_t swapChainWidth, std::uint32_t swapChainHeight, const DeviceLimits& limits)
+    : swapWidth_(swapChainWidth), swapHeight_(swapChainHeight), limits_(limits) {}
+
+NativeId NullDriver::createBuffer(const BufferDesc& desc) {
+    const NativeId id = next();
+    auto& bytes = buffers_[id];
+    bytes.assign(desc.size, 0);
+    if (desc.initialData) std::memcpy(bytes.data(), desc.initialData, desc.size);
+    return id;
+}
+
+// The front has checked the range against the buffer's size.
+void NullDriver::updateBuffer(NativeId b, std::size_t offset, const void* data, std::size_t size) {
+    std::memcpy(buffers_.at(b).data() + offset, data, size);
+}
+
+bool NullDriver::readBuffer(NativeId b, std::size_t offset, std::size_t size, void* out) {
+    ++counters_.readbacks;
+    std::memcpy(out, buffers_.at(b).data() + offset, size);
+    return true;
+}
 
 NativeId NullDriver::createTexture(const TextureDesc& desc, const TextureRecord& rec) {
     const NativeId id = next();

@@ -184,6 +184,16 @@ void CRenderContext::setShaderResource(std::uint32_t slot, ShaderResourceViewHan
     textures_[slot] = {view, sampler};
 }
 
+void CRenderContext::setStorageBuffer(std::uint32_t slot, BufferHandle buffer, std::size_t offset, std::size_t size) {
+    if (slot >= kMaxStorageSlots) {
+        core_.validation().fail(ValidationError::SlotRange, "storage slot " + std::to_string(slot));
+        return;
+    }
+    storageBuffers_[slot] = {buffer, offset, size};
+}
+
+void CRenderContext::setComputePipeline(ComputePipelineHandle pipeline) { computePipeline_ = pipeline; }
+
 void CRenderContext::updateBuffer(BufferHandle buffer, const void* data, std::size_t size, std::size_t offset) {
     auto* r = core_.resolve(buffer, "buffer");
     if (!r) return;
@@ -218,6 +228,67 @@ void CRenderContext::generateMips(TextureHandle texture) {
 }
 
 // ---- drawing -------------------------------------------------------------------------
+
+namespace {
+// The bytes a binding covers: `size`, or 0 meaning from offset to the end. Null when the
+// range leaves the buffer.
+std::optional<std::size_t> bindingSize(std::size_t bufferSize, std::size_t offset, std::size_t size) {
+    if (offset > bufferSize) return std::nullopt;
+    const std::size_t rest = bufferSize - offset;
+    if (size == 0) return rest;
+    if (size > rest) return std::nullopt;
+    return size;
+}
+} // namespace
+
+bool CRenderContext::resolveBindings(ShaderBindings& out, const TargetSet* targets) {
+    auto& v = core_.validation();
+    for (std::uint32_t u = 0; u < kMaxUniformSlots; ++u) {
+        if (!uniformBuffers_[u].buffer.valid()) continue;
+        auto* ub = core_.resolve(uniformBuffers_[u].buffer, "uniform buffer");
+        if (!ub) return false;
+        if (!(ub->desc.bind & Bind::Uniform)) return v.fail(ValidationError::BufferBindMissing, "uniform buffer lacks Bind::Uniform");
+        const auto size = bindingSize(ub->desc.size, uniformBuffers_[u].offset, uniformBuffers_[u].size);
+        if (!size) return v.fail(ValidationError::BufferRange, "uniform range past the buffer's end");
+        out.uniformBuffers[u] = {ub->native, uniformBuffers_[u].offset, *size};
+    }
+    const DeviceLimits& limits = core_.info().limits;
+    for (std::uint32_t b = 0; b < kMaxStorageSlots; ++b) {
+        const UB& bound = storageBuffers_[b];
+        if (!bound.buffer.valid()) continue;
+        auto* sb = core_.resolve(bound.buffer, "storage buffer");
+        if (!sb) return false;
+        const std::string slot = "storage slot " + std::to_string(b);
+        if (!(sb->desc.bind & Bind::Storage)) return v.fail(ValidationError::BufferBindMissing, slot + ": buffer lacks Bind::Storage");
+        const auto size = bindingSize(sb->desc.size, bound.offset, bound.size);
+        if (!size || *size == 0) return v.fail(ValidationError::BufferRange, slot + ": empty or past the buffer's end");
+        if (bound.offset % limits.storageBufferOffsetAlignment != 0)
+            return v.fail(ValidationError::StorageAlignment, slot + ": offset " + std::to_string(bound.offset) +
+                                                                 " is not a multiple of " +
+                                                                 std::to_string(limits.storageBufferOffsetAlignment));
+        if (*size > limits.maxStorageBufferRange)
+            return v.fail(ValidationError::StorageRangeTooLarge, slot + ": " + std::to_string(*size) +
+                                                                     " bytes; the device binds at most " +
+                                                                     std::to_string(limits.maxStorageBufferRange));
+        out.storageBuffers[b] = {sb->native, bound.offset, *size};
+    }
+    for (std::uint32_t t = 0; t < kMaxTextureSlots; ++t) {
+        if (!textures_[t].view.valid()) continue;
+        auto* srv = core_.resolve(textures_[t].view, "shader-resource view");
+        if (!srv) return false;
+        for (std::uint32_t c = 0; targets && c < targets->colorCount; ++c)
+            if (targets->colors[c].texture.native == srv->rec.texture.native)
+                return v.fail(ValidationError::DrawFeedbackLoop, "a texture is both sampled and rendered to");
+        out.textures[t].view = srv->rec.native;
+        out.textures[t].texture = srv->rec.texture;
+        if (textures_[t].sampler.valid()) {
+            auto* smp = core_.resolve(textures_[t].sampler, "sampler");
+            if (!smp) return false;
+            out.textures[t].sampler = smp->native;
+        }
+    }
+    return true;
+}
 
 bool CRenderContext::buildDrawState(DrawState& s, bool indexed, std::uint32_t count, std::uint32_t first,
                                     std::int32_t baseVertex, std::uint32_t instanceCount,
@@ -269,31 +340,7 @@ bool CRenderContext::buildDrawState(DrawState& s, bool indexed, std::uint32_t co
             return v.fail(ValidationError::DrawRange, "draw reads past the end of vertex-buffer slot " + std::to_string(b));
         s.vertexBuffers[b] = {vb->native, vertexBuffers_[b].offset, vb->desc.size};
     }
-    for (std::uint32_t u = 0; u < kMaxUniformSlots; ++u) {
-        if (!uniformBuffers_[u].buffer.valid()) continue;
-        auto* ub = core_.resolve(uniformBuffers_[u].buffer, "uniform buffer");
-        if (!ub) return false;
-        if (!(ub->desc.bind & Bind::Uniform)) return v.fail(ValidationError::BufferBindMissing, "uniform buffer lacks Bind::Uniform");
-        std::size_t size = uniformBuffers_[u].size ? uniformBuffers_[u].size : ub->desc.size - std::min(ub->desc.size, uniformBuffers_[u].offset);
-        if (uniformBuffers_[u].offset + size > ub->desc.size)
-            return v.fail(ValidationError::BufferRange, "uniform range past the buffer's end");
-        s.uniformBuffers[u] = {ub->native, uniformBuffers_[u].offset, size};
-    }
-    for (std::uint32_t t = 0; t < kMaxTextureSlots; ++t) {
-        if (!textures_[t].view.valid()) continue;
-        auto* srv = core_.resolve(textures_[t].view, "shader-resource view");
-        if (!srv) return false;
-        for (std::uint32_t c = 0; c < current.colorCount; ++c)
-            if (current.colors[c].texture.native == srv->rec.texture.native)
-                return v.fail(ValidationError::DrawFeedbackLoop, "a texture is both sampled and rendered to");
-        s.textures[t].view = srv->rec.native;
-        s.textures[t].texture = srv->rec.texture;
-        if (textures_[t].sampler.valid()) {
-            auto* smp = core_.resolve(textures_[t].sampler, "sampler");
-            if (!smp) return false;
-            s.textures[t].sampler = smp->native;
-        }
-    }
+    if (!resolveBindings(s.bindings, &current)) return false;
     if (count == 0 || instanceCount == 0) {
         v.fail(ValidationError::DrawZeroCount, "draw of zero vertices or instances");
         return false;
@@ -315,6 +362,40 @@ void CRenderContext::drawIndexed(std::uint32_t indexCount, std::uint32_t firstIn
     if (!buildDrawState(s, true, indexCount, firstIndex, baseVertex, instanceCount, firstInstance)) return;
     core_.driver().draw(s, {true, indexCount, firstIndex, baseVertex, instanceCount, firstInstance});
     afterBackendCall("drawIndexed");
+}
+
+// ---- compute -------------------------------------------------------------------------
+
+void CRenderContext::dispatch(std::uint32_t groupsX, std::uint32_t groupsY, std::uint32_t groupsZ) {
+    auto& v = core_.validation();
+    if (inPass_) {
+        v.fail(ValidationError::DispatchInPass, "dispatch inside a render pass (end it first)");
+        return;
+    }
+    if (!computePipeline_.valid()) {
+        v.fail(ValidationError::DispatchNoPipeline, "dispatch without a compute pipeline");
+        return;
+    }
+    auto* p = core_.resolve(computePipeline_, "compute pipeline");
+    if (!p) return;
+    const std::uint32_t groups[3] = {groupsX, groupsY, groupsZ};
+    for (int i = 0; i < 3; ++i)
+        if (groups[i] > core_.info().limits.maxComputeWorkGroups[i]) {
+            v.fail(ValidationError::DispatchTooLarge, std::to_string(groups[i]) + " work groups in dimension " +
+                                                          std::to_string(i) + "; the device allows " +
+                                                          std::to_string(core_.info().limits.maxComputeWorkGroups[i]));
+            return;
+        }
+    DispatchState s;
+    s.pipeline = p->native;
+    s.program = p->program;
+    if (!resolveBindings(s.bindings, nullptr)) return;
+    if (groupsX == 0 || groupsY == 0 || groupsZ == 0) {
+        v.fail(ValidationError::DispatchZeroCount, "dispatch of zero work groups");
+        return;
+    }
+    core_.driver().dispatch(s, groups);
+    afterBackendCall("dispatch");
 }
 
 // ---- copies and readback -------------------------------------------------------------
@@ -357,6 +438,22 @@ bool CRenderContext::readPixels(TextureHandle texture, std::vector<std::byte>& o
     bool ok = core_.driver().readPixels(t->rec, mip, rect, format, out.data());
     afterBackendCall("readPixels");
     if (!ok) return v.fail(ValidationError::BackendFailure, "backend readback failed");
+    return true;
+}
+
+bool CRenderContext::readBuffer(BufferHandle buffer, std::vector<std::byte>& out, std::size_t offset, std::size_t size) {
+    if (!outsidePass("readBuffer")) return false;
+    auto* b = core_.resolve(buffer, "readback buffer");
+    if (!b) return false;
+    const auto bytes = bindingSize(b->desc.size, offset, size);
+    if (!bytes || *bytes == 0)
+        return core_.validation().fail(ValidationError::BufferRange,
+                                       "readback of " + std::to_string(size) + " bytes at " + std::to_string(offset) +
+                                           " outside a " + std::to_string(b->desc.size) + "-byte buffer");
+    out.resize(*bytes);
+    bool ok = core_.driver().readBuffer(b->native, offset, *bytes, out.data());
+    afterBackendCall("readBuffer");
+    if (!ok) return core_.validation().fail(ValidationError::BackendFailure, "backend buffer readback failed");
     return true;
 }
 

@@ -27,6 +27,18 @@
 // chain's readback, row 0 is the top of the picture (drawn at clip-space y = +1 and
 // sampled at texture coordinate v = 1). Backends whose API counts otherwise convert.
 //
+// Compute runs outside passes (else RTGI-V-DISPATCH-IN-PASS), with the same uniform, texture
+// and storage slots as draws:
+//
+//     ctx.setComputePipeline(countPipeline);        // device.createComputePipeline({.program = p})
+//     ctx.setStorageBuffer(0, triangles);           // GLSL: layout(std430, binding = 0) buffer ...
+//     ctx.setStorageBuffer(1, counts);
+//     ctx.dispatch((triangleCount + 63) / 64);      // work groups; the shader says their size
+//     ctx.readBuffer(counts, bytes);                // or draw with `counts` bound: it sees the writes
+//
+// Every command sees what earlier ones wrote, storage writes of draws and dispatches too:
+// the backend places whatever barriers its API needs, as a D3D11 driver does.
+//
 // State persists between draws until changed (across passes too). Handles are resolved at
 // draw time, so a resource destroyed while still bound makes the next draw fail
 // validation (RTGI-V-HANDLE-STALE) rather than draw garbage.
@@ -70,6 +82,11 @@ public:
     void setUniformBuffer(std::uint32_t slot, BufferHandle buffer, std::size_t offset = 0, std::size_t size = 0);
     // A null view empties the slot; a null sampler uses linear filtering, clamp to edge.
     void setShaderResource(std::uint32_t slot, ShaderResourceViewHandle view, SamplerHandle sampler = {});
+    // A buffer made with Bind::Storage, read and written by every stage through `slot`; a null
+    // buffer empties the slot. size 0: from offset to the buffer's end. The offset must be a
+    // multiple of DeviceLimits::storageBufferOffsetAlignment (RTGI-V-STORAGE-ALIGNMENT).
+    void setStorageBuffer(std::uint32_t slot, BufferHandle buffer, std::size_t offset = 0, std::size_t size = 0);
+    void setComputePipeline(ComputePipelineHandle pipeline);
 
     void updateBuffer(BufferHandle buffer, const void* data, std::size_t size, std::size_t offset = 0);
     // Replaces one mip level; data is tightly packed in the texture's format, top row first.
@@ -81,11 +98,17 @@ public:
     void drawIndexed(std::uint32_t indexCount, std::uint32_t firstIndex = 0, std::int32_t baseVertex = 0,
                      std::uint32_t instanceCount = 1, std::uint32_t firstInstance = 0);
 
+    // groupsX * groupsY * groupsZ work groups of the compute pipeline's shader, outside passes.
+    void dispatch(std::uint32_t groupsX, std::uint32_t groupsY = 1, std::uint32_t groupsZ = 1);
+
     void copyTexture(TextureHandle dst, TextureHandle src);
     // Synchronous readback, top row first (rect.y counts from the top). Returns false (and
     // records why) on a bad request.
     bool readPixels(TextureHandle texture, std::vector<std::byte>& out, ReadFormat format = ReadFormat::RGBA8,
                     const Rect& rect = {}, std::uint32_t mip = 0);
+    // Synchronous readback of a buffer's bytes (size 0: from offset to the end), after every
+    // earlier command's writes. Returns false (and records why) on a bad request.
+    bool readBuffer(BufferHandle buffer, std::vector<std::byte>& out, std::size_t offset = 0, std::size_t size = 0);
     // The swap chain's current back buffer, RGBA8, top row first, swapChainSize() large.
     bool readSwapChain(SwapChainHandle swapChain, std::vector<std::byte>& outRGBA8);
     // Copies a colour texture into the swap chain's back buffer, scaled to its size.
@@ -102,6 +125,9 @@ public:
 private:
     bool buildDrawState(DrawState& state, bool indexed, std::uint32_t count, std::uint32_t first,
                         std::int32_t baseVertex, std::uint32_t instanceCount, std::uint32_t firstInstance);
+    // The uniform, texture and storage slots; `targets` (or null) are the pass's, which a
+    // sampled texture may not be.
+    bool resolveBindings(ShaderBindings& out, const TargetSet* targets);
     bool resolvePass(const RenderPassDesc& pass, RenderPassRecord& out);
     bool resolveTargets(TargetSet& out);
     bool outsidePass(const char* operation);
@@ -122,6 +148,8 @@ private:
     std::size_t indexOffset_ = 0;
     struct UB { BufferHandle buffer; std::size_t offset = 0, size = 0; } uniformBuffers_[kMaxUniformSlots];
     struct TB { ShaderResourceViewHandle view; SamplerHandle sampler; } textures_[kMaxTextureSlots];
+    UB storageBuffers_[kMaxStorageSlots];
+    ComputePipelineHandle computePipeline_;
     TimerQueryHandle runningTimer_;
 };
 

@@ -89,6 +89,7 @@ CRenderDevice::~CRenderDevice() {
     // Release in dependency order so the driver never sees a view outlive its texture.
     IBackendDriver& d = core_->driver();
     core_->pipelines.forEach([&](auto, auto& r) { d.destroyPipeline(r.native); });
+    core_->computePipelines.forEach([&](auto, auto& r) { d.destroyComputePipeline(r.native); });
     core_->programs.forEach([&](auto, auto& r) { d.destroyProgram(r.native); });
     core_->rtvs.forEach([&](auto, auto& r) { d.destroyView(ViewKind::RenderTarget, r.rec); });
     core_->dsvs.forEach([&](auto, auto& r) { d.destroyView(ViewKind::DepthStencil, r.rec); });
@@ -212,7 +213,7 @@ ProgramHandle CRenderDevice::createProgram(const ProgramDesc& desc) {
         core_->validation().fail(ValidationError::ProgramCompile, describe(desc.label, "program") + " failed to build:\n" + log);
         return {};
     }
-    return addOrRelease(*core_, core_->programs, {native, desc.label},
+    return addOrRelease(*core_, core_->programs, {native, desc.label, !desc.computeSource.empty()},
                         [&] { core_->driver().destroyProgram(native); }, "programs");
 }
 
@@ -227,6 +228,12 @@ PipelineHandle CRenderDevice::createPipeline(const PipelineDesc& desc) {
     if (!validatePipelineDesc(desc, core_->validation())) return {};
     auto* program = core_->resolve(desc.program, "pipeline's program");
     if (!program) return {};
+    if (program->compute) {
+        core_->validation().fail(ValidationError::PipelineProgramKind,
+                                 describe(desc.label, "pipeline") + ": " + describe(program->label, "program") +
+                                     " is a compute program (use createComputePipeline)");
+        return {};
+    }
     NativeId native = core_->driver().createPipeline(desc, program->native);
     core_->checkBackend("createPipeline");
     if (!native) {
@@ -241,6 +248,33 @@ void CRenderDevice::destroyPipeline(PipelineHandle h) {
     if (auto* r = core_->resolve(h, "pipeline")) {
         core_->driver().destroyPipeline(r->native);
         core_->pipelines.remove(h);
+    }
+}
+
+ComputePipelineHandle CRenderDevice::createComputePipeline(const ComputePipelineDesc& desc) {
+    if (!validateComputePipelineDesc(desc, core_->validation())) return {};
+    auto* program = core_->resolve(desc.program, "compute pipeline's program");
+    if (!program) return {};
+    if (!program->compute) {
+        core_->validation().fail(ValidationError::PipelineProgramKind,
+                                 describe(desc.label, "compute pipeline") + ": " + describe(program->label, "program") +
+                                     " has no compute source");
+        return {};
+    }
+    NativeId native = core_->driver().createComputePipeline(desc, program->native);
+    core_->checkBackend("createComputePipeline");
+    if (!native) {
+        core_->validation().fail(ValidationError::BackendFailure, describe(desc.label, "compute pipeline") + ": backend failed");
+        return {};
+    }
+    return addOrRelease(*core_, core_->computePipelines, {native, program->native, desc.label},
+                        [&] { core_->driver().destroyComputePipeline(native); }, "compute pipelines");
+}
+
+void CRenderDevice::destroyComputePipeline(ComputePipelineHandle h) {
+    if (auto* r = core_->resolve(h, "compute pipeline")) {
+        core_->driver().destroyComputePipeline(r->native);
+        core_->computePipelines.remove(h);
     }
 }
 
@@ -272,6 +306,7 @@ ResourceStats CRenderDevice::stats() const {
     s.samplers = core_->samplers.live();
     s.programs = core_->programs.live();
     s.pipelines = core_->pipelines.live();
+    s.computePipelines = core_->computePipelines.live();
     s.timerQueries = core_->timers.live();
     return s;
 }

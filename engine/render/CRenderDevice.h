@@ -36,7 +36,7 @@ namespace detail { class CDeviceCore; }
 struct ResourceStats {
     std::size_t buffers = 0, bufferBytes = 0;
     std::size_t textures = 0, textureBytes = 0;
-    std::size_t views = 0, samplers = 0, programs = 0, pipelines = 0, timerQueries = 0;
+    std::size_t views = 0, samplers = 0, programs = 0, pipelines = 0, computePipelines = 0, timerQueries = 0;
 };
 
 struct LiveTexture {
@@ -72,8 +72,10 @@ public:
     // A compile or link failure logs the driver's messages as "file:line: message".
     ProgramHandle createProgram(const ProgramDesc& desc);
     void destroyProgram(ProgramHandle h);
-    PipelineHandle createPipeline(const PipelineDesc& desc);
+    PipelineHandle createPipeline(const PipelineDesc& desc);          // of a graphics program
     void destroyPipeline(PipelineHandle h);
+    ComputePipelineHandle createComputePipeline(const ComputePipelineDesc& desc);   // of a compute program
+    void destroyComputePipeline(ComputePipelineHandle h);
     TimerQueryHandle createTimerQuery();
     void destroyTimerQuery(TimerQueryHandle h);
 

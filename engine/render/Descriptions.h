@@ -39,15 +39,19 @@ enum : std::uint32_t {
     ShaderResource = 1u << 3,
     RenderTarget = 1u << 4,
     DepthStencil = 1u << 5,
+    // A storage buffer: read and written by shaders of any stage, arrays of any length
+    // (GLSL `layout(std430, binding = N) buffer`, Vulkan STORAGE_BUFFER, D3D11's structured
+    // buffer behind an unordered-access view). See CRenderContext::setStorageBuffer.
+    Storage = 1u << 6,
 };
-inline constexpr std::uint32_t kBufferFlags = Vertex | Index | Uniform;
+inline constexpr std::uint32_t kBufferFlags = Vertex | Index | Uniform | Storage;
 inline constexpr std::uint32_t kTextureFlags = ShaderResource | RenderTarget | DepthStencil;
 } // namespace Bind
 
 struct BufferDesc {
     std::size_t size = 0;              // bytes; must be > 0
     BufferUsage usage = BufferUsage::Default;
-    std::uint32_t bind = 0;            // Bind::Vertex | Bind::Index | Bind::Uniform
+    std::uint32_t bind = 0;            // Bind::Vertex | Bind::Index | Bind::Uniform | Bind::Storage
     const void* initialData = nullptr; // `size` bytes, or null for uninitialised
     std::string label;
 };
@@ -99,14 +103,23 @@ struct SamplerDesc {
 
 // ---- Shader programs -----------------------------------------------------------------
 
-// Slots a program's uniform blocks and samplers are bound to, as D3D's register(b0)/(t0).
+// Slots a program's uniform blocks, samplers and storage buffers are bound to, as D3D's
+// register(b0)/(t0)/(u0). Every stage sees the same slots: a compute dispatch reads the
+// uniform, texture and storage bindings a draw would.
 inline constexpr std::size_t kMaxUniformSlots = 8;
 inline constexpr std::size_t kMaxTextureSlots = 16;
+inline constexpr std::size_t kMaxStorageSlots = 8;
 
-// Shaders name their slots themselves: every uniform block and sampler carries an
-// explicit binding (GLSL 4.50 `layout(binding = N)`), and the numbers come from the
-// header both the shaders and the C++ that binds them include (shaders/include/slots.glsl).
+// Shaders name their slots themselves: every uniform block, sampler and storage buffer
+// carries an explicit binding (GLSL 4.50 `layout(binding = N)`), and the numbers come from
+// the header both the shaders and the C++ that binds them include (shaders/include/slots.glsl).
 // A program description is therefore only the stage texts and the names for errors.
+//
+// A program is either a graphics program (vertex and fragment source) or a compute program
+// (compute source alone; its work-group size is the shader's `layout(local_size_x = ...)`):
+//
+//     auto scan = device.createProgram({.computeSource = text, .computeName = "scan.comp"});
+//     auto scanPipeline = device.createComputePipeline({.program = scan});
 struct ProgramDesc {
     std::string vertexSource;          // complete source in the backend's language (GLSL 4.50 for gl)
     std::string fragmentSource;
@@ -116,6 +129,9 @@ struct ProgramDesc {
     // include names that file. CShaderSource fills these.
     std::vector<std::string> vertexIncludes;
     std::vector<std::string> fragmentIncludes;
+    std::string computeSource;         // a compute program: this and nothing of the above
+    std::string computeName;
+    std::vector<std::string> computeIncludes;
     std::string label;
 };
 
@@ -175,6 +191,13 @@ struct PipelineDesc {
     RasterState raster;
     DepthState depth;
     BlendState blend;
+    std::string label;
+};
+
+// A compute pipeline is a compute program and nothing else: compute has no fixed-function
+// state. (Vulkan's VkPipeline of the compute kind, D3D11's bound compute shader.)
+struct ComputePipelineDesc {
+    ProgramHandle program;             // made from a computeSource
     std::string label;
 };
 

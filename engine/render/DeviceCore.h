@@ -27,8 +27,9 @@ struct BufferRec { NativeId native = 0; BufferDesc desc; };
 struct TextureRec { TextureRecord rec; std::string label; std::uint32_t views = 0; std::size_t bytes = 0; };
 struct ViewRec { ViewRecord rec; TextureHandle texture; };
 struct SamplerRec { NativeId native = 0; };
-struct ProgramRec { NativeId native = 0; std::string label; };
+struct ProgramRec { NativeId native = 0; std::string label; bool compute = false; };
 struct PipelineRec { NativeId native = 0; PipelineDesc desc; NativeId program = 0; };
+struct ComputePipelineRec { NativeId native = 0; NativeId program = 0; std::string label; };
 struct TimerRec { NativeId native = 0; enum State { Idle, Running, Ended } state = Idle; };
 
 class CDeviceCore {
@@ -53,6 +54,7 @@ public:
     SamplerRec* resolve(SamplerHandle h, const char* what) { return lookup(samplers, h, what); }
     ProgramRec* resolve(ProgramHandle h, const char* what) { return lookup(programs, h, what); }
     PipelineRec* resolve(PipelineHandle h, const char* what) { return lookup(pipelines, h, what); }
+    ComputePipelineRec* resolve(ComputePipelineHandle h, const char* what) { return lookup(computePipelines, h, what); }
     TimerRec* resolve(TimerQueryHandle h, const char* what) { return lookup(timers, h, what); }
 
     // The tables themselves, for the device's create, destroy and accounting.
@@ -64,6 +66,7 @@ public:
     Pool<SamplerHandle, SamplerRec> samplers;
     Pool<ProgramHandle, ProgramRec> programs;
     Pool<PipelineHandle, PipelineRec> pipelines;
+    Pool<ComputePipelineHandle, ComputePipelineRec> computePipelines;
     Pool<TimerQueryHandle, TimerRec> timers;
 
 private:

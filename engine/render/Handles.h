@@ -34,6 +34,7 @@ using ShaderResourceViewHandle = Handle<struct ShaderResourceViewTag>;
 using SamplerHandle = Handle<struct SamplerTag>;
 using ProgramHandle = Handle<struct ProgramTag>;
 using PipelineHandle = Handle<struct PipelineTag>;
+using ComputePipelineHandle = Handle<struct ComputePipelineTag>;
 using TimerQueryHandle = Handle<struct TimerQueryTag>;
 using SwapChainHandle = Handle<struct SwapChainTag>;
 

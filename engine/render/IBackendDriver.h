@@ -21,6 +21,14 @@ using NativeId = std::uint64_t;
 struct DeviceLimits {
     std::uint32_t maxTextureSize = 16384;
     std::uint32_t maxRenderTargets = 8;
+    // Storage buffers: the largest range one binding may cover, and the multiple its offset
+    // must be (GL_MAX_SHADER_STORAGE_BLOCK_SIZE and GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT;
+    // Vulkan's maxStorageBufferRange and minStorageBufferOffsetAlignment).
+    std::uint64_t maxStorageBufferRange = 128u << 20;
+    std::uint32_t storageBufferOffsetAlignment = 256;
+    // Work groups one dispatch may launch in x, y and z (GL_MAX_COMPUTE_WORK_GROUP_COUNT,
+    // Vulkan's maxComputeWorkGroupCount; 65535 is the least either API guarantees).
+    std::uint32_t maxComputeWorkGroups[3] = {65535, 65535, 65535};
 };
 
 struct DeviceInfo {
@@ -90,6 +98,19 @@ struct BoundTexture {
     TextureRecord texture;
 };
 
+// What the shaders of a draw or a dispatch read and write through slots: the same for both
+// (a Vulkan backend builds its descriptor set from it, a GL one binds it as it is).
+struct ShaderBindings {
+    BoundBuffer uniformBuffers[kMaxUniformSlots];    // native 0: slot empty
+    BoundTexture textures[kMaxTextureSlots];
+    BoundBuffer storageBuffers[kMaxStorageSlots];    // native 0: slot empty
+    bool anyStorage() const {
+        for (const auto& b : storageBuffers)
+            if (b.native) return true;
+        return false;
+    }
+};
+
 // The complete state a draw sees. The front hands it to every draw; a driver keeps its
 // own shadow copy to skip redundant API calls.
 struct DrawState {
@@ -99,8 +120,14 @@ struct DrawState {
     BoundBuffer vertexBuffers[kMaxVertexBuffers];
     BoundBuffer indexBuffer;
     IndexType indexType = IndexType::UInt32;
-    BoundBuffer uniformBuffers[kMaxUniformSlots];
-    BoundTexture textures[kMaxTextureSlots];
+    ShaderBindings bindings;
+};
+
+// The complete state a compute dispatch sees.
+struct DispatchState {
+    NativeId pipeline = 0;
+    NativeId program = 0;
+    ShaderBindings bindings;
 };
 
 struct DrawCall {
@@ -138,6 +165,9 @@ public:
     virtual void destroyProgram(NativeId program) = 0;
     virtual NativeId createPipeline(const PipelineDesc& desc, NativeId program) = 0;
     virtual void destroyPipeline(NativeId pipeline) = 0;
+    // `program` was made from a ProgramDesc with a computeSource.
+    virtual NativeId createComputePipeline(const ComputePipelineDesc& desc, NativeId program) = 0;
+    virtual void destroyComputePipeline(NativeId pipeline) = 0;
 
     virtual NativeId createTimerQuery() = 0;
     virtual void destroyTimerQuery(NativeId query) = 0;
@@ -154,6 +184,15 @@ public:
     virtual void setViewport(const Viewport& viewport) = 0;            // inside a pass; resolved size
     virtual void draw(const DrawState& state, const DrawCall& call) = 0;
 
+    // ---- compute (outside passes) ----
+    // groups[i] work groups in each dimension, each 1..maxComputeWorkGroups[i].
+    virtual void dispatch(const DispatchState& state, const std::uint32_t groups[3]) = 0;
+
+    // Ordering: every command sees what the commands before it wrote, storage-buffer writes
+    // of draws and dispatches included; the front inserts no barriers. A backend whose API
+    // needs them (glMemoryBarrier, vkCmdPipelineBarrier) places them itself, before the
+    // first command that could read what a storage write left.
+
     // ---- transfers (outside passes) ----
     // Image rows at this interface are top row first: row 0 of data and of readbacks is the
     // top of the image (the row drawn at clip-space y = +1, sampled at v = 1). A backend whose
@@ -162,6 +201,8 @@ public:
     // rect.y counts from the top row.
     virtual bool readPixels(const TextureRecord& texture, std::uint32_t mip, const Rect& rect,
                             ReadFormat format, void* out) = 0;
+    // `size` bytes of a buffer from `offset`, as the GPU holds them after every earlier command.
+    virtual bool readBuffer(NativeId buffer, std::size_t offset, std::size_t size, void* out) = 0;
     // The current back buffer, RGBA8, whole, top row first.
     virtual bool readSwapChain(void* outRGBA8) = 0;
     // Copies a colour texture into the current back buffer, scaled to its size (linear filter).

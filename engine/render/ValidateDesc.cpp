@@ -22,7 +22,7 @@ std::uint32_t bufferBindFlags(const BufferDesc& desc) { return desc.bind == 0 ? 
 
 bool validateBufferDesc(const BufferDesc& desc, CValidation& out) {
     static_assert(std::size_t(BufferUsage::Count) == 3, "a BufferUsage was added: check it here and in every backend");
-    static_assert(Bind::kBufferFlags == 0x7 && Bind::kTextureFlags == 0x38,
+    static_assert(Bind::kBufferFlags == 0x47 && Bind::kTextureFlags == 0x38,
                   "a Bind flag was added: say here whether buffers may carry it");
     const std::string name = describe(desc.label, "buffer");
     if (desc.size == 0) return out.fail(ValidationError::BufferSizeZero, name + " has size 0");
@@ -105,9 +105,22 @@ bool validateSamplerDesc(const SamplerDesc& desc, CValidation& out) {
 
 bool validateProgramDesc(const ProgramDesc& desc, CValidation& out) {
     // No enum to guard: a program is its stage texts; slots are in the shaders themselves.
+    const std::string name = describe(desc.label, "program");
+    const bool graphics = !desc.vertexSource.empty() || !desc.fragmentSource.empty();
+    if (!desc.computeSource.empty()) {
+        if (graphics)
+            return out.fail(ValidationError::ProgramStagesMixed,
+                            name + " has a compute source and a vertex or fragment source (make two programs)");
+        return true;
+    }
     if (desc.vertexSource.empty() || desc.fragmentSource.empty())
-        return out.fail(ValidationError::ProgramSourceMissing,
-                        describe(desc.label, "program") + " lacks a vertex or fragment source");
+        return out.fail(ValidationError::ProgramSourceMissing, name + " lacks a vertex or fragment source");
+    return true;
+}
+
+bool validateComputePipelineDesc(const ComputePipelineDesc& desc, CValidation& out) {
+    if (!desc.program.valid())
+        return out.fail(ValidationError::PipelineProgramMissing, describe(desc.label, "compute pipeline") + " has no program");
     return true;
 }
 

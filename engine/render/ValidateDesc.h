@@ -31,6 +31,7 @@ bool validateSamplerDesc(const SamplerDesc& desc, CValidation& out);
 bool validateProgramDesc(const ProgramDesc& desc, CValidation& out);
 // The program's liveness is the device's to check; this looks at the description only.
 bool validatePipelineDesc(const PipelineDesc& desc, CValidation& out);
+bool validateComputePipelineDesc(const ComputePipelineDesc& desc, CValidation& out);
 bool validateViewport(const Viewport& viewport, CValidation& out);
 
 // The texture a valid description makes, with every zero default filled in (no native id).

@@ -30,10 +30,15 @@ namespace rtgi::render {
     X(PoolExhausted, 3, "POOL-EXHAUSTED", Error, "too many live resources of one kind")                    \
     X(BufferSizeZero, 10, "BUFFER-SIZE-ZERO", Error, "a buffer of size 0")                                 \
     X(BufferBindMissing, 11, "BUFFER-BIND-MISSING", Error,                                                 \
-      "a buffer bound as vertex, index or uniform buffer was made without that Bind flag")                 \
-    X(BufferRange, 12, "BUFFER-RANGE", Error, "an update or a uniform range past the buffer's end")        \
+      "a buffer bound as vertex, index, uniform or storage buffer was made without that Bind flag")       \
+    X(BufferRange, 12, "BUFFER-RANGE", Error,                                                              \
+      "an update, a readback or a uniform or storage range past the buffer's end")                         \
     X(BufferBindInvalid, 13, "BUFFER-BIND-INVALID", Error, "a buffer made with texture-only Bind flags")    \
     X(BufferUsage, 14, "BUFFER-USAGE", Error, "a BufferUsage value outside the enum")                      \
+    X(StorageAlignment, 15, "STORAGE-ALIGNMENT", Error,                                                    \
+      "a storage-buffer binding's offset not a multiple of DeviceLimits::storageBufferOffsetAlignment")    \
+    X(StorageRangeTooLarge, 16, "STORAGE-RANGE-TOO-LARGE", Error,                                          \
+      "a storage-buffer binding larger than DeviceLimits::maxStorageBufferRange")                          \
     X(TextureSize, 20, "TEXTURE-SIZE", Error, "width or height zero or above the device limit")           \
     X(TextureFormat, 21, "TEXTURE-FORMAT", Error, "a Format value outside the enum")                       \
     X(TextureMipLevels, 22, "TEXTURE-MIP-LEVELS", Error, "more mip levels than the size has")             \
@@ -47,13 +52,18 @@ namespace rtgi::render {
     X(TextureBindFormat, 28, "TEXTURE-BIND-FORMAT", Error,                                                 \
       "a depth format with Bind::RenderTarget or a colour format with Bind::DepthStencil")                 \
     X(TextureUpdateMip, 29, "TEXTURE-UPDATE-MIP", Error, "an update of a mip level the texture lacks")     \
-    X(ProgramSourceMissing, 30, "PROGRAM-SOURCE-MISSING", Error, "a program without a vertex or fragment source") \
+    X(ProgramSourceMissing, 30, "PROGRAM-SOURCE-MISSING", Error,                                            \
+      "a program with neither a compute source nor both a vertex and a fragment source")                    \
     X(ProgramCompile, 31, "PROGRAM-COMPILE", Error, "compile or link failed; the log names file and line") \
+    X(ProgramStagesMixed, 32, "PROGRAM-STAGES-MIXED", Error,                                               \
+      "a program with a compute source and a vertex or fragment source")                                   \
     X(PipelineProgramMissing, 40, "PIPELINE-PROGRAM-MISSING", Error, "a pipeline without a program")       \
     X(PipelineLayout, 41, "PIPELINE-LAYOUT", Error,                                                        \
       "a vertex attribute with a bad format, buffer slot or offset, or a location used twice")             \
     X(PipelineState, 42, "PIPELINE-STATE", Error,                                                          \
       "a topology, cull, compare, blend or toggle value outside its enum")                                 \
+    X(PipelineProgramKind, 43, "PIPELINE-PROGRAM-KIND", Error,                                             \
+      "a compute program in a graphics pipeline, or a graphics program in a compute pipeline")             \
     X(DrawNoPipeline, 50, "DRAW-NO-PIPELINE", Error, "a draw without a pipeline")                          \
     X(DrawNoTarget, 51, "DRAW-NO-TARGET", Error, "no render target and no depth target bound")             \
     X(DrawVertexBufferMissing, 52, "DRAW-VERTEX-BUFFER-MISSING", Error,                                    \
@@ -65,7 +75,7 @@ namespace rtgi::render {
     X(TargetSizeMismatch, 60, "TARGET-SIZE-MISMATCH", Error, "bound targets differ in size")               \
     X(TargetTooMany, 61, "TARGET-TOO-MANY", Error, "more colour targets than the device allows")           \
     X(TargetSameTwice, 62, "TARGET-SAME-TWICE", Error, "one render-target view bound to two slots")        \
-    X(SlotRange, 70, "SLOT-RANGE", Error, "a texture, uniform or vertex-buffer slot out of range")         \
+    X(SlotRange, 70, "SLOT-RANGE", Error, "a texture, uniform, storage or vertex-buffer slot out of range") \
     X(ViewportInvalid, 71, "VIEWPORT-INVALID", Error, "a viewport depth range outside [0,1]")              \
     X(ReadbackRange, 80, "READBACK-RANGE", Error, "a readback rectangle or mip outside the texture")       \
     X(ReadbackFormat, 81, "READBACK-FORMAT", Error, "a depth texture read as colour, or the reverse")      \
@@ -84,7 +94,12 @@ namespace rtgi::render {
     X(TransferInPass, 105, "TRANSFER-IN-PASS", Error,                                                       \
       "a copy, readback, blit, mip generation or present inside a render pass")                             \
     X(SamplerFilter, 110, "SAMPLER-FILTER", Error, "a Filter or MipFilter value outside its enum")          \
-    X(SamplerAddress, 111, "SAMPLER-ADDRESS", Error, "an AddressMode value outside the enum")
+    X(SamplerAddress, 111, "SAMPLER-ADDRESS", Error, "an AddressMode value outside the enum")               \
+    X(DispatchNoPipeline, 120, "DISPATCH-NO-PIPELINE", Error, "a dispatch without a compute pipeline")      \
+    X(DispatchInPass, 121, "DISPATCH-IN-PASS", Error, "a dispatch inside a render pass")                    \
+    X(DispatchZeroCount, 122, "DISPATCH-ZERO-COUNT", Warning, "a dispatch of zero work groups (a no-op)")   \
+    X(DispatchTooLarge, 123, "DISPATCH-TOO-LARGE", Error,                                                    \
+      "more work groups in one dimension than DeviceLimits::maxComputeWorkGroups allows")
 
 enum class ValidationError : std::uint16_t {
 #define RTGI_VALIDATION_ENUM(name, number, suffix, severity, meaning) name = number,

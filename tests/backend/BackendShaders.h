@@ -19,9 +19,23 @@ enum class TestProgram {
     // Vertex slot 0: Float2 clip-space positions. Fills with the colour in the uniform
     // block at kSolidColorBlock (one vec4, std140).
     SolidColor,
+    // Compute, 64 invocations a group: every uint of the storage buffer at kValuesSlot
+    // becomes 2 * value + 1 (the buffer's length is the array's).
+    DoubleEachValue,
+    // Compute, one invocation: writes the uniform block's vec4 at kSolidColorBlock into
+    // element 0 of the vec4 array in the storage buffer at kColorsSlot.
+    StoreColor,
+    // Graphics: a triangle covering the target, made in the vertex shader (no vertex
+    // buffer); fills with element 0 of the vec4 array at kColorsSlot.
+    ColorFromStorage,
+    // Graphics, the same triangle: each fragment adds 1 to the uint at kValuesSlot
+    // (atomically) and writes white.
+    CountFragments,
 };
 
 inline constexpr std::uint32_t kSolidColorBlock = 0;
+inline constexpr std::uint32_t kValuesSlot = 0;
+inline constexpr std::uint32_t kColorsSlot = 1;
 
 render::ProgramDesc testProgram(const std::string& backend, TestProgram program);
 

@@ -42,8 +42,8 @@ public:
 
     void draw(const render::DrawState& s, const render::DrawCall& c) override {
         if (c.indexed)
-            draws.push_back({c.first, c.count, s.indexBuffer.native, s.textures[Slot::DiffuseMap].view,
-                             s.uniformBuffers[Slot::ObjectBlock].offset, c.instanceCount});
+            draws.push_back({c.first, c.count, s.indexBuffer.native, s.bindings.textures[Slot::DiffuseMap].view,
+                             s.bindings.uniformBuffers[Slot::ObjectBlock].offset, c.instanceCount});
         inner_.draw(s, c);
     }
 
@@ -64,6 +64,12 @@ public:
     void destroyProgram(render::NativeId p) override { inner_.destroyProgram(p); }
     render::NativeId createPipeline(const render::PipelineDesc& d, render::NativeId p) override { return inner_.createPipeline(d, p); }
     void destroyPipeline(render::NativeId p) override { inner_.destroyPipeline(p); }
+    render::NativeId createComputePipeline(const render::ComputePipelineDesc& d, render::NativeId p) override {
+        return inner_.createComputePipeline(d, p);
+    }
+    void destroyComputePipeline(render::NativeId p) override { inner_.destroyComputePipeline(p); }
+    void dispatch(const render::DispatchState& s, const std::uint32_t g[3]) override { inner_.dispatch(s, g); }
+    bool readBuffer(render::NativeId b, std::size_t o, std::size_t n, void* out) override { return inner_.readBuffer(b, o, n, out); }
     render::NativeId createTimerQuery() override { return inner_.createTimerQuery(); }
     void destroyTimerQuery(render::NativeId q) override { inner_.destroyTimerQuery(q); }
     render::SwapChainRecord swapChain() override { return inner_.swapChain(); }
