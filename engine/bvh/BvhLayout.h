@@ -35,7 +35,7 @@
 //     36  uint     id                        the triangle's index in the mesh's index array
 // Positions are stored, not indices: a leaf's triangles are read in one run of memory
 // without a second fetch through an index buffer. 40 + 64 / (triangles a leaf) bytes a
-// triangle in all; Sponza measures about 60 (tests/bvh print it).
+// triangle in all; Sponza measures about 55 (tests/bvh print it).
 //
 // BvhInstance (GLSL: struct BvhInstance { vec4 worldToObject[3]; uint firstNode;
 // uint firstTriangle; uint mesh; uint id; }; stride 64):

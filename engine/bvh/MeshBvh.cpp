@@ -9,9 +9,11 @@ namespace rtgi::bvh {
 namespace {
 
 // Leaves of up to 8 triangles, and a traversal cost that makes the SAH prefer a few
-// triangles a leaf over another node: Sponza then averages about 60 bytes a triangle
-// (the budget is 64) and costs no more box tests a ray than leaves of 1 or 2 would.
-constexpr TreeSettings kMeshTree{.traversalCost = 2.0f, .intersectionCost = 1.0f, .maxLeafSize = 8};
+// triangles a leaf over another node. On Sponza (rtgi-bench BvhSponza*, load 1.7-3.2) a
+// traversal cost of 1 gives 68 bytes a triangle (over the budget of 64), 2 gives 61, 3 gives
+// 55 and 4 gives 53, while the CPU walk's occlusion rate stayed within the noise (2.3-2.4 M
+// rays/s); 3 leaves room under the budget for scenes of larger triangles.
+constexpr TreeSettings kMeshTree{.traversalCost = 3.0f, .intersectionCost = 1.0f, .maxLeafSize = 8};
 
 Box triangleBox(const BvhTriangle& t) {
     return {glm::min(glm::min(t.v0, t.v1), t.v2), glm::max(glm::max(t.v0, t.v1), t.v2)};
