@@ -25,6 +25,7 @@
 
 #include "BenchPaths.h"
 #include "bvh/BvhScene.h"
+#include "bvh/TreeBuilder.h"   // the top level's two builders, compared
 #include "core/CResourceManager.h"
 #include "core/Error.h"
 #include "core/ParallelFor.h"
@@ -161,6 +162,40 @@ void BM_BvhCrowdFrame(benchmark::State& state) {
     state.counters["triangles"] = double(c->triangles);
 }
 BENCHMARK(BM_BvhCrowdFrame)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
+// The top level's tree alone, over the crowd's 64 instance boxes: rtcBuildBVH (SAH, one
+// instance a leaf, as a mesh tree is built) against our median split (TreeBuilder.h).
+// Counter: box_tests, the surface-area estimate of the box tests a random line that
+// crosses the root makes in the top level (each node's two child areas over the root's,
+// summed): the tree's quality, for the shader's sake.
+void BM_BvhTopLevelTree(benchmark::State& state) {
+    Crowd* c = crowd(state);
+    if (!c) return;
+    const bool embree = state.range(0) == 1;
+    c->buildTopLevel(0.0);
+    std::vector<bvh::Box> boxes;
+    for (const bvh::BvhNode& n : c->scene.topNodes()) {
+        if (bvh::isLeaf(n.leftLink) && n.leftCount) boxes.push_back({n.leftMin, n.leftMax});
+        if (bvh::isLeaf(n.rightLink) && n.rightCount) boxes.push_back({n.rightMin, n.rightMax});
+    }
+    bvh::BuiltTree tree;
+    for (auto _ : state) {
+        tree = embree ? bvh::buildTree(boxes, {.traversalCost = 1.0f, .intersectionCost = 4.0f, .maxLeafSize = 1}, "top")
+                      : bvh::buildMedianTree(boxes);
+        benchmark::DoNotOptimize(tree.nodes.data());
+    }
+    auto area = [](glm::vec3 lo, glm::vec3 hi) {
+        const glm::vec3 d = glm::max(hi - lo, glm::vec3(0.0f));
+        return double(d.x * d.y + d.y * d.z + d.z * d.x);
+    };
+    const bvh::Box root = bvh::rootBox(tree.nodes);
+    double tests = 0.0;
+    for (const bvh::BvhNode& n : tree.nodes) tests += area(n.leftMin, n.leftMax) + area(n.rightMin, n.rightMax);
+    state.counters["box_tests"] = tests / area(root.min, root.max);
+    state.counters["boxes"] = double(boxes.size());
+    state.counters["depth"] = double(tree.depth);
+}
+BENCHMARK(BM_BvhTopLevelTree)->ArgName("embree")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 
 struct Sponza {
     std::vector<glm::vec3> positions;

@@ -10,7 +10,11 @@
 namespace rtgi::bvh {
 namespace {
 
-// An instance a leaf: a leaf's every instance costs a walk of its own tree.
+// An instance a leaf: a leaf's every instance costs a walk of its own tree. rtcBuildBVH,
+// not our median split (buildMedianTree): on md2-crowd's 64 instances (rtgi-bench
+// BvhTopLevelTree, load 5) the split builds in 4 us against Embree's 31-41 us, but its tree
+// costs a ray about 4.6 box tests against 3.5 (surface-area estimate); the 30 us are 4 % of
+// the frame's BVH work, while every ray of every pixel pays the extra box test on the GPU.
 constexpr TreeSettings kTopTree{.traversalCost = 1.0f, .intersectionCost = 4.0f, .maxLeafSize = 1};
 
 bool finite(const glm::mat4& m) {

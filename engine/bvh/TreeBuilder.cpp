@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <memory>
+#include <limits>
+#include <numeric>
 
 #include "core/Error.h"
 
@@ -144,6 +146,64 @@ BuiltTree buildTree(std::span<const Box> boxes, const TreeSettings& settings, co
     }
     if (out.order.size() != boxes.size())
         throw Error(who, "rtcBuildBVH placed " + std::to_string(out.order.size()) + " of " + std::to_string(boxes.size()) + " primitives");
+    return out;
+}
+
+namespace {
+
+struct MedianBuilder {
+    std::span<const Box> boxes;
+    BuiltTree& out;
+
+    Box boxOf(std::uint32_t begin, std::uint32_t end) const {
+        Box b = boxes[out.order[begin]];
+        for (std::uint32_t i = begin + 1; i < end; ++i)
+            b.min = glm::min(b.min, boxes[out.order[i]].min), b.max = glm::max(b.max, boxes[out.order[i]].max);
+        return b;
+    }
+
+    // The child holding order[begin, end): a leaf of one box, or an inner node.
+    void child(std::uint32_t at, int side, std::uint32_t begin, std::uint32_t end, std::uint32_t depth) {
+        const Box box = boxOf(begin, end);
+        const bool leaf = end - begin == 1;
+        const std::uint32_t link = leaf ? leafLink(begin) : inner(begin, end, depth + 1);
+        BvhNode& n = out.nodes[at];
+        (side == 0 ? n.leftMin : n.rightMin) = box.min;
+        (side == 0 ? n.leftMax : n.rightMax) = box.max;
+        (side == 0 ? n.leftLink : n.rightLink) = link;
+        (side == 0 ? n.leftCount : n.rightCount) = leaf ? 1u : 0u;
+    }
+
+    std::uint32_t inner(std::uint32_t begin, std::uint32_t end, std::uint32_t depth) {
+        out.depth = std::max(out.depth, depth);
+        const auto at = std::uint32_t(out.nodes.size());
+        out.nodes.emplace_back();
+        glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+        auto centre = [&](std::uint32_t i) { return boxes[i].min + boxes[i].max; };
+        for (std::uint32_t i = begin; i < end; ++i) lo = glm::min(lo, centre(out.order[i])), hi = glm::max(hi, centre(out.order[i]));
+        const glm::vec3 extent = hi - lo;
+        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+        const std::uint32_t mid = begin + (end - begin) / 2;
+        std::nth_element(out.order.begin() + begin, out.order.begin() + mid, out.order.begin() + end,
+                         [&](std::uint32_t a, std::uint32_t b) { return centre(a)[axis] < centre(b)[axis]; });
+        child(at, 0, begin, mid, depth);
+        child(at, 1, mid, end, depth);
+        return at;
+    }
+};
+
+} // namespace
+
+BuiltTree buildMedianTree(std::span<const Box> boxes) {
+    BuiltTree out;
+    out.order.resize(boxes.size());
+    std::iota(out.order.begin(), out.order.end(), 0u);
+    if (boxes.size() <= 1) {
+        out.nodes.emplace_back();
+        if (boxes.size() == 1) MedianBuilder{boxes, out}.child(0, 0, 0, 1, 1);
+        return out;
+    }
+    MedianBuilder{boxes, out}.inner(0, std::uint32_t(boxes.size()), 1);
     return out;
 }
 

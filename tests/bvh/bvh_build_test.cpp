@@ -8,6 +8,7 @@
 
 #include "BvhChecks.h"
 #include "bvh/MeshBvh.h"
+#include "bvh/TreeBuilder.h"
 #include "core/Error.h"
 
 namespace rtgi::bvh::test {
@@ -42,6 +43,28 @@ TEST(BvhBuild, EveryTriangleInExactlyOneLeafAndEveryBoxHoldsItsChildren) {
         EXPECT_EQ(treeProblem(tree.view(), std::size_t(n)), "") << n << " triangles";
         EXPECT_EQ(tree.triangleCount(), std::size_t(n));
         EXPECT_LE(tree.depth(), kMaxDepth);
+    }
+}
+
+// Both builders over bare boxes (the top level's input): every box in one leaf, inside it.
+TEST(BvhBuild, BothTreeBuildersHoldEveryBoxOnce) {
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<float> u(-10.0f, 10.0f);
+    for (std::size_t n : {0u, 1u, 2u, 3u, 5u, 64u, 1000u}) {
+        std::vector<Box> boxes(n);
+        for (Box& b : boxes) {
+            const glm::vec3 a(u(rng), u(rng), u(rng)), c(u(rng), u(rng), u(rng));
+            b = {glm::min(a, c), glm::max(a, c)};
+        }
+        for (bool embree : {false, true}) {
+            const BuiltTree t = embree ? buildTree(boxes, {.maxLeafSize = 1}, "boxes") : buildMedianTree(boxes);
+            ASSERT_EQ(t.order.size(), n);
+            const std::string problem = shapeProblem(t.nodes, n, n, [&](std::uint32_t slot, glm::vec3 lo, glm::vec3 hi, std::uint32_t& id) {
+                id = t.order[slot];
+                return holds(lo, hi, boxes[id].min) && holds(lo, hi, boxes[id].max) ? std::string() : "box " + std::to_string(id) + " sticks out";
+            });
+            EXPECT_EQ(problem, "") << n << " boxes, " << (embree ? "rtcBuildBVH" : "median split");
+        }
     }
 }
 
