@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
+#include <thread>
 
 #include "BvhChecks.h"
 #include "bvh/MeshBvh.h"
@@ -77,6 +79,22 @@ TEST(BvhBuild, AgreesWithEmbreeOnRandomRays) {
     EXPECT_EQ(a.occludedDiffer, 0u) << a;
     EXPECT_EQ(a.hitMissDiffer, 0u) << a;
     EXPECT_EQ(a.tDiffer, 0u) << a;
+}
+
+// Loaders build their meshes' trees on their own threads, at once, on Embree's one device.
+TEST(BvhBuild, ConcurrentBuildsGiveTheSameTreeAsOneAlone) {
+    const Soup s = scattered(20000, 8);
+    const MeshBvh alone = MeshBvh::build(s.p, s.idx, "soup");
+    std::vector<MeshBvh> trees(4);
+    {
+        std::vector<std::jthread> threads;
+        for (MeshBvh& t : trees) threads.emplace_back([&] { t = MeshBvh::build(s.p, s.idx, "soup"); });
+    }
+    for (const MeshBvh& t : trees) {
+        ASSERT_EQ(t.nodes().size(), alone.nodes().size());
+        EXPECT_EQ(std::memcmp(t.nodes().data(), alone.nodes().data(), alone.nodes().size() * sizeof(BvhNode)), 0);
+        EXPECT_EQ(std::memcmp(t.triangles().data(), alone.triangles().data(), alone.triangles().size() * sizeof(BvhTriangle)), 0);
+    }
 }
 
 TEST(BvhBuild, AnEmptyMeshIsAValidTreeThatNothingHits) {
