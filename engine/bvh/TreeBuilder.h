@@ -1,7 +1,7 @@
 #pragma once
-// Private to rtgi_bvh: Embree's rtcBuildBVH over a list of primitive boxes, flattened into
-// BvhNodes (BvhLayout.h). MeshBvh builds its tree over triangles with it, BvhScene its
-// top level over instances.
+// Private to rtgi_bvh (and rtgi-bench, which times its two builders): Embree's
+// rtcBuildBVH over a list of primitive boxes, flattened into BvhNodes (BvhLayout.h).
+// MeshBvh builds its tree over triangles with it, BvhScene its top level over instances.
 #include <cstdint>
 #include <span>
 #include <string>
