@@ -9,7 +9,7 @@
 // BvhCrowdFrame/T: T = 1 is serial, T = 2 spreads the characters over parallelFor's
 // threads. The benchmark's time is the whole frame (interpolate + refit + top level);
 // counters: interpolate_ms and refit_ms (measured apart on the serial run only), tlas_ms,
-// instances, triangles (refitted a frame). Every frame also moves each instance a little,
+// instances, triangles (refitted a frame), bytes_per_triangle (both levels, all arrays). Every frame also moves each instance a little,
 // so the top level is built over new transforms as a moving crowd would make them.
 #include <benchmark/benchmark.h>
 
@@ -160,6 +160,7 @@ void BM_BvhCrowdFrame(benchmark::State& state) {
     state.counters["tlas_ms"] = tlas / n;
     state.counters["instances"] = double(c->characters.size());
     state.counters["triangles"] = double(c->triangles);
+    state.counters["bytes_per_triangle"] = double(c->scene.bytes()) / double(c->triangles);
 }
 BENCHMARK(BM_BvhCrowdFrame)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
