@@ -9,8 +9,9 @@
 // BvhCrowdFrame/T: T = 1 is serial, T = 2 spreads the characters over parallelFor's
 // threads. The benchmark's time is the whole frame (interpolate + refit + top level);
 // counters: interpolate_ms and refit_ms (measured apart on the serial run only), tlas_ms,
-// instances, triangles (refitted a frame), bytes_per_triangle (both levels, all arrays). Every frame also moves each instance a little,
-// so the top level is built over new transforms as a moving crowd would make them.
+// instances, triangles (refitted a frame), bytes_per_triangle (both levels, all arrays).
+// Every frame also moves each instance a little, so the top level is built over new
+// transforms as a moving crowd would make them.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
