@@ -12,9 +12,10 @@ namespace {
 
 // An instance a leaf: a leaf's every instance costs a walk of its own tree. rtcBuildBVH,
 // not our median split (buildMedianTree): on md2-crowd's 64 instances (rtgi-bench
-// BvhTopLevelTree, load 5) the split builds in 4 us against Embree's 31-41 us, but its tree
-// costs a ray about 4.6 box tests against 3.5 (surface-area estimate); the 30 us are 4 % of
-// the frame's BVH work, while every ray of every pixel pays the extra box test on the GPU.
+// BvhTopLevelTree, load 0.7, 5 repetitions) the split builds in 2.9 us against Embree's
+// 26 us, but its tree costs a ray about 4.7 box tests against 3.6 (surface-area estimate);
+// the 23 us are 4 % of the crowd's 0.63 ms of BVH work a frame, while every ray of every
+// pixel would pay the extra box test on the GPU.
 constexpr TreeSettings kTopTree{.traversalCost = 1.0f, .intersectionCost = 4.0f, .maxLeafSize = 1};
 
 bool finite(const glm::mat4& m) {

@@ -31,7 +31,7 @@ BuiltTree buildTree(std::span<const Box> boxes, const TreeSettings& settings, co
 
 // Our own quick builder for a few boxes (a top level): halves at the median centroid along
 // the widest axis of the centroids, down to leaves of one box. No SAH, no threads, no
-// Embree call; depth ceil(log2(count)) + 1. Eight times faster than rtcBuildBVH on 64
+// Embree call; depth ceil(log2(count)) + 1. Nine times faster than rtcBuildBVH on 64
 // boxes, with a worse tree: kept as the measured alternative (rtgi-bench
 // BvhTopLevelTree), BvhScene.cpp says why the top level uses rtcBuildBVH.
 BuiltTree buildMedianTree(std::span<const Box> boxes);
