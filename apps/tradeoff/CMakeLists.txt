@@ -11,7 +11,11 @@ target_link_libraries(rtgi_tradeoff PUBLIC rtgi_app rtgi_ao rtgi_reference rtgi_
                                     PRIVATE Freetype::Freetype)
 rtgi_warnings(rtgi_tradeoff)
 
-add_executable(rtgi-tradeoff main.cpp)
+# The tool itself, a file a stage (main.cpp calls them in order) and a file for each type the
+# stages share.
+add_executable(rtgi-tradeoff main.cpp CommandLine.cpp
+  Prepare.cpp Integrate.cpp Fit.cpp Sweep.cpp TargetCells.cpp Temporal.cpp JsonReport.cpp PlotReport.cpp MarkdownReport.cpp
+  Families.cpp Bench.cpp ViewData.cpp Evaluate.cpp Aggregate.cpp RunRecord.cpp)
 target_link_libraries(rtgi-tradeoff PRIVATE rtgi_tradeoff rtgi_app rtgi_backends rtgi_model rtgi_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(rtgi-tradeoff PRIVATE
   RTGI_TRADEOFF_VIEWS="${CMAKE_CURRENT_SOURCE_DIR}/views.json"
