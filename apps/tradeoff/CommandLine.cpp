@@ -34,24 +34,21 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     app.footer("exit codes: 0 done, 1 failure, 2 bad command line");
     CLI::Option* out = app.add_option("--out", o.out, "output folder (tradeoff.md/.json/.png, fitted-defaults.json, heatmaps/); required unless --compare")
                            ->type_name("DIR");
-    app.add_option_function<std::string>(
-           "--size",
-           [&](const std::string& s) {
-               const auto size = cli::toSize(s);
-               o.width = int(size.width), o.height = int(size.height);
-           },
-           "render size (default 256x256; the reference costs per pixel)")
-        ->check(cli::sizeWxH(8, 4096))
-        ->type_name("WxH");
-    app.add_option_function<std::string>(
-           "--target-size",
-           [&](const std::string& s) {
-               const auto size = cli::toSize(s);
-               o.targetWidth = int(size.width), o.targetHeight = int(size.height);
-           },
-           "size of the target cells: each method's best setting on the test views at r1 (default 512x512)")
-        ->check(cli::sizeWxH(8, 4096))
-        ->type_name("WxH");
+    // --size and --target-size: WxH into a width and a height.
+    auto addSize = [&](const char* name, int& width, int& height, const char* help) {
+        app.add_option_function<std::string>(
+               name,
+               [&width, &height](const std::string& s) {
+                   const auto size = cli::toSize(s);
+                   width = int(size.width), height = int(size.height);
+               },
+               help)
+            ->check(cli::sizeWxH(8, 4096))
+            ->type_name("WxH");
+    };
+    addSize("--size", o.width, o.height, "render size (default 256x256; the reference costs per pixel)");
+    addSize("--target-size", o.targetWidth, o.targetHeight,
+            "size of the target cells: each method's best setting on the test views at r1 (default 512x512)");
     app.add_option_function<std::string>(
            "--scenes",
            [&](const std::string& list) {

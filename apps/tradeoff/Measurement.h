@@ -6,6 +6,7 @@
 //
 //     Config c{familyIndex, settings, radiusIndex};
 //     c.label();   // "16 spl, blur, r1, fp16, full": a measurement's name in every report
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
