@@ -16,6 +16,7 @@
 namespace rtgi::tradeoff {
 namespace {
 
+// A fit grid as the fit table shows it: "{0.5, 1, 2}" (%g: no trailing zeros).
 std::string gridText(const std::vector<float>& g) {
     std::string s = "{";
     for (std::size_t i = 0; i < g.size(); ++i) {
@@ -56,6 +57,7 @@ void preamble(std::ostream& md, const RunContext& ctx, const RunRecord& record) 
     md << ". Every table below is over the test views unless it says otherwise.\n\n";
 }
 
+// How every PSNR moved against --baseline's run (Baseline.h), and its counts on standard error.
 void baselineSection(std::ostream& md, const BaselineComparison& against) {
     md << baselineMarkdown(against);
     progress("against " + against.file + ": " + std::to_string(against.matched) + " measurements in both, " +
@@ -63,6 +65,7 @@ void baselineSection(std::ostream& md, const BaselineComparison& against) {
              std::to_string(against.smallLoss) + " by less");
 }
 
+// What no screen-space method can recover, view by view and radius by radius.
 void limitPerView(std::ostream& md, const RunContext& ctx, const std::vector<ViewData>& views) {
     md << "## Screen-space limit per view\n\n";
     md << "| scene | view | use | radius | limit dB (T∞ / best T) | best T (x radius) |\n|---|---|---|---|---|---|\n";
@@ -72,6 +75,7 @@ void limitPerView(std::ostream& md, const RunContext& ctx, const std::vector<Vie
                << fmt(capped(rd.limitInfDb)) << " / " << fmt(capped(rd.bestDb())) << " | " << fmt(kThicknessFactors[rd.bestT], 1) << " |\n";
 }
 
+// What each method's free parameters were searched over and what the fit chose.
 void fitTable(std::ostream& md, const RunContext& ctx, const FitResult& fit) {
     const std::vector<Family>& fams = ctx.families;
     const int midRadius = ctx.midRadius;
@@ -106,6 +110,7 @@ void bestTable(std::ostream& md, const std::vector<Family>& fams, const std::vec
     }
 }
 
+// Each method's best setting over the test views, with the plot's key (colours, limit lines).
 void bestSettings(std::ostream& md, const RunContext& ctx, const std::vector<Agg>& agg, const TestViewLimit& limit) {
     const std::vector<Family>& fams = ctx.families;
     const int midRadius = ctx.midRadius;
@@ -120,6 +125,7 @@ void bestSettings(std::ostream& md, const RunContext& ctx, const std::vector<Agg
     bestTable(md, fams, agg, "test");
 }
 
+// The target cells: time and error at --target-size, view by view.
 void targetCells(std::ostream& md, const RunContext& ctx, const std::vector<Result>& targetResults) {
     const Options& o = ctx.options;
     const int midRadius = ctx.midRadius;
@@ -133,6 +139,7 @@ void targetCells(std::ostream& md, const RunContext& ctx, const std::vector<Resu
            << fmt(r.t.aoMs.median) << " | " << fmt(r.m.psnrSrgbVisibility) << " | " << fmt(r.m.psnrLinear) << " | " << fmt(r.m.ssim, 3) << " |\n";
 }
 
+// The rows on the Pareto front, fastest first.
 void paretoSet(std::ostream& md, const std::vector<Agg>& agg) {
     md << "\n## Pareto set (mean over the test views; nothing else is both faster and at least as accurate)\n\n";
     md << "| method | setting | ms (min–max) | AO ms | PSNR sRGB | method vs limit dB | PSNR linear | SSIM |\n|---|---|---|---|---|---|---|---|\n";
@@ -145,6 +152,7 @@ void paretoSet(std::ostream& md, const std::vector<Agg>& agg) {
            << fmt(a->aoMs) << " | " << fmt(a->psnr) << " | " << fmt(a->vsLimit) << " | " << fmt(a->psnrLin) << " | " << fmt(a->ssim, 3) << " |\n";
 }
 
+// Mean PSNR after k still frames, a column each k.
 void temporalTable(std::ostream& md, const RunContext& ctx, const TemporalTable& temporal) {
     const std::vector<Family>& fams = ctx.families;
     const int midRadius = ctx.midRadius;
@@ -163,6 +171,13 @@ void temporalTable(std::ostream& md, const RunContext& ctx, const TemporalTable&
     }
 }
 
+// The best table again over the fitting views, apart: the fit saw them, so they flatter it.
+void fittingViews(std::ostream& md, const RunContext& ctx, const std::vector<Agg>& overFit) {
+    md << "\n## Fitting views (listed apart: the fit saw them)\n\n";
+    bestTable(md, ctx.families, overFit, "fit");
+}
+
+// Every result of the sweep, fitting views included, in the order measured.
 void everyMeasurement(std::ostream& md, const std::vector<Result>& results) {
     md << "\n## Every measurement\n\n";
     md << "| scene | view | use | method | settings | ms (min–max) | AO ms | PSNR sRGB | vs limit dB | PSNR linear | MAE | RMSE | bias | SSIM |\n"
@@ -174,6 +189,7 @@ void everyMeasurement(std::ostream& md, const std::vector<Result>& results) {
            << fmt(r.m.bias, 4) << " | " << fmt(r.m.ssim, 3) << " |\n";
 }
 
+// Where fitted-defaults.json goes, and the code edits that make it the defaults.
 void fittedValues(std::ostream& md, const std::vector<std::string>& changes) {
     md << "\n## Fitted values into the code\n\n";
     md << "This run wrote fitted-defaults.json. Copy it to docs/tradeoff/fitted-defaults.json; tests/tradeoff "
@@ -200,8 +216,7 @@ void writeTradeoffMarkdown(const RunContext& ctx, const RunRecord& record, const
     if (!record.targetCells.results.empty()) targetCells(md, ctx, record.targetCells.results);
     paretoSet(md, record.sweep.overTest);
     temporalTable(md, ctx, record.temporal);
-    md << "\n## Fitting views (listed apart: the fit saw them)\n\n";
-    bestTable(md, ctx.families, record.sweep.overFit, "fit");
+    fittingViews(md, ctx, record.sweep.overFit);
     everyMeasurement(md, record.sweep.results);
     fittedValues(md, record.fit.changes);
     std::ofstream out(o.out / "tradeoff.md");
