@@ -19,20 +19,33 @@ namespace rtgi::reference {
 namespace {
 
 // Bumped whenever a change alters the values, so old cache files are never read.
-constexpr std::uint32_t kAlgorithmVersion = 3;
+constexpr std::uint32_t kAlgorithmVersion = 4;
 constexpr char kMagic[8] = {'R', 'T', 'G', 'I', 'S', 'S', 'L', '1'};
 // A tangent plane closer than this to edge-on (cosine with the eye ray) is not trusted;
-// nor is an extrapolated depth off the pixel's own by more than kMaxPlaneRatio either way.
+// nor is an extrapolated depth nearer than the pixel's own by more than kMaxPlaneRatio. One
+// further away is trusted however far: a sample in front of a receding plane (a floor
+// towards the horizon, where one pixel spans depths without bound) is in front of it, and
+// the pixel's own depth would have it occluded by the floor it floats above.
 constexpr float kEdgeOnCosine = 0.002f;
 constexpr float kMaxPlaneRatio = 2.0f;
+// The least cosine the own-depth bias divides by (a surface exactly edge-on to the eye).
+constexpr float kMinFacing = 1e-6f;
 // Samples a ray at most: a ray longer than this in pixels is sampled more sparsely.
 constexpr int kMaxSteps = 8192;
 
 // One covered pixel's surface as the march reads it: its tangent plane n.x = c (n unit
-// length), its own depth and its depth bias.
+// length), its own depth and its depth bias; and the bias where only its own depth is
+// compared (the plane untrusted): the surface a pixel shows spans a depth range of about
+// one footprint over the cosine between its normal and the eye ray (a floor seen at a
+// grazing angle, one pixel covering depths without bound), so half of that.
 struct PixelSurface {
     glm::vec3 n{0.0f};
-    float c = 0, depth = 0, bias = 0;
+    float c = 0, depth = 0, bias = 0, ownDepthBias = 0;
+};
+
+// The surface a sample is compared with: a depth and the bias beyond which it occludes.
+struct SurfaceAt {
+    float depth = 0, bias = 0;
 };
 
 // The depth buffer and camera, as the march reads them.
@@ -53,6 +66,9 @@ struct HeightField {
             s.c = glm::dot(s.n, g.position[j]);
             s.depth = -g.position[j].z;
             s.bias = biasPixels * footprint * (p.ortho ? 1.0f : s.depth);
+            const glm::vec3 eye = p.ortho ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::normalize(g.position[j]);
+            const float facing = len > 0.0f ? std::abs(glm::dot(s.n, eye)) : 1.0f;
+            s.ownDepthBias = s.bias / std::max(facing, kMinFacing);
         }
     }
 
@@ -60,18 +76,20 @@ struct HeightField {
         const glm::vec2 ndc = projection.ortho ? projection.scale * glm::vec2(q) : projection.scale * glm::vec2(q) / -q.z;
         return (ndc * 0.5f + 0.5f) * glm::vec2(float(g.width), float(g.height));
     }
-    // Depth of pixel j's surface on the eye ray through q: its tangent plane, or its own
-    // depth where that plane is nearly edge-on or lands far from it.
-    float surfaceDepth(const PixelSurface& s, glm::vec3 q) const {
+    // Pixel j's surface on the eye ray through q: its tangent plane, or its own depth (with
+    // the bias its slant asks for) where that plane is nearly edge-on or lands far nearer
+    // than it (or behind the camera).
+    SurfaceAt surfaceAt(const PixelSurface& s, glm::vec3 q) const {
+        const SurfaceAt own{s.depth, s.ownDepthBias};
         if (projection.ortho) {
-            if (!(std::abs(s.n.z) > kEdgeOnCosine)) return s.depth;
+            if (!(std::abs(s.n.z) > kEdgeOnCosine)) return own;
             const float depth = (s.n.x * q.x + s.n.y * q.y - s.c) / s.n.z;   // -z of the plane point above (q.x, q.y)
-            return std::abs(depth - s.depth) < kMaxPlaneRatio * s.depth ? depth : s.depth;
+            return depth - s.depth > -kMaxPlaneRatio * s.depth ? SurfaceAt{depth, s.bias} : own;
         }
         const float denom = glm::dot(s.n, q);
-        if (!(denom * denom > kEdgeOnCosine * kEdgeOnCosine * glm::dot(q, q))) return s.depth;
+        if (!(denom * denom > kEdgeOnCosine * kEdgeOnCosine * glm::dot(q, q))) return own;
         const float depth = -q.z * (s.c / denom);   // the plane meets the eye ray at (c / denom) q
-        return depth > s.depth / kMaxPlaneRatio && depth < s.depth * kMaxPlaneRatio ? depth : s.depth;
+        return depth > s.depth / kMaxPlaneRatio ? SurfaceAt{depth, s.bias} : own;
     }
 
     // The smallest depth by which a sample of the ray lies behind the surface it projects
@@ -94,8 +112,8 @@ struct HeightField {
             if (!(f.x >= 0.0f && f.y >= 0.0f && f.x < float(g.width) && f.y < float(g.height))) break;
             const std::size_t j = std::size_t(int(f.y)) * std::size_t(g.width) + std::size_t(int(f.x));
             if (!g.covered[j]) continue;
-            const PixelSurface& surf = surface[j];
-            const float excess = -q.z - surfaceDepth(surf, q);
+            const SurfaceAt surf = surfaceAt(surface[j], q);
+            const float excess = -q.z - surf.depth;
             if (excess > surf.bias && excess < best) {
                 best = excess;
                 if (best < enough) break;

@@ -23,9 +23,12 @@
 // The surface a sample is compared with: the tangent plane of the pixel it projects to
 // (that pixel's position and normal), cut by the eye ray through the sample; so a plane,
 // however slanted, holds exactly and never occludes itself. Where that plane is nearly
-// edge-on to the eye ray the pixel's own depth is used. The depth bias is biasPixels
+// edge-on to the eye ray, or would put the surface at less than half the pixel's own depth,
+// the pixel's own depth is used. The depth bias is biasPixels
 // pixel footprints at that depth (half a pixel by default), which absorbs the float
-// rounding of positions and the curvature within a pixel.
+// rounding of positions and the curvature within a pixel; against the pixel's own depth it
+// is divided by the cosine between the pixel's normal and its eye ray, the depth range a
+// slanted surface spans within one pixel.
 //
 // A sample outside the image ends its ray unoccluded (a straight line that leaves the
 // image never comes back); a background pixel holds no occluder. The depth buffer is

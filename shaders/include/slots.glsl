@@ -6,16 +6,16 @@
 // same names to CRenderContext::setUniformBuffer/setShaderResource. So it may hold
 // only #define lines and // comments, which GLSL and C++ both accept.
 //
-// Uniform-block slots (0 .. kMaxUniformSlots-1) and texture slots
-// (0 .. kMaxTextureSlots-1) are separate ranges; within one program no two blocks and
-// no two samplers share a slot.
+// Uniform-block slots (0 .. kMaxUniformSlots-1), texture slots (0 .. kMaxTextureSlots-1)
+// and storage-buffer slots (0 .. kMaxStorageSlots-1) are separate ranges; within one program
+// no two blocks, no two samplers and no two storage buffers share a slot.
 #ifndef RTGI_SLOTS_GLSL
 #define RTGI_SLOTS_GLSL
 
 // Uniform blocks. Scene passes (gbuffer*, md2_debug): Frame and Object (include/frame.glsl).
 // Every AO pass adds AOView (include/aoparams.glsl) and its own block at RTGI_BLOCK_AO_PASS:
 // a technique's constants (include/ssaoparams.glsl, include/haaoparams.glsl,
-// include/horizonparams.glsl), blur.frag's Blur, denoise.frag's Denoise or temporal.frag's
+// include/horizonparams.glsl, include/ssrtparams.glsl), blur.frag's Blur, denoise.frag's Denoise or temporal.frag's
 // Temporal; the composite pass adds Composite.
 #define RTGI_BLOCK_FRAME 0
 #define RTGI_BLOCK_OBJECT 1
@@ -25,6 +25,7 @@
 #define RTGI_BLOCK_SSAO_PARAMS RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_HAAO_PARAMS RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_HORIZON_PARAMS RTGI_BLOCK_AO_PASS
+#define RTGI_BLOCK_SSRT_PARAMS RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_BLUR RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_DENOISE RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_TEMPORAL RTGI_BLOCK_AO_PASS
@@ -38,7 +39,7 @@
 #define RTGI_TEX_MD2_FRAME_PARAMS 2
 #define RTGI_TEX_MD2_NORMALS 3
 
-// ssao.frag, haao.frag, downsample.frag, fetchbound.frag, horizon.frag
+// ssao.frag, haao.frag, downsample.frag, fetchbound.frag, horizon.frag, ssrt.frag
 #define RTGI_TEX_AO_NORMAL 0
 #define RTGI_TEX_AO_DEPTH 1
 #define RTGI_TEX_AO_NOISE 2
@@ -47,6 +48,16 @@
 #define RTGI_TEX_AO_DEPTH_CHAIN 4
 // ssao.frag with DEINTERLEAVE 1: the G-buffer depth split into 16 layers (Deinterleave.h)
 #define RTGI_TEX_AO_DEPTH_LAYERS 5
+
+// Storage-buffer slots (0 .. kMaxStorageSlots-1), a range of their own.
+// include/bvh.glsl: the scene's BVH (engine/bvh/BvhLayout.h), four read-only arrays.
+#define RTGI_BUF_BVH_NODES 0
+#define RTGI_BUF_BVH_TRIANGLES 1
+#define RTGI_BUF_BVH_TOP_NODES 2
+#define RTGI_BUF_BVH_INSTANCES 3
+// bvh_trace.comp: the rays it traces and what it found.
+#define RTGI_BUF_TRACE_RAYS 4
+#define RTGI_BUF_TRACE_RESULTS 5
 
 // deinterleave.frag and reinterleave.frag (engine/ao/Deinterleave.h)
 #define RTGI_TEX_DEINTERLEAVE_SOURCE 0

@@ -32,6 +32,7 @@ const std::map<std::string, double, std::less<>> kFloors = {
     {"HAAOCombined", 14.2},     // measured 14.70
     {"GTAO", 24.5},             // measured 25.06
     {"Bitmask", 24.5},          // measured 25.03
+    {"SSRT", 24.9},             // measured 25.49 (16 rays, 8 frames: denoised and accumulated)
 };
 constexpr double kFloorMargin = 0.5;
 

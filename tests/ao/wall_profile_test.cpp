@@ -45,6 +45,7 @@ struct ProfileRequirement {
 const std::vector<ProfileRequirement> kProfileRequired = {
     {"gtao", 256, {{"slices", 8.0f}, {"falloffRange", 0.0f}}},
     {"bitmask", 256, {{"slices", 8.0f}, {"thickness", 100.0f}}},
+    {"ssrt", 64, {{"rayThickness", 100.0f}, {"maxSteps", 1024.0f}}},
 };
 constexpr double kProfileTolerance = 0.02;
 

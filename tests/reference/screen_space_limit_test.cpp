@@ -88,13 +88,17 @@ double meanOver(const GBufferSamples& g, int x0, int x1, int y0, int y1, F f) {
 
 } // namespace
 
-// A plane seen at grazing angles (the floor) and slanted (a tilted board): no sample of a
-// ray from the plane lies behind it, so the limit is 0 like the reference.
+// A plane seen at grazing angles (the floor), slanted (a tilted board) and from just above it
+// with rays twenty times longer than the eye's height (a floor out to the horizon, where one
+// pixel spans depths without bound and rays rise above the eye): no sample of a ray from the
+// plane lies behind it, so the limit is 0 like the reference.
 TEST(ScreenSpaceLimit, SlantedPlanesDoNotOccludeThemselves) {
-    for (int board = 0; board < 2; ++board) {
+    for (int board = 0; board < 3; ++board) {
         Mesh m;
-        if (board) {
+        if (board == 1) {
             m.quad({-30, -30, -2}, {30, -30, -50}, {30, 30, -50}, {-30, 30, -2});   // turned ~50 degrees about y
+        } else if (board == 2) {
+            m.quad({-400, -0.05f, -400}, {400, -0.05f, -400}, {400, -0.05f, -0.06f}, {-400, -0.05f, -0.06f});
         } else {
             addFloor(m);
         }

@@ -16,4 +16,5 @@
     X(HAAOFar, "haao-far", "HAAO far", haao, 1, "HAAO distant occluders from a coarse buffer (3.1.5)") \
     X(HAAOCombined, "haao", "HAAO combined", haao, 2, "HAAO near and far, added (3.1.5)")             \
     X(GTAO, "gtao", "GTAO", horizon, 0, "ground-truth AO: horizons in screen-space slices (Jimenez 2016)") \
-    X(Bitmask, "bitmask", "Visibility bitmask", horizon, 1, "slices of 32 sectors, occluders of a thickness (Therrien 2023)")
+    X(Bitmask, "bitmask", "Visibility bitmask", horizon, 1, "slices of 32 sectors, occluders of a thickness (Therrien 2023)") \
+    X(SSRT, "ssrt", "SSRT", ssrt, 0, "screen-space rays: cosine-weighted rays marched through the depth buffer")

@@ -117,7 +117,9 @@ std::string formatParameter(const ParameterSpec& p, float v) {
         return std::string(p.choices[std::size_t(i)]);
     }
     char text[32];
-    std::snprintf(text, sizeof text, "%.3g", double(v));
+    // An integer as a whole number: "%.3g" would turn 1024 into 1.02e+03, another value.
+    if (p.kind == ParameterKind::Integer) std::snprintf(text, sizeof text, "%.0f", double(v));
+    else std::snprintf(text, sizeof text, "%.3g", double(v));
     return text;
 }
 

@@ -47,7 +47,7 @@ std::string parameterError(const ParameterSpec& spec, double value);
 // A choice's value from its name, or -1; "square or random" for messages.
 int choiceIndex(const ParameterSpec& spec, std::string_view name);
 std::string choiceList(const ParameterSpec& spec, std::string_view separator, std::string_view last);
-// The overlay's text for a value: "%.3g" for numbers, the name for a choice.
+// The overlay's text for a value: "%.3g" for numbers, whole for integers, the name for a choice.
 std::string formatParameter(const ParameterSpec& spec, float value);
 // A hot key press: ParameterSpec's up or down rule.
 float stepParameter(const ParameterSpec& spec, float value, bool up);

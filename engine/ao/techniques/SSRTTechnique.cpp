@@ -1,0 +1,106 @@
+#include "ao/techniques/SSRTTechnique.h"
+
+#include <algorithm>
+
+#include "ao/FullscreenPass.h"
+#include "ao/techniques/AOTechnique.h"
+
+namespace rtgi::ao {
+using namespace render;
+
+namespace {
+
+// The screen-space limit's thicknesses in rtgi-tradeoff, in radii.
+constexpr float kThicknessGrid[] = {0.1f, 0.2f, 0.4f, 0.8f, 1.6f};
+constexpr float kThicknessQuickGrid[] = {0.4f};
+
+constexpr ParameterSpec kParameters[] = {
+    {.key = "rayThickness", .help = "SSRT: thickness of every depth sample as an occluder, in radii (default 0.4, fitted)",
+     .defaultValue = 0.4f, .lo = 0.0f, .hi = 100.0f, .loOpen = true, .rangeText = "in (0, 100]", .clampLo = 0.01f,
+     .fitGrid = kThicknessGrid, .quickFitGrid = kThicknessQuickGrid},
+    {.key = "maxSteps", .help = "SSRT: depth samples a ray at most, 1..1024 (default 64; a longer ray spaces them out)",
+     .kind = ParameterKind::Integer, .defaultValue = 64.0f, .lo = 1.0f, .hi = 1024.0f,
+     .rangeText = "a whole number 1 to 1024", .clampLo = 1.0f},
+};
+const ParameterSpec& kThickness = kParameters[0];
+const ParameterSpec& kMaxSteps = kParameters[1];
+
+constexpr std::string_view kPasses[] = {"ssrt"};
+constexpr SweepCase kSweeps[] = {{.variant = 0, .key = "ssrt", .name = "SSRT", .tradeoffSamples = {2, 4, 8}, .strength = 1.0f}};
+constexpr BenchmarkCase kBenchmarks[] = {{0, "SSRT4", 4}, {0, "SSRT8", 8}};
+
+// The reference's origin offset (reference/ReferenceAO.h kDefaultOriginOffset), which this
+// library does not link.
+constexpr float kOriginOffset = 1e-4f;
+
+class SSRTTechnique final : public AOTechnique {
+public:
+    explicit SSRTTechnique(const TechniqueServices& s) : s_(s) {
+        program_ = buildFullscreenProgram(s.device, s.resources, "ssrt.frag");
+        pipeline_ = s.device.createPipeline(fullscreenPipeline(program_, "ssrt"));
+        constants_ = createConstantBuffer(s.device, sizeof(SSRTConstants), "ao.ssrt");
+    }
+    ~SSRTTechnique() override {
+        s_.device.destroyBuffer(constants_);
+        s_.device.destroyPipeline(pipeline_);
+        s_.device.destroyProgram(program_);
+    }
+
+    FGResource addPasses(const TechniqueGraph& g) override {
+        g.addPass("ssrt",
+            [&](FGBuilder& b) {
+                b.read(g.normal);
+                b.read(g.depth);
+                normal_ = g.normal, depth_ = g.depth;
+                raw_ = b.create({"ao.raw", g.aoWidth, g.aoHeight, Format::R16F});
+            },
+            [this](FGContext& c) {
+                c.ctx.setShaderResource(RTGI_TEX_AO_NORMAL, c.srv(normal_), s_.pointSampler);
+                c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(depth_), s_.pointSampler);
+                drawFullscreen(c, pipeline_, c.rtv(raw_), s_.view, constants_);
+            });
+        return raw_;
+    }
+
+    void update(CRenderContext& ctx, const TechniqueFrame& f) override {
+        const SSRTConstants k = ssrtConstants(f.settings, f.frameIndex);
+        ctx.updateBuffer(constants_, &k, sizeof k);
+    }
+
+private:
+    TechniqueServices s_;
+    ProgramHandle program_;
+    PipelineHandle pipeline_;
+    BufferHandle constants_;
+    FGResource normal_, depth_, raw_;
+};
+
+} // namespace
+
+SSRTConstants ssrtConstants(const AOSettings& s, std::uint64_t frameIndex) {
+    SSRTConstants k;
+    k.radius = s.radius;
+    k.strength = s.strength;
+    k.thickness = s.parameter(kThickness.key) * s.radius;
+    k.originOffset = kOriginOffset;
+    k.rays = std::clamp(s.samples, 1, 256);
+    k.maxSteps = int(s.parameter(kMaxSteps.key));
+    // Every frame new rays, whether or not the renderer accumulates: the shader's sequence
+    // index is frame * rays + ray, modulo 2^32 (the sequence's period).
+    k.frame = std::uint32_t(frameIndex);
+    return k;
+}
+
+extern const TechniqueModule kModule_ssrt;
+const TechniqueModule kModule_ssrt = {
+    .name = "ssrt",
+    .parameters = kParameters,
+    .passes = kPasses,
+    .sweeps = kSweeps,
+    .benchmarks = kBenchmarks,
+    .create = createTechnique<SSRTTechnique>,
+    // A few rays a pixel, new ones each frame: the denoise and the accumulation make the picture.
+    .denoisedByDefault = true,
+};
+
+} // namespace rtgi::ao

@@ -1,0 +1,32 @@
+#pragma once
+// Screen-space rays (--method ssrt): the screen-space limit (reference/ScreenSpaceLimit.h)
+// made a real-time technique. One pass, shaders/ssrt.frag: per pixel AOSettings::samples
+// cosine-weighted rays of the AO radius, marched through the depth buffer as a height field
+// of thickness `rayThickness` (in radii), the limit's depth bias and tangent-plane surfaces,
+// each pixel on its own low-discrepancy sequence that moves on every frame. Denoised and
+// accumulated over frames by default, so a still view converges to the limit's image at the
+// same thickness. Parameters: rayThickness (fitted) and maxSteps (depth samples a ray at
+// most; a ray crossing more pixels spaces its samples out and jitters them).
+#include <cstdint>
+
+#include "ao/AOSettings.h"
+
+namespace rtgi::ao {
+
+// C++ mirror of ssrt.frag's SSRTParams block (std140).
+struct SSRTConstants {
+    float radius = 1.0f;         // ray length, scene units
+    float strength = 1.0f;
+    float thickness = 1.0f;      // scene units
+    float originOffset = 1e-4f;  // as the reference's (ReferenceAO.h kDefaultOriginOffset)
+    int rays = 4;
+    int maxSteps = 64;
+    std::uint32_t frame = 0;
+    int pad = 0;
+};
+static_assert(sizeof(SSRTConstants) == 32);
+
+// The block for these settings (sanitised) and frame.
+SSRTConstants ssrtConstants(const AOSettings& settings, std::uint64_t frameIndex);
+
+} // namespace rtgi::ao

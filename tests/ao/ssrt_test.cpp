@@ -1,0 +1,113 @@
+// Screen-space rays (--method ssrt) are the screen-space limit made real-time: the raw
+// occlusion of successive frames, averaged, converges to computeScreenSpaceLimit's image of
+// the same G-buffer at the same thickness (engine/reference/ScreenSpaceLimit.h), on the
+// Cornell box and on a Sponza view. The limit here marches 1024 rays a pixel and the GPU
+// averages kFrames frames of 8, so what is left between them is mostly the two sides' noise.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "TestData.h"
+#include "TestRenderer.h"
+#include "ViewReference.h"
+#include "model/ModelFactory.h"
+#include "reference/Metrics.h"
+#include "reference/ScreenSpaceLimit.h"
+#include "scene/SceneFraming.h"
+
+namespace rtgi::test {
+namespace {
+using namespace rtgi::ao;
+
+constexpr std::uint32_t kSize = 128;
+constexpr int kRays = 8;          // a pixel and frame
+constexpr int kFrames = 96;       // averaged: 768 rays a pixel
+constexpr int kLimitRays = 1024;
+constexpr float kThicknessRadii = 0.4f;
+
+struct Convergence {
+    reference::AoMetrics vsLimit;
+    reference::AoMetrics oneFrame;   // a single frame's raw occlusion against the limit
+    double limitMean = 0;            // the limit's mean occlusion over the covered pixels
+};
+
+// The limit of the G-buffer `rig` drew last, and ssrt's raw occlusion averaged over kFrames
+// frames of new rays (no denoise, no history, no blur: the technique alone).
+Convergence converge(COffscreenRenderer& rig, float radius, float maxSteps) {
+    AOSettings s{.method = AOMethod::SSRT, .samples = kRays, .radius = radius, .strength = 1.0f, .blur = false,
+                 .denoise = false, .temporal = false,
+                 .parameters = {{"rayThickness", kThicknessRadii}, {"maxSteps", maxSteps}}};
+    rig.render(s);
+    const int n = int(kSize);
+    const tradeoff::EyeGeometry geo = tradeoff::gatherEyeGeometry(rig.scene(), rig.camera().viewDouble());
+    const reference::ReferenceScene scene(geo.xyz, geo.indices);
+    const tradeoff::GBufferReadback gbuffer = tradeoff::readGBuffer(rig.device(), rig.ao(), rig.camera(), n, n);
+    const reference::GBufferSamples samples = tradeoff::gbufferSamples(gbuffer, scene);
+    reference::ScreenSpaceLimitOptions lo;
+    lo.radius = radius;
+    lo.thicknesses = {kThicknessRadii * radius};
+    lo.rays = kLimitRays;
+    const reference::ScreenSpaceLimit limit =
+        reference::computeScreenSpaceLimit(samples, {.scale = gbuffer.scale, .ortho = gbuffer.ortho}, lo);
+
+    rig.ao().setSettings(s);
+    rig.ao().resetHistory();
+    std::vector<double> sum(std::size_t(n) * std::size_t(n), 0.0);
+    Convergence c;
+    for (int f = 0; f < kFrames; ++f) {
+        rig.renderFrame();
+        const std::vector<float> ao = tradeoff::readOcclusion(rig.device(), rig.ao(), n, n);
+        if (f == 0) c.oneFrame = reference::compareAO(ao, limit.finite[0], samples.covered, n, n);
+        for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += ao[i];
+    }
+    std::vector<float> mean(sum.size());
+    for (std::size_t i = 0; i < sum.size(); ++i) mean[i] = float(sum[i] / kFrames);
+    c.vsLimit = reference::compareAO(mean, limit.finite[0], samples.covered, n, n);
+    double limitMean = 0, gpuMean = 0;
+    std::size_t covered = 0;
+    for (std::size_t i = 0; i < mean.size(); ++i)
+        if (samples.covered[i]) limitMean += limit.finite[0][i], gpuMean += mean[i], ++covered;
+    c.limitMean = limitMean / double(std::max<std::size_t>(covered, 1));
+    std::printf("[ info     ] mean occlusion: limit %.4f, ssrt %.4f over %zu pixels\n", c.limitMean,
+                gpuMean / double(std::max<std::size_t>(covered, 1)), covered);
+    std::printf("[ info     ] one frame %.2f dB linear, %d frames %.2f dB linear (bias %+.4f) against the limit\n",
+                c.oneFrame.psnrLinear, kFrames, c.vsLimit.psnrLinear, c.vsLimit.bias);
+    EXPECT_EQ(rig.device().validation().count(), 0u);
+    return c;
+}
+
+void placeCamera(COffscreenRenderer& rig, const SceneFraming& framing, glm::vec3 eye, glm::vec3 target) {
+    rig.camera().setPerspective(glm::radians(60.0f), framing.nearPlane, framing.farPlane);
+    rig.camera().lookAt(eye, target);
+}
+
+TEST(SSRT, ConvergesToTheScreenSpaceLimitOnTheCornellBox) {
+    RTGI_REQUIRE_SCENE(path, "cornell-box/CornellBox-Original.obj");
+    TestRenderer made("gl", kSize, kSize);
+    RTGI_REQUIRE_RENDERER(made);
+    const SceneFraming framing = frameScene(made->add(loadModel(path)));
+    placeCamera(*made, framing, {-0.2f, 0.5f, 1.4f}, {0.7f, 0.15f, -0.05f});   // rtgi-tradeoff's Cornell test view
+    const Convergence c = converge(*made, 0.05f * framing.diagonal, 1024);
+    EXPECT_EQ(c.vsLimit.nanPixels, 0u);
+    EXPECT_GE(c.vsLimit.psnrLinear, 35.0);
+    EXPECT_LE(std::abs(c.vsLimit.bias), 0.003);
+    // Averaging is what gets it there: one frame of 8 rays is far noisier.
+    EXPECT_LT(c.oneFrame.psnrLinear, c.vsLimit.psnrLinear - 6.0);
+}
+
+TEST(SSRT, ConvergesToTheScreenSpaceLimitOnSponza) {
+    RTGI_REQUIRE_SCENE(path, "sponza/sponza.obj");
+    TestRenderer made("gl", kSize, kSize);
+    RTGI_REQUIRE_RENDERER(made);
+    const SceneFraming framing = frameScene(made->add(loadModel(path)));
+    placeCamera(*made, framing, {-10.0f, 8.5f, 5.0f}, {5.0f, 2.0f, -4.0f});   // rtgi-tradeoff's Sponza test view
+    const Convergence c = converge(*made, 0.05f * framing.diagonal, 1024);
+    EXPECT_EQ(c.vsLimit.nanPixels, 0u);
+    EXPECT_GE(c.vsLimit.psnrLinear, 35.0);
+    EXPECT_LE(std::abs(c.vsLimit.bias), 0.003);
+}
+
+} // namespace
+} // namespace rtgi::test
