@@ -87,4 +87,14 @@ ProgramDesc loadProgramSources(const CResourceManager& resources, const std::str
     return d;
 }
 
+ProgramDesc loadComputeSource(const CResourceManager& resources, const std::string& compute, const std::string& defines) {
+    CShaderSource cs = loadShaderSource(resources, compute, defines);
+    ProgramDesc d;
+    d.computeSource = std::move(cs.text);
+    d.computeName = compute;
+    d.computeIncludes = std::move(cs.includes);
+    d.label = compute.substr(0, compute.rfind('.'));
+    return d;
+}
+
 } // namespace rtgi::render

@@ -30,5 +30,8 @@ CShaderSource loadShaderSource(const CResourceManager& resources, const std::str
 // Both stages; `defines` ("#define SAMPLES 16\n") go right after each #version line.
 ProgramDesc loadProgramSources(const CResourceManager& resources, const std::string& vertex,
                                const std::string& fragment, const std::string& defines = {});
+// A compute program (ProgramDesc::computeSource) from one file, defines as above.
+ProgramDesc loadComputeSource(const CResourceManager& resources, const std::string& compute,
+                              const std::string& defines = {});
 
 } // namespace rtgi::render
