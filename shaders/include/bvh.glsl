@@ -99,6 +99,27 @@ bool bvhHitTriangle(BvhRay r, uint index, float tfar, out float t) {
     return t >= r.tnear && t <= tfar && !isinf(t) && !isnan(t);
 }
 
+// A node's two children in the order the walk takes them: the one the ray enters first.
+struct BvhChildren {
+    uint link[2];
+    uint count[2];
+    bool hit[2];
+    float entry[2];
+};
+
+BvhChildren bvhChildren(BvhRay r, BvhNode n, float tfar) {
+    float tl, tr;
+    bool hitL = bvhEnters(r, n.leftMin, n.leftMax, tfar, tl);
+    bool hitR = bvhEnters(r, n.rightMin, n.rightMax, tfar, tr);
+    bool rightFirst = hitR && (!hitL || tr < tl);
+    BvhChildren c;
+    c.link = uint[2](rightFirst ? n.rightLink : n.leftLink, rightFirst ? n.leftLink : n.rightLink);
+    c.count = uint[2](rightFirst ? n.rightCount : n.leftCount, rightFirst ? n.leftCount : n.rightCount);
+    c.hit = bool[2](rightFirst ? hitR : hitL, rightFirst ? hitL : hitR);
+    c.entry = float[2](rightFirst ? tr : tl, rightFirst ? tl : tr);
+    return c;
+}
+
 // One mesh's tree, from its first node and triangle in the shared arrays. Shrinks tfar to
 // each hit (closest hit) or stops at the first (anyHit); true when something was hit.
 bool bvhTraceMesh(BvhRay r, uint firstNode, uint firstTriangle, bool anyHit, inout float tfar, inout uint triangle) {
@@ -109,21 +130,13 @@ bool bvhTraceMesh(BvhRay r, uint firstNode, uint firstTriangle, bool anyHit, ino
     bool found = false;
     uint nodeCount = uint(bvhNodes.length());
     for (;;) {
-        BvhNode n = bvhNodes[firstNode + current];
-        float tl, tr;
-        bool hitL = bvhEnters(r, n.leftMin, n.leftMax, tfar, tl);
-        bool hitR = bvhEnters(r, n.rightMin, n.rightMax, tfar, tr);
-        bool rightFirst = hitR && (!hitL || tr < tl);
-        uint links[2] = uint[2](rightFirst ? n.rightLink : n.leftLink, rightFirst ? n.leftLink : n.rightLink);
-        uint counts[2] = uint[2](rightFirst ? n.rightCount : n.leftCount, rightFirst ? n.leftCount : n.rightCount);
-        bool hits[2] = bool[2](rightFirst ? hitR : hitL, rightFirst ? hitL : hitR);
-        float entries[2] = float[2](rightFirst ? tr : tl, rightFirst ? tl : tr);
+        BvhChildren c = bvhChildren(r, bvhNodes[firstNode + current], tfar);
         uint next = BVH_LEAF;
         for (int k = 0; k < 2; ++k) {
-            if (!hits[k]) continue;
-            if ((links[k] & BVH_LEAF) != 0u) {
-                uint first = links[k] & ~BVH_LEAF;
-                for (uint i = first; i < first + counts[k]; ++i) {
+            if (!c.hit[k]) continue;
+            if ((c.link[k] & BVH_LEAF) != 0u) {
+                uint first = c.link[k] & ~BVH_LEAF;
+                for (uint i = first; i < first + c.count[k]; ++i) {
                     float t;
                     if (bvhHitTriangle(r, firstTriangle + i, tfar, t)) {
                         found = true;
@@ -132,13 +145,13 @@ bool bvhTraceMesh(BvhRay r, uint firstNode, uint firstTriangle, bool anyHit, ino
                         tfar = t;
                     }
                 }
-            } else if (links[k] <= current || firstNode + links[k] >= nodeCount) {
+            } else if (c.link[k] <= current || firstNode + c.link[k] >= nodeCount) {
                 continue;   // not further on: a damaged tree
             } else if (next == BVH_LEAF) {
-                next = links[k];
-            } else if (entries[k] <= tfar && sp < BVH_MAX_DEPTH) {
-                stackNode[sp] = links[k];
-                stackEntry[sp] = entries[k];
+                next = c.link[k];
+            } else if (c.entry[k] <= tfar && sp < BVH_MAX_DEPTH) {
+                stackNode[sp] = c.link[k];
+                stackEntry[sp] = c.entry[k];
                 ++sp;
             }
         }
@@ -153,7 +166,8 @@ bool bvhTraceMesh(BvhRay r, uint firstNode, uint firstTriangle, bool anyHit, ino
 }
 
 // The top level: instances at its leaves, each ray taken into the instance's object space
-// (an affine map keeps t), then that instance's mesh tree.
+// (an affine map keeps t), then that instance's mesh tree. A loop of its own beside
+// bvhTraceMesh's: GLSL 4.50 has no reference to a buffer, so one walk cannot serve both arrays.
 bool bvhTraceScene(BvhRay r, bool anyHit, inout float tfar, inout uint triangle, inout uint instance) {
     if (bvhTopNodes.length() == 0) return false;
     uint stackNode[BVH_MAX_DEPTH];
@@ -163,21 +177,13 @@ bool bvhTraceScene(BvhRay r, bool anyHit, inout float tfar, inout uint triangle,
     bool found = false;
     uint nodeCount = uint(bvhTopNodes.length());
     for (;;) {
-        BvhNode n = bvhTopNodes[current];
-        float tl, tr;
-        bool hitL = bvhEnters(r, n.leftMin, n.leftMax, tfar, tl);
-        bool hitR = bvhEnters(r, n.rightMin, n.rightMax, tfar, tr);
-        bool rightFirst = hitR && (!hitL || tr < tl);
-        uint links[2] = uint[2](rightFirst ? n.rightLink : n.leftLink, rightFirst ? n.leftLink : n.rightLink);
-        uint counts[2] = uint[2](rightFirst ? n.rightCount : n.leftCount, rightFirst ? n.leftCount : n.rightCount);
-        bool hits[2] = bool[2](rightFirst ? hitR : hitL, rightFirst ? hitL : hitR);
-        float entries[2] = float[2](rightFirst ? tr : tl, rightFirst ? tl : tr);
+        BvhChildren c = bvhChildren(r, bvhTopNodes[current], tfar);
         uint next = BVH_LEAF;
         for (int k = 0; k < 2; ++k) {
-            if (!hits[k]) continue;
-            if ((links[k] & BVH_LEAF) != 0u) {
-                uint first = links[k] & ~BVH_LEAF;
-                for (uint i = first; i < first + counts[k]; ++i) {
+            if (!c.hit[k]) continue;
+            if ((c.link[k] & BVH_LEAF) != 0u) {
+                uint first = c.link[k] & ~BVH_LEAF;
+                for (uint i = first; i < first + c.count[k]; ++i) {
                     BvhInstance inst = bvhInstances[i];
                     vec4 o = vec4(r.origin, 1.0), d = vec4(r.dir, 0.0);
                     precise vec3 lo = vec3(dot(inst.worldToObject[0], o), dot(inst.worldToObject[1], o), dot(inst.worldToObject[2], o));
@@ -190,13 +196,13 @@ bool bvhTraceScene(BvhRay r, bool anyHit, inout float tfar, inout uint triangle,
                         if (anyHit) return true;
                     }
                 }
-            } else if (links[k] <= current || links[k] >= nodeCount) {
+            } else if (c.link[k] <= current || c.link[k] >= nodeCount) {
                 continue;
             } else if (next == BVH_LEAF) {
-                next = links[k];
-            } else if (entries[k] <= tfar && sp < BVH_MAX_DEPTH) {
-                stackNode[sp] = links[k];
-                stackEntry[sp] = entries[k];
+                next = c.link[k];
+            } else if (c.entry[k] <= tfar && sp < BVH_MAX_DEPTH) {
+                stackNode[sp] = c.link[k];
+                stackEntry[sp] = c.entry[k];
                 ++sp;
             }
         }

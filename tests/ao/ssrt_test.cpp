@@ -83,16 +83,26 @@ void placeCamera(COffscreenRenderer& rig, const SceneFraming& framing, glm::vec3
     rig.camera().lookAt(eye, target);
 }
 
+// The scene at `path` in `rig`, seen from `eye` towards `target` (rtgi-tradeoff's test view of
+// it), at the radius rtgi-tradeoff calls r1.
+Convergence convergeOn(COffscreenRenderer& rig, const std::filesystem::path& path, glm::vec3 eye, glm::vec3 target) {
+    const SceneFraming framing = frameScene(rig.add(loadModel(path)));
+    placeCamera(rig, framing, eye, target);
+    return converge(rig, 0.05f * framing.diagonal, 1024);
+}
+
+void expectConverged(const Convergence& c) {
+    EXPECT_EQ(c.vsLimit.nanPixels, 0u);
+    EXPECT_GE(c.vsLimit.psnrLinear, 35.0);
+    EXPECT_LE(std::abs(c.vsLimit.bias), 0.003);
+}
+
 TEST(SSRT, ConvergesToTheScreenSpaceLimitOnTheCornellBox) {
     RTGI_REQUIRE_SCENE(path, "cornell-box/CornellBox-Original.obj");
     TestRenderer made("gl", kSize, kSize);
     RTGI_REQUIRE_RENDERER(made);
-    const SceneFraming framing = frameScene(made->add(loadModel(path)));
-    placeCamera(*made, framing, {-0.2f, 0.5f, 1.4f}, {0.7f, 0.15f, -0.05f});   // rtgi-tradeoff's Cornell test view
-    const Convergence c = converge(*made, 0.05f * framing.diagonal, 1024);
-    EXPECT_EQ(c.vsLimit.nanPixels, 0u);
-    EXPECT_GE(c.vsLimit.psnrLinear, 35.0);
-    EXPECT_LE(std::abs(c.vsLimit.bias), 0.003);
+    const Convergence c = convergeOn(*made, path, {-0.2f, 0.5f, 1.4f}, {0.7f, 0.15f, -0.05f});
+    expectConverged(c);
     // Averaging is what gets it there: one frame of 8 rays is far noisier.
     EXPECT_LT(c.oneFrame.psnrLinear, c.vsLimit.psnrLinear - 6.0);
 }
@@ -101,12 +111,7 @@ TEST(SSRT, ConvergesToTheScreenSpaceLimitOnSponza) {
     RTGI_REQUIRE_SCENE(path, "sponza/sponza.obj");
     TestRenderer made("gl", kSize, kSize);
     RTGI_REQUIRE_RENDERER(made);
-    const SceneFraming framing = frameScene(made->add(loadModel(path)));
-    placeCamera(*made, framing, {-10.0f, 8.5f, 5.0f}, {5.0f, 2.0f, -4.0f});   // rtgi-tradeoff's Sponza test view
-    const Convergence c = converge(*made, 0.05f * framing.diagonal, 1024);
-    EXPECT_EQ(c.vsLimit.nanPixels, 0u);
-    EXPECT_GE(c.vsLimit.psnrLinear, 35.0);
-    EXPECT_LE(std::abs(c.vsLimit.bias), 0.003);
+    expectConverged(convergeOn(*made, path, {-10.0f, 8.5f, 5.0f}, {5.0f, 2.0f, -4.0f}));
 }
 
 } // namespace
