@@ -49,7 +49,7 @@ run_binary() {
   fi
 }
 
-# Every test binary that needs no GL: core, model, scene, reference, convert (and the
+# Every test binary that needs no GL: core, model, scene, reference, bvh, convert (and the
 # rtgi-convert it runs), image comparison, input scripts, the null backend's conformance
 # cases, and the fuzz corpus replay.
 asan_part() {
@@ -57,7 +57,7 @@ asan_part() {
   local replay=()
   mapfile -t replay < <(cmake --build "$build" --target help | sed -n 's/^\.\.\. \(rtgi_fuzz_replay_[a-z0-9_]*\).*/\1/p')
   build_targets "$build" rtgi_core_tests rtgi_model_tests rtgi_md2_loader_tests rtgi_technique_registry_tests rtgi_scene_tests rtgi_reference_tests \
-    rtgi_convert_tests rtgi-convert rtgi_image_compare_tests rtgi_input_script_tests rtgi_backend_tests \
+    rtgi_bvh_tests rtgi_convert_tests rtgi-convert rtgi_image_compare_tests rtgi_input_script_tests rtgi_backend_tests \
     "${replay[@]}" || { status=1; return; }
   # Leaks are reported (detect_leaks=1); lsan.supp names the few that are not ours, each with its reason.
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
@@ -70,6 +70,7 @@ asan_part() {
   run_binary "$build" tests/ao/rtgi_technique_registry_tests
   run_binary "$build" tests/scene/rtgi_scene_tests
   run_binary "$build" tests/reference/rtgi_reference_tests
+  run_binary "$build" tests/bvh/rtgi_bvh_tests
   run_binary "$build" tests/convert/rtgi_convert_tests
   run_binary "$build" tests/render/rtgi_image_compare_tests
   run_binary "$build" tests/app/rtgi_input_script_tests
