@@ -31,6 +31,19 @@ GLenum bufferTarget(std::uint32_t bind) {
     return GL_ARRAY_BUFFER;
 }
 
+// Binds each non-empty range of `bound` to its slot of the indexed `target` (uniform or
+// storage buffers), skipping the slots `last` says hold that range already.
+template <std::size_t N>
+void bindRanges(GLenum target, const BoundBuffer (&bound)[N], BoundBuffer (&last)[N]) {
+    for (std::uint32_t slot = 0; slot < N; ++slot) {
+        const BoundBuffer& b = bound[slot];
+        if (!b.native) continue;
+        if (last[slot].native == b.native && last[slot].offset == b.offset && last[slot].size == b.size) continue;
+        glBindBufferRange(target, slot, GLuint(b.native), GLintptr(b.offset), GLsizeiptr(b.size));
+        last[slot] = b;
+    }
+}
+
 render::NativeId nextPipelineId() {
     static render::NativeId id = 0;
     return ++id;
@@ -401,22 +414,8 @@ void GLDriver::syncStorageWrites() {
 }
 
 void GLDriver::applyResources(const ShaderBindings& s) {
-    for (std::uint32_t u = 0; u < kMaxStorageSlots; ++u) {
-        const BoundBuffer& b = s.storageBuffers[u];
-        if (!b.native) continue;
-        BoundBuffer& last = lastStorage_[u];
-        if (last.native == b.native && last.offset == b.offset && last.size == b.size) continue;
-        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, u, GLuint(b.native), GLintptr(b.offset), GLsizeiptr(b.size));
-        last = b;
-    }
-    for (std::uint32_t u = 0; u < kMaxUniformSlots; ++u) {
-        const BoundBuffer& b = s.uniformBuffers[u];
-        if (!b.native) continue;
-        BoundBuffer& last = lastUniform_[u];
-        if (last.native == b.native && last.offset == b.offset && last.size == b.size) continue;
-        glBindBufferRange(GL_UNIFORM_BUFFER, u, GLuint(b.native), GLintptr(b.offset), GLsizeiptr(b.size));
-        last = b;
-    }
+    bindRanges(GL_SHADER_STORAGE_BUFFER, s.storageBuffers, lastStorage_);
+    bindRanges(GL_UNIFORM_BUFFER, s.uniformBuffers, lastUniform_);
     for (std::uint32_t t = 0; t < kMaxTextureSlots; ++t) {
         const BoundTexture& bt = s.textures[t];
         const NativeId sampler = bt.sampler ? bt.sampler : defaultSampler_;

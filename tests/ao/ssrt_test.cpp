@@ -12,6 +12,7 @@
 #include "TestData.h"
 #include "TestRenderer.h"
 #include "ViewReference.h"
+#include "ao/techniques/SSRTTechnique.h"
 #include "model/ModelFactory.h"
 #include "reference/Metrics.h"
 #include "reference/ScreenSpaceLimit.h"
@@ -95,6 +96,11 @@ void expectConverged(const Convergence& c) {
     EXPECT_EQ(c.vsLimit.nanPixels, 0u);
     EXPECT_GE(c.vsLimit.psnrLinear, 35.0);
     EXPECT_LE(std::abs(c.vsLimit.bias), 0.003);
+}
+
+// The same ray origins as the reference and the limit: their offset along the normal.
+TEST(SSRT, RaysLeaveFromTheReferencesOrigins) {
+    EXPECT_EQ(ssrtConstants({.method = AOMethod::SSRT}, 0).originOffset, reference::kDefaultOriginOffset);
 }
 
 TEST(SSRT, ConvergesToTheScreenSpaceLimitOnTheCornellBox) {

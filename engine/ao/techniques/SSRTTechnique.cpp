@@ -29,10 +29,6 @@ constexpr std::string_view kPasses[] = {"ssrt"};
 constexpr SweepCase kSweeps[] = {{.variant = 0, .key = "ssrt", .name = "SSRT", .tradeoffSamples = {2, 4, 8}, .strength = 1.0f}};
 constexpr BenchmarkCase kBenchmarks[] = {{0, "SSRT4", 4}, {0, "SSRT8", 8}};
 
-// The reference's origin offset (reference/ReferenceAO.h kDefaultOriginOffset), which this
-// library does not link.
-constexpr float kOriginOffset = 1e-4f;
-
 class SSRTTechnique final : public AOTechnique {
 public:
     explicit SSRTTechnique(const TechniqueServices& s) : s_(s) {
@@ -82,7 +78,6 @@ SSRTConstants ssrtConstants(const AOSettings& s, std::uint64_t frameIndex) {
     k.radius = s.radius;
     k.strength = s.strength;
     k.thickness = s.parameter(kThickness.key) * s.radius;
-    k.originOffset = kOriginOffset;
     k.rays = std::clamp(s.samples, 1, 256);
     k.maxSteps = int(s.parameter(kMaxSteps.key));
     // Every frame new rays, whether or not the renderer accumulates: the shader's sequence

@@ -18,7 +18,9 @@ struct SSRTConstants {
     float radius = 1.0f;         // ray length, scene units
     float strength = 1.0f;
     float thickness = 1.0f;      // scene units
-    float originOffset = 1e-4f;  // as the reference's (ReferenceAO.h kDefaultOriginOffset)
+    // The reference's origin offset (ReferenceAO.h kDefaultOriginOffset, a library this one does
+    // not link; tests/ao/ssrt_test.cpp holds the two equal).
+    float originOffset = 1e-4f;
     int rays = 4;
     int maxSteps = 64;
     std::uint32_t frame = 0;
