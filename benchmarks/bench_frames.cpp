@@ -86,13 +86,17 @@ void runFrameBenchmark(benchmark::State& state, std::string sceneKey, ao::AOSett
         wall.push_back(ms);
         if (ssao) fetch.push_back(fb);
         for (const auto& p : pt) passes[p.pass].push_back(p.ms);
+        if (const ao::CSceneRays* rays = rig->sceneRays()) {
+            const ao::SceneRaysStats& r = rays->stats();
+            passes["bvh_cpu"].push_back(r.refitMs + r.topLevelMs + r.uploadMs);   // CPU, not GPU: named apart below
+        }
     }
     const double med = median(wall);
     state.counters["median_ms"] = med;
     state.counters["fps"] = med > 0 ? 1000.0 / med : 0.0;
     state.counters["cpu_ms"] = median(cpu);
     state.counters["triangles"] = double(s->triangles);
-    for (auto& [name, v] : passes) state.counters["gpu_" + name + "_ms"] = median(v);
+    for (auto& [name, v] : passes) state.counters[(name == "bvh_cpu" ? "" : "gpu_") + name + "_ms"] = median(v);
     if (ssao && !fetch.empty()) {
         const double f = median(fetch), a = median(passes["ssao"]);
         state.counters["fetch_ms"] = f;

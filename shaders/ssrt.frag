@@ -13,11 +13,11 @@
 // ray jitters its samples. A sample outside the image ends the ray unoccluded; a background
 // pixel holds no occluder.
 //
-// Directions: each pixel walks its own R2 low-discrepancy sequence (Roberts 2018), rotated
-// by a hash of the pixel, `rays` points a frame, so frames 0..k-1 together are k * rays
+// Directions: include/hemisphererays.glsl's, so frames 0..k-1 together are k * rays
 // well-spread rays and an accumulation of frames converges to the limit's image.
 #include "include/aoparams.glsl"
 #include "include/ssrtparams.glsl"
+#include "include/hemisphererays.glsl"
 
 layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
 layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
@@ -25,7 +25,6 @@ layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
 in vec2 uv;
 layout(location = 0) out float occlusion;
 
-const float TWO_PI = 6.28318531;
 // The limit's rules for trusting a tangent plane: not closer to edge-on than this cosine
 // with the eye ray, and not landing nearer than the pixel's own depth over this ratio (a
 // plane landing further is trusted however far: a floor towards the horizon).
@@ -33,22 +32,12 @@ const float EDGE_ON_COSINE = 0.002;
 const float MAX_PLANE_RATIO = 2.0;
 const float BIAS_PIXELS = 0.5;
 const float MIN_FACING = 1e-6;
-// R2's generators as 32-bit fractions (the plastic number's 1/g and 1/g^2).
-const uvec2 R2_STEP = uvec2(3242174889u, 2447445413u);
 
 bool ortho() { return projectionScale.z > 0.5; }
 
 vec2 toPixel(vec3 q) {
     vec2 ndc = ortho() ? projectionScale.xy * q.xy : projectionScale.xy * q.xy / -q.z;
     return (ndc * 0.5 + 0.5) * gbufferSize.xy;
-}
-
-// A well-mixed 32-bit hash (lowbias32, Wellons).
-uint hash(uint x) {
-    x ^= x >> 16; x *= 0x7feb352du;
-    x ^= x >> 15; x *= 0x846ca68bu;
-    x ^= x >> 16;
-    return x;
 }
 
 // How far along o + t d (t <= len) the ray stays in the view: in front of the camera and
@@ -131,23 +120,16 @@ void main() {
     vec3 N = texelFetch(normalMap, g, 0).xyz;
     if (!(dot(N, N) > 1e-12)) return;
     N = normalize(N);
-    // A frame around N (Duff et al. 2017: continuous, no normalisation).
-    float sgn = N.z >= 0.0 ? 1.0 : -1.0;
-    float a = -1.0 / (sgn + N.z), b = N.x * N.y * a;
-    vec3 T = vec3(1.0 + sgn * N.x * N.x * a, sgn * b, -sgn * N.x);
-    vec3 B = vec3(b, sgn + N.y * N.y * a, -N.y);
+    HemisphereFrame frame = hemisphereFrame(N);
     vec3 origin = P + N * (ssrt.originOffset * max(1.0, max(abs(P.x), max(abs(P.y), abs(P.z)))));
 
     uint pixel = uint(g.x) + uint(g.y) * uint(gsize.x);
-    uvec2 rotation = uvec2(hash(pixel * 2u + 1u), hash(pixel * 2u + 2u));
+    uvec2 rotation = pixelRotation(pixel);
     int rays = clamp(ssrt.rays, 1, 256);
     int hits = 0;
     for (int r = 0; r < rays; ++r) {
         uint index = ssrt.frame * uint(rays) + uint(r);
-        vec2 xi = vec2(rotation + index * R2_STEP) * (1.0 / 4294967296.0);
-        // Cosine-weighted: a uniform point of the unit disc lifted onto the hemisphere.
-        float radial = sqrt(xi.x), phi = TWO_PI * xi.y;
-        vec3 dir = T * (radial * cos(phi)) + B * (radial * sin(phi)) + N * sqrt(max(0.0, 1.0 - xi.x));
+        vec3 dir = cosineDirection(frame, sequencePoint(rotation, index));
         float jitter = float(hash(index ^ rotation.x) >> 8) * (1.0 / 16777216.0);
         if (occluded(origin, dir, ssrt.radius, jitter)) ++hits;
     }

@@ -563,12 +563,15 @@ void CApp::drawOverlay(render::CRenderContext& ctx) {
         if (p->kind == ao::ParameterKind::Choice) choices += "  " + value;
         else numbers += "  " + std::string(p->key) + " " + value;
     }
-    lines.push_back("AO " + std::string(ao::toString(s.method)) + "  samples " + std::to_string(s.samples) +
+    lines.push_back("AO " + std::string(ao::toString(s.method)) +
+                    (technique && technique->module.tracesScene ? "  rays a pixel " : "  samples ") + std::to_string(s.samples) +
                     fmt("  radius %.3g", s.radius) + numbers + fmt("  strength %.3g", s.strength));
+    if (const ao::CSceneRays* rays = aoRenderer().sceneRays()) lines.push_back(ao::describe(rays->stats()));
     lines.push_back(std::string("blur ") + (s.blur ? "on" : "off") + "  denoise " + (s.denoiseOn() ? "on" : "off") +
                     "  temporal " + (s.temporalOn() ? "on" : "off") + (s.fp32 ? "  fp32" : "  fp16") +
                     (s.halfResolution ? "  half res" : "  full res") + choices +
                     (s.aoOnAllLight ? "  AO on all light" : "  AO on ambient") + "  view " + currentViewName());
+    const std::size_t selectionLine = lines.size();
     lines.push_back(selectionText());
     lines.push_back(help_ ? "" : "F1 help  F2 overlay");
     if (!referenceNote_.empty()) lines.push_back(referenceNote_);
@@ -582,7 +585,7 @@ void CApp::drawOverlay(render::CRenderContext& ctx) {
     const float w = std::min(width + 2 * pad, float(viewport().width)), h = std::min(lh * float(lines.size()) + 2 * pad, float(viewport().height));
     font_->addRect(0, 0, w, h, {0.0f, 0.0f, 0.0f, 0.55f});
     for (std::size_t i = 0; i < lines.size(); ++i)
-        font_->addText(pad, pad + lh * float(i), lines[i], i == 5 && selected_ >= 0 ? glm::vec4(1.0f, 0.85f, 0.3f, 1.0f) : glm::vec4(1.0f));
+        font_->addText(pad, pad + lh * float(i), lines[i], i == selectionLine && selected_ >= 0 ? glm::vec4(1.0f, 0.85f, 0.3f, 1.0f) : glm::vec4(1.0f));
     overlayBox_ = font_->bounds();
     overlayDrawn_ = true;
     font_->draw(ctx, frameRenderTarget(), viewport().width, viewport().height);

@@ -3,28 +3,49 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <span>
 
 #include "app/TextureReadback.h"
 #include "core/Error.h"
 #include "render/CRenderContext.h"
+#include "scene/CAnimatedMesh.h"
 #include "scene/CMesh.h"
 
 namespace rtgi::tradeoff {
 
+namespace {
+
+// One mesh's triangles, every vertex taken through view * world in double precision.
+void appendMesh(EyeGeometry& g, std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
+                const glm::dmat4& modelView) {
+    const auto base = std::uint32_t(g.xyz.size() / 3);
+    for (const glm::vec3& v : positions) {
+        const glm::dvec4 p = modelView * glm::dvec4(glm::dvec3(v), 1.0);
+        g.xyz.push_back(float(p.x));
+        g.xyz.push_back(float(p.y));
+        g.xyz.push_back(float(p.z));
+    }
+    for (std::uint32_t i : indices) g.indices.push_back(base + i);
+}
+
+} // namespace
+
 EyeGeometry gatherEyeGeometry(const CBasicSceneManager& scene, const glm::dmat4& view) {
     EyeGeometry g;
+    std::vector<glm::vec3> positions;
     for (const DrawItem& item : scene.collect(Pass::Geometry)) {
         if (!item.entity || !item.entity->mesh) continue;
         const CMesh& mesh = *item.entity->mesh;
-        const glm::dmat4 mv = view * glm::dmat4(item.world);
-        const auto base = std::uint32_t(g.xyz.size() / 3);
-        for (const Vertex& v : mesh.cpuVertices()) {
-            const glm::dvec4 p = mv * glm::dvec4(glm::dvec3(v.position), 1.0);
-            g.xyz.push_back(float(p.x));
-            g.xyz.push_back(float(p.y));
-            g.xyz.push_back(float(p.z));
-        }
-        for (std::uint32_t i : mesh.cpuIndices()) g.indices.push_back(base + i);
+        positions.clear();
+        for (const Vertex& v : mesh.cpuVertices()) positions.push_back(v.position);
+        appendMesh(g, positions, mesh.cpuIndices(), view * glm::dmat4(item.world));
+    }
+    // MD2 entities at the pose the vertex shader draws them in at the scene's time.
+    for (const DrawItem& item : scene.collectAnimated(Pass::Geometry)) {
+        if (!item.entity || !item.entity->animated) continue;
+        const CAnimatedMesh& mesh = *item.entity->animated;
+        mesh.interpolatePositions(item.entity->animation.sample(scene.sceneTime()), positions);
+        appendMesh(g, positions, mesh.cpuIndices(), view * glm::dmat4(item.world));
     }
     return g;
 }

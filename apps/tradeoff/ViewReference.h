@@ -3,9 +3,10 @@
 // reference AO of that frame (library rtgi_tradeoff; rtgi-tradeoff and the demo use it).
 //
 // The reference must see exactly what the GPU rendered:
-//  - geometry: every entity the G-buffer draws (scene.collect(Pass::Geometry)), each
-//    vertex transformed by camera.viewDouble() * world in double precision, then rounded
-//    to float: the same eye space as the G-buffer pass;
+//  - geometry: every entity the G-buffer draws (scene.collect and collectAnimated of
+//    Pass::Geometry; MD2 entities at the pose of the scene's time), each vertex transformed
+//    by camera.viewDouble() * world in double precision, then rounded to float: the same eye
+//    space as the G-buffer pass;
 //  - pixels: eye-space positions reconstructed from the G-buffer's linear depth exactly
 //    as shaders/include/aoparams.glsl reconstructPosition does (pixel centres);
 //  - normals: the *geometric* normal of the triangle seen through the pixel centre (a ray
@@ -41,7 +42,8 @@ struct EyeGeometry {
     std::vector<std::uint32_t> indices;
 };
 
-// The triangles of every Pass::Geometry entity in eye space (call scene.update first).
+// The triangles of every Pass::Geometry entity in eye space, MD2 entities included (call
+// scene.update first).
 EyeGeometry gatherEyeGeometry(const CBasicSceneManager& scene, const glm::dmat4& view);
 
 struct SampleStats {

@@ -384,7 +384,7 @@ double FrameRig::frame(BenchScene& s, const ao::AOSettings& settings, std::uint3
 FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uint32_t w, std::uint32_t h,
                          const RunOptions& o, const std::function<void(double)>& onFrame) {
     FrameStats st;
-    std::vector<double> wall, fetch;
+    std::vector<double> wall, fetch, bvhCpu;
     std::map<std::string, std::vector<double>> passes;
     std::vector<ao::PassTime> pt;
     // This run's culling and order; the renderer's own come back after it.
@@ -402,6 +402,10 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
         wall.push_back(ms);
         if (onFrame) onFrame(ms);
         if (o.fetchBound) fetch.push_back(fb);
+        if (const ao::CSceneRays* rays = offscreen_->ao().sceneRays()) {
+            const ao::SceneRaysStats& r = rays->stats();
+            bvhCpu.push_back(r.refitMs + r.topLevelMs + r.uploadMs);
+        }
         const DrawStats& d = s.manager->lastDrawStats();
         st.submeshes += double(d.submeshes);
         st.culledSubmeshes += double(d.culledSubmeshes);
@@ -420,6 +424,7 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
     st.frames = o.frames;
     st.frameSpread = quartiles(wall);
     st.fetchSpread = quartiles(fetch);
+    if (!bvhCpu.empty()) st.bvhCpuSpread = quartiles(bvhCpu);
     for (const auto& [name, v] : passes) st.passSpread[name] = quartiles(v);
     if (!wall.empty()) {
         st.medianMs = median(wall);

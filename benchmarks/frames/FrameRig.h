@@ -84,6 +84,9 @@ struct FrameStats {
     Quartiles frameSpread, fetchSpread;     // wall-clock frame, fetch-bound pass
     double gpuSumMs = 0;                    // sum of the pass medians
     double fetchBoundMs = 0;                // the fetch floor's median, when asked for
+    // A method that traces the scene: the CPU side of its BVH a frame (CSceneRays: MD2
+    // refits, the top level's build, the uploads), median and quartiles; 0 for the others.
+    Quartiles bvhCpuSpread;
     double coverage = 0;                    // least fraction of pixels with a surface (every 24th frame)
     int frames = 0;
     // The G-buffer's static draws, mean per measured frame (DrawStats).
@@ -120,6 +123,8 @@ public:
                  std::uint64_t frame, std::vector<ao::PassTime>* passes, double* fetchBoundMs, float radius = 0);
 
     render::CRenderDevice& device() { return offscreen_->device(); }
+    // The scene's BVH while the method traces the scene (CAORenderer::sceneRays), else null.
+    const ao::CSceneRays* sceneRays() { return offscreen_->ao().sceneRays(); }
     std::string renderer() const;
     std::string rendererVersion() const;
     std::string eglProvider() const;

@@ -283,7 +283,7 @@ int runTable(int argc, char** argv) {
             if (t.method != ao::AOMethod::SSAO) ms.push_back({std::string(t.label), {.method = t.method, .samples = 16}});
         const std::pair<std::uint32_t, std::uint32_t> sizes[] = {{o.w, o.h}, {1280, 720}};
         md << "### Every method at " << size << " and 1280×720 (thesis radius; fps, median frame ms; HAAO gathers "
-           << "16 pixels; AO pass GPU ms in brackets)\n\n| scene | size |";
+           << "16 pixels; AO pass GPU ms in brackets, and for RTAO the CPU ms of its BVH's top level, refits and uploads)\n\n| scene | size |";
         for (const auto& m : ms) md << " " << m.name << " |";
         md << "\n| --- | --- |";
         for (std::size_t i = 0; i < std::size(ms); ++i) md << " --- |";
@@ -303,8 +303,10 @@ int runTable(int argc, char** argv) {
                     double aoMs = 0;   // the technique's own passes
                     for (const auto& [pass, passMs] : st.passMs)
                         if (ao::isTechniquePass(pass)) aoMs += passMs;
+                    // A method that traces the scene: its BVH's CPU work a frame beside the GPU passes.
+                    const std::string bvh = st.bvhCpuSpread.median > 0 ? fmt(" + BVH CPU %.2f", st.bvhCpuSpread.median) : "";
                     md << " " << fmt("%.0f", 1000.0 / std::max(st.medianMs, 1e-9)) << " / " << fmt("%.1f ms", st.medianMs)
-                       << " [" << fmt("%.1f", aoMs) << "] |";
+                       << " [" << fmt("%.1f", aoMs) << bvh << "] |";
                 }
                 md << "\n";
             }

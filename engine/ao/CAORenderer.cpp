@@ -85,6 +85,7 @@ CAORenderer::CAORenderer(CRenderDevice& device, const CResourceManager& res)
 CAORenderer::~CAORenderer() {
     graph_.clear();
     techniques_.clear();
+    sceneRays_.reset();
     denoiser_.reset();
     releaseReadbacks();
     for (auto& t : timers_)
@@ -384,6 +385,7 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
     r_ = {};
     probeTarget_ = {};
     active_ = nullptr;
+    activeModule_ = nullptr;
     aoSource_ = AOSource::None;
     const AOSettings& s = settings_;
     const std::uint32_t aw = aoSide(w, s.halfResolution), ah = aoSide(h, s.halfResolution);
@@ -394,6 +396,7 @@ void CAORenderer::build(std::uint32_t w, std::uint32_t h, const FrameTarget& fra
         const auto modules = techniqueModules();
         const std::size_t m = std::size_t(std::find(modules.begin(), modules.end(), &t->module) - modules.begin());
         active_ = techniques_.at(m).get();
+        activeModule_ = &t->module;
         variant_ = t->variant;
         AddPass add = [this](const std::string& name, std::function<void(FGBuilder&)> setup,
                              std::function<void(FGContext&)> execute) { addTimedPass(name, std::move(setup), std::move(execute)); };
@@ -482,7 +485,14 @@ void CAORenderer::render(CRenderContext& ctx, CBasicSceneManager& scene, const C
     v.gbufferSize = sizeOf(w, h);
     v.targetSize = sizeOf(aoSide(w, s.halfResolution), aoSide(h, s.halfResolution));
     ctx.updateBuffer(viewConstants_, &v, sizeof v);
-    if (active_) active_->update(ctx, {s, variant_, v, sequence_, s.temporalOn()});
+    if (activeModule_ && activeModule_->tracesScene) {
+        if (!sceneRays_) sceneRays_ = std::make_unique<CSceneRays>(device_);
+        sceneRays_->waitForBuild = waitForSceneBuild;
+        sceneRays_->update(ctx, scene, view_, sceneTime);
+    } else {
+        sceneRays_.reset();
+    }
+    if (active_) active_->update(ctx, {s, variant_, v, sequence_, s.temporalOn(), sceneRays_.get()});
     const BlurConstants blurH{{1, 0, kBlurSharpness, 0}}, blurV{{0, 1, kBlurSharpness, 0}};
     ctx.updateBuffer(blurHConstants_, &blurH, sizeof blurH);
     ctx.updateBuffer(blurVConstants_, &blurV, sizeof blurV);

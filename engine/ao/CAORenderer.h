@@ -42,6 +42,7 @@
 
 #include "ao/AOConstants.h"
 #include "ao/CAODenoiser.h"
+#include "ao/CSceneRays.h"
 #include "ao/AOSettings.h"
 #include "ao/techniques/AOTechnique.h"
 #include "framegraph/CFrameGraph.h"
@@ -120,6 +121,15 @@ public:
     // The graph's allocations and the temporal history's (ao.history0, ao.history1).
     std::vector<FGAllocation> allocations() const;
     std::vector<std::string> executedPasses() const { return graph_.executedPasses(); }
+
+    // The scene's BVH on the GPU while the method traces the scene (rtao): null otherwise,
+    // so a method that does not trace costs nothing for it. Its stats() are what the overlay
+    // shows (trees still building, the top level's and the MD2 refits' milliseconds).
+    const CSceneRays* sceneRays() const { return sceneRays_.get(); }
+    // Off (the default, the demo): a mesh's tree is built in the background and traced once
+    // it is in. On (tests, rtgi-tradeoff, rtgi-bench): render() waits for the trees, so
+    // every frame traces the whole scene.
+    bool waitForSceneBuild = false;
 
     render::ClearColor background{0.62f, 0.72f, 0.85f, 1.0f};
     // The G-buffer draws only what the camera's frustum can hold (DrawOptions::frustum):
@@ -217,7 +227,9 @@ private:
     // picks the active one and its variant.
     std::vector<std::unique_ptr<AOTechnique>> techniques_;
     AOTechnique* active_ = nullptr;
+    const TechniqueModule* activeModule_ = nullptr;
     int variant_ = 0;
+    std::unique_ptr<CSceneRays> sceneRays_;
     // The graph's resources; pass lambdas read them when they run (after setup filled them),
     // so a field a later pass reassigns (occlusion: the last stage's output) is never
     // what an earlier pass reads: the blur reads raw, the technique's own output.

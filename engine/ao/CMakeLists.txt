@@ -9,13 +9,15 @@ add_library(rtgi_ao
   AOSettings.cpp
   AOOverrides.cpp
   CAORenderer.cpp
+  CSceneRays.cpp
   DepthMipChain.cpp
   Deinterleave.cpp
   CAODenoiser.cpp
   FullscreenPass.cpp
   techniques/TechniqueRegistry.cpp
+  techniques/OnePass.cpp
   ${RTGI_AO_TECHNIQUE_MODULES}
 )
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(rtgi_ao PUBLIC rtgi_framegraph rtgi_scene rtgi_render nlohmann_json::nlohmann_json)
+target_link_libraries(rtgi_ao PUBLIC rtgi_framegraph rtgi_scene rtgi_render rtgi_bvh nlohmann_json::nlohmann_json)
 rtgi_warnings(rtgi_ao)

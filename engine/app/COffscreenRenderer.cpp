@@ -33,7 +33,7 @@ COffscreenRenderer::COffscreenRenderer(CRenderDevice& device, const OffscreenOpt
 void COffscreenRenderer::init(const OffscreenOptions& options) {
     label_ = options.label;
     if (!options.dataDir.empty()) resources_.addFolder(ResourceKind::Shader, options.dataDir / "shaders");
-    ao_ = std::make_unique<ao::CAORenderer>(device(), resources_);
+    makeAO();
     scene_ = std::make_unique<CDefaultSceneManager>(device());
     camera_.setPerspective(glm::radians(60.0f), 0.1f, 100.0f);
     resize(options.width, options.height);
@@ -49,8 +49,14 @@ COffscreenRenderer::~COffscreenRenderer() {
 CRenderContext& COffscreenRenderer::context() { return device_->context(); }
 
 ao::CAORenderer& COffscreenRenderer::ao() {
-    if (!ao_) ao_ = std::make_unique<ao::CAORenderer>(device(), resources_);
+    if (!ao_) makeAO();
     return *ao_;
+}
+
+void COffscreenRenderer::makeAO() {
+    ao_ = std::make_unique<ao::CAORenderer>(device(), resources_);
+    // Off-screen frames are wanted whole: a method that traces the scene waits for its trees.
+    ao_->waitForSceneBuild = true;
 }
 
 void COffscreenRenderer::resetScene() {

@@ -81,7 +81,8 @@ public:
     // A fresh, empty scene (the old one's meshes are released).
     void resetScene();
     CCamera& camera() { return camera_; }
-    // The AO frame; made again after destroyAO().
+    // The AO frame; made again after destroyAO(). Its waitForSceneBuild is on: a method
+    // that traces the scene (rtao) traces all of it from the first frame.
     ao::CAORenderer& ao();
     // Frees the AO renderer and every target its graph holds (a test counting what the
     // device holds; a caller done with AO). The frame target and the scene stay.
@@ -136,6 +137,7 @@ public:
 
 private:
     void init(const OffscreenOptions& options);
+    void makeAO();
 
     render::BackendInstance backend_;
     render::CRenderDevice* device_ = nullptr;

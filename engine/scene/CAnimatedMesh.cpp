@@ -104,6 +104,7 @@ std::shared_ptr<CAnimatedMesh> CAnimatedMesh::create(render::CRenderDevice& devi
     m->indices_ = device.createBuffer({.size = arrays.indices.size() * 4, .bind = render::Bind::Index,
                                        .initialData = arrays.indices.data(), .label = L + ".md2.indices"});
     m->triangles_ = arrays.indices.size() / 3;
+    m->cpuIndices_ = std::move(arrays.indices);
 
     // Frames: packed bytes, linear texel order, W texels a row.
     const std::uint32_t maxSize = device.info().limits.maxTextureSize;
@@ -202,6 +203,11 @@ void CAnimatedMesh::interpolate(const AnimationSample& s, std::vector<Vertex>& o
     interpolateMd2(keyframes_, s.frameA, s.frameB, s.blend, p, n);
     out.resize(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) out[i] = {p[i], n[i], uvs_[i]};
+}
+
+void CAnimatedMesh::interpolatePositions(const AnimationSample& s, std::vector<glm::vec3>& out) const {
+    thread_local std::vector<glm::vec3> n;
+    interpolateMd2(keyframes_, s.frameA, s.frameB, s.blend, out, n);
 }
 
 CAnimatedMesh::~CAnimatedMesh() {

@@ -120,6 +120,10 @@ public:
 
     // CPU reference: every render vertex (position, normal, uv) for this sample.
     void interpolate(const AnimationSample& s, std::vector<Vertex>& out) const;
+    // The positions alone (what a BVH refit needs), same order and values.
+    void interpolatePositions(const AnimationSample& s, std::vector<glm::vec3>& out) const;
+    // The index buffer's contents, 3 a triangle into the render vertices.
+    const std::vector<std::uint32_t>& cpuIndices() const { return cpuIndices_; }
 
     render::BufferHandle vertexBuffer() const { return vertices_; }
     render::BufferHandle indexBuffer() const { return indices_; }
@@ -151,6 +155,7 @@ private:
     render::SamplerHandle pointSampler_;
     std::uint32_t frameWidth_ = 0;
     std::size_t triangles_ = 0;
+    std::vector<std::uint32_t> cpuIndices_;
     bool skinFallback_ = true;
     std::string skinPath_;
     Bounds bounds_;

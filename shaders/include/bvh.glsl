@@ -5,6 +5,8 @@
 //     if (bvhOccluded(origin, dir, 0.0, radius)) ...                      // any hit
 //     float t; uint triangle, instance;
 //     if (bvhIntersect(origin, dir, 0.0, 1e30, t, triangle, instance)) ... // closest hit
+//     BvhHit h;
+//     if (bvhNearest(origin, dir, 0.0, 1e30, h)) n = bvhHitNormal(h);       // its geometric normal
 //
 // One node fetch tests both child boxes; the nearer child goes first, the farther waits on a
 // stack with its entry distance and is dropped once a closer hit is known. Triangles are
@@ -121,8 +123,9 @@ BvhChildren bvhChildren(BvhRay r, BvhNode n, float tfar) {
 }
 
 // One mesh's tree, from its first node and triangle in the shared arrays. Shrinks tfar to
-// each hit (closest hit) or stops at the first (anyHit); true when something was hit.
-bool bvhTraceMesh(BvhRay r, uint firstNode, uint firstTriangle, bool anyHit, inout float tfar, inout uint triangle) {
+// each hit (closest hit) or stops at the first (anyHit); true when something was hit, and
+// `slot` is then the hit triangle's index in bvhTriangles.
+bool bvhTraceMesh(BvhRay r, uint firstNode, uint firstTriangle, bool anyHit, inout float tfar, inout uint slot) {
     uint stackNode[BVH_MAX_DEPTH];
     float stackEntry[BVH_MAX_DEPTH];
     int sp = 0;
@@ -140,7 +143,7 @@ bool bvhTraceMesh(BvhRay r, uint firstNode, uint firstTriangle, bool anyHit, ino
                     float t;
                     if (bvhHitTriangle(r, firstTriangle + i, tfar, t)) {
                         found = true;
-                        triangle = bvhTriangles[firstTriangle + i].id;
+                        slot = firstTriangle + i;
                         if (anyHit) return true;
                         tfar = t;
                     }
@@ -168,7 +171,9 @@ bool bvhTraceMesh(BvhRay r, uint firstNode, uint firstTriangle, bool anyHit, ino
 // The top level: instances at its leaves, each ray taken into the instance's object space
 // (an affine map keeps t), then that instance's mesh tree. A loop of its own beside
 // bvhTraceMesh's: GLSL 4.50 has no reference to a buffer, so one walk cannot serve both arrays.
-bool bvhTraceScene(BvhRay r, bool anyHit, inout float tfar, inout uint triangle, inout uint instance) {
+// On a hit, `slot` is the triangle's index in bvhTriangles and `instanceSlot` the instance's
+// in bvhInstances.
+bool bvhTraceScene(BvhRay r, bool anyHit, inout float tfar, inout uint slot, inout uint instanceSlot) {
     if (bvhTopNodes.length() == 0) return false;
     uint stackNode[BVH_MAX_DEPTH];
     float stackEntry[BVH_MAX_DEPTH];
@@ -188,11 +193,11 @@ bool bvhTraceScene(BvhRay r, bool anyHit, inout float tfar, inout uint triangle,
                     vec4 o = vec4(r.origin, 1.0), d = vec4(r.dir, 0.0);
                     precise vec3 lo = vec3(dot(inst.worldToObject[0], o), dot(inst.worldToObject[1], o), dot(inst.worldToObject[2], o));
                     precise vec3 ld = vec3(dot(inst.worldToObject[0], d), dot(inst.worldToObject[1], d), dot(inst.worldToObject[2], d));
-                    uint hitTriangle = 0u;
-                    if (bvhTraceMesh(bvhMakeRay(lo, ld, r.tnear), inst.firstNode, inst.firstTriangle, anyHit, tfar, hitTriangle)) {
+                    uint hitSlot = 0u;
+                    if (bvhTraceMesh(bvhMakeRay(lo, ld, r.tnear), inst.firstNode, inst.firstTriangle, anyHit, tfar, hitSlot)) {
                         found = true;
-                        triangle = hitTriangle;
-                        instance = inst.id;
+                        slot = hitSlot;
+                        instanceSlot = i;
                         if (anyHit) return true;
                     }
                 }
@@ -223,16 +228,46 @@ bool bvhUsable(vec3 origin, vec3 dir, float tnear, float tfar) {
 // Whether origin + t dir, t in [tnear, tfar], hits any triangle of the scene.
 bool bvhOccluded(vec3 origin, vec3 dir, float tnear, float tfar) {
     if (!bvhUsable(origin, dir, tnear, tfar)) return false;
-    uint triangle = 0u, instance = 0u;
-    return bvhTraceScene(bvhMakeRay(origin, dir, tnear), true, tfar, triangle, instance);
+    uint slot = 0u, instanceSlot = 0u;
+    return bvhTraceScene(bvhMakeRay(origin, dir, tnear), true, tfar, slot, instanceSlot);
 }
 
-// The nearest hit: its t (in units of |dir|), triangle and instance (BvhInstance::id).
-bool bvhIntersect(vec3 origin, vec3 dir, float tnear, float tfar, out float t, out uint triangle, out uint instance) {
-    t = tfar;
-    triangle = 0u;
-    instance = 0u;
+// The nearest hit as the arrays hold it: t (in units of |dir|), the triangle's index in
+// bvhTriangles and the instance's in bvhInstances.
+struct BvhHit {
+    float t;
+    uint triangleSlot;
+    uint instanceSlot;
+};
+
+bool bvhNearest(vec3 origin, vec3 dir, float tnear, float tfar, out BvhHit hit) {
+    hit.t = tfar;
+    hit.triangleSlot = 0u;
+    hit.instanceSlot = 0u;
     if (!bvhUsable(origin, dir, tnear, tfar)) return false;
-    bool hit = bvhTraceScene(bvhMakeRay(origin, dir, tnear), false, t, triangle, instance);
+    return bvhTraceScene(bvhMakeRay(origin, dir, tnear), false, hit.t, hit.triangleSlot, hit.instanceSlot);
+}
+
+// The nearest hit: its t (in units of |dir|), triangle (its index in its mesh's index array
+// / 3) and instance (BvhInstance::id).
+bool bvhIntersect(vec3 origin, vec3 dir, float tnear, float tfar, out float t, out uint triangle, out uint instance) {
+    BvhHit h;
+    bool hit = bvhNearest(origin, dir, tnear, tfar, h);
+    t = h.t;
+    triangle = hit ? bvhTriangles[h.triangleSlot].id : 0u;
+    instance = hit ? bvhInstances[h.instanceSlot].id : 0u;
     return hit;
+}
+
+// A hit triangle's geometric normal in the space the ray was traced in: the object-space
+// (v1 - v0) x (v2 - v0), as the mesh winds it, taken through the inverse transpose of its
+// instance's transform, whose columns are worldToObject's rows. Not normalised.
+vec3 bvhHitNormal(BvhHit h) {
+    uint i = h.triangleSlot;
+    vec3 v0 = vec3(bvhTriangles[i].p[0], bvhTriangles[i].p[1], bvhTriangles[i].p[2]);
+    vec3 v1 = vec3(bvhTriangles[i].p[3], bvhTriangles[i].p[4], bvhTriangles[i].p[5]);
+    vec3 v2 = vec3(bvhTriangles[i].p[6], bvhTriangles[i].p[7], bvhTriangles[i].p[8]);
+    vec3 n = cross(v1 - v0, v2 - v0);
+    BvhInstance inst = bvhInstances[h.instanceSlot];
+    return n.x * inst.worldToObject[0].xyz + n.y * inst.worldToObject[1].xyz + n.z * inst.worldToObject[2].xyz;
 }

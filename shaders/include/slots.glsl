@@ -15,7 +15,7 @@
 // Uniform blocks. Scene passes (gbuffer*, md2_debug): Frame and Object (include/frame.glsl).
 // Every AO pass adds AOView (include/aoparams.glsl) and its own block at RTGI_BLOCK_AO_PASS:
 // a technique's constants (include/ssaoparams.glsl, include/haaoparams.glsl,
-// include/horizonparams.glsl, include/ssrtparams.glsl), blur.frag's Blur, denoise.frag's Denoise or temporal.frag's
+// include/horizonparams.glsl, include/ssrtparams.glsl, include/rtaoparams.glsl), blur.frag's Blur, denoise.frag's Denoise or temporal.frag's
 // Temporal; the composite pass adds Composite.
 #define RTGI_BLOCK_FRAME 0
 #define RTGI_BLOCK_OBJECT 1
@@ -26,6 +26,7 @@
 #define RTGI_BLOCK_HAAO_PARAMS RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_HORIZON_PARAMS RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_SSRT_PARAMS RTGI_BLOCK_AO_PASS
+#define RTGI_BLOCK_RTAO_PARAMS RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_BLUR RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_DENOISE RTGI_BLOCK_AO_PASS
 #define RTGI_BLOCK_TEMPORAL RTGI_BLOCK_AO_PASS
@@ -39,7 +40,7 @@
 #define RTGI_TEX_MD2_FRAME_PARAMS 2
 #define RTGI_TEX_MD2_NORMALS 3
 
-// ssao.frag, haao.frag, downsample.frag, fetchbound.frag, horizon.frag, ssrt.frag
+// ssao.frag, haao.frag, downsample.frag, fetchbound.frag, horizon.frag, ssrt.frag, rtao.frag
 #define RTGI_TEX_AO_NORMAL 0
 #define RTGI_TEX_AO_DEPTH 1
 #define RTGI_TEX_AO_NOISE 2
@@ -50,7 +51,8 @@
 #define RTGI_TEX_AO_DEPTH_LAYERS 5
 
 // Storage-buffer slots (0 .. kMaxStorageSlots-1), a range of their own.
-// include/bvh.glsl: the scene's BVH (engine/bvh/BvhLayout.h), four read-only arrays.
+// include/bvh.glsl: the scene's BVH (engine/bvh/BvhLayout.h), four read-only arrays
+// (filled by engine/ao/CSceneRays.h for rtao.frag, by the tests for bvh_trace.comp).
 #define RTGI_BUF_BVH_NODES 0
 #define RTGI_BUF_BVH_TRIANGLES 1
 #define RTGI_BUF_BVH_TOP_NODES 2

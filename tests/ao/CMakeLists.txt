@@ -18,9 +18,10 @@ rtgi_add_gtest(rtgi_ao_tests SOURCES
 # Accuracy against ground truth, over every registry method: the analytic profile of a floor
 # near a wall, and a PSNR floor against the ray-traced reference on the Cornell box.
 rtgi_add_gtest(rtgi_ao_accuracy_tests SOURCES wall_profile_test.cpp cornell_psnr_test.cpp deinterleave_accuracy_test.cpp
-    ssrt_test.cpp
+    ssrt_test.cpp rtao_test.cpp
   LIBS rtgi_tradeoff rtgi_app rtgi_backends LABELS render CHECK_LOGGED_ERRORS)
-target_include_directories(rtgi_ao_accuracy_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../reference)   # TestScenes.h
+target_include_directories(rtgi_ao_accuracy_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../reference   # TestScenes.h
+                           ${CMAKE_CURRENT_SOURCE_DIR}/../md2)                                          # Md2Models.h
 # The technique registry (techniques/TechniqueRegistry.h): names, parameter tables, scene-file keys; CPU only.
 rtgi_add_gtest(rtgi_technique_registry_tests SOURCES technique_registry_test.cpp LIBS rtgi_ao)
 # Soak: the demo's default scene for 2,000 frames switching method, blur and resolution

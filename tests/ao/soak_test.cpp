@@ -83,6 +83,9 @@ struct SoakRig {
         demo::buildDefaultScene(dev, *scene, camera);
         camera.setPerspective(glm::radians(60.0f), 0.1f, 100.0f);
         renderer = std::make_unique<CAORenderer>(dev, resources);
+        // A method that traces the scene has its whole BVH from its first frame: a tree arriving
+        // from the background a few frames later is an allocation the soak would count.
+        renderer->waitForSceneBuild = true;
     }
     ~SoakRig() {
         renderer.reset();

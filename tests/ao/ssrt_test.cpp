@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
+#include "ConvergenceViews.h"
 #include "TestData.h"
 #include "TestRenderer.h"
 #include "ViewReference.h"
@@ -54,18 +56,11 @@ Convergence converge(COffscreenRenderer& rig, float radius, float maxSteps) {
         reference::computeScreenSpaceLimit(samples, {.scale = gbuffer.scale, .ortho = gbuffer.ortho}, lo);
 
     rig.ao().setSettings(s);
-    rig.ao().resetHistory();
-    std::vector<double> sum(std::size_t(n) * std::size_t(n), 0.0);
+    const FrameAverage a = averageFrames(rig, kFrames);
     Convergence c;
-    for (int f = 0; f < kFrames; ++f) {
-        rig.renderFrame();
-        const std::vector<float> ao = tradeoff::readOcclusion(rig.device(), rig.ao(), n, n);
-        if (f == 0) c.oneFrame = reference::compareAO(ao, limit.finite[0], samples.covered, n, n);
-        for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += ao[i];
-    }
-    std::vector<float> mean(sum.size());
-    for (std::size_t i = 0; i < sum.size(); ++i) mean[i] = float(sum[i] / kFrames);
-    c.vsLimit = reference::compareAO(mean, limit.finite[0], samples.covered, n, n);
+    c.oneFrame = reference::compareAO(a.first, limit.finite[0], samples.covered, n, n);
+    c.vsLimit = reference::compareAO(a.mean, limit.finite[0], samples.covered, n, n);
+    const std::vector<float>& mean = a.mean;
     double limitMean = 0, gpuMean = 0;
     std::size_t covered = 0;
     for (std::size_t i = 0; i < mean.size(); ++i)
@@ -79,17 +74,13 @@ Convergence converge(COffscreenRenderer& rig, float radius, float maxSteps) {
     return c;
 }
 
-void placeCamera(COffscreenRenderer& rig, const SceneFraming& framing, glm::vec3 eye, glm::vec3 target) {
-    rig.camera().setPerspective(glm::radians(60.0f), framing.nearPlane, framing.farPlane);
-    rig.camera().lookAt(eye, target);
-}
-
-// The scene at `path` in `rig`, seen from `eye` towards `target` (rtgi-tradeoff's test view of
-// it), at the radius rtgi-tradeoff calls r1.
-Convergence convergeOn(COffscreenRenderer& rig, const std::filesystem::path& path, glm::vec3 eye, glm::vec3 target) {
-    const SceneFraming framing = frameScene(rig.add(loadModel(path)));
-    placeCamera(rig, framing, eye, target);
-    return converge(rig, 0.05f * framing.diagonal, 1024);
+// ssrt on `view`, at the r1 radius, marching every pixel a ray crosses; `out` stays empty
+// where the scene or GL is missing (the test has skipped or failed then).
+void convergeOn(const ConvergenceView& view, std::optional<Convergence>& out) {
+    RTGI_REQUIRE_SCENE(path, view.scene);
+    TestRenderer made("gl", kSize, kSize);
+    RTGI_REQUIRE_RENDERER(made);
+    out = converge(*made, showView(*made, path, view), 1024);
 }
 
 void expectConverged(const Convergence& c) {
@@ -104,20 +95,18 @@ TEST(SSRT, RaysLeaveFromTheReferencesOrigins) {
 }
 
 TEST(SSRT, ConvergesToTheScreenSpaceLimitOnTheCornellBox) {
-    RTGI_REQUIRE_SCENE(path, "cornell-box/CornellBox-Original.obj");
-    TestRenderer made("gl", kSize, kSize);
-    RTGI_REQUIRE_RENDERER(made);
-    const Convergence c = convergeOn(*made, path, {-0.2f, 0.5f, 1.4f}, {0.7f, 0.15f, -0.05f});
-    expectConverged(c);
+    std::optional<Convergence> c;
+    convergeOn(kCornellView, c);
+    if (!c) return;
+    expectConverged(*c);
     // Averaging is what gets it there: one frame of 8 rays is far noisier.
-    EXPECT_LT(c.oneFrame.psnrLinear, c.vsLimit.psnrLinear - 6.0);
+    EXPECT_LT(c->oneFrame.psnrLinear, c->vsLimit.psnrLinear - 6.0);
 }
 
 TEST(SSRT, ConvergesToTheScreenSpaceLimitOnSponza) {
-    RTGI_REQUIRE_SCENE(path, "sponza/sponza.obj");
-    TestRenderer made("gl", kSize, kSize);
-    RTGI_REQUIRE_RENDERER(made);
-    expectConverged(convergeOn(*made, path, {-10.0f, 8.5f, 5.0f}, {5.0f, 2.0f, -4.0f}));
+    std::optional<Convergence> c;
+    convergeOn(kSponzaView, c);
+    if (c) expectConverged(*c);
 }
 
 } // namespace

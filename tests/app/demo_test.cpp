@@ -69,7 +69,7 @@ TEST(DemoTest, PrintsOneLineOfStatistics) {
 
 TEST(DemoTest, BadCommandLineIsAUsageError) {
     for (auto args : std::vector<std::vector<std::string>>{{"--frames"}, {"--frames", "x"}, {"--size", "0x5"},
-                                                            {"--context", "vulkan"}, {"--bogus"}, {"--method", "rtao"},
+                                                            {"--context", "vulkan"}, {"--bogus"}, {"--method", "hbao"},
                                                             {"--headless", "--camera", "1,2,3"}}) {
         auto r = runProgram(kDemo, args);
         EXPECT_EQ(r.exitCode, 2) << args[0] << ": " << r.output;
@@ -83,7 +83,7 @@ TEST(DemoTest, BadCommandLineIsAUsageError) {
 }
 
 TEST(DemoTest, EnumeratedValuesListWhatIsAccepted) {
-    auto method = runProgram(kDemo, {"--method", "rtao"});
+    auto method = runProgram(kDemo, {"--method", "hbao"});
     EXPECT_EQ(method.exitCode, 2);
     for (const char* name : {"none", "ssao", "haao", "haao-near", "haao-far"})
         EXPECT_NE(method.output.find(name), std::string::npos) << name << " in " << method.output;

@@ -26,6 +26,8 @@
 
 namespace rtgi::ao {
 
+class CSceneRays;
+
 // What the renderer lends every technique for its life.
 struct TechniqueServices {
     render::CRenderDevice& device;
@@ -61,6 +63,9 @@ struct TechniqueFrame {
     // Whether the renderer accumulates over frames (settings.temporalOn()): a technique
     // whose pattern is fixed otherwise may vary it per frame then.
     bool temporal = false;
+    // The scene's BVH on the GPU (CSceneRays.h: bind() it in the pass), for modules that
+    // trace the scene (TechniqueModule::tracesScene); null for the others.
+    const CSceneRays* sceneRays = nullptr;
 };
 
 class AOTechnique {
@@ -113,6 +118,9 @@ struct TechniqueModule {
     // settings leave them unset (AOSettings::denoiseOn/temporalOn): for techniques whose
     // raw output is noisy by design and varies per frame.
     bool denoisedByDefault = false;
+    // Whether its passes trace the scene's triangles: the renderer then keeps the scene's
+    // BVH (CSceneRays) while the method is selected, and hands it over in TechniqueFrame.
+    bool tracesScene = false;
 };
 
 // TechniqueModule::create for a technique class constructed from the services.

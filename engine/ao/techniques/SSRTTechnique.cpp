@@ -2,8 +2,7 @@
 
 #include <algorithm>
 
-#include "ao/FullscreenPass.h"
-#include "ao/techniques/AOTechnique.h"
+#include "ao/techniques/OnePass.h"
 
 namespace rtgi::ao {
 using namespace render;
@@ -29,46 +28,10 @@ constexpr std::string_view kPasses[] = {"ssrt"};
 constexpr SweepCase kSweeps[] = {{.variant = 0, .key = "ssrt", .name = "SSRT", .tradeoffSamples = {2, 4, 8}, .strength = 1.0f}};
 constexpr BenchmarkCase kBenchmarks[] = {{0, "SSRT4", 4}, {0, "SSRT8", 8}};
 
-class SSRTTechnique final : public AOTechnique {
+class SSRTTechnique final : public OnePassTechnique {
 public:
-    explicit SSRTTechnique(const TechniqueServices& s) : s_(s) {
-        program_ = buildFullscreenProgram(s.device, s.resources, "ssrt.frag");
-        pipeline_ = s.device.createPipeline(fullscreenPipeline(program_, "ssrt"));
-        constants_ = createConstantBuffer(s.device, sizeof(SSRTConstants), "ao.ssrt");
-    }
-    ~SSRTTechnique() override {
-        s_.device.destroyBuffer(constants_);
-        s_.device.destroyPipeline(pipeline_);
-        s_.device.destroyProgram(program_);
-    }
-
-    FGResource addPasses(const TechniqueGraph& g) override {
-        g.addPass("ssrt",
-            [&](FGBuilder& b) {
-                b.read(g.normal);
-                b.read(g.depth);
-                normal_ = g.normal, depth_ = g.depth;
-                raw_ = b.create({"ao.raw", g.aoWidth, g.aoHeight, Format::R16F});
-            },
-            [this](FGContext& c) {
-                c.ctx.setShaderResource(RTGI_TEX_AO_NORMAL, c.srv(normal_), s_.pointSampler);
-                c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(depth_), s_.pointSampler);
-                drawFullscreen(c, pipeline_, c.rtv(raw_), s_.view, constants_);
-            });
-        return raw_;
-    }
-
-    void update(CRenderContext& ctx, const TechniqueFrame& f) override {
-        const SSRTConstants k = ssrtConstants(f.settings, f.frameIndex);
-        ctx.updateBuffer(constants_, &k, sizeof k);
-    }
-
-private:
-    TechniqueServices s_;
-    ProgramHandle program_;
-    PipelineHandle pipeline_;
-    BufferHandle constants_;
-    FGResource normal_, depth_, raw_;
+    explicit SSRTTechnique(const TechniqueServices& s) : OnePassTechnique(s, "ssrt", "ssrt.frag", sizeof(SSRTConstants)) {}
+    void update(CRenderContext& ctx, const TechniqueFrame& f) override { upload(ctx, ssrtConstants(f.settings, f.frameIndex)); }
 };
 
 } // namespace
