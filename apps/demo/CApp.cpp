@@ -566,7 +566,13 @@ void CApp::drawOverlay(render::CRenderContext& ctx) {
     lines.push_back("AO " + std::string(ao::toString(s.method)) +
                     (technique && technique->module.tracesScene ? "  rays a pixel " : "  samples ") + std::to_string(s.samples) +
                     fmt("  radius %.3g", s.radius) + numbers + fmt("  strength %.3g", s.strength));
-    if (const ao::CSceneRays* rays = aoRenderer().sceneRays()) lines.push_back(ao::describe(rays->stats()));
+    if (const ao::CSceneRays* rays = aoRenderer().sceneRays()) {
+        std::string line = ao::describe(rays->stats());
+        // The hybrid: what share of its rays the screen could not answer.
+        if (const auto counts = aoRenderer().rayCounts(); counts && counts->cast > 0)
+            line += fmt("  to the BVH %.1f %% of the rays", 100.0 * double(counts->traced) / double(counts->cast));
+        lines.push_back(line);
+    }
     lines.push_back(std::string("blur ") + (s.blur ? "on" : "off") + "  denoise " + (s.denoiseOn() ? "on" : "off") +
                     "  temporal " + (s.temporalOn() ? "on" : "off") + (s.fp32 ? "  fp32" : "  fp16") +
                     (s.halfResolution ? "  half res" : "  full res") + choices +

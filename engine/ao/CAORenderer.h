@@ -126,6 +126,9 @@ public:
     // so a method that does not trace costs nothing for it. Its stats() are what the overlay
     // shows (trees still building, the top level's and the MD2 refits' milliseconds).
     const CSceneRays* sceneRays() const { return sceneRays_.get(); }
+    // The last frame's rays and how many went to the BVH, for methods that count them
+    // (hybrid); nothing for the others. Reads back (waits for that frame).
+    std::optional<AOTechnique::RayCounts> rayCounts() { return active_ ? active_->rayCounts(device_.context()) : std::nullopt; }
     // Off (the default, the demo): a mesh's tree is built in the background and traced once
     // it is in. On (tests, rtgi-tradeoff, rtgi-bench): render() waits for the trees, so
     // every frame traces the whole scene.

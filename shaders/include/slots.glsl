@@ -40,7 +40,8 @@
 #define RTGI_TEX_MD2_FRAME_PARAMS 2
 #define RTGI_TEX_MD2_NORMALS 3
 
-// ssao.frag, haao.frag, downsample.frag, fetchbound.frag, horizon.frag, ssrt.frag, rtao.frag
+// ssao.frag, haao.frag, downsample.frag, fetchbound.frag, horizon.frag, ssrt.frag, rtao.frag,
+// hybrid.frag
 #define RTGI_TEX_AO_NORMAL 0
 #define RTGI_TEX_AO_DEPTH 1
 #define RTGI_TEX_AO_NOISE 2
@@ -60,6 +61,8 @@
 // bvh_trace.comp: the rays it traces and what it found.
 #define RTGI_BUF_TRACE_RAYS 4
 #define RTGI_BUF_TRACE_RESULTS 5
+// hybrid.frag: its rays and those it handed to the BVH, counted over the frame.
+#define RTGI_BUF_HYBRID_COUNTS 4
 
 // deinterleave.frag and reinterleave.frag (engine/ao/Deinterleave.h)
 #define RTGI_TEX_DEINTERLEAVE_SOURCE 0

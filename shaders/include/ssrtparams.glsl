@@ -1,4 +1,4 @@
-// Screen-space rays' constants (std140), ssrt.frag. Needs include/aoparams.glsl first.
+// Screen-space rays' constants (std140), ssrt.frag and hybrid.frag. Needs include/aoparams.glsl first.
 // C++ mirror: SSRTConstants in engine/ao/techniques/SSRTTechnique.h.
 #include "slots.glsl"
 layout(std140, binding = RTGI_BLOCK_SSRT_PARAMS) uniform SSRTParams {

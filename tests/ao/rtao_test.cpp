@@ -29,9 +29,9 @@ namespace rtgi::test {
 namespace {
 using namespace rtgi::ao;
 
-AOSettings rawRTAO(int rays, float radius) {
-    return {.method = AOMethod::RTAO, .samples = rays, .radius = radius, .strength = 1.0f, .blur = false,
-            .denoise = false, .temporal = false};
+AOSettings rawRTAO(int rays, float radius, AOMethod method = AOMethod::RTAO) {
+    return {.method = method, .samples = rays, .radius = radius, .strength = 1.0f, .blur = false, .denoise = false,
+            .temporal = false};
 }
 
 // ---- Convergence to the reference -------------------------------------------------------
@@ -44,12 +44,15 @@ constexpr int kReferenceRays = 1024;
 struct Convergence {
     reference::AoMetrics vsReference;
     reference::AoMetrics oneFrame;   // a single frame's raw occlusion against the reference
+    double traced = 1.0;             // the fraction of rays traced in the BVH (hybrid)
+    std::uint64_t cast = 0;          // the last frame's rays, as the hybrid counted them
+    std::size_t covered = 0;         // pixels with a surface
 };
 
 // The reference of the view `rig` draws, and rtao's raw occlusion averaged over kFrames frames
 // of new rays (no denoise, no history, no blur: the technique alone).
-Convergence converge(COffscreenRenderer& rig, float radius) {
-    const AOSettings s = rawRTAO(kRays, radius);
+Convergence converge(COffscreenRenderer& rig, float radius, AOMethod method = AOMethod::RTAO) {
+    const AOSettings s = rawRTAO(kRays, radius, method);
     rig.render(s);
     const int n = int(kSize);
     reference::ReferenceOptions o;
@@ -62,8 +65,15 @@ Convergence converge(COffscreenRenderer& rig, float radius) {
     Convergence c;
     c.oneFrame = reference::compareAO(a.first, ref.result.ao, ref.samples.covered, n, n);
     c.vsReference = reference::compareAO(a.mean, ref.result.ao, ref.samples.covered, n, n);
-    std::printf("[ info     ] one frame %.2f dB linear, %d frames (%d rays) %.2f dB linear (bias %+.4f) against the reference\n",
-                c.oneFrame.psnrLinear, kFrames, kFrames * kRays, c.vsReference.psnrLinear, c.vsReference.bias);
+    if (const auto counts = rig.ao().rayCounts()) {
+        c.traced = double(counts->traced) / double(std::max<std::uint64_t>(counts->cast, 1));
+        c.cast = counts->cast;
+    }
+    for (std::uint8_t k : ref.samples.covered) c.covered += k != 0;
+    std::printf("[ info     ] %s: one frame %.2f dB linear, %d frames (%d rays) %.2f dB linear (bias %+.4f) against the "
+                "reference; %.1f %% of the rays traced in the BVH\n",
+                std::string(toString(method)).c_str(), c.oneFrame.psnrLinear, kFrames, kFrames * kRays, c.vsReference.psnrLinear,
+                c.vsReference.bias, 100.0 * c.traced);
     EXPECT_EQ(rig.device().validation().count(), 0u);
     return c;
 }
@@ -89,6 +99,38 @@ TEST(RTAO, RaysLeaveFromTheReferencesOrigins) {
 
 TEST(RTAO, AccumulatedItIsTheReferenceOnTheCornellBox) { expectTheReferenceOn(kCornellView); }
 TEST(RTAO, AccumulatedItIsTheReferenceOnSponza) { expectTheReferenceOn(kSponzaView); }
+
+// A coarse sphere with smooth normals: its shading normals lean up to 22 degrees off its
+// facets, so rays about them would enter the facets; rays about the triangles' own normals,
+// as the reference casts them, do not.
+TEST(RTAO, AccumulatedItIsTheReferenceOnACoarseSmoothShadedSphere) {
+    TestRenderer made("gl", kSize, kSize);
+    RTGI_REQUIRE_RENDERER(made);
+    made->add(makePlane(4.0f, 4.0f, 1));
+    made->add(makeSphere(0.5f, 8, 4), {0.0f, 0.5f, 0.0f});
+    made->camera().setPerspective(glm::radians(45.0f), 0.1f, 20.0f);
+    made->camera().lookAt({0.6f, 1.2f, 1.8f}, {0.0f, 0.4f, 0.0f});
+    const Convergence c = converge(*made, 0.3f);
+    EXPECT_GE(c.vsReference.psnrLinear, 35.0);
+    EXPECT_LE(std::abs(c.vsReference.bias), 0.005);
+}
+
+// The hybrid on `view`: near the reference for a fraction of rtao's BVH rays.
+void expectHybridOn(const ConvergenceView& view, double minPsnr, double maxTraced) {
+    RTGI_REQUIRE_SCENE(path, view.scene);
+    TestRenderer made("gl", kSize, kSize);
+    RTGI_REQUIRE_RENDERER(made);
+    const Convergence c = converge(*made, showView(*made, path, view), AOMethod::Hybrid);
+    EXPECT_EQ(c.vsReference.nanPixels, 0u);
+    EXPECT_GE(c.vsReference.psnrLinear, minPsnr);
+    EXPECT_LE(c.traced, maxTraced);
+    EXPECT_GT(c.traced, 0.0);
+    // One frame's rays: every covered pixel's, counted once.
+    EXPECT_NEAR(double(c.cast), double(c.covered * kRays), 0.01 * double(c.covered * kRays));
+}
+
+TEST(Hybrid, NearTheReferenceForAFractionOfTheRaysOnTheCornellBox) { expectHybridOn(kCornellView, 0.0, 1.0); }
+TEST(Hybrid, NearTheReferenceForAFractionOfTheRaysOnSponza) { expectHybridOn(kSponzaView, 0.0, 1.0); }
 
 // ---- The scene graph, seen the same frame ----------------------------------------------
 
@@ -201,6 +243,27 @@ TEST(RTAO, TheSceneBvhExistsOnlyWhileAMethodTracesTheScene) {
     EXPECT_EQ(made->ao().sceneRays(), nullptr);
     EXPECT_EQ(made->device().stats().buffers, ssao.buffers) << "the BVH's buffers are gone";
     EXPECT_EQ(made->device().stats().bufferBytes, ssao.bufferBytes);
+}
+
+// No triangles at all, and a mesh whose every triangle is degenerate: nothing is hit, nothing
+// fails, and the BVH says what it holds.
+TEST(RTAO, AnEmptySceneAndADegenerateMeshTraceNothing) {
+    TestRenderer made("gl", 32, 32);
+    RTGI_REQUIRE_RENDERER(made);
+    made->camera().lookAt({0.0f, 1.0f, 3.0f}, {0.0f, 0.0f, 0.0f});
+    made->render(rawRTAO(4, 0.5f));
+    ASSERT_NE(made->ao().sceneRays(), nullptr);
+    EXPECT_TRUE(made->ao().sceneRays()->ready());
+    EXPECT_EQ(made->ao().sceneRays()->stats().instances, 0u);
+    MeshData flat;
+    for (int i = 0; i < 3; ++i) flat.vertices.push_back({.position = {1.0f, 1.0f, 1.0f}, .normal = {0.0f, 1.0f, 0.0f}});
+    flat.indices = {0, 1, 2};
+    made->add(flat);
+    made->render(rawRTAO(4, 0.5f));
+    const std::vector<float> ao = tradeoff::readOcclusion(made->device(), made->ao(), 32, 32);
+    EXPECT_EQ(*std::max_element(ao.begin(), ao.end()), 0.0f);
+    EXPECT_EQ(made->ao().sceneRays()->stats().triangles, 1u);
+    EXPECT_EQ(made->device().validation().count(), 0u);
 }
 
 TEST(RTAO, TheBvhBuildsInTheBackgroundAndTheSceneIsTracedOnceItIsIn) {

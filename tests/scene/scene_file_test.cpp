@@ -169,7 +169,7 @@ TEST(SceneFileTest, NegativeSampleCountIsOutOfRange) {
 
 TEST(SceneFileTest, UnknownMethodListsTheKnownOnes) {
     const std::string e = errorOf(R"({"builtin": "default", "ao": {"method": "hbao"}})");
-    EXPECT_NE(e.find("/ao/method: unknown value 'hbao' (expected one of: none, ssao, haao-near, haao-far, haao, gtao, bitmask, ssrt, rtao)"),
+    EXPECT_NE(e.find("/ao/method: unknown value 'hbao' (expected one of: none, ssao, haao-near, haao-far, haao, gtao, bitmask, ssrt, rtao, hybrid)"),
               std::string::npos)
         << e;
 }

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -84,6 +85,12 @@ public:
     // direction, w 1 where there is a surface), for techniques and settings that make them;
     // invalid otherwise. The renderer keeps the resource alive (a graph output).
     virtual FGResource bentNormals() const { return {}; }
+    // For a technique that casts rays into the scene: how many its last frame cast and how
+    // many of those went to the BVH (the hybrid); nothing for the others. Reads back.
+    struct RayCounts {
+        std::uint64_t cast = 0, traced = 0;
+    };
+    virtual std::optional<RayCounts> rayCounts(render::CRenderContext&) { return std::nullopt; }
 };
 
 // One configuration that tests, benchmarks and rtgi-tradeoff sweep.

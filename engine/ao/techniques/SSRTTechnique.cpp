@@ -36,17 +36,22 @@ public:
 
 } // namespace
 
-SSRTConstants ssrtConstants(const AOSettings& s, std::uint64_t frameIndex) {
+SSRTConstants marchConstants(const AOSettings& s, std::uint64_t frameIndex, std::string_view thicknessKey,
+                             std::string_view stepsKey) {
     SSRTConstants k;
     k.radius = s.radius;
     k.strength = s.strength;
-    k.thickness = s.parameter(kThickness.key) * s.radius;
+    k.thickness = s.parameter(thicknessKey) * s.radius;
     k.rays = std::clamp(s.samples, 1, 256);
-    k.maxSteps = int(s.parameter(kMaxSteps.key));
+    k.maxSteps = int(s.parameter(stepsKey));
     // Every frame new rays, whether or not the renderer accumulates: the shader's sequence
     // index is frame * rays + ray, modulo 2^32 (the sequence's period).
     k.frame = std::uint32_t(frameIndex);
     return k;
+}
+
+SSRTConstants ssrtConstants(const AOSettings& s, std::uint64_t frameIndex) {
+    return marchConstants(s, frameIndex, kThickness.key, kMaxSteps.key);
 }
 
 extern const TechniqueModule kModule_ssrt;

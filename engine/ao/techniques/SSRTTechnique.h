@@ -8,12 +8,13 @@
 // same thickness. Parameters: rayThickness (fitted) and maxSteps (depth samples a ray at
 // most; a ray crossing more pixels spaces its samples out and jitters them).
 #include <cstdint>
+#include <string_view>
 
 #include "ao/AOSettings.h"
 
 namespace rtgi::ao {
 
-// C++ mirror of ssrt.frag's SSRTParams block (std140).
+// C++ mirror of the SSRTParams block (std140) of ssrt.frag and hybrid.frag.
 struct SSRTConstants {
     float radius = 1.0f;         // ray length, scene units
     float strength = 1.0f;
@@ -30,5 +31,9 @@ static_assert(sizeof(SSRTConstants) == 32);
 
 // The block for these settings (sanitised) and frame.
 SSRTConstants ssrtConstants(const AOSettings& settings, std::uint64_t frameIndex);
+// The same block for a method that marches rays on screen with a thickness (in radii) and a
+// step count of its own parameters (the hybrid's, HybridTechnique.h).
+SSRTConstants marchConstants(const AOSettings& settings, std::uint64_t frameIndex, std::string_view thicknessKey,
+                             std::string_view stepsKey);
 
 } // namespace rtgi::ao

@@ -18,4 +18,5 @@
     X(GTAO, "gtao", "GTAO", horizon, 0, "ground-truth AO: horizons in screen-space slices (Jimenez 2016)") \
     X(Bitmask, "bitmask", "Visibility bitmask", horizon, 1, "slices of 32 sectors, occluders of a thickness (Therrien 2023)") \
     X(SSRT, "ssrt", "SSRT", ssrt, 0, "screen-space rays: cosine-weighted rays marched through the depth buffer") \
-    X(RTAO, "rtao", "RTAO", rtao, 0, "scene rays: the reference's rays traced through the scene's BVH on the GPU")
+    X(RTAO, "rtao", "RTAO", rtao, 0, "scene rays: the reference's rays traced through the scene's BVH on the GPU") \
+    X(Hybrid, "hybrid", "Hybrid", hybrid, 0, "rtao's rays marched on screen first, traced in the BVH where the screen cannot answer")
