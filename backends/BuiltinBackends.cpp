@@ -4,6 +4,9 @@
 #ifdef RTGI_HAVE_GL_BACKEND
 #include "gl/GLBackend.h"
 #endif
+#ifdef RTGI_HAVE_VULKAN_BACKEND
+#include "vulkan/VulkanBackend.h"
+#endif
 
 namespace rtgi {
 
@@ -14,6 +17,9 @@ void registerBuiltinBackends() {
     null::registerNullBackend();
 #ifdef RTGI_HAVE_GL_BACKEND
     gl::registerGLBackend();
+#endif
+#ifdef RTGI_HAVE_VULKAN_BACKEND
+    vulkan::registerVulkanBackend();
 #endif
 }
 

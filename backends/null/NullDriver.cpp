@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "HeadlessSurface.h"
 #include "core/Error.h"
 #include "render/BackendRegistry.h"
 
@@ -128,20 +129,6 @@ void NullDriver::blitToSwapChain(const TextureRecord& t) {
         }
 }
 
-namespace {
-class NullSurface final : public IPresentationSurface {
-public:
-    NullSurface(std::uint32_t w, std::uint32_t h) : w_(w), h_(h) {}
-    std::uint32_t width() const override { return w_; }
-    std::uint32_t height() const override { return h_; }
-    bool windowed() const override { return false; }
-    std::string name() const override { return "null"; }
-
-private:
-    std::uint32_t w_, h_;
-};
-} // namespace
-
 void registerNullBackend() {
     registerBackend({"null", "validates everything, draws nothing (engine unit tests)", [](const BackendOptions& o) {
                          if (o.specific.has_value())
@@ -149,7 +136,7 @@ void registerNullBackend() {
                                                      o.specific.type().name());
                          BackendInstance b;
                          const std::uint32_t w = o.width ? o.width : 640, h = o.height ? o.height : 480;
-                         b.surface = std::make_unique<NullSurface>(w, h);
+                         b.surface = std::make_unique<backends::HeadlessSurface>(w, h, "null");
                          b.device = std::make_unique<CRenderDevice>(std::make_unique<NullDriver>(w, h));
                          return b;
                      }});

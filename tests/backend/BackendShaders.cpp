@@ -117,6 +117,12 @@ const Row kRows[] = {
     {"gl", TestProgram::StoreColor, glStoreColor},
     {"gl", TestProgram::ColorFromStorage, glColorFromStorage},
     {"gl", TestProgram::CountFragments, glCountFragments},
+    // Vulkan compiles the GL text itself (vulkan/VulkanShaderCompiler.h): no shader twice.
+    {"vulkan", TestProgram::SolidColor, glSolidColor},
+    {"vulkan", TestProgram::DoubleEachValue, glDoubleEachValue},
+    {"vulkan", TestProgram::StoreColor, glStoreColor},
+    {"vulkan", TestProgram::ColorFromStorage, glColorFromStorage},
+    {"vulkan", TestProgram::CountFragments, glCountFragments},
     {"null", TestProgram::SolidColor, nullSolidColor},
     {"null", TestProgram::DoubleEachValue, nullDoubleEachValue},
     {"null", TestProgram::StoreColor, nullStoreColor},

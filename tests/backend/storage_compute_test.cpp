@@ -319,6 +319,7 @@ TEST_P(ComputeOnGL, TheDeviceReportsItsStorageAndComputeLimits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(GL, ComputeOnGL, ::testing::Values(std::string("gl")), backendName);
+INSTANTIATE_TEST_SUITE_P(Vulkan, ComputeOnGL, ::testing::Values(std::string("vulkan")), backendName);
 
 } // namespace
 } // namespace rtgi::test
