@@ -108,6 +108,8 @@ void VulkanFrames::present() {
 void VulkanFrames::flush() {
     submit();
     wait(frame());
+    // The queue is idle now: what the other frames deferred can go too.
+    for (Frame& f : frames_) wait(f);
     begin(frame());
 }
 

@@ -13,8 +13,9 @@
 //   initial contents, and creating a resource inside an open render pass needs no pass break.
 //
 // present() submits the frame and moves to the next, waiting only for that frame's fence
-// from kFramesInFlight presents ago. flush() submits and waits: readbacks and finish() use it,
-// and record on in the same frame afterwards.
+// from kFramesInFlight presents ago. flush() submits and waits for the queue to be idle, running
+// every frame's deferred releases: readbacks and finish() use it, and record on in the same
+// frame afterwards.
 //
 // defer(release): `release` runs when everything recorded so far has finished on the GPU,
 // which is how the driver destroys a resource that a submitted command may still use.

@@ -27,10 +27,11 @@ std::string otherBackends() {
 VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                          VkDebugUtilsMessageTypeFlagsEXT type,
                                          const VkDebugUtilsMessengerCallbackDataEXT* data, void*) {
-    const std::string text = std::string("Vulkan validation: ") + (data->pMessage ? data->pMessage : "(no message)");
     // Warnings of the validation layer are misuse too (a missing barrier, a wrong layout), so
     // they fail tests like errors; the loader's and driver's chatter is only debug output.
     const bool validation = type & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
+    const std::string text = std::string(validation ? "Vulkan validation: " : "Vulkan: ") +
+                             (data->pMessage ? data->pMessage : "(no message)");
     if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) logError(text);
     else if (validation && (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT)) logError(text);
     else log(LogLevel::Debug, text);

@@ -1,5 +1,5 @@
 // Storage buffers and compute: the validation every backend gives (Conformance, on each
-// registered backend) and what a real GPU makes of them (on GL): a dispatch's writes read
+// registered backend) and what a real device makes of them (on GL and Vulkan): a dispatch's writes read
 // back, seen by the next draw, and a draw's own storage writes counted.
 #include <algorithm>
 #include <array>
@@ -207,7 +207,7 @@ TEST(StorageLimits, ABindingLargerThanTheDeviceAllowsIsRefused) {
 
 // ---- on a real GPU -------------------------------------------------------------------
 
-class ComputeOnGL : public BackendTest {
+class ComputeOnDevice : public BackendTest {
 protected:
     // A pipeline of a program that covers the target: no culling, no depth test.
     PipelineHandle coverPipeline(TestProgram program) {
@@ -218,7 +218,7 @@ protected:
     }
 };
 
-TEST_P(ComputeOnGL, ADispatchWritesWhatReadbackSees) {
+TEST_P(ComputeOnDevice, ADispatchWritesWhatReadbackSees) {
     auto program = dev().createProgram(programDesc(TestProgram::DoubleEachValue));
     auto pipeline = dev().createComputePipeline({.program = program});
     ASSERT_TRUE(pipeline);
@@ -236,7 +236,7 @@ TEST_P(ComputeOnGL, ADispatchWritesWhatReadbackSees) {
     EXPECT_EQ(dev().validation().count(), 0u);
 }
 
-TEST_P(ComputeOnGL, ABindingAtAnOffsetSeesOnlyItsRange) {
+TEST_P(ComputeOnDevice, ABindingAtAnOffsetSeesOnlyItsRange) {
     auto program = dev().createProgram(programDesc(TestProgram::DoubleEachValue));
     auto pipeline = dev().createComputePipeline({.program = program});
     // Thirds of at least 256 bytes each, a multiple of the (power-of-two) offset alignment.
@@ -259,7 +259,7 @@ TEST_P(ComputeOnGL, ABindingAtAnOffsetSeesOnlyItsRange) {
     }
 }
 
-TEST_P(ComputeOnGL, ADrawSeesWhatTheDispatchBeforeItWrote) {
+TEST_P(ComputeOnDevice, ADrawSeesWhatTheDispatchBeforeItWrote) {
     auto store = dev().createProgram(programDesc(TestProgram::StoreColor));
     auto storePipeline = dev().createComputePipeline({.program = store});
     auto showPipeline = coverPipeline(TestProgram::ColorFromStorage);
@@ -290,7 +290,7 @@ TEST_P(ComputeOnGL, ADrawSeesWhatTheDispatchBeforeItWrote) {
     EXPECT_EQ(dev().validation().count(), 0u);
 }
 
-TEST_P(ComputeOnGL, FragmentsWriteStorageThatReadbackCounts) {
+TEST_P(ComputeOnDevice, FragmentsWriteStorageThatReadbackCounts) {
     auto pipeline = coverPipeline(TestProgram::CountFragments);
     ASSERT_TRUE(pipeline);
     const std::uint32_t zero = 0;
@@ -308,7 +308,7 @@ TEST_P(ComputeOnGL, FragmentsWriteStorageThatReadbackCounts) {
     EXPECT_EQ(dev().validation().count(), 0u);
 }
 
-TEST_P(ComputeOnGL, TheDeviceReportsItsStorageAndComputeLimits) {
+TEST_P(ComputeOnDevice, TheDeviceReportsItsStorageAndComputeLimits) {
     const DeviceLimits& l = dev().info().limits;
     // GL 4.3's minimums: 16 MiB a storage block, 65535 groups a dimension; alignment a power of two.
     EXPECT_GE(l.maxStorageBufferRange, 16u << 20);
@@ -318,8 +318,8 @@ TEST_P(ComputeOnGL, TheDeviceReportsItsStorageAndComputeLimits) {
     EXPECT_EQ(l.storageBufferOffsetAlignment & (l.storageBufferOffsetAlignment - 1), 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(GL, ComputeOnGL, ::testing::Values(std::string("gl")), backendName);
-INSTANTIATE_TEST_SUITE_P(Vulkan, ComputeOnGL, ::testing::Values(std::string("vulkan")), backendName);
+INSTANTIATE_TEST_SUITE_P(GL, ComputeOnDevice, ::testing::Values(std::string("gl")), backendName);
+INSTANTIATE_TEST_SUITE_P(Vulkan, ComputeOnDevice, ::testing::Values(std::string("vulkan")), backendName);
 
 } // namespace
 } // namespace rtgi::test

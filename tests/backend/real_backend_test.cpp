@@ -1,7 +1,8 @@
-// GL-specific behaviour behind the interface: real pixels, compile errors that name the
-// file and line, instancing, depth, timers, drawing into the swap chain. Runs on EGL and
-// on OSMesa.
+// What a backend that really draws must do behind the interface: real pixels, compile
+// errors that name the file and line, instancing, depth, timers, drawing into the swap
+// chain. Runs on GL (EGL and OSMesa contexts) and on Vulkan, with the same shader text.
 #include <cstring>
+#include <optional>
 
 #include "BackendFixture.h"
 #include "LoggedErrorCheck.h"
@@ -12,14 +13,16 @@ namespace rtgi::test {
 namespace {
 using namespace render;
 
-class GLBackend : public ::testing::TestWithParam<std::string> {
+// The parameter: a GL context provider ("egl", "osmesa"), or "vulkan".
+class RealBackend : public ::testing::TestWithParam<std::string> {
 protected:
     void SetUp() override {
         registerBuiltinBackends();
         try {
-            backend_ = createBackend("gl", {.width = 32, .height = 32, .specific = gl::GLOptions{.context = GetParam()}});
+            if (GetParam() == "vulkan") backend_ = createBackend("vulkan", {.width = 32, .height = 32});
+            else backend_ = createBackend("gl", {.width = 32, .height = 32, .specific = gl::GLOptions{.context = GetParam()}});
         } catch (const Error& e) {
-            RTGI_SKIP_MISSING() << "GL on " << GetParam() << " unavailable here: " << e.what();
+            RTGI_SKIP_MISSING() << GetParam() << " unavailable here: " << e.what();
         }
         sink_ = std::make_unique<ScopedLogSink>([this](LogLevel l, std::string_view m) {
             if (l == LogLevel::Error) errors_ += std::string(m) + "\n";
@@ -80,9 +83,12 @@ PipelineDesc pipeline(ProgramHandle p) {
     return d;
 }
 
-TEST_P(GLBackend, CompileErrorNamesFileAndLine) {
-    // The validation error, and the compiler's own message through KHR_debug.
-    ExpectLoggedErrors expected{"RTGI-V-PROGRAM-COMPILE", "undefinedThing"};
+TEST_P(RealBackend, CompileErrorNamesFileAndLine) {
+    // The validation error, and on GL the compiler's own message through KHR_debug as a line
+    // of its own (Vulkan's shaderc has no such channel: its message is in the validation error).
+    std::optional<ExpectLoggedErrors> expected;
+    if (GetParam() == "vulkan") expected.emplace(std::initializer_list<std::string>{"RTGI-V-PROGRAM-COMPILE"});
+    else expected.emplace(std::initializer_list<std::string>{"RTGI-V-PROGRAM-COMPILE", "undefinedThing"});
     std::string log;
     ScopedLogSink capture([&](LogLevel, std::string_view m) { log += m; });
     ProgramDesc d = program();
@@ -94,7 +100,7 @@ TEST_P(GLBackend, CompileErrorNamesFileAndLine) {
     EXPECT_NE(log.find("RTGI-V-PROGRAM-COMPILE"), std::string::npos) << log;
 }
 
-TEST_P(GLBackend, InstancedQuadsWithDepthTest) {
+TEST_P(RealBackend, InstancedQuadsWithDepthTest) {
     auto t = makeTarget(32, 32);
     auto p = dev().createProgram(program());
     ASSERT_TRUE(p) << errors_;
@@ -130,7 +136,7 @@ TEST_P(GLBackend, InstancedQuadsWithDepthTest) {
     EXPECT_TRUE(errors_.empty()) << errors_;
 }
 
-TEST_P(GLBackend, TimerMeasuresDraw) {
+TEST_P(RealBackend, TimerMeasuresDraw) {
     auto t = makeTarget(64, 64);
     auto p = dev().createProgram(program());
     auto pipe = dev().createPipeline(pipeline(p));
@@ -154,7 +160,7 @@ TEST_P(GLBackend, TimerMeasuresDraw) {
     EXPECT_TRUE(errors_.empty()) << errors_;
 }
 
-TEST_P(GLBackend, DepthReadsBackAsFloat) {
+TEST_P(RealBackend, DepthReadsBackAsFloat) {
     ExpectLoggedErrors expected{"RTGI-V-READBACK-FORMAT"};
     auto t = makeTarget(8, 8);
     ctx().beginRenderPass({.colors = {{.view = t.rtv}}, .depth = {.view = t.dsv, .load = LoadAction::Clear, .clearDepth = 0.375f}});
@@ -168,7 +174,7 @@ TEST_P(GLBackend, DepthReadsBackAsFloat) {
     EXPECT_EQ(dev().validation().last(), ValidationError::ReadbackFormat);
 }
 
-TEST_P(GLBackend, CopyTextureCopiesPixels) {
+TEST_P(RealBackend, CopyTextureCopiesPixels) {
     auto a = makeTarget(8, 8);
     auto b = makeTarget(8, 8);
     ctx().beginRenderPass({.colors = {{.view = a.rtv, .load = LoadAction::Clear, .clear = {0, 1, 0, 1}}}});
@@ -184,7 +190,7 @@ TEST_P(GLBackend, CopyTextureCopiesPixels) {
 
 // A quad over the top half of the swap chain (clip-space y > 0) reads back in rows
 // 0 .. height/2 - 1: the swap chain's readback is top row first, drawn or blitted.
-TEST_P(GLBackend, SwapChainDrawInTopHalfIsRowZero) {
+TEST_P(RealBackend, SwapChainDrawInTopHalfIsRowZero) {
     auto p = dev().createProgram(program());
     ASSERT_TRUE(p) << errors_;
     PipelineDesc d = pipeline(p);
@@ -215,7 +221,7 @@ TEST_P(GLBackend, SwapChainDrawInTopHalfIsRowZero) {
     EXPECT_TRUE(errors_.empty()) << errors_;
 }
 
-INSTANTIATE_TEST_SUITE_P(Contexts, GLBackend, ::testing::Values("egl", "osmesa"), backendName);
+INSTANTIATE_TEST_SUITE_P(Devices, RealBackend, ::testing::Values("egl", "osmesa", "vulkan"), backendName);
 
 } // namespace
 } // namespace rtgi::test
