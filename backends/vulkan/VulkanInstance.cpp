@@ -154,12 +154,17 @@ void VulkanInstance::createInstance(bool validation) {
         .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                        VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
         .pfnUserCallback = onMessage};
+    // Synchronization validation too: a missing barrier is a hazard the layer reports, which
+    // on lavapipe (it runs commands in order) would otherwise never show in a picture.
+    const VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+    const VkValidationFeaturesEXT features{.sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT, .pNext = &messenger,
+                                           .enabledValidationFeatureCount = 1, .pEnabledValidationFeatures = enables};
     const char* layers[] = {kValidationLayer};
     const char* extensions[] = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME};
     // Chained into the instance's own create info, the messenger also hears about
     // vkCreateInstance and vkDestroyInstance.
     const VkInstanceCreateInfo info{.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO,
-                                    .pNext = validation ? &messenger : nullptr,
+                                    .pNext = validation ? &features : nullptr,
                                     .pApplicationInfo = &app,
                                     .enabledLayerCount = validation ? 1u : 0u,
                                     .ppEnabledLayerNames = layers,

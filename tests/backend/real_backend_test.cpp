@@ -1,6 +1,7 @@
 // What a backend that really draws must do behind the interface: real pixels, compile
 // errors that name the file and line, instancing, depth, timers, drawing into the swap
 // chain. Runs on GL (EGL and OSMesa contexts) and on Vulkan, with the same shader text.
+#include <array>
 #include <cstring>
 #include <optional>
 
@@ -218,6 +219,103 @@ TEST_P(RealBackend, SwapChainDrawInTopHalfIsRowZero) {
     EXPECT_EQ(red(size.height / 2), 0);
     EXPECT_EQ(red(size.height - 1), 0);
     ctx().present(sc);
+    EXPECT_TRUE(errors_.empty()) << errors_;
+}
+
+// A band of the target, x from band.x to band.y in clip space, filled with a colour; both
+// from the uniform block at slot 1 (not 0: a backend that maps slots to its own bindings
+// must keep them apart), the band's corners made from gl_VertexID.
+const char* kBandVS = R"(#version 450 core
+layout(std140, binding = 1) uniform Band { vec4 color; vec4 band; };
+void main() {
+    const vec2 corner[6] = vec2[](vec2(0, -1), vec2(1, -1), vec2(1, 1), vec2(0, -1), vec2(1, 1), vec2(0, 1));
+    vec2 c = corner[gl_VertexID];
+    gl_Position = vec4(mix(band.x, band.y, c.x), c.y, 0.0, 1.0);
+}
+)";
+const char* kBandFS = R"(#version 450 core
+layout(std140, binding = 1) uniform Band { vec4 color; vec4 band; };
+out vec4 fragColor;
+void main() { fragColor = color; }
+)";
+
+// Uniforms updated and rebound between draws of one pass: each draw sees its own.
+TEST_P(RealBackend, DrawsInOnePassSeeTheUniformsOfTheirOwnTime) {
+    auto t = makeTarget(30, 8);
+    auto p = dev().createProgram({.vertexSource = kBandVS, .fragmentSource = kBandFS, .vertexName = "band.vert",
+                                  .fragmentName = "band.frag"});
+    ASSERT_TRUE(p) << errors_;
+    PipelineDesc d{.program = p};
+    d.raster.cull = CullMode::None;
+    d.depth.test = Toggle::Off;
+    auto pipe = dev().createPipeline(d);
+    const float red[8] = {1, 0, 0, 1, -1, -1.0f / 3, 0, 0}, green[8] = {0, 1, 0, 1, -1.0f / 3, 1.0f / 3, 0, 0},
+                blue[8] = {0, 0, 1, 1, 1.0f / 3, 1, 0, 0};
+    auto a = dev().createBuffer({.size = sizeof red, .usage = BufferUsage::Dynamic, .bind = Bind::Uniform, .initialData = red});
+    auto b = dev().createBuffer({.size = sizeof blue, .bind = Bind::Uniform, .initialData = blue});
+    ctx().beginRenderPass({.colors = {{.view = t.rtv, .load = LoadAction::Clear, .clear = {0, 0, 0, 1}}}});
+    ctx().setPipeline(pipe);
+    ctx().setUniformBuffer(1, a);
+    ctx().draw(6);
+    ctx().updateBuffer(a, green, sizeof green);   // inside the pass, between two draws
+    ctx().draw(6);
+    ctx().setUniformBuffer(1, b);
+    ctx().draw(6);
+    ctx().endRenderPass();
+    EXPECT_EQ(dev().validation().count(), 0u) << errors_;
+    EXPECT_EQ(pixel(t.color, 4, 4), (std::array<std::uint8_t, 4>{255, 0, 0, 255})) << "the first draw saw the update";
+    EXPECT_EQ(pixel(t.color, 15, 4), (std::array<std::uint8_t, 4>{0, 255, 0, 255}));
+    EXPECT_EQ(pixel(t.color, 25, 4), (std::array<std::uint8_t, 4>{0, 0, 255, 255}));
+    EXPECT_TRUE(errors_.empty()) << errors_;
+}
+
+// A texture's first row of data is its top: sampled at v = 1 and drawn at the top (row 0 of
+// the readback) by a pass that maps v to clip-space y. Texture slot 2, uniform slot 0 beside it.
+TEST_P(RealBackend, ASampledTextureKeepsItsRowOrder) {
+    const char* vs = R"(#version 450 core
+out vec2 uv;
+void main() {
+    vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+    uv = p * 0.5 + 0.5;
+    gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+    const char* fs = R"(#version 450 core
+layout(std140, binding = 0) uniform Scale { vec4 scale; };
+layout(binding = 2) uniform sampler2D image;
+in vec2 uv;
+out vec4 fragColor;
+void main() { fragColor = texture(image, uv) * scale; }
+)";
+    auto p = dev().createProgram({.vertexSource = vs, .fragmentSource = fs, .vertexName = "cover.vert", .fragmentName = "sample.frag"});
+    ASSERT_TRUE(p) << errors_;
+    PipelineDesc d{.program = p};
+    d.raster.cull = CullMode::None;
+    d.depth.test = Toggle::Off;
+    auto pipe = dev().createPipeline(d);
+    // 2x4, top row first: two red rows over two blue ones.
+    std::uint8_t texels[2 * 4 * 4];
+    for (int i = 0; i < 8; ++i) {
+        const bool top = i < 4;
+        const std::uint8_t texel[4] = {std::uint8_t(top ? 255 : 0), 0, std::uint8_t(top ? 0 : 255), 255};
+        std::memcpy(texels + 4 * i, texel, 4);
+    }
+    auto image = dev().createTexture({.width = 2, .height = 4, .initialData = texels});
+    auto srv = dev().createShaderResourceView({.texture = image});
+    auto nearest = dev().createSampler({.minFilter = Filter::Nearest, .magFilter = Filter::Nearest,
+                                        .addressU = AddressMode::ClampToEdge, .addressV = AddressMode::ClampToEdge});
+    const float one[4] = {1, 1, 1, 1};
+    auto scale = dev().createBuffer({.size = sizeof one, .bind = Bind::Uniform, .initialData = one});
+    auto t = makeTarget(8, 8);
+    ctx().beginRenderPass({.colors = {{.view = t.rtv, .load = LoadAction::Clear}}});
+    ctx().setPipeline(pipe);
+    ctx().setUniformBuffer(0, scale);
+    ctx().setShaderResource(2, srv, nearest);
+    ctx().draw(3);
+    ctx().endRenderPass();
+    ctx().setShaderResource(2, {});
+    EXPECT_EQ(pixel(t.color, 3, 0), (std::array<std::uint8_t, 4>{255, 0, 0, 255})) << "row 0 is the texture's top";
+    EXPECT_EQ(pixel(t.color, 3, 7), (std::array<std::uint8_t, 4>{0, 0, 255, 255}));
     EXPECT_TRUE(errors_.empty()) << errors_;
 }
 
