@@ -131,7 +131,9 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
     app.add_flag("--print-overlay-box", o.printOverlayBox, "print the overlay's pixel rectangle");
     app.add_flag("--print-paths", o.printPaths, "print where shaders, fonts and scenes were found");
     app.add_flag("--wait-reference", o.waitReference, "the frame after F9 waits until the reference AO is done (scripts, tests)");
-    app.add_option("--backend", o.app.backend, "rendering backend: gl (default) or null (draws nothing)")->type_name("NAME");
+    app.add_option("--backend", o.app.backend,
+                   "rendering backend: gl (default), null (draws nothing) or vulkan (headless; where built)")
+        ->type_name("NAME");
     app.add_flag("--quiet", o.app.quiet, "no statistics line");
 
     const char* scene = "scene and camera";

@@ -222,6 +222,10 @@ void VulkanInstance::createDevice() {
     features_.samplerAnisotropy = available.samplerAnisotropy;
     features_.customBorderColor = hasExtension(physical_, VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME);
 
+    VkPhysicalDeviceVulkan13Features v13Available{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceFeatures2 query{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &v13Available};
+    vkGetPhysicalDeviceFeatures2(physical_, &query);
+
     std::vector<const char*> extensions = {VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME};
     if (features_.customBorderColor) extensions.push_back(VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME);
     VkPhysicalDeviceCustomBorderColorFeaturesEXT border{
@@ -233,9 +237,14 @@ void VulkanInstance::createDevice() {
     VkPhysicalDeviceVulkan12Features v12{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, .pNext = &clip,
                                          .hostQueryReset = VK_TRUE};
     VkPhysicalDeviceVulkan13Features v13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES, .pNext = &v12,
+                                         .robustImageAccess = v13Available.robustImageAccess,
                                          .synchronization2 = VK_TRUE, .dynamicRendering = VK_TRUE,
                                          .maintenance4 = VK_TRUE};   // SPIR-V 1.6 work-group sizes (LocalSizeId)
     VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &v13};
+    // Out-of-range buffer and image reads (robustImageAccess below: a texelFetch outside the
+    // level) give zeros or a texel, as Mesa's GL does, instead of undefined behaviour (on
+    // lavapipe: a crash in its worker thread).
+    features.features.robustBufferAccess = available.robustBufferAccess;
     features.features.fillModeNonSolid = available.fillModeNonSolid;
     features.features.samplerAnisotropy = available.samplerAnisotropy;
     features.features.fragmentStoresAndAtomics = available.fragmentStoresAndAtomics;

@@ -319,6 +319,23 @@ void main() { fragColor = texture(image, uv) * scale; }
     EXPECT_TRUE(errors_.empty()) << errors_;
 }
 
+// Each generated level is the 2:1 average of the one above, rows still top first.
+TEST_P(RealBackend, GeneratedMipsAverageTheLevelAbove) {
+    // 4x4: the top two rows white, the bottom two black.
+    std::uint8_t texels[4 * 4 * 4];
+    for (int i = 0; i < 16; ++i) std::memset(texels + 4 * i, i < 8 ? 255 : 0, 4);
+    auto t = dev().createTexture({.width = 4, .height = 4, .mipLevels = kFullMipChain, .initialData = texels});
+    ctx().generateMips(t);
+    std::vector<std::byte> px;
+    ASSERT_TRUE(ctx().readPixels(t, px, ReadFormat::RGBA8, {}, 1));
+    ASSERT_EQ(px.size(), 2u * 2 * 4);
+    EXPECT_EQ(int(px[0]), 255) << "level 1's top row";
+    EXPECT_EQ(int(px[2 * 4]), 0) << "level 1's bottom row";
+    ASSERT_TRUE(ctx().readPixels(t, px, ReadFormat::RGBA8, {}, 2));
+    EXPECT_NEAR(int(px[0]), 128, 1) << "level 2, one texel: the mean";
+    EXPECT_TRUE(errors_.empty()) << errors_;
+}
+
 INSTANTIATE_TEST_SUITE_P(Devices, RealBackend, ::testing::Values("egl", "osmesa", "vulkan"), backendName);
 
 } // namespace
