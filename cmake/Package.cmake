@@ -81,3 +81,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/rtgiConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/rtgiConfig.cmake ${PROJECT_BINARY_DIR}/rtgiConfigVersion.cmake
   ${CMAKE_CURRENT_LIST_DIR}/EngineDependencies.cmake DESTINATION ${RTGI_CMAKE_INSTALL_DIR})
+# A build with the Vulkan backend (rtgi::backend_vulkan) hands its packages on too.
+if(TARGET rtgi_backend_vulkan)
+  install(FILES ${CMAKE_CURRENT_LIST_DIR}/VulkanDependencies.cmake DESTINATION ${RTGI_CMAKE_INSTALL_DIR})
+endif()

@@ -12,5 +12,5 @@ add_library(rtgi_backend_gl
   CGLSLProgram.cpp
   CGLTexture.cpp
 )
-target_link_libraries(rtgi_backend_gl PUBLIC rtgi_render rtgi_gl_api rtgi_gl_context PRIVATE glfw)
+target_link_libraries(rtgi_backend_gl PUBLIC rtgi_render rtgi_gl_api rtgi_gl_context PRIVATE glfw rtgi_backend_common)
 rtgi_warnings(rtgi_backend_gl)

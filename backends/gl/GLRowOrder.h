@@ -8,7 +8,7 @@
 // every shader that samples a rendered texture by coordinate or gl_FragCoord would need
 // to agree, and the pictures would differ from GL's by rounding at the edges. Reversing
 // rows in the copies the CPU sees keeps the GPU's memory exactly as GL makes it.
-#include "RowOrder.h"
+#include "common/RowOrder.h"
 
 namespace rtgi::gl {
 using backends::reverseRows;

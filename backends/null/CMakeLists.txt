@@ -1,4 +1,4 @@
 add_library(rtgi_backend_null NullDriver.cpp)
 target_include_directories(rtgi_backend_null PUBLIC ${PROJECT_SOURCE_DIR}/backends)
-target_link_libraries(rtgi_backend_null PUBLIC rtgi_render)
+target_link_libraries(rtgi_backend_null PUBLIC rtgi_render PRIVATE rtgi_backend_common)
 rtgi_warnings(rtgi_backend_null)

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "HeadlessSurface.h"
+#include "common/HeadlessSurface.h"
 #include "core/Error.h"
 #include "render/BackendRegistry.h"
 

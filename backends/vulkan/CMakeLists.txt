@@ -1,24 +1,13 @@
 # The Vulkan driver behind the backend interface, registered as "vulkan". Built only where
-# the Vulkan loader (libvulkan-dev) and shaderc (libshaderc-dev) are found; without them the
-# build goes on with gl and null, and the backend table simply has no "vulkan" row.
-find_package(Vulkan QUIET)
-find_package(PkgConfig QUIET)
-if(PkgConfig_FOUND)
-  pkg_check_modules(SHADERC QUIET IMPORTED_TARGET shaderc_combined)
-endif()
-# shaderc's static library (libshaderc_combined.a, Debian's holds shaderc alone) with the
-# static glslang and SPIRV-Tools it was built against (glslang-dev, spirv-tools). Debian's
-# libshaderc.so is not used: it carries part of glslang and leaves the rest unresolved, and
-# linking the rest beside it crashes inside glslang (two copies, one ABI apart).
-find_package(glslang CONFIG QUIET)
-find_package(SPIRV-Tools-opt CONFIG QUIET)
-if(NOT Vulkan_FOUND OR NOT SHADERC_FOUND OR NOT glslang_FOUND OR NOT SPIRV-Tools-opt_FOUND)
-  message(STATUS "rtgi: no Vulkan backend (found: Vulkan loader ${Vulkan_FOUND}, shaderc ${SHADERC_FOUND}, "
-                 "glslang ${glslang_FOUND}, SPIRV-Tools-opt ${SPIRV-Tools-opt_FOUND})")
-  set(RTGI_HAVE_VULKAN_BACKEND OFF PARENT_SCOPE)
+# its packages are found (cmake/VulkanDependencies.cmake: libvulkan-dev, libshaderc-dev,
+# glslang-dev, spirv-tools, libvulkan-volk-dev); without them the build goes on with gl and
+# null, and the backend table simply has no "vulkan" row. The loader itself is opened at run
+# time (VulkanInstance.h), so no program needs libvulkan.so.1 to start.
+include(${PROJECT_SOURCE_DIR}/cmake/VulkanDependencies.cmake)
+if(NOT RTGI_VULKAN_DEPENDENCIES_FOUND)
+  message(STATUS "rtgi: no Vulkan backend (${RTGI_VULKAN_DEPENDENCIES_MISSING})")
   return()
 endif()
-set(RTGI_HAVE_VULKAN_BACKEND ON PARENT_SCOPE)
 
 add_library(rtgi_backend_vulkan
   VulkanBackend.cpp
@@ -31,8 +20,13 @@ add_library(rtgi_backend_vulkan
   VulkanDriver.cpp
   VulkanPipelines.cpp
   VulkanTransfers.cpp
+  ${VOLK_SOURCE}
 )
+# volk.c is Debian's, compiled as it is: its dlsym casts are what -Wpedantic objects to.
+set_source_files_properties(${VOLK_SOURCE} PROPERTIES COMPILE_OPTIONS "-Wno-pedantic")
 target_include_directories(rtgi_backend_vulkan PUBLIC ${PROJECT_SOURCE_DIR}/backends)
-target_link_libraries(rtgi_backend_vulkan PUBLIC rtgi_render Vulkan::Vulkan PRIVATE PkgConfig::SHADERC glslang::glslang glslang::SPIRV
-  SPIRV-Tools-opt SPIRV-Tools-static)
+target_include_directories(rtgi_backend_vulkan SYSTEM PUBLIC ${VOLK_INCLUDE_DIR})
+target_compile_definitions(rtgi_backend_vulkan PUBLIC VK_NO_PROTOTYPES)
+target_link_libraries(rtgi_backend_vulkan PUBLIC rtgi_render Vulkan::Headers ${CMAKE_DL_LIBS}
+  PRIVATE rtgi_backend_common PkgConfig::SHADERC glslang::glslang glslang::SPIRV SPIRV-Tools-opt SPIRV-Tools-static)
 rtgi_warnings(rtgi_backend_vulkan)

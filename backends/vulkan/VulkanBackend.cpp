@@ -2,7 +2,7 @@
 
 #include <any>
 
-#include "HeadlessSurface.h"
+#include "common/HeadlessSurface.h"
 #include "core/Error.h"
 #include "core/Log.h"
 #include "render/BackendRegistry.h"

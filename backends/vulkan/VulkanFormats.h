@@ -10,7 +10,7 @@
 // Readbacks convert on the CPU, as glReadPixels does: any colour format to RGBA8 (clamped,
 // rounded), RGBA32F or R32F; channels a format lacks read as G = B = 0, A = 1; depth reads
 // as R32F in [0, 1].
-#include <vulkan/vulkan.h>
+#include <volk.h>   // the loader through volk: see VulkanInstance.h
 
 #include <cstddef>
 #include <cstdint>

@@ -23,7 +23,7 @@
 // staging(bytes): host-visible memory for an upload recorded in this frame, carved from
 // chunks of kStagingChunk bytes (a larger upload gets a chunk of its own) that the frame
 // reuses once its fence has signalled: per-draw uniform updates allocate nothing.
-#include <vulkan/vulkan.h>
+#include <volk.h>   // the loader through volk: see VulkanInstance.h
 
 #include <array>
 #include <cstdint>

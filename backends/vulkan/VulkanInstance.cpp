@@ -1,5 +1,7 @@
 #include "vulkan/VulkanInstance.h"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
@@ -36,6 +38,19 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT 
     else if (validation && (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT)) logError(text);
     else log(LogLevel::Debug, text);
     return VK_FALSE;   // the call that caused it goes on, as a GL call with an error does
+}
+
+// Opens the loader and points volk's global functions at it. The library stays open for the
+// process's life: function pointers taken from it may outlive any one backend.
+void openLoader() {
+    const char* env = std::getenv("RTGI_VULKAN_LOADER");
+    const std::string path = env && *env ? env : "libvulkan.so.1";
+    void* lib = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!lib) fail("the Vulkan loader " + path + " could not be opened (" + dlerror() + "; Debian: libvulkan1)");
+    auto getInstanceProcAddr = reinterpret_cast<PFN_vkGetInstanceProcAddr>(dlsym(lib, "vkGetInstanceProcAddr"));
+    if (!getInstanceProcAddr) fail("the Vulkan loader " + path + " has no vkGetInstanceProcAddr");
+    volkInitializeCustom(getInstanceProcAddr);
+    if (volkGetInstanceVersion() < VK_API_VERSION_1_3) fail("the Vulkan loader " + path + " is older than Vulkan 1.3");
 }
 
 bool layerInstalled(const char* name) {
@@ -126,6 +141,7 @@ const char* resultName(VkResult r) {
 }
 
 VulkanInstance::VulkanInstance(const InstanceOptions& options) {
+    openLoader();
     createInstance(validationFromEnvironment().value_or(options.validation));
     const auto fromEnv = indexFromEnvironment();
     pickPhysicalDevice(fromEnv ? fromEnv : options.deviceIndex);
@@ -174,6 +190,7 @@ void VulkanInstance::createInstance(bool validation) {
     if (r != VK_SUCCESS)
         fail(std::string("vkCreateInstance failed: ") + resultName(r) +
              (r == VK_ERROR_INCOMPATIBLE_DRIVER ? " (no Vulkan 1.3 driver: Debian's mesa-vulkan-drivers has lavapipe)" : ""));
+    volkLoadInstance(instance_);
     if (!validation) return;
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));

@@ -12,13 +12,19 @@
 // failure is an rtgi::Error that names what is missing and what there is: the devices seen
 // with why each was refused, or the loader's result.
 //
+// The loader: libvulkan.so.1 is opened at run time (through volk), not linked, so every rtgi
+// program runs where there is no Vulkan at all, and the Vulkan backend then fails with an
+// error naming the loader and its package (RTGI_VULKAN_LOADER=PATH opens another one).
+// volk's function pointers are loaded per instance through the loader's trampolines (never
+// per device), so several instances and devices in one process each dispatch correctly.
+//
 // Validation: with `validation` on, the Khronos validation layer is enabled and every message
 // it sends arrives in the engine log through a VK_EXT_debug_utils messenger (errors and
 // warnings at error level, so the tests' LoggedErrorCheck fails a test on any of them, as it
 // does on a GL error). RTGI_VULKAN_VALIDATION=0 or 1 overrides the option; asking for
 // validation where the layer is not installed is an error naming the package
 // (vulkan-validationlayers), not a silent run without it.
-#include <vulkan/vulkan.h>
+#include <volk.h>
 
 #include <cstdint>
 #include <optional>

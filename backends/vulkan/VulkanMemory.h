@@ -14,7 +14,7 @@
 //     GpuBuffer b = memory.createBuffer(256, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryKind::Device);
 //     ...
 //     memory.destroy(b);
-#include <vulkan/vulkan.h>
+#include <volk.h>   // the loader through volk: see VulkanInstance.h
 
 #include <cstddef>
 #include <cstdint>

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "RowOrder.h"
+#include "common/RowOrder.h"
 #include "vulkan/VulkanFormats.h"
 #include "vulkan/VulkanObjects.h"
 

@@ -108,6 +108,14 @@ TEST(VulkanDevice, NoDriverIsAClearErrorThatNamesTheOtherBackends) {
     EXPECT_NE(e.find("backends available instead: null, gl"), std::string::npos) << e;
 }
 
+TEST(VulkanDevice, NoLoaderIsAClearErrorThatNamesTheOtherBackends) {
+    ScopedEnv loader("RTGI_VULKAN_LOADER", "/nonexistent/libvulkan.so.1");
+    const std::string e = creationError();
+    EXPECT_NE(e.find("the Vulkan loader /nonexistent/libvulkan.so.1 could not be opened"), std::string::npos) << e;
+    EXPECT_NE(e.find("Debian: libvulkan1"), std::string::npos) << e;
+    EXPECT_NE(e.find("backends available instead: null, gl"), std::string::npos) << e;
+}
+
 TEST(VulkanDevice, AWindowIsRefusedWithAReason) {
     const std::string e = creationError({.width = 8, .height = 8, .window = true});
     EXPECT_NE(e.find("windows are not implemented yet"), std::string::npos) << e;
