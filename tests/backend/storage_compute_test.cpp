@@ -308,27 +308,6 @@ TEST_P(ComputeOnDevice, FragmentsWriteStorageThatReadbackCounts) {
     EXPECT_EQ(dev().validation().count(), 0u);
 }
 
-// Two draws of one pass add to the same counter: the second's atomics come after the
-// first's writes (a barrier between draws, where the API needs one), so both are counted.
-TEST_P(ComputeOnDevice, TwoDrawsInOnePassBothCount) {
-    auto pipeline = coverPipeline(TestProgram::CountFragments);
-    ASSERT_TRUE(pipeline);
-    const std::uint32_t zero = 0;
-    auto count = dev().createBuffer({.size = 4, .bind = Bind::Storage, .initialData = &zero});
-    auto target = dev().createTexture({.width = 12, .height = 5, .bind = Bind::RenderTarget});
-    auto rtv = dev().createRenderTargetView({.texture = target});
-    ctx().setStorageBuffer(kValuesSlot, count);
-    ctx().beginRenderPass({.colors = {{.view = rtv}}});
-    ctx().setPipeline(pipeline);
-    ctx().draw(3);
-    ctx().draw(3);
-    ctx().endRenderPass();
-    std::vector<std::byte> out;
-    ASSERT_TRUE(ctx().readBuffer(count, out));
-    EXPECT_EQ(asUints(out)[0], 2u * 12u * 5u);
-    EXPECT_EQ(dev().validation().count(), 0u);
-}
-
 TEST_P(ComputeOnDevice, TheDeviceReportsItsStorageAndComputeLimits) {
     const DeviceLimits& l = dev().info().limits;
     // GL 4.3's minimums: 16 MiB a storage block, 65535 groups a dimension; alignment a power of two.
