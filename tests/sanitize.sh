@@ -78,7 +78,9 @@ asan_part() {
   # (Conformance.NullHandleIsReportedNotCrashed/gl) matched too, and with Mesa
   # 22.3.6-1+deb12u2 every GL context leaks 128 bytes inside eglInitialize, through JIT
   # frames LeakSanitizer's fast unwinder cannot name (so no suppression can match them).
-  run_binary "$build" tests/backend/rtgi_backend_tests '*null*:*Null*-*/gl'
+  # The Vulkan instance of such a case is left out too: lavapipe and the validation layer are
+  # uninstrumented and have no suppressions yet (the Vulkan backend under ASan is still to do).
+  run_binary "$build" tests/backend/rtgi_backend_tests '*null*:*Null*-*/gl:*/vulkan'
   if ((${#replay[@]})); then
     if (cd "$build" && ctest -R '^fuzz\.replay\.' --output-on-failure >"$build/replay.log" 2>&1); then
       say "  fuzz corpus replay: $(grep -E 'tests passed' "$build/replay.log")"

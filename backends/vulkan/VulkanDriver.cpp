@@ -98,7 +98,8 @@ VulkanDriver::VulkanDriver(const VulkanDriverOptions& options) : options_(option
     frames_ = std::make_unique<VulkanFrames>(*vk_, *memory_, setLayout_);
 
     const SamplerDesc linearClamp{.addressU = AddressMode::ClampToEdge, .addressV = AddressMode::ClampToEdge};
-    defaultSampler_ = as<Sampler>(createSampler(linearClamp))->sampler;
+    defaultSamplerRef_ = createSampler(linearClamp);
+    defaultSampler_ = defaultSamplerRef_ ? as<Sampler>(defaultSamplerRef_)->sampler : VK_NULL_HANDLE;
     const std::uint8_t zeros[256] = {};
     zeroBuffer_ = as<Buffer>(createBuffer({.size = sizeof zeros, .bind = Bind::Uniform | Bind::Storage,
                                            .initialData = zeros}));
@@ -106,7 +107,7 @@ VulkanDriver::VulkanDriver(const VulkanDriverOptions& options) : options_(option
     zeroTexture_ = as<Texture>(createTexture({.width = 1, .height = 1}, black));
     black.native = idOf(zeroTexture_);
     zeroView_ = as<View>(createView(ViewKind::ShaderResource, {.texture = black}));
-    if (!zeroBuffer_ || !zeroTexture_ || !zeroView_) throw Error("vulkan", "could not create its own resources: " + error_);
+    if (!defaultSampler_ || !zeroBuffer_ || !zeroTexture_ || !zeroView_) throw Error("vulkan", "could not create its own resources: " + error_);
 }
 
 VulkanDriver::~VulkanDriver() {
@@ -120,6 +121,7 @@ VulkanDriver::~VulkanDriver() {
     dropTexture(zeroView_, zeroTexture_);
     dropTexture(swapChainView_, swapChain_);
     destroyBuffer(idOf(zeroBuffer_));
+    destroySampler(defaultSamplerRef_);
     frames_.reset();   // waits for the GPU, runs every deferred release
     for (auto& [key, s] : samplers_) vkDestroySampler(device_, s.first, nullptr);
     vkDestroyQueryPool(device_, timestamps_, nullptr);

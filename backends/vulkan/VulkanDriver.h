@@ -153,6 +153,7 @@ private:
 
     // Samplers are shared between equal descriptions: devices may allow as few as 4000.
     std::map<std::string, std::pair<VkSampler, std::uint32_t>> samplers_;   // key -> (sampler, users)
+    render::NativeId defaultSamplerRef_ = 0;   // its Sampler, for destroySampler
     VkSampler defaultSampler_ = VK_NULL_HANDLE;
     Buffer* zeroBuffer_ = nullptr;     // empty uniform and storage slots
     Texture* zeroTexture_ = nullptr;   // empty texture slots
