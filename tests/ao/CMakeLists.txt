@@ -14,6 +14,7 @@ rtgi_add_gtest(rtgi_ao_tests SOURCES
     mesh_order_test.cpp
     deinterleave_test.cpp
     bent_normals_test.cpp
+    vulkan_ao_test.cpp
   LIBS rtgi_app rtgi_backends rtgi_image_compare LABELS render CHECK_LOGGED_ERRORS)
 # Accuracy against ground truth, over every registry method: the analytic profile of a floor
 # near a wall, and a PSNR floor against the ray-traced reference on the Cornell box.
