@@ -36,6 +36,13 @@
 //   frame's staging chunks; frames in flight and deferred destruction are VulkanFrames.h's.
 // - The swap chain is headless: an RGBA8 image of the surface's size that reads back as GL's
 //   off-screen one does. (A window surface is not implemented yet.)
+//
+// Known on Mesa 22.3's lavapipe: composite.frag with LIGHT_COUNT > 0 makes lavapipe crash in
+// its own code when the draw executes (validation, synchronization validation and
+// spirv-val find nothing; spirv-opt's performance, legalisation and unroll passes do not
+// help). The crash goes when the light loop reads lightPositionRange[0] instead of [i], so it
+// is lavapipe's handling of that loop's dynamically indexed uniform array. Scenes without
+// lights, and every other pass, run and match GL (tests/ao/vulkan_ao_test.cpp).
 #include <map>
 #include <memory>
 #include <string>
