@@ -79,8 +79,10 @@ asan_part() {
   # 22.3.6-1+deb12u2 every GL context leaks 128 bytes inside eglInitialize, through JIT
   # frames LeakSanitizer's fast unwinder cannot name (so no suppression can match them).
   # The Vulkan instance of such a case is left out too: lavapipe and the validation layer are
-  # uninstrumented and have no suppressions yet (the Vulkan backend under ASan is still to do).
-  run_binary "$build" tests/backend/rtgi_backend_tests '*null*:*Null*-*/gl:*/vulkan'
+  # uninstrumented and have no suppressions yet. The Vulkan backend's CPU-only parts do run:
+  # the GLSL preamble and #line rewriting, shaderc, and the SPIR-V location matching.
+  run_binary "$build" tests/backend/rtgi_backend_tests \
+    '*null*:*Null*:VulkanGlsl.*:VulkanShaderCompiler.*:SpirvInterface.*-*/gl:*/vulkan'
   if ((${#replay[@]})); then
     if (cd "$build" && ctest -R '^fuzz\.replay\.' --output-on-failure >"$build/replay.log" 2>&1); then
       say "  fuzz corpus replay: $(grep -E 'tests passed' "$build/replay.log")"
