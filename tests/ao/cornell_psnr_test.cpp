@@ -34,6 +34,7 @@ const std::map<std::string, double, std::less<>> kFloors = {
     {"Bitmask", 24.5},          // measured 25.03
     {"SSRT", 24.9},             // measured 25.49 (16 rays, 8 frames: denoised and accumulated)
     {"RTAO", 39.5},             // measured 40.04 (16 rays, 8 frames: denoised and accumulated)
+    {"Hybrid", 39.3},           // measured 39.82 (16 rays, 8 frames: denoised and accumulated)
 };
 constexpr double kFloorMargin = 0.5;
 

@@ -129,8 +129,11 @@ void expectHybridOn(const ConvergenceView& view, double minPsnr, double maxTrace
     EXPECT_NEAR(double(c.cast), double(c.covered * kRays), 0.01 * double(c.covered * kRays));
 }
 
-TEST(Hybrid, NearTheReferenceForAFractionOfTheRaysOnTheCornellBox) { expectHybridOn(kCornellView, 0.0, 1.0); }
-TEST(Hybrid, NearTheReferenceForAFractionOfTheRaysOnSponza) { expectHybridOn(kSponzaView, 0.0, 1.0); }
+// Floors 1 dB under what the fitted defaults measure here (hybridThickness 0.05 radii: Cornell
+// 47.76 dB with 60.7 % of the rays in the BVH, Sponza 37.39 dB with 68.5 %; rtao 48.77 and
+// 42.58 dB with all of them), and the share of rays a few points above.
+TEST(Hybrid, NearTheReferenceForAFractionOfTheRaysOnTheCornellBox) { expectHybridOn(kCornellView, 46.7, 0.65); }
+TEST(Hybrid, NearTheReferenceForAFractionOfTheRaysOnSponza) { expectHybridOn(kSponzaView, 36.4, 0.73); }
 
 // ---- The scene graph, seen the same frame ----------------------------------------------
 

@@ -13,12 +13,12 @@ namespace {
 
 // In radii, as ssrt's rayThickness.
 constexpr float kThicknessGrid[] = {0.05f, 0.1f, 0.2f, 0.4f, 0.8f};
-constexpr float kThicknessQuickGrid[] = {0.4f};
+constexpr float kThicknessQuickGrid[] = {0.05f};
 
 constexpr ParameterSpec kParameters[] = {
     {.key = "hybridThickness",
-     .help = "Hybrid: thickness of a depth sample; a ray passing further behind one goes to the BVH, in radii (default 0.4, fitted)",
-     .defaultValue = 0.4f, .lo = 0.0f, .hi = 100.0f, .loOpen = true, .rangeText = "in (0, 100]", .clampLo = 0.01f,
+     .help = "Hybrid: thickness of a depth sample; a ray passing further behind one goes to the BVH, in radii (default 0.05, fitted)",
+     .defaultValue = 0.05f, .lo = 0.0f, .hi = 100.0f, .loOpen = true, .rangeText = "in (0, 100]", .clampLo = 0.01f,
      .fitGrid = kThicknessGrid, .quickFitGrid = kThicknessQuickGrid},
     {.key = "hybridSteps", .help = "Hybrid: depth samples a ray at most on screen, 1..1024 (default 64)",
      .kind = ParameterKind::Integer, .defaultValue = 64.0f, .lo = 1.0f, .hi = 1024.0f,
