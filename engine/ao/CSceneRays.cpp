@@ -25,12 +25,14 @@ bool samePose(const AnimationSample& a, const AnimationSample& b) {
 
 // Whether rays can be taken into the space of an instance with this transform
 // (BvhScene::buildTopLevel refuses the others).
-bool invertible(const glm::mat4& m) {
+bool finite(const glm::mat4& m) {
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r)
             if (!std::isfinite(m[c][r])) return false;
-    const float d = glm::determinant(glm::mat3(m));
-    return std::isfinite(d) && d != 0.0f;
+    return true;
+}
+bool invertible(const glm::mat4& m) {
+    return finite(m) && glm::determinant(glm::mat3(m)) != 0.0f && finite(glm::inverse(m));
 }
 
 constexpr std::uint32_t kSlots[4] = {RTGI_BUF_BVH_NODES, RTGI_BUF_BVH_TRIANGLES, RTGI_BUF_BVH_TOP_NODES,
@@ -55,7 +57,6 @@ struct CSceneRays::Mesh {
     std::vector<glm::vec3> positions;
     std::vector<std::uint32_t> indices;
 };
-
 
 // An empty array binds one empty node (both its leaves hold nothing) or 64 zero bytes: a
 // storage binding cannot be empty, and the walk finds nothing in these.
@@ -243,7 +244,7 @@ void CSceneRays::assemble() {
         order_.push_back(m.get());
         stats_.triangles += m->tree->triangleCount();
     }
-    stats_.meshes = meshes_.size();
+    stats_.meshes = order_.size();
     assembled_ = true;
     treesDirty_ = true;
 }
@@ -275,7 +276,11 @@ void CSceneRays::buildTopLevel(const glm::dmat4& view) {
         const glm::mat4 objectToView(view * glm::dmat4(i.world));
         if (invertible(objectToView)) descs.push_back({i.mesh->index, objectToView});
     }
-    scene_.buildTopLevel(descs);
+    try {
+        scene_.buildTopLevel(descs);
+    } catch (const Error& e) {
+        logError(std::string("scene rays: ") + e.what() + "; the last frame's top level is traced");
+    }
     stats_.instances = scene_.instances().size();
     stats_.topLevelMs = msSince(t0);
 }
