@@ -18,6 +18,7 @@ Result evaluate(const RunContext& ctx, const ViewData& v, const ao::AOSettings& 
     Bench& bench = *ctx.bench;
     const Timing t = bench.run(s, warmup, frames);
     std::vector<float> est = readOcclusion(bench.device(), bench.ao(), v.width, v.height);
+    const auto counts = bench.ao().rayCounts();
     const RadiusData& rd = v.radius.at(radiusIndex);
     Result r;
     r.scene = ctx.scenes[v.scene].def.name;
@@ -29,6 +30,7 @@ Result evaluate(const RunContext& ctx, const ViewData& v, const ao::AOSettings& 
     r.vsLimitDb = rd.hasLimit() ? reference::compareAO(est, rd.bestLimit(), v.covered, v.width, v.height).psnrSrgbVisibility : NAN;
     r.limitInfDb = rd.limitInfDb;
     r.limitBestDb = rd.bestDb();
+    if (counts && counts->cast > 0) r.bvhRayShare = double(counts->traced) / double(counts->cast);
     if (keep) *keep = std::move(est);
     return r;
 }

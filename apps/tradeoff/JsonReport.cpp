@@ -27,7 +27,7 @@ json resultJson(const Result& r) {
                 {"strength", r.config.s.strength}, {"parameters", r.config.s.parameters}, {"gpuMs", r.t.ms.toJson()},
                 {"aoMs", r.t.aoMs.toJson()}, {"wallMs", r.t.wallMs.toJson()}, {"metrics", metricsJson(r.m)},
                 {"psnrSrgbVsLimit", num(r.vsLimitDb)}, {"limitPsnrSrgbInfinite", num(r.limitInfDb)},
-                {"limitPsnrSrgbBestT", num(r.limitBestDb)}};
+                {"limitPsnrSrgbBestT", num(r.limitBestDb)}, {"bvhRayShare", num(r.bvhRayShare)}};
 }
 
 json resultsJson(const std::vector<Result>& results) {

@@ -1,6 +1,7 @@
 #include "MarkdownReport.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -180,13 +181,15 @@ void fittingViews(std::ostream& md, const RunContext& ctx, const std::vector<Agg
 // Every result of the sweep, fitting views included, in the order measured.
 void everyMeasurement(std::ostream& md, const std::vector<Result>& results) {
     md << "\n## Every measurement\n\n";
-    md << "| scene | view | use | method | settings | ms (min–max) | AO ms | PSNR sRGB | vs limit dB | PSNR linear | MAE | RMSE | bias | SSIM |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md << "| scene | view | use | method | settings | ms (min–max) | AO ms | PSNR sRGB | vs limit dB | PSNR linear | MAE | RMSE | bias | SSIM | "
+          "rays to the BVH |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Result& r : results)
         md << "| " << r.scene << " | " << r.view << " | " << (r.fit ? "fit" : "test") << " | " << r.family << " | " << r.settings << " (radius "
            << fmt(r.config.s.radius, 3) << ") | " << r.t.ms.text() << " | " << fmt(r.t.aoMs.median) << " | " << fmt(r.m.psnrSrgbVisibility) << " | "
            << fmt(r.vsLimitDb) << " | " << fmt(r.m.psnrLinear) << " | " << fmt(r.m.mae, 4) << " | " << fmt(r.m.rmse, 4) << " | "
-           << fmt(r.m.bias, 4) << " | " << fmt(r.m.ssim, 3) << " |\n";
+           << fmt(r.m.bias, 4) << " | " << fmt(r.m.ssim, 3) << " | "
+           << (std::isnan(r.bvhRayShare) ? std::string("—") : fmt(100.0 * r.bvhRayShare, 1) + " %") << " |\n";
 }
 
 // Where fitted-defaults.json goes, and the code edits that make it the defaults.

@@ -56,6 +56,9 @@ struct Result {
     reference::AoMetrics m;       // against the reference
     double vsLimitDb = 0;         // PSNR sRGB against the view's best-T limit
     double limitInfDb = 0, limitBestDb = 0;
+    // The share of the last frame's rays the method handed to the BVH (the hybrid,
+    // CAORenderer::rayCounts); NaN for a method that does not count them.
+    double bvhRayShare = NAN;
 };
 
 } // namespace rtgi::tradeoff

@@ -78,6 +78,14 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
         EXPECT_LE(t["median"].get<double>(), t["max"].get<double>());
         EXPECT_TRUE(r["psnrSrgbVsLimit"].is_number());
         EXPECT_TRUE(r["limitPsnrSrgbBestT"].is_number());
+        // The hybrid says what share of its rays went to the BVH; the others count none.
+        if (r["method"].get<std::string>().starts_with("hybrid")) {
+            ASSERT_TRUE(r["bvhRayShare"].is_number()) << r["settings"];
+            EXPECT_GT(r["bvhRayShare"].get<double>(), 0.0);
+            EXPECT_LE(r["bvhRayShare"].get<double>(), 1.0);
+        } else {
+            EXPECT_TRUE(r["bvhRayShare"].is_null()) << r["method"];
+        }
     }
     // Every view has its screen-space limit: T = infinity and one value per thickness.
     for (const auto& v : j["views"])
