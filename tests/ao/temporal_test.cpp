@@ -95,6 +95,18 @@ protected:
         return raw;
     }
 
+    // A floor, a wall half a unit behind the crease, and a sphere (out of view, for the
+    // caller to move along the crease): returns the sphere's node.
+    CSceneNode& sphereBeforeACrease() {
+        r_->resetScene();
+        r_->add(makePlane(8, 8, 2));
+        r_->add(makePlane(8, 4, 2), {0, 2, -0.5f}, rotationX(90));
+        CSceneNode& sphere = r_->add(makeSphere(0.25f, 24, 12), {100, 0, 0});
+        r_->camera().setPerspective(glm::radians(60.0f), 0.1f, 50.0f);
+        r_->camera().lookAt({0, 1.0f, 2.5f}, {0, 0.1f, -0.5f});
+        return sphere;
+    }
+
     std::unique_ptr<TestRenderer> rig_;
     COffscreenRenderer* r_ = nullptr;
 };
@@ -131,12 +143,7 @@ TEST_F(Temporal, AStillViewConvergesTowardsTheManySampleResult) {
 TEST_F(Temporal, AMovingSphereLeavesNoTrail) {
     // A sphere floats along the dark crease of a floor and a wall, half a unit in front of
     // it: the crease it uncovers is far more occluded than the sphere that hid it.
-    r_->resetScene();
-    r_->add(makePlane(8, 8, 2));
-    r_->add(makePlane(8, 4, 2), {0, 2, -0.5f}, rotationX(90));
-    CSceneNode& sphere = r_->add(makeSphere(0.25f, 24, 12), {100, 0, 0});
-    r_->camera().setPerspective(glm::radians(60.0f), 0.1f, 50.0f);
-    r_->camera().lookAt({0, 1.0f, 2.5f}, {0, 0.1f, -0.5f});
+    CSceneNode& sphere = sphereBeforeACrease();
     // HAAO near does not vary per frame: whatever differs from a render without history
     // is what the history carried over.
     const AOSettings on{.method = AOMethod::HAAONear, .samples = 32, .radius = 0.6f, .temporal = true};
@@ -181,6 +188,50 @@ TEST_F(Temporal, AMovingSphereLeavesNoTrail) {
     EXPECT_LT(worst, 0.002) << "the sphere's history stayed behind it";
     EXPECT_LT(worstNow, 0.002) << "the sphere's history stayed behind it";
 }
+
+// The same moving sphere with the methods that trace the scene, whose rays change every frame:
+// the test is statistical. Where the sphere was last frame and not now, the accumulated AO's
+// mean over those pixels must be the crease's own (this frame's and the last's, rendered
+// without history), not the sphere's: a trail would shift the mean by what the sphere's
+// occlusion differs from the crease's.
+class TemporalSceneRays : public Temporal, public ::testing::WithParamInterface<AOMethod> {};
+
+TEST_P(TemporalSceneRays, AMovingSphereLeavesNoTrail) {
+    CSceneNode& sphere = sphereBeforeACrease();
+    const AOSettings on{.method = GetParam(), .samples = 128, .radius = 0.6f, .blur = false, .denoise = false, .temporal = true};
+    AOSettings off = on;
+    off.temporal = false;
+    r_->render(off);
+    const std::vector<float> background = r_->depth().pixels;
+    constexpr int kFrames = 6;
+    auto place = [&](int k) {
+        sphere.setTranslation({-0.6f + 0.12f * float(k), 0.4f, 0.1f});
+        r_->scene().update(double(k));
+    };
+    const auto [depth, accumulated] = accumulate(on, kFrames, place);
+    const std::vector<std::vector<float>> raw = withoutHistory(on, kFrames, place);
+    auto onSphere = [&](int f, std::size_t i) { return depth[std::size_t(f)][i] < background[i] - 0.05f; };
+    const int k = kFrames - 1;
+    std::size_t uncovered = 0;
+    double shift = 0, carried = 0;
+    for (std::size_t i = 0; i < accumulated.size(); ++i) {
+        if (!onSphere(k - 1, i) || onSphere(k, i)) continue;
+        const double fresh = raw[std::size_t(k)][i];
+        ++uncovered;
+        shift += double(accumulated[i]) - fresh;
+        carried += double(raw[std::size_t(k - 1)][i]) - fresh;
+    }
+    ASSERT_GT(uncovered, 30u) << "the sphere must uncover a band of the crease";
+    shift /= double(uncovered);
+    carried /= double(uncovered);
+    std::printf("[ info     ] %s: %zu pixels uncovered this frame: mean accumulated - this frame %+.4f; a trail would be %+.4f\n",
+                std::string(toString(GetParam())).c_str(), uncovered, shift, carried);
+    EXPECT_GT(std::abs(carried), 0.05) << "the sphere's occlusion must differ from the crease's for a trail to show";
+    EXPECT_LT(std::abs(shift), 0.25 * std::abs(carried)) << "the sphere's history stayed behind it";
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, TemporalSceneRays, ::testing::Values(AOMethod::RTAO, AOMethod::Hybrid),
+                         [](const auto& info) { return std::string(toString(info.param)); });
 
 // HAAO near is the same every frame for the same view: what an accumulated frame differs from
 // a frame rendered without history by is what the history carried over.
