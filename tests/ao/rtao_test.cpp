@@ -3,7 +3,8 @@
 // Embree, apps/tradeoff/ViewReference.h) on the Cornell box and on a Sponza view; the BVH
 // behind them (engine/ao/CSceneRays.h) follows the scene graph in the same frame, refits MD2
 // entities at the frame they draw, builds in the background, and exists only while a method
-// traces the scene.
+// traces the scene. The hybrid (--method hybrid) comes near the reference on the same views
+// with a share of the BVH rays, and counts that share.
 #include <gtest/gtest.h>
 
 #include <algorithm>
