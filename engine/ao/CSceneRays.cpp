@@ -23,18 +23,6 @@ bool samePose(const AnimationSample& a, const AnimationSample& b) {
     return a.frameA == b.frameA && a.frameB == b.frameB && a.blend == b.blend;
 }
 
-// Whether rays can be taken into the space of an instance with this transform
-// (BvhScene::buildTopLevel refuses the others).
-bool finite(const glm::mat4& m) {
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            if (!std::isfinite(m[c][r])) return false;
-    return true;
-}
-bool invertible(const glm::mat4& m) {
-    return finite(m) && glm::determinant(glm::mat3(m)) != 0.0f && finite(glm::inverse(m));
-}
-
 constexpr std::uint32_t kSlots[4] = {RTGI_BUF_BVH_NODES, RTGI_BUF_BVH_TRIANGLES, RTGI_BUF_BVH_TOP_NODES,
                                      RTGI_BUF_BVH_INSTANCES};
 constexpr const char* kLabels[4] = {"bvh.nodes", "bvh.triangles", "bvh.topNodes", "bvh.instances"};
@@ -127,7 +115,8 @@ void CSceneRays::update(CRenderContext& ctx, const CBasicSceneManager& scene, co
 void CSceneRays::gather(const CBasicSceneManager& scene, double sceneTime) {
     for (auto& [key, m] : meshes_) m->seen = false;
     instances_.clear();
-    auto entry = [&](const void* key, const std::shared_ptr<const void>& owner) -> Mesh* {
+    // The key's entry, and whether it is new (the caller then fills in what to build).
+    auto entry = [&](const void* key, const std::shared_ptr<const void>& owner) -> std::pair<Mesh*, bool> {
         auto it = meshes_.find(key);
         // A key whose owner is gone is another object at the same address: a new entry.
         if (it != meshes_.end() && it->second->owner.lock() != owner) {
@@ -141,34 +130,34 @@ void CSceneRays::gather(const CBasicSceneManager& scene, double sceneTime) {
             m->owner = owner;
             it = meshes_.emplace(key, std::move(m)).first;
             it->second->seen = true;
-            return it->second.get();   // the caller fills in what to build
+            return {it->second.get(), true};
         }
         it->second->seen = true;
-        return nullptr;
+        return {it->second.get(), false};
     };
     for (const DrawItem& item : scene.collect(Pass::Geometry)) {
         if (!item.entity || !item.entity->mesh) continue;
         const CMesh& mesh = *item.entity->mesh;
-        if (Mesh* m = entry(&mesh, item.entity->mesh)) {
+        const auto [m, fresh] = entry(&mesh, item.entity->mesh);
+        if (fresh) {
             m->name = mesh.label();
             m->positions.reserve(mesh.cpuVertices().size());
             for (const Vertex& v : mesh.cpuVertices()) m->positions.push_back(v.position);
             m->indices = mesh.cpuIndices();
         }
-        instances_.push_back({meshes_.at(&mesh).get(), item.world});
+        instances_.push_back({m, item.world});
     }
     for (const DrawItem& item : scene.collectAnimated(Pass::Geometry)) {
         if (!item.entity || !item.entity->animated) continue;
         const CAnimatedMesh& mesh = *item.entity->animated;
         const AnimationSample pose = item.entity->animation.sample(sceneTime);
-        if (Mesh* m = entry(item.entity, item.entity->animated)) {
+        const auto [m, fresh] = entry(item.entity, item.entity->animated);
+        if (fresh) {
             m->name = mesh.label();
             m->animated = &mesh;
             mesh.interpolatePositions(pose, m->positions);
             m->indices = mesh.cpuIndices();
-            m->posed = std::nullopt;
         }
-        Mesh* m = meshes_.at(item.entity).get();
         m->wanted = pose;
         instances_.push_back({m, item.world});
     }
@@ -274,7 +263,7 @@ void CSceneRays::buildTopLevel(const glm::dmat4& view) {
     for (const Instance& i : instances_) {
         if (!i.mesh->tree) continue;   // still building
         const glm::mat4 objectToView(view * glm::dmat4(i.world));
-        if (invertible(objectToView)) descs.push_back({i.mesh->index, objectToView});
+        if (bvh::traceableTransform(objectToView)) descs.push_back({i.mesh->index, objectToView});
     }
     try {
         scene_.buildTopLevel(descs);

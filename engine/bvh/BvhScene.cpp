@@ -40,6 +40,10 @@ Box transformBox(const glm::mat4& m, const Box& b) {
 
 } // namespace
 
+bool traceableTransform(const glm::mat4& m) {
+    return finite(m) && glm::determinant(glm::mat3(m)) != 0.0f && finite(glm::inverse(m));
+}
+
 Box rootBox(std::span<const BvhNode> nodes) {
     Box box{glm::vec3(std::numeric_limits<float>::max()), glm::vec3(std::numeric_limits<float>::lowest())};
     if (nodes.empty()) return box;
@@ -84,8 +88,7 @@ void BvhScene::buildTopLevel(std::span<const InstanceDesc> instances) {
             throw Error(who, "names mesh " + std::to_string(d.mesh) + "; the scene has " + std::to_string(meshes_.size()));
         if (!finite(d.objectToWorld)) throw Error(who, "transform has a non-finite entry");
         const glm::mat4 inverse = glm::inverse(d.objectToWorld);
-        if (!finite(inverse) || glm::determinant(glm::mat3(d.objectToWorld)) == 0.0f)
-            throw Error(who, "transform is not invertible (a zero scale?)");
+        if (!traceableTransform(d.objectToWorld)) throw Error(who, "transform is not invertible (a zero scale?)");
         const Range& r = meshes_[d.mesh];
         if (r.triangleCount == 0) continue;
         const glm::mat4 rows = glm::transpose(inverse);

@@ -66,6 +66,11 @@ private:
     std::vector<BvhInstance> instances_;
 };
 
+// Whether buildTopLevel takes an instance with this transform: every entry finite, a nonzero
+// linear part and a finite inverse (a ray can be taken into the instance's space). Callers
+// that would rather leave such an instance out than be refused ask this first.
+bool traceableTransform(const glm::mat4& objectToWorld);
+
 // The box a tree's root encloses (its empty leaves left out); min > max when it has no
 // triangles.
 Box rootBox(std::span<const BvhNode> nodes);

@@ -231,7 +231,7 @@ TEST_P(TemporalSceneRays, AMovingSphereLeavesNoTrail) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, TemporalSceneRays, ::testing::Values(AOMethod::RTAO, AOMethod::Hybrid),
-                         [](const auto& info) { return std::string(toString(info.param)); });
+                         [](const auto& i) { return std::string(toString(i.param)); });
 
 // HAAO near is the same every frame for the same view: what an accumulated frame differs from
 // a frame rendered without history by is what the history carried over.
