@@ -43,13 +43,15 @@ CLI::Option* addMethodOption(CLI::App& app, std::optional<ao::AOMethod>& method)
         ->type_name("M");
 }
 
-// One option per technique parameter (--falloff, --epsilon, ...), from the registry's
+// One option per technique parameter (--falloff, --falloff-range, ...), from the registry's
 // parameter table: a new technique's parameters reach the command line with no edit here.
+// The option is the scene-file key in kebab-case; the camelCase key itself, which once
+// leaked onto the command line, is refused with a message that names the new spelling.
 void addTechniqueOptions(CLI::App& app, ao::AOOverrides& given, const std::string& group) {
     for (const ao::ParameterSpec* p : ao::parameterTable()) {
-        std::string names = "--" + std::string(p->key);
-        if (!p->alias.empty()) names += ",--" + std::string(p->alias);
-        const std::string option = "--" + std::string(p->key);
+        const std::string option = "--" + ao::optionName(p->key);
+        std::string names = option;
+        if (!p->alias.empty()) names += ",--" + ao::optionName(p->alias);
         const CLI::Validator accepted(
             [p, option](std::string& text) -> std::string {
                 ao::AOOverrides scratch;
@@ -67,6 +69,10 @@ void addTechniqueOptions(CLI::App& app, ao::AOOverrides& given, const std::strin
             ->check(accepted)
             ->type_name(p->kind == ao::ParameterKind::Choice ? ao::choiceList(*p, "|", "|") : std::string("X"))
             ->group(group);
+        if (const std::string old = "--" + std::string(p->key); old != option)
+            app.add_option_function<std::string>(
+                   old, [old, option](const std::string&) { cli::usageError(old + " is spelled " + option + " now"); }, "")
+                ->group("");   // hidden from --help
     }
 }
 
@@ -214,7 +220,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
                           "the composite brightens AO by GTAO's multi-bounce fit to the albedo")
         ->group(aoGroup);
     cli::addChoice<ao::DebugView>(app, "--view", ao::debugViewNames(), [&](ao::DebugView v) { g.view = v; },
-                                  "final (default) | ao | normals | depth | albedo | bent (GTAO/bitmask with --bentNormals on)")
+                                  "final (default) | ao | normals | depth | albedo | bent (GTAO/bitmask with --bent-normals on)")
         ->type_name("V")
         ->group(aoGroup);
     app.add_option("--ao-out", o.aoOut, "also write the occlusion buffer alone (EXR: float; PNG: 16-bit)")

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "MachineLoad.h"
 #include "ProgramOptions.h"
 
 namespace fs = std::filesystem;
@@ -70,6 +71,7 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     CLI::Option* integrateOnly =
         app.add_flag("--integrate-only", o.integrateOnly, "fill the cache (references and limits of every view and target cell) and stop")
             ->excludes(fitOnly);
+    app.add_flag("--allow-load", o.allowLoad, std::string("a full run (not --quick, --fit-only, --integrate-only): ") + cli::kAllowLoadHelp);
     app.add_option("--cache", o.cacheDir, "reference and screen-space limit cache (default DIR/cache)")->type_name("DIR");
     CLI::Option* baseline =
         app.add_option("--baseline", o.baseline,

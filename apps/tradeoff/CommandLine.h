@@ -21,6 +21,7 @@ struct Options {
     std::vector<std::string> scenes{"sponza", "sibenik", "cornell"};
     int views = -1;   // -1: all in the file
     bool quick = false, fitOnly = false, integrateOnly = false;
+    bool allowLoad = false;   // a full (timed, reported) run on a busy machine
     int threads = 0;
     int minRays = 256, maxRays = 1024;
     int limitRays = 256;   // the screen-space limit marches the first this many of each pixel's reference rays

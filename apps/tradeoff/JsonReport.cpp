@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Format.h"
+#include "MachineLoad.h"
 #include "core/Numbers.h"
 #include "core/Error.h"
 
@@ -63,7 +64,8 @@ std::optional<BaselineComparison> writeTradeoffJson(const RunContext& ctx, const
     std::optional<BaselineComparison> against;
     if (ctx.baseline) against = compareWithBaseline(*ctx.baseline, measurementsOf({&jr, &jt}));
     json root = {{"tool", "rtgi-tradeoff"}, {"command", o.command},
-                 {"machine", {{"cpu", cpuModel()}, {"hardwareThreads", std::thread::hardware_concurrency()}, {"renderer", ctx.renderer}}},
+                 {"machine", {{"cpu", cpuModel()}, {"hardwareThreads", std::thread::hardware_concurrency()}, {"renderer", ctx.renderer},
+                              {"loadAverage", {{"start", ctx.loadAtStart}, {"end", cli::loadAverageText()}}}}},
                  {"options", {{"width", o.width}, {"height", o.height}, {"targetWidth", o.targetWidth}, {"targetHeight", o.targetHeight},
                               {"quick", o.quick}, {"minRays", o.minRays}, {"maxRays", o.maxRays}, {"limitRays", o.limitRays}, {"targetStdError", o.targetError},
                               {"warmupFrames", o.warmup}, {"timedFrames", o.frames}, {"radiusFractions", ctx.set.radiusFractions},

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "Format.h"
+#include "MachineLoad.h"
 #include "Plot.h"
 #include "core/Error.h"
 #include "core/Numbers.h"
@@ -36,7 +37,8 @@ void preamble(std::ostream& md, const RunContext& ctx, const RunRecord& record) 
     md << "# AO speed and accuracy\n\n";
     md << "Produced by `" << o.command << "` in " << fmt(seconds / 60.0, 1) << " minutes (" << fmt(integrateSeconds / 60.0, 1)
        << " of them integrating references and limits, before any timing) on " << cpuModel() << " (" << std::thread::hardware_concurrency()
-       << " hardware threads), " << ctx.renderer << ", " << o.width << "x" << o.height << ".\n\n";
+       << " hardware threads), " << ctx.renderer << ", " << o.width << "x" << o.height << "; load average (1/5/15 min) "
+       << ctx.loadAtStart << " at the start, " << cli::loadAverageText() << " at the end.\n\n";
     md << "Reference: ray-traced AO of the same eye-space triangles, pixels and geometric normals as the GPU frame (cosine-weighted rays "
        << "of length = AO radius, " << o.minRays << " to " << o.maxRays << " rays a pixel, target standard error " << o.targetError
        << "). Screen-space limit (engine/reference/ScreenSpaceLimit.h): the very same rays marched at pixel resolution against the "

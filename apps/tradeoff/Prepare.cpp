@@ -5,6 +5,7 @@
 
 #include "BuiltinBackends.h"
 #include "Format.h"
+#include "MachineLoad.h"
 #include "core/Error.h"
 #include "model/ModelFactory.h"
 
@@ -67,6 +68,7 @@ RunContext prepareRun(const Options& o) {
     RunContext ctx;
     ctx.options = o;
     ctx.start = std::chrono::steady_clock::now();
+    ctx.loadAtStart = cli::loadAverageText();
     ctx.set = loadViewSet(o.viewsFile);
     const std::vector<float>& fractions = ctx.set.radiusFractions;
     if (!o.baseline.empty()) {

@@ -24,6 +24,7 @@ namespace rtgi::tradeoff {
 struct RunContext {
     Options options;
     std::chrono::steady_clock::time_point start;   // the run's, for the reports' run time
+    std::string loadAtStart;                       // "0.31 0.80 1.02" (MachineLoad.h), in the reports
     ViewSet set;                                   // the views file (radius fractions, the split's reason)
     std::optional<BaselineRun> baseline;           // --baseline's run, its options checked against ours
     std::vector<Family> families;

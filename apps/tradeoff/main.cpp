@@ -28,6 +28,7 @@
 #include "Format.h"
 #include "Integrate.h"
 #include "JsonReport.h"
+#include "MachineLoad.h"
 #include "MarkdownReport.h"
 #include "PlotReport.h"
 #include "Prepare.h"
@@ -82,6 +83,12 @@ int main(int argc, char** argv) {
     if (auto exit = parse(argc, argv, options)) return *exit;
     try {
         if (!options.compare.empty()) return compareRuns(options);
+        // A full run's report is committed with its timings: not started on a busy machine.
+        const bool report = !options.quick && !options.fitOnly && !options.integrateOnly;
+        if (auto why = report ? rtgi::cli::busyMachine(options.allowLoad) : std::nullopt) {
+            std::cerr << "rtgi-tradeoff: " << *why << "\n";
+            return 1;
+        }
         return runAll(options);
     } catch (const UsageError& e) {
         std::cerr << "rtgi-tradeoff: " << e.what() << " (see rtgi-tradeoff --help)\n";

@@ -5,20 +5,16 @@
 //
 //     std::printf("load average: %s\n", rtgi::bench::loadAverage().c_str());
 //     const double t0 = rtgi::bench::processCpuMs();   // ... frames ...; processCpuMs() - t0
-#include <fstream>
 #include <string>
 
 #include <sys/resource.h>
 
+#include "MachineLoad.h"
+
 namespace rtgi::bench {
 
-// "1.02 2.24 4.18": the 1, 5 and 15 minute load averages (empty where /proc is absent).
-inline std::string loadAverage() {
-    std::ifstream in("/proc/loadavg");
-    std::string a, b, c;
-    in >> a >> b >> c;
-    return a + " " + b + " " + c;
-}
+// The 1, 5 and 15 minute load averages, "1.02 2.24 4.18" (MachineLoad.h).
+inline std::string loadAverage() { return cli::loadAverageText(); }
 
 // CPU time of the whole process, every thread (llvmpipe's rasterizer threads included), ms.
 inline double processCpuMs() {

@@ -27,6 +27,7 @@
 #include "BenchExtensions.h"
 #include "ao/techniques/TechniqueRegistry.h"
 #include "core/Numbers.h"
+#include "MachineLoad.h"
 #include "ProgramOptions.h"
 #include "frames/FrameRig.h"
 #include "frames/ProcessStats.h"
@@ -66,7 +67,7 @@ std::string thousands(std::size_t n) {
 struct Options {
     int frames = kPathFrames;
     std::uint32_t w = 512, h = 512;
-    bool scaling = true, extra = true;
+    bool scaling = true, extra = true, allowLoad = false;
     std::string write, save, before;
 };
 
@@ -95,6 +96,7 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
                           "leave out the HAAO and 1280x720 tables");
     app.add_option("--write", o.write, "also put the report into FILE, between its rtgi-bench markers")
         ->type_name("FILE");
+    app.add_flag("--allow-load", o.allowLoad, std::string("--write: ") + cli::kAllowLoadHelp);
     app.add_option("--save", o.save, "also write the per-pass medians and quartiles to FILE (JSON), for a later --before")
         ->type_name("FILE.json");
     app.add_option("--before", o.before,
@@ -124,6 +126,12 @@ constexpr int kTables = int(std::size(kRadii));
 int runTable(int argc, char** argv) {
     Options o;
     if (auto exit = parse(argc, argv, o)) return *exit;
+    // --write makes the committed report: refused on a busy machine before any work.
+    if (!o.write.empty())
+        if (auto why = cli::busyMachine(o.allowLoad)) {
+            std::fprintf(stderr, "rtgi-bench --thesis-table --write: %s\n", why->c_str());
+            return 1;
+        }
     // An unreadable --before file is refused before any frame is drawn.
     std::optional<PassRecord> before;
     if (!o.before.empty()) {

@@ -5,6 +5,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
+#include <utility>
+#include <vector>
 
 #include "ImageCompare.h"
 #include "RunProgram.h"
@@ -105,6 +108,33 @@ TEST(DemoTest, HelpListsEveryOption) {
           "--blur", "--no-blur", "--denoise", "--temporal", "--neighbourhood", "--precision", "--ao-resolution", "--ao-all-light", "--view",
           "--ao-out", "keys (window"})
         EXPECT_NE(help.output.find(option), std::string::npos) << option;
+}
+
+// One option style: every option --help lists is kebab-case, the technique parameters'
+// too (their scene-file keys are camelCase); the old camelCase spelling is refused with a
+// message naming the new one, and the new one is taken.
+TEST(DemoTest, EveryOptionIsKebabCase) {
+    auto help = runProgram(kDemo, {"--help"});
+    ASSERT_EQ(help.exitCode, 0);
+    const std::regex option("--[A-Za-z0-9][A-Za-z0-9-]*");
+    const std::regex kebab("--[a-z0-9]+(-[a-z0-9]+)*");
+    int seen = 0;
+    for (auto it = std::sregex_iterator(help.output.begin(), help.output.end(), option); it != std::sregex_iterator(); ++it, ++seen)
+        EXPECT_TRUE(std::regex_match(it->str(), kebab)) << it->str() << " in --help is not kebab-case";
+    EXPECT_GT(seen, 40);
+    for (const auto& [old, now] : std::vector<std::pair<std::string, std::string>>{
+             {"--falloffRange", "--falloff-range"}, {"--thinOccluder", "--thin-occluder"},
+             {"--radiusMultiplier", "--radius-multiplier"}, {"--coarseFactor", "--coarse-factor"},
+             {"--bentNormals", "--bent-normals"}, {"--depthMip", "--depth-mip"}, {"--hybridSteps", "--hybrid-steps"}}) {
+        SCOPED_TRACE(old);
+        EXPECT_NE(help.output.find(now), std::string::npos);
+        auto refused = runProgram(kDemo, {old, "1"});
+        EXPECT_EQ(refused.exitCode, 2) << refused.output;
+        EXPECT_NE(refused.output.find(old + " is spelled " + now + " now"), std::string::npos) << refused.output;
+    }
+    auto taken = runProgram(kDemo, {"--headless", "--size", "32x32", "--frames", "1", "--method", "gtao", "--falloff-range", "0.5",
+                                    "--thin-occluder", "0.25", "--bent-normals", "on", "--quiet"});
+    EXPECT_EQ(taken.exitCode, 0) << taken.output;
 }
 
 TEST(DemoTest, DenoiseAndTemporalAreOnOrOff) {

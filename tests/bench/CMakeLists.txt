@@ -1,6 +1,7 @@
 # Smoke tests of rtgi-bench's frame benchmarks (benchmarks/bench_frames.cpp), so the
 # harness cannot rot: one tiny Google Benchmark case on the built-in Park scene, and the
-# --thesis-table report in a quick variant (2 frames at 64x64, no scaling or extra tables).
+# --thesis-table report in a quick variant (2 frames at 64x64, no scaling or extra tables;
+# its --write is passed --allow-load on a machine made busy, so the override is tested too).
 # run_bench.sh passes on the bench's exit code alone (plus proof that the case ran); without
 # a GL device it skips, or fails under RTGI_STRICT=1.
 set(run_bench ${CMAKE_CURRENT_SOURCE_DIR}/run_bench.sh)
@@ -13,8 +14,9 @@ set_tests_properties(bench.frames.smoke PROPERTIES LABELS "bench" TIMEOUT 300 SK
 add_test(NAME bench.thesis_table.quick
   COMMAND ${run_bench} "Figure 11, reproduced" $<TARGET_FILE:rtgi-bench>
           --thesis-table --frames 2 --size 64x64 --no-scaling --no-extra
-          --write ${CMAKE_CURRENT_BINARY_DIR}/benchmarks-quick.md)
-set_tests_properties(bench.thesis_table.quick PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)
+          --write ${CMAKE_CURRENT_BINARY_DIR}/benchmarks-quick.md --allow-load)
+set_tests_properties(bench.thesis_table.quick PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "RTGI_QUIET_LOAD=-1")
 
 # The --thesis-table command line (no GL device needed) and Google Benchmark's flags beside it.
 add_test(NAME bench.thesis_table.command_line

@@ -8,7 +8,7 @@ bench="$1"
 fail() { echo "FAIL: $*"; exit 1; }
 
 help="$("$bench" --thesis-table --help 2>&1)" || fail "--thesis-table --help exited with $?"
-for option in --help --thesis-table --frames --size --no-scaling --no-extra --write --save --before; do
+for option in --help --thesis-table --frames --size --no-scaling --no-extra --write --allow-load --save --before; do
   grep -qF -- "$option" <<<"$help" || fail "--help does not list $option"
 done
 
@@ -38,6 +38,15 @@ for bad in "$tmp/missing.json" "$tmp/broken.json" "$tmp/other.json"; do
   grep -qF -- "--before $bad" <<<"$out" || fail "--before $bad: the message does not name the file: $out"
 done
 grep -qF -- "/format" <<<"$("$bench" --thesis-table --before "$tmp/other.json" 2>&1)" || fail "a foreign file's message does not name /format"
+
+# --write makes the committed report: on a busy machine (RTGI_QUIET_LOAD=-1 makes any load
+# one) it is refused before any GL work, naming the load and --allow-load, nothing written.
+out="$(RTGI_QUIET_LOAD=-1 "$bench" --thesis-table --frames 2 --size 64x64 --write "$tmp/report.md" 2>&1)"
+rc=$?
+((rc == 1)) || fail "--write on a busy machine exited with $rc, not 1: $out"
+grep -qF -- "the one-minute load average is" <<<"$out" || fail "the refusal does not name the load: $out"
+grep -qF -- "--allow-load" <<<"$out" || fail "the refusal does not name --allow-load: $out"
+[[ ! -e "$tmp/report.md" ]] || fail "a refused --write wrote $tmp/report.md"
 
 list="$("$bench" --benchmark_list_tests=true --benchmark_filter='^Frame/Smoke/' 2>&1)" ||
   fail "Google Benchmark's own flags were refused"

@@ -23,7 +23,7 @@ TEST(TradeoffCommandLine, HelpListsEveryOption) {
     for (const char* option : {"--help", "--out", "--size", "--scenes", "--views", "--quick", "--threads", "--min-rays",
                                "--max-rays", "--target-error", "--warmup", "--frames", "--views-file", "--scenes-dir",
                                "--target-size", "--fit-only", "--integrate-only", "--cache", "--limit-rays",
-                               "--baseline", "--compare", "exit codes"})
+                               "--baseline", "--compare", "--allow-load", "exit codes"})
         EXPECT_NE(help.output.find(option), std::string::npos) << option;
 }
 
@@ -45,6 +45,27 @@ TEST(TradeoffCommandLine, BadOptionsAreUsageErrorsNamingTheOption) {
         auto r = runProgram(kTradeoff, args);
         EXPECT_EQ(r.exitCode, 2) << named << ": " << r.output;
         EXPECT_NE(r.output.find(named), std::string::npos) << named << ": " << r.output;
+    }
+}
+
+// A full run makes the committed report: on a busy machine (RTGI_QUIET_LOAD=-1 makes
+// any load one) it refuses before it makes anything, naming the load and the override.
+// --quick, --fit-only and --allow-load go on (here to the unknown scene's usage error).
+TEST(TradeoffCommandLine, FullRunRefusesABusyMachine) {
+    const auto out = outputDir("TradeoffCommandLine") / "busy";
+    std::filesystem::remove_all(out);
+    const std::vector<std::string> busy{"RTGI_QUIET_LOAD=-1"};
+    auto refused = runProgram(kTradeoff, {"--out", out.string()}, busy);
+    EXPECT_EQ(refused.exitCode, 1) << refused.output;
+    EXPECT_NE(refused.output.find("the one-minute load average is"), std::string::npos) << refused.output;
+    EXPECT_NE(refused.output.find("--allow-load"), std::string::npos) << refused.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << "a refused run made " << out;
+    for (const auto& extra : std::vector<std::vector<std::string>>{{"--quick"}, {"--fit-only"}, {"--allow-load"}}) {
+        std::vector<std::string> args{"--out", out.string(), "--scenes", "nowhere"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        auto r = runProgram(kTradeoff, args, busy);
+        EXPECT_EQ(r.output.find("load average"), std::string::npos) << extra[0] << ": " << r.output;
+        EXPECT_NE(r.output.find("nowhere"), std::string::npos) << extra[0] << ": " << r.output;
     }
 }
 

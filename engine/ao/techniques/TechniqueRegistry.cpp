@@ -91,6 +91,19 @@ const ParameterSpec* findParameter(std::string_view key) {
     return nullptr;
 }
 
+std::string optionName(std::string_view key) {
+    std::string out;
+    for (const char c : key) {
+        if (c >= 'A' && c <= 'Z') {
+            if (!out.empty()) out += '-';
+            out += char(c - 'A' + 'a');
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
 std::string parameterError(const ParameterSpec& p, double v) {
     bool ok = std::isfinite(v) && v <= double(p.hi) && (p.loOpen ? v > double(p.lo) : v >= double(p.lo));
     if (ok && p.kind != ParameterKind::Number) ok = v == std::floor(v);

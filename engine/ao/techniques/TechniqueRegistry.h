@@ -42,6 +42,10 @@ std::string methodNameList(std::string_view separator = ", ");
 // Every technique parameter once, modules in order; its key is unique over all of them.
 std::vector<const ParameterSpec*> parameterTable();
 const ParameterSpec* findParameter(std::string_view keyOrAlias);
+// The command-line spelling of a scene-file key: camelCase to kebab-case, "falloffRange"
+// to "falloff-range" (without the leading "--"). One style for every program's options,
+// the scene files keeping the JSON convention.
+std::string optionName(std::string_view key);
 // Why `value` is refused ("must be >= 0"), or empty when it is accepted.
 std::string parameterError(const ParameterSpec& spec, double value);
 // A choice's value from its name, or -1; "square or random" for messages.
