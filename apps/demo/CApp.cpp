@@ -484,7 +484,7 @@ void CApp::update(double dt) {
     hotKeys();
     if (reference_) {
         if (demo_.waitReference) reference_->wait();
-        reference_->poll(camera(), int(viewport().width), int(viewport().height));
+        reference_->poll(camera(), int(renderViewport_.width), int(renderViewport_.height));
     }
     if (referencePicture_ >= 0 && !(reference_ && reference_->available())) {
         referenceNote_ = "no reference AO for this view: F9 computes it";
@@ -510,21 +510,51 @@ ao::CAORenderer& CApp::aoRenderer() {
     return *ao_;
 }
 
+RenderScaleOptions CApp::renderScaleOptions() {
+    // In a window the scale follows 30 fps unless told otherwise; headless (tests, reports)
+    // it stays 1, so every number measured there is a full-size frame's.
+    const bool follow = window().windowed() && !demo_.renderScale;
+    return {.scale = demo_.renderScale.value_or(1.0f), .targetFps = demo_.targetFps.value_or(follow ? 30.0 : 0.0)};
+}
+
+// The time from the last frame's start to this one's (all of it: the 3D frame, the
+// upscale, the overlay, the present) goes to the render scale.
+void CApp::timeFrame() {
+    const auto now = std::chrono::steady_clock::now();
+    if (lastFrameStart_) {
+        const double ms = std::chrono::duration<double, std::milli>(now - *lastFrameStart_).count();
+        const double seconds = std::chrono::duration<double>(now.time_since_epoch()).count();
+        // The scale holds while the reference AO of this view is computed or shown: it is of this size.
+        const bool hold = startReference_ || referencePicture_ >= 0 || (reference_ && reference_->running());
+        scaled_->frameTimed(ms, seconds, hold);
+        if (demo_.printRenderScale)
+            std::printf("rtgi-demo: frame %llu at %.3f s: %.2f ms, render scale %.4f%s\n",
+                        static_cast<unsigned long long>(timer().frame()), seconds, ms, double(scaled_->scale()),
+                        scaled_->settling() ? " (settling)" : "");
+    }
+    lastFrameStart_ = now;
+}
+
 void CApp::renderFrame(render::CRenderContext& ctx) {
+    if (!scaled_) scaled_ = std::make_unique<ScaledFrame>(device(), resources(), renderScaleOptions());
+    timeFrame();
+    const ScaledFrame::Target view = scaled_->target(viewport(), frameColor(), frameRenderTarget());
+    renderViewport_ = view.viewport;
     aoRenderer().setSettings(aoSettings_);
-    aoRenderer().render(ctx, scene(), camera(), viewport(), {frameColor(), frameRenderTarget()}, timer().timeSeconds());
+    aoRenderer().render(ctx, scene(), camera(), view.viewport, {view.colour, view.renderTarget}, timer().timeSeconds());
     if (startReference_) {
         startReference_ = false;
         if (!reference_) reference_ = std::make_unique<ReferenceView>(device(), resources());
         try {
-            reference_->start(aoRenderer(), scene(), camera(), int(viewport().width), int(viewport().height));
+            reference_->start(aoRenderer(), scene(), camera(), int(view.viewport.width), int(view.viewport.height));
         } catch (const std::exception& e) {
             referenceNote_ = std::string("reference AO: ") + e.what();
             std::fprintf(stderr, "rtgi-demo: reference AO: %s\n", e.what());
         }
     }
     if (referencePicture_ >= 0 && reference_)
-        reference_->draw(ctx, frameRenderTarget(), ReferenceView::Picture(referencePicture_));
+        reference_->draw(ctx, view.renderTarget, ReferenceView::Picture(referencePicture_));
+    scaled_->upscale(ctx, frameRenderTarget());
     if (overlay_) drawOverlay(ctx);
 }
 
@@ -543,6 +573,7 @@ void CApp::drawOverlay(render::CRenderContext& ctx) {
     lines.push_back(fmt("%.1f fps", timer().fps()) + fmt("  %.2f ms", timer().frameMilliseconds()) + "  " +
                     std::to_string(viewport().width) + "x" + std::to_string(viewport().height) + "  " +
                     std::to_string(scene().triangleCount()) + " triangles");
+    lines.push_back(scaled_->describe(viewport()));
     std::string passes = "GPU ms:";
     double total = 0;
     for (const auto& p : aoRenderer().passTimesMs()) passes += "  " + p.pass + fmt(" %.2f", p.ms), total += p.ms;
@@ -610,7 +641,7 @@ void CApp::shutdown() {
         // A run still going is cancelled (and says so); the GPU pictures go before the device.
         reference_->cancel();
         reference_->wait();
-        reference_->poll(camera(), int(viewport().width), int(viewport().height));
+        reference_->poll(camera(), int(renderViewport_.width), int(renderViewport_.height));
         reference_->release();
     }
     if (demo_.printCamera)

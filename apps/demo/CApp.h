@@ -3,14 +3,17 @@
 // CBasicApplication::createScene (the built-in room, a scene file, or a model file),
 // walks through it (keyboard and mouse), moves objects and lights, changes every AO
 // parameter by hot keys, draws a text overlay (CFont) and saves frames.
+#include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "AnisotropyProbe.h"
 #include "CommandLine.h"
 #include "ReferenceView.h"
+#include "ScaledFrame.h"
 #include "ao/CAORenderer.h"
 #include "app/CBasicApplication.h"
 #include "app/CFont.h"
@@ -64,6 +67,8 @@ private:
     std::string currentViewName() const;
     ao::AOSettings& aoSettings() { return aoSettings_; }
     ao::CAORenderer& aoRenderer();
+    RenderScaleOptions renderScaleOptions();
+    void timeFrame();
 
     DemoOptions demo_;
     ao::AOSettings aoSettings_;
@@ -84,6 +89,10 @@ private:
     bool startReference_ = false;             // F9 pressed: read the frame back once it is drawn
     int referencePicture_ = -1;               // -1: the renderer's view; else ReferenceView::Picture
     std::string referenceNote_;               // why 6 / 7 showed nothing
+    // The 3D frame's scale of the window (--render-scale, --target-fps); made on the first frame.
+    std::unique_ptr<ScaledFrame> scaled_;
+    CViewport renderViewport_;                // the last frame's 3D view: the scaled size
+    std::optional<std::chrono::steady_clock::time_point> lastFrameStart_;
     TextRect overlayBox_;
     bool overlayDrawn_ = false;
 };

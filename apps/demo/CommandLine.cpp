@@ -141,6 +141,17 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
                    "rendering backend: gl (default), null (draws nothing) or vulkan (headless; where built)")
         ->type_name("NAME");
     app.add_flag("--quiet", o.app.quiet, "no statistics line");
+    cli::addOptional(app, "--render-scale", o.renderScale,
+                     "render the 3D frame at S x the window's size, upscaled to it (0.25..1; default: 1 headless,\n"
+                     "chosen by --target-fps in a window)")
+        ->check(cli::number([](double v) { return v >= 0.25 && v <= 1; }, "in [0.25, 1]"))
+        ->type_name("S");
+    cli::addOptional(app, "--target-fps", o.targetFps,
+                     "choose the render scale every few frames to hold F fps (0: off; default 30 in a window,\n"
+                     "off headless and in benchmarks, so measured numbers stay comparable)")
+        ->check(cli::number([](double v) { return v >= 0 && v <= 1000; }, "in [0, 1000]"))
+        ->type_name("F");
+    app.add_flag("--print-render-scale", o.printRenderScale, "print each frame's render scale and time");
 
     const char* scene = "scene and camera";
     app.add_option("--scene", o.scene,

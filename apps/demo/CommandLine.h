@@ -30,6 +30,12 @@ struct DemoOptions {
     std::string animation;         // MD2 model file: what they play (empty: stand, or the first)
     bool cpuAnimation = false;     // MD2: AnimationPath::Cpu
     bool waitReference = false;    // --wait-reference: the frame after F9 waits for the reference AO
+    // The 3D frame at a scale of the window (ScaledFrame.h). Neither given: in a window the
+    // scale follows 30 fps, headless it is 1. --render-scale alone fixes it; --target-fps
+    // F > 0 lets it follow F (from --render-scale, else 1); --target-fps 0 fixes it.
+    std::optional<float> renderScale;
+    std::optional<double> targetFps;
+    bool printRenderScale = false; // print each frame's scale and time (tests, tuning)
 };
 
 // Fills `options`; std::nullopt when the demo should run, else the exit code to return

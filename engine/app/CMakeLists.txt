@@ -4,6 +4,7 @@
 find_package(Freetype REQUIRED)
 add_library(rtgi_app
   CBasicApplication.cpp
+  CDynamicResolution.cpp
   CFont.cpp
   CInputScript.cpp
   ImageFile.cpp

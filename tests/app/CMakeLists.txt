@@ -1,6 +1,6 @@
 # Tests of the programs as a user runs them (separate processes).
 rtgi_add_gtest(rtgi_app_tests
-  SOURCES demo_test.cpp demo_formats_test.cpp interactive_test.cpp reference_key_test.cpp
+  SOURCES demo_test.cpp demo_formats_test.cpp interactive_test.cpp reference_key_test.cpp render_scale_test.cpp
           anisotropy_choice_test.cpp RunProgram.cpp
   LIBS rtgi_image_compare rtgi_demo_anisotropy
   LABELS app)
@@ -11,8 +11,8 @@ add_test(NAME InstalledDemoRunsHeadless
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-output/install-staging)
 set_tests_properties(InstalledDemoRunsHeadless PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 300)
 
-# The input script parser alone (no program, no GL).
-rtgi_add_gtest(rtgi_input_script_tests SOURCES input_script_test.cpp LIBS rtgi_app)
+# The input script parser and the render scale's controller alone (no program, no GL).
+rtgi_add_gtest(rtgi_input_script_tests SOURCES input_script_test.cpp dynamic_resolution_test.cpp LIBS rtgi_app)
 
 # examples/minimal built against a fresh install, as another project builds it, and its
 # picture checked (minimal_example_test.sh).

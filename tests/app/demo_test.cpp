@@ -106,7 +106,7 @@ TEST(DemoTest, HelpListsEveryOption) {
           "--print-paths", "--wait-reference", "--backend", "--quiet", "--scene", "--data", "--camera", "--instances",
           "--animation", "--cpu-animation", "--method", "--samples", "--radius", "--falloff", "--epsilon", "--strength",
           "--blur", "--no-blur", "--denoise", "--temporal", "--neighbourhood", "--precision", "--ao-resolution", "--ao-all-light", "--view",
-          "--ao-out", "keys (window"})
+          "--ao-out", "--render-scale", "--target-fps", "--print-render-scale", "keys (window"})
         EXPECT_NE(help.output.find(option), std::string::npos) << option;
 }
 
@@ -193,8 +193,9 @@ TEST(DemoTest, GlfwWindowUnderXvfb) {
     const auto out = outputDir("DemoTest") / "window.png";
     std::filesystem::remove(out);
     // --no-overlay: a window shows the text overlay by default; headless frames have none.
+    // --render-scale 1: a window's scale follows the frame rate by default; headless it is 1.
     auto r = runProgram(kDemo, {"--context", "glfw", "--size", "256x256", "--frames", "30", "--fixed-step",
-                                "0.0166666666666666667", "--no-overlay", "--screenshot", out.string()});
+                                "0.0166666666666666667", "--no-overlay", "--render-scale", "1", "--screenshot", out.string()});
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("gl/glfw"), std::string::npos) << r.output;
     Image window;

@@ -32,10 +32,12 @@ fs::path writeScript(const std::string& name, const std::string& text) {
     return p;
 }
 
-// Headless (EGL) or a real GLFW window; a fixed step makes either reproducible.
+// Headless (EGL) or a real GLFW window; a fixed step makes either reproducible, and a
+// window's render scale held at 1 (by default it follows the frame rate) gives it the
+// headless frame's pixels.
 std::vector<std::string> base(bool window, const std::string& size = "256x192") {
     std::vector<std::string> a = {"--size", size, "--fixed-step", "0.0166666666666666667"};
-    if (window) a.insert(a.end(), {"--context", "glfw"});
+    if (window) a.insert(a.end(), {"--context", "glfw", "--render-scale", "1"});
     else a.insert(a.end(), {"--headless"});
     return a;
 }
