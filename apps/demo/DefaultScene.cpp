@@ -35,13 +35,15 @@ void buildDefaultScene(render::CRenderDevice& device, CBasicSceneManager& scene,
     auto pillar = CMesh::create(device, makeCylinder(0.45f, 6, 32), "pillar");
     for (int i = 0; i < 4; ++i) {
         auto& n = scene.root().addChild("pillar" + std::to_string(i));
-        n.setTranslation({-5.0f + 3.3f * float(i), 0, -5.5f});
+        n.setTranslation({-5.0f + 3.3f * float(i), 0, -7.05f});   // 0.35 from the back wall: a crease each
         n.addEntity({.mesh = pillar, .material = colored("stone", {0.75f, 0.72f, 0.68f})});
     }
 
     auto box = CMesh::create(device, makeBox({1, 1, 1}), "box");
-    const glm::vec3 boxes[][2] = {{{-3, 0.75f, -1}, {1.5f, 1.5f, 1.5f}}, {{-2.1f, 0.4f, 0.3f}, {0.8f, 0.8f, 0.8f}},
-                                  {{2.5f, 1, -2}, {2, 2, 1}}, {{6.8f, 0.6f, -6.8f}, {1.2f, 1.2f, 1.2f}}};
+    // Placed for the occlusion they show: the small box against the big one (a crease), the
+    // wide one on the floor, the green one in the room's corner (three faces meeting).
+    const glm::vec3 boxes[][2] = {{{-3, 0.75f, -1}, {1.5f, 1.5f, 1.5f}}, {{-1.85f, 0.4f, -0.55f}, {0.8f, 0.8f, 0.8f}},
+                                  {{2.5f, 1, -2}, {2, 2, 1}}, {{7.25f, 0.6f, -7.25f}, {1.2f, 1.2f, 1.2f}}};
     const glm::vec3 boxColors[] = {{0.8f, 0.3f, 0.25f}, {0.9f, 0.75f, 0.3f}, {0.3f, 0.5f, 0.8f}, {0.4f, 0.7f, 0.4f}};
     for (int i = 0; i < 4; ++i) {
         auto& n = scene.root().addChild("box" + std::to_string(i));
@@ -49,6 +51,15 @@ void buildDefaultScene(render::CRenderDevice& device, CBasicSceneManager& scene,
         n.setScale(boxes[i][1]);
         n.addEntity({.mesh = box, .material = colored("painted", boxColors[i])});
     }
+
+    // A bench: a slab on two blocks, dark underneath.
+    MeshData bench;
+    bench.append(makeBox({3.2f, 0.15f, 1.1f}), glm::translate(glm::mat4(1), {0, 0.75f, 0}));
+    for (float x : {-1.3f, 1.3f}) bench.append(makeBox({0.3f, 0.675f, 1.0f}), glm::translate(glm::mat4(1), {x, 0.3375f, 0}));
+    auto& benchNode = scene.root().addChild("bench");
+    benchNode.setTranslation({-4.0f, 0, 1.2f});
+    benchNode.setRotation(glm::angleAxis(0.3f, glm::vec3(0, 1, 0)));
+    benchNode.addEntity({.mesh = CMesh::create(device, bench, "bench"), .material = colored("wood", {0.55f, 0.4f, 0.28f})});
 
     auto sphere = CMesh::create(device, makeSphere(1, 48, 24), "sphere");
     auto& s1 = scene.root().addChild("sphere");
@@ -67,16 +78,18 @@ void buildDefaultScene(render::CRenderDevice& device, CBasicSceneManager& scene,
         n.setRotation(glm::angleAxis(a * 1.5f, glm::vec3(0, 1, 0)));
     });
 
-    scene.lights().push_back({.name = "key", .position = {3, 5, 4}, .color = {1.0f, 0.95f, 0.85f}, .intensity = 1.0f, .range = 30});
+    scene.lights().push_back({.name = "key", .position = {3, 5, 4}, .color = {1.0f, 0.95f, 0.85f}, .intensity = 0.6f, .range = 30});
     CLight moving{.name = "moving", .position = {0, 3, 0}, .color = {0.55f, 0.65f, 1.0f}, .intensity = 0.8f, .range = 14};
     moving.animator = [](CLight& l, double t) {
         const float a = float(t) * 0.6f;
         l.position = {4.5f * std::cos(a), 2.5f, 4.5f * std::sin(a) - 1.0f};
     };
     scene.lights().push_back(moving);
-    scene.ambientStrength = 0.45f;
+    // Ambient light is what AO darkens: enough of it that the occlusion reads in the final frame.
+    scene.ambientStrength = 0.75f;
 
-    camera.lookAt({0.0f, 4.2f, 11.0f}, {0.0f, 1.0f, -1.0f});
+    // Close enough that the contact shadows and creases are pixels wide, the corner in view.
+    camera.lookAt({0.5f, 2.8f, 6.8f}, {-0.6f, 0.6f, -2.5f});
 }
 
 } // namespace rtgi::demo
