@@ -4,7 +4,8 @@
 #   ./run.sh test                        the same set-up, then every test and the mutation run;
 #                                        exit code = result
 # Other verbs for developers: setup (install + build only), build, bench [rtgi-bench options],
-# mutations [NAME...] (break the code on purpose, the tests must notice: tests/mutations/).
+# mutations [NAME...] (break the code on purpose, the tests must notice: tests/mutations/),
+# pictures [--size WxH] [--out DIR] (the front page's pictures: scripts/pictures.sh).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -113,12 +114,17 @@ case "$verb" in
     exec "$build/benchmarks/rtgi-bench" "$@"
     ;;
   fuzz) exec "$root/fuzz/long.sh" "$@" ;;
+  pictures)
+    install_packages
+    configure_and_build
+    exec "$root/scripts/pictures.sh" --demo "$build/apps/demo/rtgi-demo" "$@"
+    ;;
   mutations)
     install_packages
     exec "$root/tests/mutations/mutate.sh" "$@"
     ;;
   *)
-    echo "usage: ./run.sh demo [rtgi-demo options] | ./run.sh test | ./run.sh setup | ./run.sh bench [options] | ./run.sh fuzz [SECONDS] | ./run.sh mutations [NAME...]" >&2
+    echo "usage: ./run.sh demo [rtgi-demo options] | ./run.sh test | ./run.sh setup | ./run.sh bench [options] | ./run.sh fuzz [SECONDS] | ./run.sh mutations [NAME...] | ./run.sh pictures [--size WxH] [--out DIR]" >&2
     exit 2
     ;;
 esac
