@@ -23,7 +23,7 @@ add_test(NAME MinimalExampleAgainstInstall
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/minimal_example_test.sh ${CMAKE_BINARY_DIR}
     ${CMAKE_BINARY_DIR}/test-output/minimal-example $<TARGET_FILE:rtgi-minimal-check>)
 set_tests_properties(MinimalExampleAgainstInstall PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 300)
-add_test(NAME ReadmeShowsMinimalExample
-  COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/minimal
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_example_test.cmake)
-set_tests_properties(ReadmeShowsMinimalExample PROPERTIES LABELS app)
+add_test(NAME EngineDocShowsMinimalExample
+  COMMAND ${CMAKE_COMMAND} -DPAGE=${PROJECT_SOURCE_DIR}/docs/engine.md -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/minimal
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_example_test.cmake)
+set_tests_properties(EngineDocShowsMinimalExample PROPERTIES LABELS app)
