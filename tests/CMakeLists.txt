@@ -41,7 +41,7 @@ function(rtgi_add_gtest name)
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600)
 endfunction()
 
-set(areas common core backend render model scene ao reference bvh app tradeoff md2 convert fuzz structure)
+set(areas common core backend render model scene ao reference bvh app tradeoff md2 convert fuzz structure docs)
 if(RTGI_BUILD_BENCHMARKS)
   list(APPEND areas bench)   # the smoke tests of rtgi-bench
 endif()

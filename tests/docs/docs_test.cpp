@@ -1,0 +1,165 @@
+// The pages as a reader follows them: every relative link and picture of README.md and
+// docs/*.md leads somewhere (a heading, where the link names one), README.md stays a front
+// page of at most 150 lines, and docs/demo.md names every option `rtgi-demo --help` prints.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "RunProgram.h"
+#include "TextFile.h"
+#include "TestPaths.h"
+
+namespace rtgi::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// README.md and the pages directly under docs/ (the generated reports' subfolders are theirs).
+std::vector<fs::path> pages() {
+    std::vector<fs::path> out{sourceDir() / "README.md"};
+    for (const auto& e : fs::directory_iterator(sourceDir() / "docs"))
+        if (e.is_regular_file() && e.path().extension() == ".md") out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// The text with code blocks and code spans blanked: `[&](int x)` in C++ is not a link.
+std::string withoutCode(const std::string& text) {
+    std::string out;
+    std::istringstream lines(text);
+    bool fenced = false;
+    for (std::string line; std::getline(lines, line);) {
+        const auto first = line.find_first_not_of(' ');
+        if (first != std::string::npos && line.compare(first, 3, "```") == 0) {
+            fenced = !fenced;
+            out += '\n';
+            continue;
+        }
+        if (!fenced) {
+            bool span = false;
+            for (char& c : line) {
+                if (c == '`') span = !span;
+                if (span || c == '`') c = ' ';
+            }
+            out += line;
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+// A heading's anchor as GitHub makes it: lower case, punctuation dropped, spaces to hyphens.
+std::set<std::string> anchors(const std::string& text) {
+    std::set<std::string> out;
+    std::istringstream lines(withoutCode(text));
+    for (std::string line; std::getline(lines, line);) {
+        if (line.empty() || line[0] != '#') continue;
+        const auto start = line.find_first_not_of('#');
+        if (start == std::string::npos || line[start] != ' ') continue;
+        std::string slug;
+        for (char c : line.substr(start + 1)) {
+            const auto u = static_cast<unsigned char>(c);
+            if (std::isalnum(u) && u < 0x80) slug += char(std::tolower(u));
+            else if (c == ' ' || c == '-') slug += '-';
+            else if (c == '_') slug += '_';
+        }
+        out.insert(slug);
+    }
+    return out;
+}
+
+// Link and picture targets: [text](target), ![alt](target "title"), <img src="target">, [ref]: target.
+std::vector<std::string> targets(const std::string& text) {
+    static const std::regex inlineLink(R"re(\]\(\s*<?([^)\s>]+)>?(?:\s+"[^"]*")?\s*\))re");
+    static const std::regex image(R"re(<img\s[^>]*src\s*=\s*"([^"]+)")re");
+    static const std::regex reference(R"((?:^|\n)\s*\[[^\]]+\]:\s*(\S+))");
+    const std::string t = withoutCode(text);
+    std::vector<std::string> out;
+    for (const std::regex* re : {&inlineLink, &image, &reference})
+        for (std::sregex_iterator i(t.begin(), t.end(), *re), end; i != end; ++i) out.push_back((*i)[1]);
+    return out;
+}
+
+bool external(const std::string& target) {
+    static const std::regex scheme("^[A-Za-z][A-Za-z0-9+.-]*:");
+    return std::regex_search(target, scheme);
+}
+
+TEST(Docs, EveryRelativeLinkAndPictureExists) {
+    std::size_t checked = 0;
+    for (const fs::path& page : pages()) {
+        const std::string text = readTextFile(page);
+        for (const std::string& target : targets(text)) {
+            if (external(target)) continue;
+            ++checked;
+            const auto hash = target.find('#');
+            const std::string file = target.substr(0, hash), anchor = hash == std::string::npos ? "" : target.substr(hash + 1);
+            const fs::path resolved = file.empty() ? page : (page.parent_path() / file).lexically_normal();
+            const std::string where = page.lexically_relative(sourceDir()).string() + " links to " + target;
+            if (!fs::exists(resolved)) {
+                ADD_FAILURE() << where << ": there is no " << resolved;
+                continue;
+            }
+            if (!anchor.empty() && resolved.extension() == ".md") {
+                EXPECT_TRUE(anchors(readTextFile(resolved)).count(anchor)) << where << ": no heading of " << resolved << " has that anchor";
+            }
+        }
+    }
+    EXPECT_GT(checked, 10u) << "hardly any links found: is the link parser broken?";
+}
+
+TEST(Docs, ReadmeIsAFrontPageOfAtMost150Lines) {
+    const std::string text = readTextFile(sourceDir() / "README.md");
+    const auto lines = std::count(text.begin(), text.end(), '\n') + (!text.empty() && text.back() != '\n');
+    EXPECT_LE(lines, 150) << "README.md is the front page: move the details to a page under docs/";
+}
+
+// "--fooBar" is written "--foo-bar" in the docs (the command line's spelling; scene files keep
+// the camelCase keys), so an option printed either way is found.
+std::string kebab(const std::string& option) {
+    std::string out;
+    for (char c : option) {
+        if (std::isupper(static_cast<unsigned char>(c))) out += '-', out += char(std::tolower(static_cast<unsigned char>(c)));
+        else out += c;
+    }
+    return out;
+}
+
+// The options of --help: a line that starts "  -" names one or more, comma-separated, each
+// possibly followed by "{default}", ":{choices}" or a value name after a blank.
+std::vector<std::string> helpOptions(const std::string& help) {
+    std::vector<std::string> out;
+    std::istringstream lines(help);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("  -", 0) != 0) continue;
+        std::string names = line.substr(2, line.find(' ', 2) - 2);
+        std::istringstream parts(names);
+        for (std::string name; std::getline(parts, name, ',');) {
+            name = name.substr(0, name.find_first_of("{:"));
+            if (!name.empty() && name[0] == '!') name.erase(0, 1);
+            if (name.size() > 1) out.push_back(name);
+        }
+    }
+    return out;
+}
+
+TEST(Docs, DemoPageNamesEveryOptionOfTheHelp) {
+    const ProgramResult help = runProgram(demoPath(), {"--help"});
+    ASSERT_EQ(help.exitCode, 0) << help.output;
+    const std::vector<std::string> options = helpOptions(help.output);
+    ASSERT_GT(options.size(), 40u) << "too few options parsed from --help:\n" << help.output;
+    const std::string page = readTextFile(sourceDir() / "docs/demo.md");
+    for (const std::string& option : options) {
+        const std::regex named("(^|[^A-Za-z0-9-])" + kebab(option) + "($|[^A-Za-z0-9-])");
+        EXPECT_TRUE(std::regex_search(page, named)) << "docs/demo.md does not name " << kebab(option)
+                                                    << " (rtgi-demo --help prints " << option << ")";
+    }
+}
+
+} // namespace
+} // namespace rtgi::test
