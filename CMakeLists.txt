@@ -1,5 +1,5 @@
 # rtgi: real-time global illumination after Zigo (2008). One project; the layout is
-# apps -> engine -> render interface <- backends (see README.md).
+# apps -> engine -> render interface <- backends (see docs/engine.md).
 cmake_minimum_required(VERSION 3.20)
 project(rtgi VERSION 0.1.0 LANGUAGES C CXX)
 

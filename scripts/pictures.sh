@@ -110,8 +110,8 @@ builtin_row() {
     "$(method_of "$tmp/builtin-ao.log")" >>"$tmp/pictures.tsv"
 }
 
-for method in ssao gtao; do row Sponza sponza/sponza.obj "$method"; done
-for method in ssao gtao; do row Sibenik sibenik/sibenik.obj "$method"; done
+for method in ssao gtao rtao; do row Sponza sponza/sponza.obj "$method"; done
+for method in ssao gtao rtao; do row Sibenik sibenik/sibenik.obj "$method"; done
 builtin_row
 
 # The block: a line of what the tiles are, then each picture with its caption under it.

@@ -128,7 +128,8 @@ TEST(DemoTest, EveryOptionIsKebabCase) {
              {"--bentNormals", "--bent-normals"}, {"--depthMip", "--depth-mip"}, {"--hybridSteps", "--hybrid-steps"}}) {
         SCOPED_TRACE(old);
         EXPECT_NE(help.output.find(now), std::string::npos);
-        auto refused = runProgram(kDemo, {old, "1"});
+        // A run that takes the old spelling is short: one frame of 16x16.
+        auto refused = runProgram(kDemo, {old, "1", "--headless", "--size", "16x16", "--frames", "1", "--quiet"});
         EXPECT_EQ(refused.exitCode, 2) << refused.output;
         EXPECT_NE(refused.output.find(old + " is spelled " + now + " now"), std::string::npos) << refused.output;
     }

@@ -119,17 +119,6 @@ TEST(Docs, ReadmeIsAFrontPageOfAtMost150Lines) {
     EXPECT_LE(lines, 150) << "README.md is the front page: move the details to a page under docs/";
 }
 
-// "--fooBar" is written "--foo-bar" in the docs (the command line's spelling; scene files keep
-// the camelCase keys), so an option printed either way is found.
-std::string kebab(const std::string& option) {
-    std::string out;
-    for (char c : option) {
-        if (std::isupper(static_cast<unsigned char>(c))) out += '-', out += char(std::tolower(static_cast<unsigned char>(c)));
-        else out += c;
-    }
-    return out;
-}
-
 // The options of --help: a line that starts "  -" names one or more, comma-separated, each
 // possibly followed by "{default}", ":{choices}" or a value name after a blank.
 std::vector<std::string> helpOptions(const std::string& help) {
@@ -155,9 +144,8 @@ TEST(Docs, DemoPageNamesEveryOptionOfTheHelp) {
     ASSERT_GT(options.size(), 40u) << "too few options parsed from --help:\n" << help.output;
     const std::string page = readTextFile(sourceDir() / "docs/demo.md");
     for (const std::string& option : options) {
-        const std::regex named("(^|[^A-Za-z0-9-])" + kebab(option) + "($|[^A-Za-z0-9-])");
-        EXPECT_TRUE(std::regex_search(page, named)) << "docs/demo.md does not name " << kebab(option)
-                                                    << " (rtgi-demo --help prints " << option << ")";
+        const std::regex named("(^|[^A-Za-z0-9-])" + option + "($|[^A-Za-z0-9-])");
+        EXPECT_TRUE(std::regex_search(page, named)) << "docs/demo.md does not name " << option << ", which rtgi-demo --help prints";
     }
 }
 
