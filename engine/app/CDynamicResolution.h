@@ -11,9 +11,13 @@
 //
 // The rule, so the picture does not pump:
 //  - the scale lies on a grid of `step` (1/16 by default) within [minScale, maxScale];
+//  - the cost model is time = fixed + perPixel × scale², fitted to the last median measured
+//    at each scale (before two scales are known, fixed = 0: all of it pixel-bound), so the
+//    present, the overlay and the upscale, which do not shrink with the scale, are not
+//    mistaken for pixels;
 //  - while settling (the first settleSeconds, and again after the frame time left the
-//    target by a factor of two: a new method, a new scene) it jumps straight to the scale
-//    the pixel-bound cost model (time proportional to scale squared) predicts;
+//    target by a factor of two: a new method, a new scene; the fit starts again then) it
+//    jumps straight to the scale the model predicts;
 //  - once settled it moves one step at a time, at least holdSeconds after the last change:
 //    down when the frame is slower than the target, up only when the model says the next
 //    step up would still leave headroom (upHeadroom of the target's time).
@@ -21,6 +25,7 @@
 // decideSeconds of them); the first frame after a change, which pays for the new targets,
 // is not counted.
 #include <cstdint>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -53,12 +58,22 @@ public:
     bool settling() const { return settling_; }
 
 private:
+    struct CostModel {
+        double fixedMs = 0, perPixelMs = 0;   // time = fixedMs + perPixelMs * scale^2
+        double at(float scale) const { return fixedMs + perPixelMs * double(scale) * double(scale); }
+        float scaleFor(double ms) const;
+    };
     float snap(float s) const;
     bool change(float to, double now);
+    CostModel fit() const;
 
     DynamicResolutionOptions options_;
     float scale_ = 1;
     std::vector<double> window_;   // frame times since the last decision
+    struct Seen {
+        double ms = 0, at = 0;    // the median frame time measured, and when
+    };
+    std::map<int, Seen> seen_;     // grid step -> the last median measured there
     double start_ = -1, windowStart_ = 0, lastChange_ = -1e30, settleUntil_ = 0;
     bool settling_ = true, skipNext_ = false;
 };

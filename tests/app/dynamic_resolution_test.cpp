@@ -57,6 +57,20 @@ TEST(DynamicResolution, SettlesNearTheTargetAndThenHoldsStill) {
     EXPECT_LE(later.size(), 1u) << "the scale kept moving on a steady load";
 }
 
+// Much of the frame does not shrink with the scale (the present, the overlay, the upscale).
+// Settled low on a machine that was busy at first, the fitted model sees that a step up
+// costs less than the pixel-bound guess says, and climbs back once the machine is quiet.
+TEST(DynamicResolution, ACostThatDoesNotScaleIsNotTakenForPixels) {
+    CDynamicResolution dr({.targetFps = 30});
+    Machine busy{.fixedMs = 28, .fullFrameMs = 180};
+    double now = 0;
+    run(dr, busy, now, 3.0);
+    Machine quiet{.fixedMs = 14, .fullFrameMs = 90};
+    run(dr, quiet, now, 12.0);
+    EXPECT_GE(fps(quiet, dr.scale()), 30.0) << "scale " << dr.scale();
+    EXPECT_LT(fps(quiet, dr.scale() + dr.options().step), 30.0 / 0.85) << "scale " << dr.scale() << ": one step up would still do";
+}
+
 TEST(DynamicResolution, OnceSettledItMovesOneStepAtMostEveryHoldSeconds) {
     CDynamicResolution dr({.targetFps = 30});
     Machine m{.noise = 0.35};   // a loaded machine: frame times all over the place

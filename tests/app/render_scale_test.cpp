@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -78,8 +79,13 @@ TEST(RenderScale, AFixedScaleIsUpscaledToTheFrame) {
 
 TEST(RenderScale, AWindowFollowsTheTargetFrameRateWithoutPumping) {
     if (!haveDisplay()) RTGI_SKIP_MISSING() << "no X display (run under xvfb-run: ./run.sh test does)";
-    // The built-in scene at 1280x720 and the default target (30 fps): six seconds or so.
-    auto r = runProgram(kDemo, {"--context", "glfw", "--size", "1280x720", "--frames", "200", "--print-render-scale"});
+    // The built-in scene at 1280x720 and the default target (30 fps), six seconds or so, the
+    // user walking forward and turning for a while in the middle of it (the frame's cost moves).
+    const auto script = outputDir("RenderScale") / "walk.txt";
+    std::ofstream(script) << "60 key W down\n100 key W up\n100 button right down\n101 mouse 150 0\n120 mouse -150 0\n"
+                             "121 button right up\n";
+    auto r = runProgram(kDemo, {"--context", "glfw", "--size", "1280x720", "--frames", "200", "--print-render-scale", "--script",
+                                script.string()});
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const auto lines = scaleLines(r.output);
     ASSERT_GT(lines.size(), 150u) << r.output;
