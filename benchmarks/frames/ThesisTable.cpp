@@ -123,6 +123,21 @@ constexpr RadiusTable kRadii[] = {{"thesis-radius", "the thesis's AO radius"},
                                   {"diagonal-3", "an AO radius of 3 % of the diagonal"}};
 constexpr int kTables = int(std::size(kRadii));
 
+// The every-method table: a frame of the ray-marching methods takes seconds on llvmpipe at
+// 1280x720, so a cell gets as many of --frames as fit in kCellBudgetMs (at least
+// kMinCellFrames, after one warm-up frame), judged by a two-frame probe; every other cell gets
+// them all. The frame count is in the cell.
+constexpr double kCellBudgetMs = 8000;
+constexpr int kMinCellFrames = 3;
+
+int cellFrames(FrameRig& rig, BenchScene& scene, const ao::AOSettings& s, std::uint32_t w, std::uint32_t h, float radius,
+               int frames) {
+    if (frames <= kMinCellFrames) return frames;
+    const FrameStats probe = rig.run(scene, s, w, h, {.warmup = 1, .frames = 2, .staticFrame = true, .radius = radius});
+    const int fit = int(kCellBudgetMs / std::max(probe.medianMs, 1e-3));
+    return std::clamp(fit, kMinCellFrames, frames);
+}
+
 int runTable(int argc, char** argv) {
     Options o;
     if (auto exit = parse(argc, argv, o)) return *exit;
@@ -291,7 +306,9 @@ int runTable(int argc, char** argv) {
             if (t.method != ao::AOMethod::SSAO) ms.push_back({std::string(t.label), {.method = t.method, .samples = 16}});
         const std::pair<std::uint32_t, std::uint32_t> sizes[] = {{o.w, o.h}, {1280, 720}};
         md << "### Every method at " << size << " and 1280×720 (thesis radius; fps, median frame ms; HAAO gathers "
-           << "16 pixels; AO pass GPU ms in brackets, and for RTAO the CPU ms of its BVH's top level, refits and uploads)\n\n| scene | size |";
+           << "16 pixels; AO pass GPU ms in brackets, and for RTAO the CPU ms of its BVH's top level, refits and uploads; a cell "
+           << "whose frames take seconds here gets as many of the " << o.frames << " frames as fit in "
+           << fmt("%.0f", kCellBudgetMs / 1000.0) << " s, at least " << kMinCellFrames << " after one warm-up frame, and says how many)\n\n| scene | size |";
         for (const auto& m : ms) md << " " << m.name << " |";
         md << "\n| --- | --- |";
         for (std::size_t i = 0; i < std::size(ms); ++i) md << " --- |";
@@ -303,10 +320,15 @@ int runTable(int argc, char** argv) {
                 md << "| " << kThesis[r].name << " | " << w << "×" << h << " |";
                 for (std::size_t i = 0; i < std::size(ms); ++i) {
                     FrameStats st;
+                    int frames = o.frames;
                     if (w == o.w && h == o.h && i < 4) st = cells[0][r][i].st;
                     else {
-                        progress(s->name + " " + ms[i].name + " " + std::to_string(w) + "x" + std::to_string(h));
-                        st = rig->run(*s, ms[i].s, w, h, {.warmup = 5, .frames = o.frames, .stride = stride, .radius = radius(0, r)});
+                        frames = cellFrames(*rig, *s, ms[i].s, w, h, radius(0, r), o.frames);
+                        progress(s->name + " " + ms[i].name + " " + std::to_string(w) + "x" + std::to_string(h) + ", " +
+                                 std::to_string(frames) + " frames");
+                        const int cellStride = std::max(1, kPathFrames / frames);
+                        st = rig->run(*s, ms[i].s, w, h,
+                                      {.warmup = frames < o.frames ? 1 : 5, .frames = frames, .stride = cellStride, .radius = radius(0, r)});
                     }
                     double aoMs = 0;   // the technique's own passes
                     for (const auto& [pass, passMs] : st.passMs)
@@ -314,7 +336,8 @@ int runTable(int argc, char** argv) {
                     // A method that traces the scene: its BVH's CPU work a frame beside the GPU passes.
                     const std::string bvh = st.bvhCpuSpread.median > 0 ? fmt(" + BVH CPU %.2f", st.bvhCpuSpread.median) : "";
                     md << " " << fmt("%.0f", 1000.0 / std::max(st.medianMs, 1e-9)) << " / " << fmt("%.1f ms", st.medianMs)
-                       << " [" << fmt("%.1f", aoMs) << bvh << "] |";
+                       << " [" << fmt("%.1f", aoMs) << bvh << "]" << (frames < o.frames ? " (" + std::to_string(frames) + " frames)" : "")
+                       << " |";
                 }
                 md << "\n";
             }

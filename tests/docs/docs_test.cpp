@@ -1,11 +1,13 @@
 // The pages as a reader follows them: every relative link and picture of README.md and
-// docs/*.md leads somewhere (a heading, where the link names one), README.md stays a front
-// page of at most 150 lines, and docs/demo.md names every option `rtgi-demo --help` prints.
+// docs/*.md leads somewhere (a heading, where the link names one), every file of the tree a
+// code span names is there, README.md stays a front page of at most 150 lines, and
+// docs/demo.md names every option `rtgi-demo --help` prints.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -111,6 +113,47 @@ TEST(Docs, EveryRelativeLinkAndPictureExists) {
         }
     }
     EXPECT_GT(checked, 10u) << "hardly any links found: is the link parser broken?";
+}
+
+// The code spans outside code blocks: `engine/app/CFont.h` is a file the page names.
+std::vector<std::string> codeSpans(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream lines(text);
+    bool fenced = false;
+    for (std::string line; std::getline(lines, line);) {
+        const auto first = line.find_first_not_of(' ');
+        if (first != std::string::npos && line.compare(first, 3, "```") == 0) fenced = !fenced;
+        if (fenced) continue;
+        for (std::size_t open = line.find('`'); open != std::string::npos;) {
+            const std::size_t close = line.find('`', open + 1);
+            if (close == std::string::npos) break;
+            out.push_back(line.substr(open + 1, close - open - 1));
+            open = line.find('`', close + 1);
+        }
+    }
+    return out;
+}
+
+// A path in the tree, as a page writes it in a code span: one word under a top-level folder
+// of the checkout, no wildcard or placeholder (`tests/mutations/*.txt`, `<prefix>/lib`); a
+// ":line" or ":symbol" after it is dropped.
+std::optional<std::string> treePath(std::string span) {
+    static const std::regex path(R"(^(engine|apps|backends|tests|shaders|scripts|docs|benchmarks|scenes|cmake|examples|fuzz|\.ci)/[A-Za-z0-9_./+-]*$)");
+    span = span.substr(0, span.find(':'));
+    if (!std::regex_match(span, path)) return std::nullopt;
+    return span;
+}
+
+TEST(Docs, EveryFileACodeSpanNamesExists) {
+    std::size_t checked = 0;
+    for (const fs::path& page : pages())
+        for (const std::string& span : codeSpans(readTextFile(page)))
+            if (const auto file = treePath(span)) {
+                ++checked;
+                EXPECT_TRUE(fs::exists(sourceDir() / *file))
+                    << page.lexically_relative(sourceDir()).string() << " names `" << span << "`, which is not in the tree";
+            }
+    EXPECT_GT(checked, 20u) << "hardly any file names found: is the span parser broken?";
 }
 
 TEST(Docs, ReadmeIsAFrontPageOfAtMost150Lines) {
