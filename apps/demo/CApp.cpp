@@ -506,7 +506,13 @@ std::string CApp::selectionText() const {
 }
 
 ao::CAORenderer& CApp::aoRenderer() {
-    if (!ao_) ao_ = std::make_unique<ao::CAORenderer>(device(), resources());
+    if (!ao_) {
+        ao_ = std::make_unique<ao::CAORenderer>(device(), resources());
+        // Headless, frame N is the same picture every run: a method that traces the scene
+        // waits for its BVH rather than showing the frames before it is built. A window keeps
+        // drawing meanwhile (the overlay says the build is under way).
+        ao_->waitForSceneBuild = !window().windowed();
+    }
     return *ao_;
 }
 

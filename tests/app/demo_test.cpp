@@ -63,6 +63,23 @@ TEST(DemoTest, FrameNIsTheSamePictureEveryRun) {
         << "frames 17 and 60 look the same: the moving light and object did not move";
 }
 
+// A method that traces the scene builds its BVH in the background; headless, the first frame
+// waits for it, so frame 1 already shows the occlusion (and is the same picture every run).
+TEST(DemoTest, HeadlessSceneRaysWaitForTheirBvh) {
+    const auto out = outputDir("DemoTest") / "rtao-frame1.png";
+    std::filesystem::remove(out);
+    auto r = runProgram(kDemo, {"--headless", "--size", "64x48", "--frames", "1", "--method", "rtao", "--samples", "4", "--view", "ao",
+                                "--screenshot", out.string(), "--quiet"});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    Image ao;
+    ASSERT_TRUE(loadPng(out, ao));
+    double occlusion = 0;
+    for (int y = 0; y < ao.height; ++y)
+        for (int x = 0; x < ao.width; ++x) occlusion += 255.0 - double(ao.at(x, y)[0]);
+    occlusion /= double(ao.width) * double(ao.height) * 255.0;
+    EXPECT_GT(occlusion, 0.02) << "frame 1 of rtao shows no occlusion: it did not wait for the scene's BVH";
+}
+
 TEST(DemoTest, PrintsOneLineOfStatistics) {
     auto r = runProgram(kDemo, {"--headless", "--size", "64x64", "--frames", "3"});
     ASSERT_EQ(r.exitCode, 0) << r.output;
