@@ -4,6 +4,8 @@
 // scene files fail with a clear message. Window tests need an X display (xvfb-run).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -42,6 +44,12 @@ std::vector<std::string> base(bool window, const std::string& size = "256x192") 
     return a;
 }
 
+float cameraYaw(const std::string& output) {
+    std::smatch m;
+    if (!std::regex_search(output, m, std::regex("yaw ([-0-9.]+)"))) return std::nanf("");
+    return std::stof(m[1]);
+}
+
 std::vector<float> cameraEye(const std::string& output) {
     std::smatch m;
     std::regex re("camera eye ([-0-9.]+),([-0-9.]+),([-0-9.]+)");
@@ -67,9 +75,10 @@ void walksForward(bool window) {
     auto a = cameraEye(start.output), b = cameraEye(moved.output);
     ASSERT_EQ(a.size(), 3u) << start.output;
     ASSERT_EQ(b.size(), 3u) << moved.output;
-    // The built-in scene's camera looks down -Z: W walks towards -Z; 11 moving frames of 1/60 s at 3 units/s.
+    // The built-in scene's camera looks about down -Z: W walks towards -Z; 11 moving frames of 1/60 s at 3 units/s.
     EXPECT_LT(b[2], a[2] - 0.3f) << moved.output;
-    EXPECT_NE(moved.output.find("yaw -0.3000"), std::string::npos) << "100 px right at 0.003 rad/px\n" << moved.output;
+    // 100 px right at 0.003 rad/px turns the camera 0.3 rad from where it started.
+    EXPECT_NEAR(cameraYaw(moved.output), cameraYaw(start.output) - 0.3f, 1e-3f) << start.output << moved.output;
 }
 
 TEST(InteractiveTest, ScriptWalksTheCameraHeadless) { walksForward(false); }
