@@ -10,7 +10,7 @@ target_include_directories(rtgi_demo_anisotropy PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(rtgi_demo_anisotropy PUBLIC rtgi_app)
 rtgi_warnings(rtgi_demo_anisotropy)
 
-add_executable(rtgi-demo main.cpp CApp.cpp CommandLine.cpp ReferenceView.cpp ScaledFrame.cpp)
+add_executable(rtgi-demo main.cpp CApp.cpp CommandLine.cpp ReferenceView.cpp ScaledFrame.cpp FullScreenImage.cpp)
 target_link_libraries(rtgi-demo PRIVATE rtgi_app rtgi_backends rtgi_tradeoff rtgi_demo_scene rtgi_demo_anisotropy rtgi_cli)
 rtgi_warnings(rtgi-demo)
 install(TARGETS rtgi-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,8 +12,6 @@
 #include "reference/HeatMap.h"
 #include "reference/ReferenceAO.h"
 #include "render/CRenderContext.h"
-#include "render/CShaderSource.h"
-#include "slots.glsl"
 
 namespace fs = std::filesystem;
 
@@ -184,27 +182,8 @@ void ReferenceView::poll(const CCamera& camera, int width, int height) {
 void ReferenceView::draw(render::CRenderContext& ctx, render::RenderTargetViewHandle target, Picture picture) {
     const int p = int(picture);
     if (!ready_ || !views_[p]) return;
-    if (!pipeline_) {
-        render::ProgramDesc pd = render::loadProgramSources(resources_, "fullscreen.vert", "image.frag");
-        pd.label = "demo.image";
-        program_ = device_.createProgram(pd);
-        if (!program_) throw Error("fullscreen.vert + image.frag", "shader program failed to build (see the log)");
-        render::PipelineDesc d{.program = program_, .label = "demo.image"};
-        d.raster.cull = render::CullMode::None;
-        d.depth.test = render::Toggle::Off;
-        d.depth.write = render::Toggle::Off;
-        pipeline_ = device_.createPipeline(d);
-        sampler_ = device_.createSampler({.minFilter = render::Filter::Nearest, .magFilter = render::Filter::Nearest,
-                                          .addressU = render::AddressMode::ClampToEdge,
-                                          .addressV = render::AddressMode::ClampToEdge, .label = "demo.image"});
-        if (!pipeline_ || !sampler_) throw Error("reference view", "cannot create the picture's pipeline");
-    }
-    ctx.beginRenderPass({.colors = {{.view = target}}});
-    ctx.setPipeline(pipeline_);
-    ctx.setShaderResource(RTGI_TEX_IMAGE, views_[p], sampler_);
-    ctx.draw(3);
-    ctx.endRenderPass();
-    ctx.setShaderResource(RTGI_TEX_IMAGE, {});
+    if (!image_) image_ = std::make_unique<FullScreenImage>(device_, resources_, render::Filter::Nearest, "demo.image");
+    image_->draw(ctx, target, views_[p]);
 }
 
 void ReferenceView::freePictures() {
@@ -222,12 +201,7 @@ void ReferenceView::release() {
     pending_ = false;
     ready_ = false;
     freePictures();
-    if (pipeline_) device_.destroyPipeline(pipeline_);
-    if (program_) device_.destroyProgram(program_);
-    if (sampler_) device_.destroySampler(sampler_);
-    pipeline_ = {};
-    program_ = {};
-    sampler_ = {};
+    image_.reset();
 }
 
 } // namespace rtgi::demo

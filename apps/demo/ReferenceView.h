@@ -24,6 +24,7 @@
 
 #include <glm/glm.hpp>
 
+#include "FullScreenImage.h"
 #include "ao/CAORenderer.h"
 #include "core/CResourceManager.h"
 #include "reference/Metrics.h"
@@ -80,9 +81,7 @@ private:
 
     render::TextureHandle textures_[2];
     render::ShaderResourceViewHandle views_[2];
-    render::SamplerHandle sampler_;
-    render::ProgramHandle program_;
-    render::PipelineHandle pipeline_;
+    std::unique_ptr<FullScreenImage> image_;   // draws them; made on the first draw
 };
 
 } // namespace rtgi::demo

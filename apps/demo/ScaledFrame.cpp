@@ -2,23 +2,15 @@
 
 #include <algorithm>
 
-#include "core/Error.h"
 #include "core/Numbers.h"
-#include "render/CShaderSource.h"
-#include "slots.glsl"
 
 namespace rtgi::demo {
 
 ScaledFrame::ScaledFrame(render::CRenderDevice& device, const CResourceManager& resources, RenderScaleOptions options)
-    : device_(device), resources_(resources), fixed_(std::clamp(options.scale, 0.0625f, 1.0f)) {
+    : device_(device),
+      fixed_(std::clamp(options.scale, 0.0625f, 1.0f)),
+      upscale_(device, resources, render::Filter::Linear, "demo.upscale") {   // bilinear: the cheapest that hides the pixel grid
     if (options.targetFps > 0) dynamic_.emplace(DynamicResolutionOptions{.targetFps = options.targetFps, .startScale = fixed_});
-}
-
-ScaledFrame::~ScaledFrame() {
-    frame_.reset();
-    if (pipeline_) device_.destroyPipeline(pipeline_);
-    if (program_) device_.destroyProgram(program_);
-    if (sampler_) device_.destroySampler(sampler_);
 }
 
 ScaledFrame::Target ScaledFrame::target(const CViewport& window, render::TextureHandle windowColour,
@@ -35,28 +27,7 @@ ScaledFrame::Target ScaledFrame::target(const CViewport& window, render::Texture
 
 void ScaledFrame::upscale(render::CRenderContext& ctx, render::RenderTargetViewHandle windowTarget) {
     if (!scaledThisFrame_) return;
-    if (!pipeline_) {
-        render::ProgramDesc pd = render::loadProgramSources(resources_, "fullscreen.vert", "image.frag");
-        pd.label = "demo.upscale";
-        program_ = device_.createProgram(pd);
-        if (!program_) throw Error("fullscreen.vert + image.frag", "shader program failed to build (see the log)");
-        render::PipelineDesc d{.program = program_, .label = "demo.upscale"};
-        d.raster.cull = render::CullMode::None;
-        d.depth.test = render::Toggle::Off;
-        d.depth.write = render::Toggle::Off;
-        pipeline_ = device_.createPipeline(d);
-        // Bilinear: the cheapest upscale that does not show the pixel grid.
-        sampler_ = device_.createSampler({.minFilter = render::Filter::Linear, .magFilter = render::Filter::Linear,
-                                          .addressU = render::AddressMode::ClampToEdge,
-                                          .addressV = render::AddressMode::ClampToEdge, .label = "demo.upscale"});
-        if (!pipeline_ || !sampler_) throw Error("render scale", "cannot create the upscale pipeline");
-    }
-    ctx.beginRenderPass({.colors = {{.view = windowTarget}}});
-    ctx.setPipeline(pipeline_);
-    ctx.setShaderResource(RTGI_TEX_IMAGE, frame_->shaderResource(0), sampler_);
-    ctx.draw(3);
-    ctx.endRenderPass();
-    ctx.setShaderResource(RTGI_TEX_IMAGE, {});
+    upscale_.draw(ctx, windowTarget, frame_->shaderResource(0));
 }
 
 bool ScaledFrame::frameTimed(double frameMs, double nowSeconds, bool hold) {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "FullScreenImage.h"
 #include "app/CDynamicResolution.h"
 #include "core/CResourceManager.h"
 #include "render/CRenderContext.h"
@@ -31,7 +32,6 @@ struct RenderScaleOptions {
 class ScaledFrame {
 public:
     ScaledFrame(render::CRenderDevice& device, const CResourceManager& resources, RenderScaleOptions options);
-    ~ScaledFrame();   // frees the scaled target and the upscale pipeline (the device must live)
     ScaledFrame(const ScaledFrame&) = delete;
     ScaledFrame& operator=(const ScaledFrame&) = delete;
 
@@ -57,14 +57,11 @@ public:
 
 private:
     render::CRenderDevice& device_;
-    const CResourceManager& resources_;
     float fixed_ = 1;
     std::optional<CDynamicResolution> dynamic_;
     std::unique_ptr<CFBO> frame_;
     bool scaledThisFrame_ = false;
-    render::ProgramHandle program_;
-    render::PipelineHandle pipeline_;
-    render::SamplerHandle sampler_;
+    FullScreenImage upscale_;
 };
 
 } // namespace rtgi::demo
