@@ -41,7 +41,8 @@ grep -qF -- "/format" <<<"$("$bench" --thesis-table --before "$tmp/other.json" 2
 
 # --write makes the committed report: on a busy machine (RTGI_QUIET_LOAD=-1 makes any load
 # one) it is refused before any GL work, naming the load and --allow-load, nothing written.
-out="$(RTGI_QUIET_LOAD=-1 "$bench" --thesis-table --frames 2 --size 64x64 --write "$tmp/report.md" 2>&1)"
+# (--before a missing file: a run that is not refused, a break, stops at once on it.)
+out="$(RTGI_QUIET_LOAD=-1 "$bench" --thesis-table --frames 2 --size 64x64 --write "$tmp/report.md" --before "$tmp/none.json" 2>&1)"
 rc=$?
 ((rc == 1)) || fail "--write on a busy machine exited with $rc, not 1: $out"
 grep -qF -- "the one-minute load average is" <<<"$out" || fail "the refusal does not name the load: $out"

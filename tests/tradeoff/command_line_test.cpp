@@ -55,7 +55,8 @@ TEST(TradeoffCommandLine, FullRunRefusesABusyMachine) {
     const auto out = outputDir("TradeoffCommandLine") / "busy";
     std::filesystem::remove_all(out);
     const std::vector<std::string> busy{"RTGI_QUIET_LOAD=-1"};
-    auto refused = runProgram(kTradeoff, {"--out", out.string()}, busy);
+    // The unknown scene makes a run that is not refused (a break) stop at once, not run for hours.
+    auto refused = runProgram(kTradeoff, {"--out", out.string(), "--scenes", "nowhere"}, busy);
     EXPECT_EQ(refused.exitCode, 1) << refused.output;
     EXPECT_NE(refused.output.find("the one-minute load average is"), std::string::npos) << refused.output;
     EXPECT_NE(refused.output.find("--allow-load"), std::string::npos) << refused.output;
