@@ -61,7 +61,8 @@ compose() {
   shift
   for t in "$@"; do args+=("$t" --ch R,G,B); done
   oiiotool "${args[@]}" --mosaic:pad=$gap "$#x1" -d uint8 -o "$tmp/$name-row.png"
-  pngquant --force --speed 1 --nofs --output "$out/$name.png" 64 "$tmp/$name-row.png"
+  # --strip: oiiotool writes its command line, this machine's paths, into the PNG's metadata.
+  pngquant --force --strip --speed 1 --nofs --output "$out/$name.png" 64 "$tmp/$name-row.png"
 }
 
 # demo LOG ARGS...: runs rtgi-demo headless; its output in LOG, the run's end on failure.

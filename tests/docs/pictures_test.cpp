@@ -56,6 +56,11 @@ TEST(Pictures, ASmallRunAnnouncesReadablePicturesWithFinitePsnr) {
         char magic[8] = {};
         png.read(magic, 8);
         EXPECT_EQ(std::string(magic, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << file << " is not a PNG";
+        // The pictures are committed: no path of the machine that made them (a tool's command
+        // line in the metadata, say) goes with them.
+        const std::string bytes = readTextFile(file);
+        for (const std::string machinePath : {std::string("/tmp/"), out.string(), sourceDir().string()})
+            EXPECT_EQ(bytes.find(machinePath), std::string::npos) << file << " carries the path " << machinePath;
         EXPECT_EQ(img.width, tiles * w + (tiles - 1) * gap) << file;
         EXPECT_EQ(img.height, h) << file;
         EXPECT_NE(md.find(file.filename().string()), std::string::npos) << "pictures.md does not show " << file;
