@@ -17,8 +17,7 @@ ScaledFrame::Target ScaledFrame::target(const CViewport& window, render::Texture
                                         render::RenderTargetViewHandle windowTarget) {
     scaledThisFrame_ = scale() < 1.0f;
     if (!scaledThisFrame_) return {window, windowColour, windowTarget};
-    const std::uint32_t w = std::max<std::uint32_t>(1, std::uint32_t(float(window.width) * scale() + 0.5f));
-    const std::uint32_t h = std::max<std::uint32_t>(1, std::uint32_t(float(window.height) * scale() + 0.5f));
+    const auto [w, h] = CDynamicResolution::scaledSize(window.width, window.height, scale());
     if (!frame_) frame_ = std::make_unique<CFBO>(device_, FBODesc{.width = w, .height = h, .label = "frame.scaled"});
     frame_->resize(w, h);
     frame_->setCamera(window.camera);

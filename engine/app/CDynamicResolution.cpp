@@ -24,8 +24,8 @@ float CDynamicResolution::snap(float s) const {
     return std::clamp(steps * options_.step, options_.minScale, options_.maxScale);
 }
 
-std::pair<std::uint32_t, std::uint32_t> CDynamicResolution::renderSize(std::uint32_t width, std::uint32_t height) const {
-    auto side = [this](std::uint32_t n) { return std::max<std::uint32_t>(1, std::uint32_t(std::lround(double(n) * scale_))); };
+std::pair<std::uint32_t, std::uint32_t> CDynamicResolution::scaledSize(std::uint32_t width, std::uint32_t height, float scale) {
+    auto side = [scale](std::uint32_t n) { return std::max<std::uint32_t>(1, std::uint32_t(std::lround(double(n) * double(scale)))); };
     return {side(width), side(height)};
 }
 

@@ -51,7 +51,11 @@ public:
     float scale() const { return scale_; }
     const DynamicResolutionOptions& options() const { return options_; }
     // The render size at the current scale: each side rounded, at least one pixel.
-    std::pair<std::uint32_t, std::uint32_t> renderSize(std::uint32_t width, std::uint32_t height) const;
+    std::pair<std::uint32_t, std::uint32_t> renderSize(std::uint32_t width, std::uint32_t height) const {
+        return scaledSize(width, height, scale_);
+    }
+    // The same for any scale (a fixed --render-scale has no controller).
+    static std::pair<std::uint32_t, std::uint32_t> scaledSize(std::uint32_t width, std::uint32_t height, float scale);
     // One frame's measured time in ms at the current scale, and the wall time now in seconds
     // (any monotonic origin). True when the scale changed: the next frame renders at it.
     bool frameTimed(double frameMs, double nowSeconds);
