@@ -18,6 +18,8 @@
 
 layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
 layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
+layout(binding = RTGI_TEX_AO_NEAREST) uniform sampler2D nearestMap;
+layout(binding = RTGI_TEX_AO_NEAREST_CHAIN) uniform sampler2D nearestChain;
 layout(std430, binding = RTGI_BUF_HYBRID_COUNTS) buffer HybridCounts {
     uint castRays;
     uint tracedRays;
@@ -54,7 +56,7 @@ void main() {
         uint index = ssrt.frame * uint(rays) + uint(r);
         vec3 dir = cosineDirection(frame, sequencePoint(rotation, index));
         float jitter = float(hash(index ^ rotation.x) >> 8) * (1.0 / 16777216.0);
-        int answer = silhouette ? SCREEN_UNKNOWN : marchScreen(s.origin, dir, ssrt.radius, ssrt.thickness, ssrt.maxSteps, jitter);
+        int answer = silhouette ? SCREEN_UNKNOWN : marchScreen(s.origin, dir, ssrt.radius, ssrt.thickness, ssrt.maxSteps, jitter, ssrt.depthLevels);
         if (answer == SCREEN_UNKNOWN) {
             ++traced;
             if (bvhOccluded(s.origin, dir, s.eps, ssrt.radius)) ++hits;

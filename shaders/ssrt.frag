@@ -13,6 +13,8 @@
 
 layout(binding = RTGI_TEX_AO_NORMAL) uniform sampler2D normalMap;
 layout(binding = RTGI_TEX_AO_DEPTH) uniform sampler2D depthMap;
+layout(binding = RTGI_TEX_AO_NEAREST) uniform sampler2D nearestMap;
+layout(binding = RTGI_TEX_AO_NEAREST_CHAIN) uniform sampler2D nearestChain;
 
 #include "include/screenrays.glsl"
 
@@ -40,7 +42,7 @@ void main() {
         uint index = ssrt.frame * uint(rays) + uint(r);
         vec3 dir = cosineDirection(frame, sequencePoint(rotation, index));
         float jitter = float(hash(index ^ rotation.x) >> 8) * (1.0 / 16777216.0);
-        if (marchScreen(origin, dir, ssrt.radius, ssrt.thickness, ssrt.maxSteps, jitter) == SCREEN_HIT) ++hits;
+        if (marchScreen(origin, dir, ssrt.radius, ssrt.thickness, ssrt.maxSteps, jitter, ssrt.depthLevels) == SCREEN_HIT) ++hits;
     }
     occlusion = clamp(ssrt.strength * float(hits) / float(rays), 0.0, 1.0);
 }

@@ -11,6 +11,7 @@ add_library(rtgi_ao
   CAORenderer.cpp
   CSceneRays.cpp
   DepthMipChain.cpp
+  NearestSurfaceChain.cpp
   Deinterleave.cpp
   CAODenoiser.cpp
   FullscreenPass.cpp

@@ -1,7 +1,8 @@
 // Rays marched through the depth buffer, seen as a height field: the screen-space limit's
 // own algorithm (engine/reference/ScreenSpaceLimit.h), shared by ssrt.frag (which trusts the
 // screen's answer) and hybrid.frag (which hands what the screen cannot answer to the BVH).
-// Needs include/aoparams.glsl and the samplers normalMap and depthMap (the G-buffer's).
+// Needs include/aoparams.glsl, the samplers normalMap and depthMap (the G-buffer's), and
+// nearestMap and nearestChain (the hierarchical bound, below; unread when depthLevels is 0).
 //
 // A ray is occluded (SCREEN_HIT) when a sample along it lies behind the surface of the pixel
 // it projects to by more than the depth bias (half a pixel footprint) and less than
@@ -20,20 +21,7 @@ const int SCREEN_CLEAR = 0;
 const int SCREEN_HIT = 1;
 const int SCREEN_UNKNOWN = 2;
 
-// The limit's rules for trusting a tangent plane: not closer to edge-on than this cosine
-// with the eye ray, and not landing nearer than the pixel's own depth over this ratio (a
-// plane landing further is trusted however far: a floor towards the horizon).
-const float EDGE_ON_COSINE = 0.002;
-const float MAX_PLANE_RATIO = 2.0;
-const float BIAS_PIXELS = 0.5;
-const float MIN_FACING = 1e-6;
-
-bool ortho() { return projectionScale.z > 0.5; }
-
-vec2 toPixel(vec3 q) {
-    vec2 ndc = ortho() ? projectionScale.xy * q.xy : projectionScale.xy * q.xy / -q.z;
-    return (ndc * 0.5 + 0.5) * gbufferSize.xy;
-}
+#include "screensurface.glsl"
 
 // How far along o + t d (t <= len) the ray stays in the view: in front of the camera and
 // inside the image's four sides (each side's test is linear in t).
@@ -50,52 +38,79 @@ float visibleLength(vec3 o, vec3 d, float len) {
     return t;
 }
 
-// Pixel g's surface on the eye ray through q, as (depth, bias): its tangent plane with the
-// half-pixel bias, or its own depth where that plane is nearly edge-on or lands far nearer
-// than it, with the bias divided by the cosine between its normal and its eye ray (the depth
-// range a slanted surface spans in one pixel: a floor at a grazing angle spans without
-// bound).
-vec2 surfaceAt(ivec2 g, float depth, vec3 q) {
-    float bias = BIAS_PIXELS * (ortho() ? pixelFootprint(1.0) : pixelFootprint(depth));
-    vec3 n = texelFetch(normalMap, g, 0).xyz;
-    if (!(dot(n, n) > 1e-12)) return vec2(depth, bias);
-    n = normalize(n);
-    vec3 P = reconstructPosition((vec2(g) + 0.5) * gbufferSize.zw, depth);
-    vec3 eye = ortho() ? vec3(0.0, 0.0, -1.0) : normalize(P);
-    vec2 own = vec2(depth, bias / max(abs(dot(n, eye)), MIN_FACING));
-    float c = dot(n, P);
-    if (ortho()) {
-        if (!(abs(n.z) > EDGE_ON_COSINE)) return own;
-        float plane = (n.x * q.x + n.y * q.y - c) / n.z;
-        return plane - depth > -MAX_PLANE_RATIO * depth ? vec2(plane, bias) : own;
+// The hierarchical bound, when the pass has it (depthLevels > 0 below): nearestSurfaceInPixel
+// of every pixel in the sampler nearestMap (level 0), and in the atlas nearestChain levels
+// 1 .. depthLevels - 1, level l the least of level 0 over cells of 2^l x 2^l pixels, its
+// size the G-buffer's over 2^l rounded up, its rows above those of levels 1 .. l-1
+// (engine/ao/NearestSurfaceChain.h).
+const int SCREEN_MAX_LEVELS = 7;
+
+// Where along u (the screen-linear parameter of the ray's samples, fA to fB) the ray leaves
+// the cell of level l it is in at pixel f, a hundredth of a pixel early so that a sample
+// rounding onto the next cell is judged there; 2 when its end is in the cell.
+float leaveCell(vec2 fA, vec2 fB, vec2 f, int l) {
+    ivec2 cell = ivec2(f) >> l;
+    vec2 delta = fB - fA;
+    float u = 2.0;
+    for (int axis = 0; axis < 2; ++axis) {
+        if (delta[axis] > 0.0) u = min(u, (float((cell[axis] + 1) << l) - 0.01 - fA[axis]) / delta[axis]);
+        else if (delta[axis] < 0.0) u = min(u, (float(cell[axis] << l) + 0.01 - fA[axis]) / delta[axis]);
     }
-    float denom = dot(n, q);
-    if (!(denom * denom > EDGE_ON_COSINE * EDGE_ON_COSINE * dot(q, q))) return own;
-    float plane = -q.z * (c / denom);
-    return plane > depth / MAX_PLANE_RATIO ? vec2(plane, bias) : own;
+    return u;
 }
 
 // The ray o + t d, t in [0, len]: SCREEN_HIT, SCREEN_CLEAR or SCREEN_UNKNOWN (above).
 // `jitter` in [0, 1) places the samples of a ray that has more pixels than maxSteps.
-int marchScreen(vec3 o, vec3 d, float len, float thickness, int maxSteps, float jitter) {
+// depthLevels 0: every sample is tested. Otherwise the samples are the same, but the march
+// skips every sample in a cell of the hierarchy where the ray stays nearer the camera than
+// the cell's bound (neither a hit nor passing behind is possible there), going a level up
+// after each skip and down after each cell it cannot skip: the answer is the one testing
+// every sample gives, at a few fetches for a ray over open space.
+int marchScreen(vec3 o, vec3 d, float len, float thickness, int maxSteps, float jitter, int depthLevels) {
     float tMax = visibleLength(o, d, len);
     if (!(tMax > 0.0)) return SCREEN_UNKNOWN;
     int answer = tMax < len ? SCREEN_UNKNOWN : SCREEN_CLEAR;
     vec3 end = o + d * tMax;
-    float pixels = length(toPixel(end) - toPixel(o));
-    int wanted = max(int(ceil(pixels)), 1);
+    vec2 fA = toPixel(o), fB = toPixel(end);
+    int wanted = max(int(ceil(length(fB - fA))), 1);
     int steps = min(wanted, max(maxSteps, 1));
     float shift = steps < wanted ? jitter : 1.0;
     // Equal steps on the screen: a fraction u of the way between the projected ends is the
-    // fraction u wA / ((1 - u) wB + u wA) of the 3D segment (w = depth).
+    // fraction u wA / ((1 - u) wB + u wA) of the 3D segment (w = depth); along it the depth
+    // changes monotonically, so over a stretch it is greatest at one of its ends.
     float wA = ortho() ? 1.0 : -o.z, wB = ortho() ? 1.0 : -end.z;
     ivec2 gsize = ivec2(gbufferSize.xy);
-    for (int s = 0; s < steps; ++s) {
+    int top = clamp(depthLevels, 0, SCREEN_MAX_LEVELS) - 1;
+    int rows[SCREEN_MAX_LEVELS];
+    rows[0] = 0, rows[1] = 0;
+    for (int l = 2; l <= top; ++l) rows[l] = rows[l - 1] + ((gsize.y + (1 << (l - 1)) - 1) >> (l - 1));
+    int level = -1;   // -1: test sample s; 0 .. top: try to skip the samples in its cell of that level
+    int s = 0;
+    // Each turn moves on at least one sample or goes a level down, and a level up only after
+    // a sample: 2 steps + 2 turns end every ray.
+    for (int turn = 0; s < steps && turn < 2 * steps + 2; ++turn) {
         float u = (float(s) + shift) / float(steps);
         vec3 q = o + d * (tMax * (u * wA / ((1.0 - u) * wB + u * wA)));
         vec2 f = toPixel(q);
         if (!(f.x >= 0.0 && f.y >= 0.0 && f.x < gbufferSize.x && f.y < gbufferSize.y)) return SCREEN_UNKNOWN;
+        if (level >= 0) {
+            ivec2 cell = min(ivec2(f), gsize - 1) >> level;
+            float nearest = level == 0 ? texelFetch(nearestMap, cell, 0).r
+                                       : texelFetch(nearestChain, ivec2(cell.x, rows[level] + cell.y), 0).r;
+            float leave = leaveCell(fA, fB, f, level);
+            float uFar = min(leave, 1.0);
+            float farDepth = max(-q.z, -(o + d * (tMax * (uFar * wA / ((1.0 - uFar) * wB + uFar * wA)))).z);
+            if (farDepth <= nearest) {
+                s = leave >= 1.0 ? steps : max(s + 1, int(ceil(leave * float(steps) - shift)));
+                level = min(level + 1, top);
+            } else {
+                --level;
+            }
+            continue;
+        }
         ivec2 g = min(ivec2(f), gsize - 1);
+        ++s;
+        level = min(0, top);
         float depth = texelFetch(depthMap, g, 0).r;
         if (!(depth > 0.0)) continue;
         vec2 surface = surfaceAt(g, depth, q);
@@ -105,4 +120,3 @@ int marchScreen(vec3 o, vec3 d, float len, float thickness, int maxSteps, float 
     }
     return answer;
 }
-

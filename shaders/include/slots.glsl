@@ -50,6 +50,10 @@
 #define RTGI_TEX_AO_DEPTH_CHAIN 4
 // ssao.frag with DEINTERLEAVE 1: the G-buffer depth split into 16 layers (Deinterleave.h)
 #define RTGI_TEX_AO_DEPTH_LAYERS 5
+// ssrt.frag, hybrid.frag: the bound of the hierarchical march (NearestSurfaceChain.h), its
+// level 0 and its atlas of levels 1..
+#define RTGI_TEX_AO_NEAREST 6
+#define RTGI_TEX_AO_NEAREST_CHAIN 7
 
 // Storage-buffer slots (0 .. kMaxStorageSlots-1), a range of their own.
 // include/bvh.glsl: the scene's BVH (engine/bvh/BvhLayout.h), four read-only arrays
@@ -70,6 +74,8 @@
 
 // depthmip.frag
 #define RTGI_TEX_DEPTH_MIP_SOURCE 0
+// nearestsurface.frag reads the AO normal and depth slots; nearestchain.frag its level 0
+#define RTGI_TEX_NEAREST_SOURCE 0
 
 // blur.frag
 #define RTGI_TEX_BLUR_INPUT 0

@@ -9,5 +9,5 @@ layout(std140, binding = RTGI_BLOCK_SSRT_PARAMS) uniform SSRTParams {
     int rays;                     // per pixel and frame
     int maxSteps;                 // depth samples a ray at most
     uint frame;                   // index of this frame's rays in each pixel's sequence
-    int pad;
+    int depthLevels;              // of the hierarchical march's bound; 0: every sample tested
 } ssrt;

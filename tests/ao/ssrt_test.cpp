@@ -109,5 +109,44 @@ TEST(SSRT, ConvergesToTheScreenSpaceLimitOnSponza) {
     if (c) expectConverged(*c);
 }
 
+// The hierarchical march (NearestSurfaceChain.h, hierarchicalDepth on) skips only samples that
+// cannot hit or pass behind anything, so every ray gets the answer testing every sample gives:
+// the raw occlusion of the same frames is the same pixel for pixel, on the Cornell box and on
+// Sponza, at r1 and at four times it (rays crossing up to about 130 pixels, where the skips
+// are long). A bound that is not the nearest surface (the shared depth chain's one point, an
+// average, the pixel's depth where its tangent plane comes nearer) loses hits.
+void expectSameAnswers(const ConvergenceView& view) {
+    RTGI_REQUIRE_SCENE(path, view.scene);
+    TestRenderer made("gl", kSize, kSize);
+    RTGI_REQUIRE_RENDERER(made);
+    const float r1 = showView(*made, path, view);
+    for (float radius : {r1, 4.0f * r1}) {
+        std::vector<float> answers[2];
+        for (int hierarchical = 0; hierarchical < 2; ++hierarchical) {
+            AOSettings s{.method = AOMethod::SSRT, .samples = kRays, .radius = radius, .strength = 1.0f, .blur = false,
+                         .denoise = false, .temporal = false,
+                         .parameters = {{"rayThickness", kThicknessRadii}, {"maxSteps", 1024.0f},
+                                        {"hierarchicalDepth", float(hierarchical)}}};
+            made->render(s);
+            answers[hierarchical] = averageFrames(*made, 4).mean;
+        }
+        std::size_t differing = 0, occluded = 0;
+        for (std::size_t i = 0; i < answers[0].size(); ++i) {
+            if (std::abs(answers[0][i] - answers[1][i]) > 1e-4f) ++differing;
+            if (answers[0][i] > 0.0f) ++occluded;
+        }
+        std::printf("[ info     ] radius %.3f: %zu of %zu pixels differ, %zu occluded\n", radius, differing,
+                    answers[0].size(), occluded);
+        EXPECT_GT(occluded, answers[0].size() / 10) << "a view with little occlusion shows nothing";
+        // Float rounding at a cell's side may judge one sample of a ray by its neighbour's
+        // bound: a pixel or two, never a pattern.
+        EXPECT_LE(differing, answers[0].size() / 2000) << "radius " << radius;
+    }
+    EXPECT_EQ(made->device().validation().count(), 0u);
+}
+
+TEST(SSRT, HierarchicalMarchAnswersAsTestingEverySampleOnTheCornellBox) { expectSameAnswers(kCornellView); }
+TEST(SSRT, HierarchicalMarchAnswersAsTestingEverySampleOnSponza) { expectSameAnswers(kSponzaView); }
+
 } // namespace
 } // namespace rtgi::test

@@ -130,7 +130,9 @@ TEST(TechniqueRegistry, SanitisingAndRebuildingFollowTheTable) {
         s.set(p->key, -1e30f);
         EXPECT_EQ(s.sanitised().parameter(p->key), p->clampLo);
         AOSettings other;
-        other.set(p->key, p->kind == ParameterKind::Choice ? float(p->choiceCount() - 1) : p->hi);
+        // Another value than the default: a choice's last, or its first where the last is the default.
+        const float lastChoice = float(p->choiceCount() - 1);
+        other.set(p->key, p->kind == ParameterKind::Choice ? (p->defaultValue == lastChoice ? 0.0f : lastChoice) : p->hi);
         EXPECT_EQ(AOSettings{}.needsRebuild(other), p->rebuilds);
     }
     EXPECT_THROW(AOSettings{}.parameter("no-such-parameter"), Error);
@@ -175,6 +177,8 @@ TEST(TechniqueRegistry, SweepAndBenchmarkRowsNameRealMethods) {
     for (const BenchmarkRow& r : benchmarkRows()) {
         EXPECT_TRUE(bench.insert(r.name).second) << r.name;
         EXPECT_NE(findTechnique(r.settings.method), nullptr) << r.name;
+        for (const auto& [key, value] : r.settings.parameters)
+            EXPECT_TRUE(findParameter(key) && usesParameter(r.settings.method, *findParameter(key))) << r.name << " fixes " << key;
     }
     for (const TechniqueModule* m : techniqueModules()) {
         EXPECT_FALSE(m->passes.empty()) << m->name;

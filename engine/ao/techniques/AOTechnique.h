@@ -112,6 +112,8 @@ struct BenchmarkCase {
     std::string_view name;         // "SSAO16", "HAAOFar"
     int samples;
     bool blur = false;
+    std::string_view setKey = {};   // a parameter this row fixes (SSRT4Linear: hierarchicalDepth off) ...
+    float setValue = 0.0f;          // ... at this value
 };
 
 struct TechniqueModule {

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "ao/CSceneRays.h"
+#include "ao/NearestSurfaceChain.h"
 #include "ao/techniques/OnePass.h"
 #include "core/Error.h"
 
@@ -27,7 +28,7 @@ constexpr ParameterSpec kParameters[] = {
 const ParameterSpec& kThickness = kParameters[0];
 const ParameterSpec& kSteps = kParameters[1];
 
-constexpr std::string_view kPasses[] = {"hybrid"};
+constexpr std::string_view kPasses[] = {CNearestSurfaceChain::kPass, CNearestSurfaceChain::kChainPass, "hybrid"};
 constexpr SweepCase kSweeps[] = {{.variant = 0, .key = "hybrid", .name = "Hybrid", .tradeoffSamples = {2, 4, 8}, .strength = 1.0f}};
 constexpr BenchmarkCase kBenchmarks[] = {{0, "Hybrid4", 4}, {0, "Hybrid8", 8}};
 
@@ -38,7 +39,8 @@ struct Counts {
 
 class HybridTechnique final : public OnePassTechnique {
 public:
-    explicit HybridTechnique(const TechniqueServices& s) : OnePassTechnique(s, "hybrid", "hybrid.frag", sizeof(HybridConstants)) {
+    explicit HybridTechnique(const TechniqueServices& s) : OnePassTechnique(s, "hybrid", "hybrid.frag", sizeof(HybridConstants),
+                                                                    ScreenBound::Yes) {
         const Counts zero;
         counts_ = s.device.createBuffer(
             {.size = sizeof(Counts), .usage = BufferUsage::Dynamic, .bind = Bind::Storage, .initialData = &zero, .label = "ao.hybrid.counts"});
@@ -47,7 +49,9 @@ public:
 
     void update(CRenderContext& ctx, const TechniqueFrame& f) override {
         rays_ = f.sceneRays;
-        upload(ctx, hybridConstants(f.settings, f.frameIndex));
+        HybridConstants k = hybridConstants(f.settings, f.frameIndex);
+        k.depthLevels = screenBoundLevels();
+        upload(ctx, k);
     }
 
     std::optional<RayCounts> rayCounts(CRenderContext& ctx) override {

@@ -10,21 +10,29 @@
 //     };
 //
 // The program is built when the method is first chosen (addPasses), so a renderer that never
-// uses it does not compile it; the pass is timed under `pass`.
+// uses it does not compile it; the pass is timed under `pass`. A technique that marches rays
+// through the depth buffer (ssrt, the hybrid) passes ScreenBound::Yes: the passes of the
+// hierarchical march's bound (ao/NearestSurfaceChain.h) then run before its own, their
+// textures are bound at RTGI_TEX_AO_NEAREST and RTGI_TEX_AO_NEAREST_CHAIN, and
+// screenBoundLevels() is the depthLevels its shader gets.
 #include <cstddef>
+#include <memory>
 #include <string>
 
 #include "ao/techniques/AOTechnique.h"
 
 namespace rtgi::ao {
 
+class CNearestSurfaceChain;
+
 class OnePassTechnique : public AOTechnique {
 public:
     FGResource addPasses(const TechniqueGraph& graph) final;
 
 protected:
+    enum class ScreenBound { No, Yes };
     OnePassTechnique(const TechniqueServices& services, std::string pass, std::string fragmentShader,
-                     std::size_t constantBytes);
+                     std::size_t constantBytes, ScreenBound bound = ScreenBound::No);
     ~OnePassTechnique() override;
 
     template <class Constants>
@@ -34,6 +42,12 @@ protected:
     // In the pass, after the G-buffer's textures are bound and before the draw; and after it.
     virtual void beforeDraw(render::CRenderContext&) {}
     virtual void afterDraw(render::CRenderContext&) {}
+    // With ScreenBound::Yes, whether these settings march hierarchically (else the bound's
+    // passes are left out of the graph; a parameter that turns it off must rebuild).
+    virtual bool usesScreenBound(const AOSettings&) const { return true; }
+    // Levels of the bound in this graph (1 .. CNearestSurfaceChain::kMaxLevels); 0 when it
+    // has none.
+    int screenBoundLevels() const { return boundLevels_; }
 
     TechniqueServices s_;
 
@@ -43,6 +57,9 @@ private:
     render::PipelineHandle pipeline_;
     render::BufferHandle constants_;
     FGResource normal_, depth_, raw_;
+    std::unique_ptr<CNearestSurfaceChain> bound_;
+    FGResource boundLevel0_, boundChain_;
+    int boundLevels_ = 0;
 };
 
 } // namespace rtgi::ao

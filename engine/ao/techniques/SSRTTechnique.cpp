@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "ao/NearestSurfaceChain.h"
 #include "ao/techniques/OnePass.h"
 
 namespace rtgi::ao {
@@ -20,18 +21,33 @@ constexpr ParameterSpec kParameters[] = {
     {.key = "maxSteps", .help = "SSRT: depth samples a ray at most, 1..1024 (default 64; a longer ray spaces them out)",
      .kind = ParameterKind::Integer, .defaultValue = 64.0f, .lo = 1.0f, .hi = 1024.0f,
      .rangeText = "a whole number 1 to 1024", .clampLo = 1.0f},
+    {.key = "hierarchicalDepth",
+     .help = "SSRT: skip open space by a hierarchy of the nearest surfaces, off or on (default on; the same picture, faster)",
+     .kind = ParameterKind::Choice, .defaultValue = 1.0f, .lo = 0.0f, .hi = 1.0f, .rangeText = "off or on",
+     .clampLo = 0.0f, .choices = {"off", "on"}, .rebuilds = true},
 };
 const ParameterSpec& kThickness = kParameters[0];
 const ParameterSpec& kMaxSteps = kParameters[1];
+const ParameterSpec& kHierarchical = kParameters[2];
 
-constexpr std::string_view kPasses[] = {"ssrt"};
+constexpr std::string_view kPasses[] = {CNearestSurfaceChain::kPass, CNearestSurfaceChain::kChainPass, "ssrt"};
 constexpr SweepCase kSweeps[] = {{.variant = 0, .key = "ssrt", .name = "SSRT", .tradeoffSamples = {2, 4, 8}, .strength = 1.0f}};
-constexpr BenchmarkCase kBenchmarks[] = {{0, "SSRT4", 4}, {0, "SSRT8", 8}};
+// SSRT4Linear: the march testing every sample, against which the hierarchy's gain is measured.
+constexpr BenchmarkCase kBenchmarks[] = {
+    {0, "SSRT4", 4}, {0, "SSRT8", 8}, {0, "SSRT4Linear", 4, false, "hierarchicalDepth", 0.0f}};
 
 class SSRTTechnique final : public OnePassTechnique {
 public:
-    explicit SSRTTechnique(const TechniqueServices& s) : OnePassTechnique(s, "ssrt", "ssrt.frag", sizeof(SSRTConstants)) {}
-    void update(CRenderContext& ctx, const TechniqueFrame& f) override { upload(ctx, ssrtConstants(f.settings, f.frameIndex)); }
+    explicit SSRTTechnique(const TechniqueServices& s)
+        : OnePassTechnique(s, "ssrt", "ssrt.frag", sizeof(SSRTConstants), ScreenBound::Yes) {}
+    void update(CRenderContext& ctx, const TechniqueFrame& f) override {
+        SSRTConstants k = ssrtConstants(f.settings, f.frameIndex);
+        k.depthLevels = screenBoundLevels();
+        upload(ctx, k);
+    }
+
+private:
+    bool usesScreenBound(const AOSettings& s) const override { return s.parameter(kHierarchical.key) > 0.5f; }
 };
 
 } // namespace

@@ -5,8 +5,10 @@
 // of thickness `rayThickness` (in radii), the limit's depth bias and tangent-plane surfaces,
 // each pixel on its own low-discrepancy sequence that moves on every frame. Denoised and
 // accumulated over frames by default, so a still view converges to the limit's image at the
-// same thickness. Parameters: rayThickness (fitted) and maxSteps (depth samples a ray at
-// most; a ray crossing more pixels spaces its samples out and jitters them).
+// same thickness. Parameters: rayThickness (fitted), maxSteps (depth samples a ray at
+// most; a ray crossing more pixels spaces its samples out and jitters them) and
+// hierarchicalDepth (on by default: the march skips open space by a bound of the nearest
+// surfaces, ao/NearestSurfaceChain.h, with the same answer as testing every sample).
 #include <cstdint>
 #include <string_view>
 
@@ -25,7 +27,7 @@ struct SSRTConstants {
     int rays = 4;
     int maxSteps = 64;
     std::uint32_t frame = 0;
-    int pad = 0;
+    int depthLevels = 0;         // of the hierarchical march's bound (NearestSurfaceChain.h); 0: none
 };
 static_assert(sizeof(SSRTConstants) == 32);
 

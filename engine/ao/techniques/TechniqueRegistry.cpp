@@ -189,8 +189,11 @@ std::vector<BenchmarkRow> benchmarkRows() {
     std::vector<BenchmarkRow> out;
     for (const TechniqueInfo& t : kTechniques)
         for (const BenchmarkCase& b : t.module.benchmarks)
-            if (b.variant == t.variant)
-                out.push_back({std::string(b.name), AOSettings{.method = t.method, .samples = b.samples, .blur = b.blur}});
+            if (b.variant == t.variant) {
+                AOSettings s{.method = t.method, .samples = b.samples, .blur = b.blur};
+                if (!b.setKey.empty()) s.parameters[std::string(b.setKey)] = b.setValue;
+                out.push_back({std::string(b.name), s});
+            }
     return out;
 }
 
