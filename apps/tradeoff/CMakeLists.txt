@@ -14,7 +14,7 @@ rtgi_warnings(rtgi_tradeoff)
 # The tool itself, a file a stage (main.cpp calls them in order) and a file for each type the
 # stages share.
 add_executable(rtgi-tradeoff main.cpp CommandLine.cpp
-  Prepare.cpp Integrate.cpp Fit.cpp Sweep.cpp TargetCells.cpp Temporal.cpp JsonReport.cpp PlotReport.cpp MarkdownReport.cpp
+  Prepare.cpp Integrate.cpp Layers.cpp Fit.cpp Sweep.cpp TargetCells.cpp Temporal.cpp JsonReport.cpp PlotReport.cpp MarkdownReport.cpp
   Families.cpp Bench.cpp ViewData.cpp Evaluate.cpp Aggregate.cpp RunRecord.cpp)
 target_link_libraries(rtgi-tradeoff PRIVATE rtgi_tradeoff rtgi_app rtgi_backends rtgi_model rtgi_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(rtgi-tradeoff PRIVATE

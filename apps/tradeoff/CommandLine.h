@@ -20,7 +20,7 @@ struct Options {
     int targetWidth = 512, targetHeight = 512;   // 0: no target cells
     std::vector<std::string> scenes{"sponza", "sibenik", "cornell"};
     int views = -1;   // -1: all in the file
-    bool quick = false, fitOnly = false, integrateOnly = false;
+    bool quick = false, fitOnly = false, integrateOnly = false, layersOnly = false;
     bool allowLoad = false;   // a full (timed, reported) run on a busy machine
     int threads = 0;
     int minRays = 256, maxRays = 1024;

@@ -48,8 +48,12 @@ json aggJson(const std::vector<Agg>& a) {
 }
 
 json temporalJson(const std::vector<Family>& fams, const TemporalTable& t) {
-    json out = {{"frames", t.frames}, {"views", t.views}, {"methods", json::object()}};
-    for (std::size_t fi = 0; fi < fams.size(); ++fi) out["methods"][fams[fi].key] = t.db[fi];
+    json out = {{"frames", t.frames}, {"views", t.views}, {"methods", json::object()},
+                {"pan", {{"seconds", 1.0}, {"frames", kPanFps}, {"walkExtentsPerSecond", kWalkExtentsPerSecond}, {"methods", json::object()}}}};
+    for (std::size_t fi = 0; fi < fams.size(); ++fi) {
+        out["methods"][fams[fi].key] = t.db[fi];
+        out["pan"]["methods"][fams[fi].key] = num(t.panDb[fi]);
+    }
     return out;
 }
 

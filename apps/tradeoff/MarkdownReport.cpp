@@ -162,15 +162,17 @@ void temporalTable(std::ostream& md, const RunContext& ctx, const TemporalTable&
     const std::vector<int>& temporalFrames = temporal.frames;
     md << "\n## Temporal: PSNR sRGB after k still frames (test views, r" << midRadius << ", each method's best r" << midRadius << " setting)\n\n";
     md << "A still camera; the occlusion read after k frames of one sequence that starts from a rebuild. A method without temporal "
-       << "accumulation stays flat.\n\n| method |";
+       << "accumulation stays flat. The last column: a moving camera, read on the view after a one-second sideways strafe at the "
+       << "demo's walking speed (" << fmt(kWalkExtentsPerSecond, 2) << " of the scene's extent a second, " << kPanFps
+       << " frames) that ends there, from a fresh history.\n\n| method |";
     for (int k : temporalFrames) md << " k = " << k << " |";
-    md << "\n|---|";
-    for (std::size_t k = 0; k < temporalFrames.size(); ++k) md << "---|";
+    md << " after the pan |\n|---|";
+    for (std::size_t k = 0; k <= temporalFrames.size(); ++k) md << "---|";
     md << "\n";
     for (std::size_t fi = 0; fi < fams.size(); ++fi) {
         md << "| " << fams[fi].key << " |";
         for (double d : temporal.db[fi]) md << " " << fmt(d) << " |";
-        md << "\n";
+        md << " " << fmt(temporal.panDb[fi]) << " |\n";
     }
 }
 

@@ -37,7 +37,7 @@ std::vector<SceneDef> chooseScenes(const Options& o, const ViewSet& set) {
 }
 
 std::vector<int> chosenRadii(const Options& o, std::size_t count) {
-    if (o.quick) return {int(count / 2)};
+    if (o.quick || o.layersOnly) return {int(count / 2)};
     std::vector<int> r;
     for (int i = 0; i < int(count); ++i) r.push_back(i);
     return r;
@@ -79,7 +79,7 @@ RunContext prepareRun(const Options& o) {
     const std::vector<SceneDef> chosen = chooseScenes(o, ctx.set);
     ctx.radiusIndices = chosenRadii(o, fractions.size());
     ctx.midRadius = int(fractions.size() / 2);
-    ctx.targets = o.targetWidth > 0 && !o.fitOnly;
+    ctx.targets = o.targetWidth > 0 && !o.fitOnly && !o.layersOnly;
 
     fs::create_directories(o.cacheDir);
     fs::create_directories(o.out / "heatmaps");

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <glm/glm.hpp>
+
 #include "Evaluate.h"
 #include "Format.h"
 #include "ViewReference.h"
@@ -11,12 +13,31 @@ namespace rtgi::tradeoff {
 namespace {
 
 // Frames accumulated in the temporal table.
-const std::vector<int> kTemporalFrames{1, 2, 4, 8, 16, 32};
+const std::vector<int> kTemporalFrames{1, 2, 4, 8, 16, 32, 64};
 
 // The temporal table's settings: accumulation on, whatever the method's default.
 ao::AOSettings withTemporal(ao::AOSettings s) {
     s.temporal = true;
     return s;
+}
+
+// `s` over the pan that ends on the view showView set: kPanFps frames, the camera strafing
+// sideways at walking speed, the target with it; the occlusion of the last frame.
+std::vector<float> afterPan(const RunContext& ctx, const ViewData& v, const ao::AOSettings& s) {
+    Bench& bench = *ctx.bench;
+    const SceneDef::View& view = ctx.scenes[v.scene].def.views[std::size_t(v.view)];
+    const glm::vec3 forward = glm::normalize(view.target - view.eye);
+    glm::vec3 right = glm::cross(forward, glm::vec3(0, 1, 0));
+    right = glm::dot(right, right) > 1e-8f ? glm::normalize(right) : glm::vec3(1, 0, 0);
+    const float metresASecond = kWalkExtentsPerSecond * ctx.scenes[v.scene].framing.extent;
+    bench.ao().setSettings(s);
+    bench.ao().resetHistory();
+    for (int f = 1; f <= kPanFps; ++f) {
+        const glm::vec3 offset = right * (metresASecond * float(f - kPanFps) / float(kPanFps));   // 0 on the last frame
+        bench.camera().lookAt(view.eye + offset, view.target + offset);
+        bench.renderFrame(double(f) / kPanFps);
+    }
+    return readOcclusion(bench.device(), bench.ao(), v.width, v.height);
 }
 
 } // namespace
@@ -29,6 +50,7 @@ TemporalTable measureTemporal(const RunContext& ctx, const std::vector<ViewData>
     TemporalTable out;
     out.frames = ctx.options.quick ? std::vector<int>{1, 2, 4} : kTemporalFrames;
     out.db.assign(fams.size(), std::vector<double>(out.frames.size(), 0.0));
+    out.panDb.assign(fams.size(), 0.0);
     for (const ViewData& v : views) {
         if (v.fit || !v.radius.count(mid)) continue;
         showView(ctx, v);
@@ -43,10 +65,14 @@ TemporalTable measureTemporal(const RunContext& ctx, const std::vector<ViewData>
                 const std::vector<float> est = readOcclusion(bench.device(), bench.ao(), v.width, v.height);
                 out.db[fi][k] += capped(reference::compareAO(est, v.radius.at(mid).ref.ao, v.covered, v.width, v.height).psnrSrgbVisibility);
             }
+            const std::vector<float> panned = afterPan(ctx, v, s);
+            out.panDb[fi] += capped(reference::compareAO(panned, v.radius.at(mid).ref.ao, v.covered, v.width, v.height).psnrSrgbVisibility);
+            showView(ctx, v);   // the camera back on the view
         }
     }
     for (auto& row : out.db)
         for (double& d : row) d = out.views ? d / out.views : NAN;
+    for (double& d : out.panDb) d = out.views ? d / out.views : NAN;
     return out;
 }
 

@@ -14,6 +14,19 @@
 
 namespace rtgi::tradeoff {
 
+reference::ScreenSpaceLimitOptions limitOptions(const Options& o, const reference::ReferenceOptions& ro,
+                                               const reference::ReferenceResult& ref) {
+    reference::ScreenSpaceLimitOptions lo;
+    lo.radius = ro.radius;
+    for (float f : kThicknessFactors) lo.thicknesses.push_back(f * ro.radius);
+    lo.raysPerPixel = ref.rays;
+    lo.maxRays = o.limitRays;
+    lo.originOffset = ro.originOffset;
+    lo.seed = ro.seed;
+    lo.cacheDir = o.cacheDir;
+    return lo;
+}
+
 void setView(Bench& bench, const LoadedScene& s, const SceneDef::View& v) {
     bench.resetScene();
     CSceneNode& node = bench.scene().root().addChild("model");
@@ -63,14 +76,7 @@ ViewData integrate(Bench& bench, const Options& o, const LoadedScene& s, std::si
         rd.ref = reference::computeReferenceAO(rs, samples, ro);
         std::cerr << "\r";
         if (withLimit) {
-            reference::ScreenSpaceLimitOptions lo;
-            lo.radius = ro.radius;
-            for (float f : kThicknessFactors) lo.thicknesses.push_back(f * ro.radius);
-            lo.raysPerPixel = rd.ref.rays;
-            lo.maxRays = o.limitRays;
-            lo.originOffset = ro.originOffset;
-            lo.seed = ro.seed;
-            lo.cacheDir = o.cacheDir;
+            const reference::ScreenSpaceLimitOptions lo = limitOptions(o, ro, rd.ref);
             rd.limit = reference::computeScreenSpaceLimit(samples, {.scale = readback.scale, .ortho = readback.ortho}, lo);
             rd.limitInfDb = reference::compareAO(rd.limit.infinite, rd.ref.ao, samples.covered, w, h).psnrSrgbVisibility;
             for (const auto& layer : rd.limit.finite)

@@ -49,6 +49,11 @@ struct RadiusData {
     double bestDb() const { return hasLimit() ? limitDb[bestT] : NAN; }
 };
 
+// The limit's options for a reference made with `ro`: the same rays (its counts, at most
+// --limit-rays), radius, offset and seed, every kThicknessFactors, the run's cache.
+reference::ScreenSpaceLimitOptions limitOptions(const Options& o, const reference::ReferenceOptions& ro,
+                                               const reference::ReferenceResult& ref);
+
 struct ViewData {
     std::size_t scene = 0;   // index into the run's scenes
     int view = 0;            // index into the scene's views

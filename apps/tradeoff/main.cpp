@@ -10,6 +10,8 @@
 //  0. prepare (Prepare.h): the views file, the baseline checked, the scenes loaded;
 //  1. integrate (Integrate.h): per view and radius, the G-buffer, the reference and the
 //     screen-space limits (cached in --cache, default DIR/cache);
+//  1b. layers (Layers.h): the limit with a second layer and a guard band, every view at r1
+//     (a full run and --layers-only; DIR/layers.md);
 //  2. fit (Fit.h): each method's strength and fit-grid parameters, on the fitting views only
 //     (views.json "use": "fit"), maximising the PSNR sRGB of their mean squared error;
 //  3. sweep (Sweep.h): every setting on every view, timed (min/median/max over --frames);
@@ -27,6 +29,7 @@
 #include "Fit.h"
 #include "Format.h"
 #include "Integrate.h"
+#include "Layers.h"
 #include "JsonReport.h"
 #include "MachineLoad.h"
 #include "MarkdownReport.h"
@@ -46,6 +49,8 @@ int runAll(const Options& o) {
     const RunContext ctx = prepareRun(o);
     const IntegratedViews integrated = integrateViews(ctx);
     if (o.integrateOnly) return 0;
+    if (o.layersOnly || (!o.quick && !o.fitOnly)) writeLayerStudy(ctx, studyLayers(ctx, integrated.views));
+    if (o.layersOnly) return 0;
     const FitResult fit = fitMethods(ctx, integrated.views);
     if (o.fitOnly) {
         progress("wrote " + (o.out / "fitted-defaults.json").string() + " (copy it to docs/tradeoff/ with the code changes above)");
@@ -84,7 +89,7 @@ int main(int argc, char** argv) {
     try {
         if (!options.compare.empty()) return compareRuns(options);
         // A full run's report is committed with its timings: not started on a busy machine.
-        const bool report = !options.quick && !options.fitOnly && !options.integrateOnly;
+        const bool report = !options.quick && !options.fitOnly && !options.integrateOnly && !options.layersOnly;
         if (auto why = report ? rtgi::cli::busyMachine(options.allowLoad) : std::nullopt) {
             std::cerr << "rtgi-tradeoff: " << *why << "\n";
             return 1;

@@ -6,6 +6,7 @@ add_library(rtgi_reference
   ReferenceAO.cpp
   ReferenceCache.cpp
   ScreenSpaceLimit.cpp
+  DeepScreen.cpp
   Metrics.cpp
   HeatMap.cpp
 )

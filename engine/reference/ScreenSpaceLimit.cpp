@@ -13,6 +13,7 @@
 #include "core/Error.h"
 #include "core/Log.h"
 #include "core/ParallelFor.h"
+#include "reference/DeepScreen.h"
 #include "reference/PixelRays.h"
 
 namespace rtgi::reference {
@@ -48,33 +49,55 @@ struct SurfaceAt {
     float depth = 0, bias = 0;
 };
 
-// The depth buffer and camera, as the march reads them.
-struct HeightField {
-    const GBufferSamples& g;
-    ScreenProjection projection;
-    std::vector<PixelSurface> surface;
+// One depth layer's surfaces, as the march reads them.
+std::vector<PixelSurface> surfaces(const GBufferSamples& g, const ScreenProjection& p, float footprint, float biasPixels) {
+    std::vector<PixelSurface> out(g.position.size());
+    for (std::size_t j = 0; j < out.size(); ++j) {
+        if (!g.covered[j]) continue;
+        const float len = glm::length(g.normal[j]);
+        PixelSurface& s = out[j];
+        s.n = len > 0.0f && std::isfinite(len) ? g.normal[j] / len : glm::vec3(0.0f);
+        s.c = glm::dot(s.n, g.position[j]);
+        s.depth = -g.position[j].z;
+        s.bias = biasPixels * footprint * (p.ortho ? 1.0f : s.depth);
+        const glm::vec3 eye = p.ortho ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::normalize(g.position[j]);
+        const float facing = len > 0.0f ? std::abs(glm::dot(s.n, eye)) : 1.0f;
+        s.ownDepthBias = s.bias / std::max(facing, kMinFacing);
+    }
+    return out;
+}
 
-    HeightField(const GBufferSamples& gbuffer, const ScreenProjection& p, float biasPixels) : g(gbuffer), projection(p) {
+// The depth buffer and camera, as the march reads them: the G-buffer's layer, or with a
+// DeepScreen its first layer over the image and the guard band, and its second layer.
+struct HeightField {
+    int width, height;   // of the image (the projection's)
+    int band;            // guard band, pixels beyond each side
+    int fieldWidth;      // width + 2 band
+    ScreenProjection projection;
+    glm::vec2 extent;    // of the field in NDC: 1 without a band
+    const std::vector<std::uint8_t>* covered[2] = {nullptr, nullptr};
+    std::vector<PixelSurface> surface[2];
+    int layers = 1;
+
+    HeightField(const GBufferSamples& gbuffer, const ScreenProjection& p, float biasPixels, const DeepScreen* deep)
+        : width(gbuffer.width), height(gbuffer.height), band(deep ? deep->guardBand : 0),
+          fieldWidth(gbuffer.width + 2 * band), projection(p),
+          extent(1.0f + 2.0f * float(band) / float(gbuffer.width), 1.0f + 2.0f * float(band) / float(gbuffer.height)) {
         // Pixel size in scene units at depth 1 (perspective) or anywhere (ortho).
-        const float footprint = 2.0f / (std::abs(p.scale.y) * float(g.height));
-        surface.resize(g.position.size());
-        for (std::size_t j = 0; j < surface.size(); ++j) {
-            if (!g.covered[j]) continue;
-            const float len = glm::length(g.normal[j]);
-            PixelSurface& s = surface[j];
-            s.n = len > 0.0f && std::isfinite(len) ? g.normal[j] / len : glm::vec3(0.0f);
-            s.c = glm::dot(s.n, g.position[j]);
-            s.depth = -g.position[j].z;
-            s.bias = biasPixels * footprint * (p.ortho ? 1.0f : s.depth);
-            const glm::vec3 eye = p.ortho ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::normalize(g.position[j]);
-            const float facing = len > 0.0f ? std::abs(glm::dot(s.n, eye)) : 1.0f;
-            s.ownDepthBias = s.bias / std::max(facing, kMinFacing);
+        const float footprint = 2.0f / (std::abs(p.scale.y) * float(height));
+        const GBufferSamples& first = deep ? deep->first : gbuffer;
+        surface[0] = surfaces(first, p, footprint, biasPixels);
+        covered[0] = &first.covered;
+        if (deep && !deep->second.position.empty()) {
+            surface[1] = surfaces(deep->second, p, footprint, biasPixels);
+            covered[1] = &deep->second.covered;
+            layers = 2;
         }
     }
 
     glm::vec2 toPixel(glm::vec3 q) const {
         const glm::vec2 ndc = projection.ortho ? projection.scale * glm::vec2(q) : projection.scale * glm::vec2(q) / -q.z;
-        return (ndc * 0.5f + 0.5f) * glm::vec2(float(g.width), float(g.height));
+        return (ndc * 0.5f + 0.5f) * glm::vec2(float(width), float(height));
     }
     // Pixel j's surface on the eye ray through q: its tangent plane, or its own depth (with
     // the bias its slant asks for) where that plane is nearly edge-on or lands far nearer
@@ -108,22 +131,23 @@ struct HeightField {
         for (int s = 1; s <= steps; ++s) {
             const float u = float(s) / float(steps);
             const glm::vec3 q = o + d * (tMax * (u * wA / ((1.0f - u) * wB + u * wA)));
-            const glm::vec2 f = toPixel(q);
-            if (!(f.x >= 0.0f && f.y >= 0.0f && f.x < float(g.width) && f.y < float(g.height))) break;
-            const std::size_t j = std::size_t(int(f.y)) * std::size_t(g.width) + std::size_t(int(f.x));
-            if (!g.covered[j]) continue;
-            const SurfaceAt surf = surfaceAt(surface[j], q);
-            const float excess = -q.z - surf.depth;
-            if (excess > surf.bias && excess < best) {
-                best = excess;
-                if (best < enough) break;
+            const glm::vec2 f = toPixel(q) + float(band);   // in the field, band included
+            if (!(f.x >= 0.0f && f.y >= 0.0f && f.x < float(fieldWidth) && f.y < float(height + 2 * band))) break;
+            const std::size_t j = std::size_t(int(f.y)) * std::size_t(fieldWidth) + std::size_t(int(f.x));
+            for (int layer = 0; layer < layers; ++layer) {
+                if (!(*covered[layer])[j]) continue;
+                const SurfaceAt surf = surfaceAt(surface[layer][j], q);
+                const float excess = -q.z - surf.depth;
+                if (excess > surf.bias && excess < best) best = excess;
             }
+            if (best < enough) break;
         }
         return best;
     }
 
     // How far along o + t d (t <= length) the ray stays inside the view: in front of the
-    // camera and within the image's four sides. Past that the G-buffer holds nothing.
+    // camera and within the field's four sides (the image's, or the guard band's). Past that
+    // the G-buffer holds nothing.
     float visibleLength(glm::vec3 o, glm::vec3 d, float length) const {
         float t = length;
         // Inside a side when f(t) = side * scale * xy + (perspective: z, ortho: -1) <= 0,
@@ -133,7 +157,7 @@ struct HeightField {
         };
         for (int axis = 0; axis < 2; ++axis)
             for (float side : {1.0f, -1.0f}) {
-                const float k = side * projection.scale[axis];
+                const float k = side * projection.scale[axis] / extent[axis];
                 if (projection.ortho) clip(k * o[axis] - 1.0f, k * d[axis]);
                 else clip(k * o[axis] + o.z, k * d[axis] + d.z);
             }
@@ -146,9 +170,20 @@ struct HeightField {
     }
 };
 
-void validate(const GBufferSamples& g, const ScreenProjection& p, const ScreenSpaceLimitOptions& o) {
+void validate(const GBufferSamples& g, const ScreenProjection& p, const ScreenSpaceLimitOptions& o, const DeepScreen* deep) {
     g.validate();
     const char* where = "computeScreenSpaceLimit";
+    if (deep) {
+        const int w = g.width + 2 * deep->guardBand, h = g.height + 2 * deep->guardBand;
+        deep->first.validate();
+        if (deep->guardBand < 0 || deep->first.width != w || deep->first.height != h)
+            throw Error(where, "the deep screen's first layer is not the image's size with its guard band");
+        if (!deep->second.position.empty()) {
+            deep->second.validate();
+            if (deep->second.width != w || deep->second.height != h)
+                throw Error(where, "the deep screen's second layer is not the size of its first");
+        }
+    }
     if (!(std::isfinite(o.radius) && o.radius > 0.0f)) throw Error(where, "radius must be finite and > 0");
     for (float t : o.thicknesses)
         if (!(std::isfinite(t) && t > 0.0f)) throw Error(where, "every thickness must be finite and > 0 (infinity is always computed)");
@@ -162,8 +197,18 @@ void validate(const GBufferSamples& g, const ScreenProjection& p, const ScreenSp
         throw Error(where, "projection scale must be finite and nonzero");
 }
 
-Hash128 cacheKey(const GBufferSamples& g, const ScreenProjection& p, const ScreenSpaceLimitOptions& o) {
+Hash128 cacheKey(const GBufferSamples& g, const ScreenProjection& p, const ScreenSpaceLimitOptions& o, const DeepScreen* deep) {
     Hasher h;
+    if (deep) {
+        // What a deep screen adds; without one the key is what it always was.
+        h.value(std::int32_t(deep->guardBand));
+        for (const GBufferSamples* layer : {&deep->first, &deep->second}) {
+            h.value(std::uint64_t(layer->position.size()));
+            h.bytes(layer->position.data(), layer->position.size() * sizeof(glm::vec3));
+            h.bytes(layer->normal.data(), layer->normal.size() * sizeof(glm::vec3));
+            h.bytes(layer->covered.data(), layer->covered.size());
+        }
+    }
     h.value(kAlgorithmVersion);
     h.value(g.width);
     h.value(g.height);
@@ -269,13 +314,13 @@ void storeCache(const std::filesystem::path& file, const ScreenSpaceLimit& r) {
 } // namespace
 
 ScreenSpaceLimit computeScreenSpaceLimit(const GBufferSamples& g, const ScreenProjection& projection,
-                                         const ScreenSpaceLimitOptions& o) {
+                                         const ScreenSpaceLimitOptions& o, const DeepScreen* deep) {
     const auto start = std::chrono::steady_clock::now();
-    validate(g, projection, o);
+    validate(g, projection, o, deep);
     ScreenSpaceLimit r;
     r.width = g.width;
     r.height = g.height;
-    r.key = cacheKey(g, projection, o);
+    r.key = cacheKey(g, projection, o, deep);
     const std::size_t n = g.position.size(), k = o.thicknesses.size();
     const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     std::filesystem::path file;
@@ -288,7 +333,7 @@ ScreenSpaceLimit computeScreenSpaceLimit(const GBufferSamples& g, const ScreenPr
     }
     r.infinite.assign(n, 0.0f);
     r.finite.assign(k, std::vector<float>(n, 0.0f));
-    const HeightField field(g, projection, o.biasPixels);
+    const HeightField field(g, projection, o.biasPixels, deep);
     const float thinnest = k ? *std::min_element(o.thicknesses.begin(), o.thicknesses.end()) : INFINITY;
     // Any excess occludes the infinite layer; below the thinnest T it occludes every layer.
     const float enough = k ? thinnest : std::numeric_limits<float>::max();

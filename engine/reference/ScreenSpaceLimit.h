@@ -78,9 +78,14 @@ struct ScreenSpaceLimit {
     Hash128 key;
 };
 
+struct DeepScreen;
+
 // Throws rtgi::Error on bad inputs (sizes, radius or a thickness not finite and > 0,
-// raysPerPixel of the wrong size).
+// raysPerPixel of the wrong size, a deep screen not of the image's size with its band).
+// With `deep` (DeepScreen.h) the rays, still from the G-buffer's pixels, are marched against
+// its layers, each a height field of the same thickness, and over its guard band: what a
+// deeper screen could recover.
 ScreenSpaceLimit computeScreenSpaceLimit(const GBufferSamples& gbuffer, const ScreenProjection& projection,
-                                         const ScreenSpaceLimitOptions& options);
+                                         const ScreenSpaceLimitOptions& options, const DeepScreen* deep = nullptr);
 
 } // namespace rtgi::reference

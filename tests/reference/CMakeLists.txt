@@ -8,5 +8,6 @@ rtgi_add_gtest(rtgi_reference_tests
     metrics_test.cpp
     intersect_test.cpp
     screen_space_limit_test.cpp
+    deep_screen_test.cpp
   LIBS rtgi_reference
   LABELS reference)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "TestPaths.h"
+#include "ScreenViews.h"
 #include "TestScenes.h"
 #include "core/Error.h"
 #include "reference/ReferenceAO.h"
@@ -21,8 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kSize = 64;
-const ScreenProjection kCamera{.scale = glm::vec2(1.7320508f)};   // 60 degrees, square
+constexpr int kSize = rtgi::reference::test::kScreenSize;
+const ScreenProjection& kCamera = rtgi::reference::test::kScreenCamera;
+using rtgi::reference::test::meanOver;
 
 // What a G-buffer of `scene` holds, seen from the origin looking down -z: the first hit
 // through each pixel centre, its geometric normal turned to the camera.
@@ -68,22 +70,6 @@ Compared compare(const Mesh& m, float radius, std::vector<float> thicknesses = {
     lo.raysPerPixel = c.ref.rays;
     c.limit = computeScreenSpaceLimit(c.g, kCamera, lo);
     return c;
-}
-
-// Mean over covered pixels with x in [x0, x1) and y in [y0, y1) of f(i).
-template <class F>
-double meanOver(const GBufferSamples& g, int x0, int x1, int y0, int y1, F f) {
-    double sum = 0;
-    int n = 0;
-    for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-            const std::size_t i = std::size_t(y * kSize + x);
-            if (!g.covered[i]) continue;
-            sum += f(i);
-            ++n;
-        }
-    EXPECT_GT(n, 0);
-    return n ? sum / n : 0.0;
 }
 
 } // namespace

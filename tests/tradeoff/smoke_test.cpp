@@ -94,6 +94,10 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
             EXPECT_EQ(ref["limit"]["psnrSrgb"].size(), ref["limit"]["thicknessFactors"].size());
         }
     EXPECT_EQ(j["fittedDefaults"]["cases"].size(), rtgi::ao::techniqueCases().size());
+    // The temporal table's moving camera: a value for every method after the pan.
+    ASSERT_TRUE(j["temporal"].contains("pan"));
+    EXPECT_EQ(j["temporal"]["pan"]["frames"], 60);
+    for (const auto& c : rtgi::ao::techniqueCases()) EXPECT_TRUE(j["temporal"]["pan"]["methods"][c.key].is_number()) << c.key;
     EXPECT_TRUE(std::filesystem::exists(out / "fitted-defaults.json"));
 
     auto in = OIIO::ImageInput::open((out / "tradeoff.png").string());
@@ -107,7 +111,7 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
     std::ifstream md(out / "tradeoff.md");
     const std::string text((std::istreambuf_iterator<char>(md)), {});
     for (const char* piece : {"| scene | view | use | method | settings | ms (min–max) |", "|---|", "## Fit", "## Screen-space limit per view",
-                              "limit dB (T∞ / best T)", "method vs limit dB", "## Temporal", "## Fitting views", "## Fitted values into the code",
+                              "limit dB (T∞ / best T)", "method vs limit dB", "## Temporal", "after the pan |", "## Fitting views", "## Fitted values into the code",
                               "| cornell | 2 | test |"})
         EXPECT_NE(text.find(piece), std::string::npos) << piece;
     // The plot's own record of what it drew: title, axis labels with units, every method in the legend.
@@ -138,6 +142,24 @@ TEST(TradeoffSmoke, QuickCornellRunWritesMarkdownJsonAndPng) {
     const std::string text2((std::istreambuf_iterator<char>(md2)), {});
     EXPECT_NE(text2.find("## Against the baseline"), std::string::npos);
     EXPECT_NE(text2.find("No measurement is less accurate than in the baseline."), std::string::npos);
+}
+
+// --layers-only: every view's limit with one layer, a second layer, a guard band and both,
+// in layers.md, and nothing timed (no tradeoff.md).
+TEST(TradeoffSmoke, LayersOnlyWritesTheLayerStudy) {
+    if (!rtgi::test::sceneFile("cornell-box/CornellBox-Original.obj")) RTGI_SKIP_MISSING() << "no Cornell box in the scenes folder";
+    const std::filesystem::path out = rtgi::test::outputDir("tradeoff-layers");
+    std::filesystem::remove_all(out);
+    const std::string cmd = "\"" + rtgi::test::tradeoffPath() + "\" --layers-only --scenes cornell --size 64x64 --max-rays 256 --scenes-dir \"" +
+                            rtgi::test::scenesDir().string() + "\" --out \"" + out.string() + "\" 2> \"" + (out.string() + ".log") + "\"";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out.string() << ".log";
+    EXPECT_FALSE(std::filesystem::exists(out / "tradeoff.md"));
+    std::ifstream md(out / "layers.md");
+    const std::string text((std::istreambuf_iterator<char>(md)), {});
+    EXPECT_NE(text.find("| scene | view | use | one layer | two layers | one layer + band | two layers + band |"), std::string::npos) << text;
+    for (const char* row : {"| cornell | 0 | fit |", "| cornell | 1 | fit |", "| cornell | 2 | test |", "| mean | | test |"})
+        EXPECT_NE(text.find(row), std::string::npos) << row << "\n" << text;
+    EXPECT_EQ(text.find("nan"), std::string::npos) << text;
 }
 
 } // namespace
