@@ -75,7 +75,7 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
                  "integrate, then only the screen-space limit with a second layer and a guard band (DIR/layers.md), and stop")
         ->excludes(fitOnly)
         ->excludes(integrateOnly);
-    app.add_flag("--allow-load", o.allowLoad, std::string("a full run (not --quick, --fit-only, --integrate-only): ") + cli::kAllowLoadHelp);
+    app.add_flag("--allow-load", o.allowLoad, std::string("a full run (not --quick, --fit-only, --integrate-only, --layers-only): ") + cli::kAllowLoadHelp);
     app.add_option("--cache", o.cacheDir, "reference and screen-space limit cache (default DIR/cache)")->type_name("DIR");
     CLI::Option* baseline =
         app.add_option("--baseline", o.baseline,
