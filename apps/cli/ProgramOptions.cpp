@@ -84,4 +84,18 @@ CLI::Validator sizeWxH(std::uint32_t minSide, std::uint32_t maxSide) {
 
 Size toSize(const std::string& wxh) { return parseSize(wxh).value_or(Size{}); }
 
+CLI::Option* addSizeOption(CLI::App& app, const std::string& name, std::uint32_t& width, std::uint32_t& height,
+                           const std::string& help) {
+    return app
+        .add_option_function<std::string>(
+            name,
+            [&width, &height](const std::string& s) {
+                const Size size = toSize(s);
+                width = size.width, height = size.height;
+            },
+            help)
+        ->check(sizeWxH(1, 16384))
+        ->type_name("WxH");
+}
+
 } // namespace rtgi::cli

@@ -48,6 +48,9 @@ struct Size {
 };
 CLI::Validator sizeWxH(std::uint32_t minSide, std::uint32_t maxSide);
 Size toSize(const std::string& wxh);   // a text sizeWxH accepted
+// An option `name` taking WxH (each side 1 to 16384) into width and height.
+CLI::Option* addSizeOption(CLI::App& app, const std::string& name, std::uint32_t& width, std::uint32_t& height,
+                           const std::string& help);
 
 // Sets `target` when the option is given, leaving it empty otherwise.
 template <class T>

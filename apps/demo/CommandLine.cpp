@@ -105,15 +105,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, DemoOptions& o) {
                                 [&](const std::string& c) { o.app.backendOptions = gl::GLOptions{.context = c}; },
                                 "GL context: egl (headless, default), osmesa (headless), glfw (window)")
         ->type_name("NAME");
-    app.add_option_function<std::string>(
-           "--size",
-           [&](const std::string& s) {
-               const auto size = cli::toSize(s);
-               o.app.width = size.width, o.app.height = size.height;
-           },
-           "frame size in pixels (default 1280x720)")
-        ->check(cli::sizeWxH(1, 16384))
-        ->type_name("WxH");
+    cli::addSizeOption(app, "--size", o.app.width, o.app.height, "frame size in pixels (default 1280x720)");
     app.add_option("--frames", o.app.frames, "render N frames, then exit (headless default 60)")
         ->check(cli::atLeast(1))
         ->type_name("N");

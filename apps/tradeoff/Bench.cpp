@@ -14,8 +14,8 @@ bool isAoPass(const std::string& pass) { return pass != "gbuffer" && pass != "co
 
 } // namespace
 
-Bench::Bench(int width, int height)
-    : COffscreenRenderer({.width = std::uint32_t(width), .height = std::uint32_t(height), .debug = false,
+Bench::Bench(int width, int height, const std::string& backend)
+    : COffscreenRenderer({.backend = backend, .width = std::uint32_t(width), .height = std::uint32_t(height), .debug = false,
                           .label = "tradeoff.frame"}) {}
 
 Timing Bench::run(const ao::AOSettings& s, int warmup, int frames) {

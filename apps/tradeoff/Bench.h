@@ -1,10 +1,13 @@
 #pragma once
 // The renderer every stage of rtgi-tradeoff draws with, and the timing of one AO setting on
-// whatever view it shows. GL on EGL without debug checks: the timings are the tool's product.
+// whatever view it shows. GL on EGL by default (or --backend's), without debug checks: the
+// timings are the tool's product.
 //
 //     Bench bench(256, 256);
 //     setView(bench, scene, view);                          // ViewData.h
 //     const Timing t = bench.run(settings, warmup, frames); // then readOcclusion(...) reads the AO
+#include <string>
+
 #include "Measurement.h"
 #include "ao/AOSettings.h"
 #include "app/COffscreenRenderer.h"
@@ -12,7 +15,8 @@
 namespace rtgi::tradeoff {
 
 struct Bench : COffscreenRenderer {
-    Bench(int width, int height);
+    // `backend`: a name registered in render/BackendRegistry.h (rtgi-tradeoff --backend).
+    Bench(int width, int height, const std::string& backend = "gl");
 
     // Renders warm-up then timed frames; GPU times are sums of passTimesMs. Every AO step
     // runs as a timed pass of its own (the renderer unfused): fused, the composite would do

@@ -50,6 +50,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     addSize("--size", o.width, o.height, "render size (default 256x256; the reference costs per pixel)");
     addSize("--target-size", o.targetWidth, o.targetHeight,
             "size of the target cells: each method's best setting on the test views at r1 (default 512x512)");
+    app.add_option("--backend", o.backend, "the renderer's backend: gl (default) or vulkan; the reference and limits are the same")
+        ->check(CLI::IsMember({"gl", "vulkan"}))
+        ->type_name("NAME");
     app.add_option_function<std::string>(
            "--scenes",
            [&](const std::string& list) {

@@ -21,6 +21,7 @@ struct Options {
     std::vector<std::string> scenes{"sponza", "sibenik", "cornell"};
     int views = -1;   // -1: all in the file
     bool quick = false, fitOnly = false, integrateOnly = false, layersOnly = false;
+    std::string backend = "gl";   // --backend: the renderer's (render/BackendRegistry.h)
     bool allowLoad = false;   // a full (timed, reported) run on a busy machine
     int threads = 0;
     int minRays = 256, maxRays = 1024;

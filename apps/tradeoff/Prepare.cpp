@@ -86,9 +86,9 @@ RunContext prepareRun(const Options& o) {
     ctx.families = families(o.quick);
 
     registerBuiltinBackends();
-    ctx.bench = std::make_unique<Bench>(o.width, o.height);
+    ctx.bench = std::make_unique<Bench>(o.width, o.height, o.backend);
     const render::DeviceInfo gl = ctx.bench->device().info();
-    ctx.renderer = gl.renderer + ", OpenGL " + gl.version + " on EGL";
+    ctx.renderer = o.backend == "gl" ? gl.renderer + ", OpenGL " + gl.version + " on EGL" : gl.renderer + ", " + gl.version + " (" + o.backend + ")";
     ctx.scenes = loadScenes(o, chosen, fractions, *ctx.bench);
     return ctx;
 }

@@ -48,15 +48,7 @@ int runCullingAB(int argc, char** argv) {
     app.add_option("--scene", scenes, "benchmark scenes (sponza, sibenik, park)");
     app.add_option("--rounds", rounds, "rounds; every configuration runs once a round")->check(CLI::Range(1, 100));
     app.add_option("--frames", frames, "timed frames per block, spread over the camera path")->check(CLI::Range(1, kPathFrames));
-    app.add_option_function<std::string>(
-           "--size",
-           [&](const std::string& s) {
-               const auto size = cli::toSize(s);
-               w = size.width, h = size.height;
-           },
-           "frame size (default 512x512)")
-        ->check(cli::sizeWxH(1, 16384))
-        ->type_name("WxH");
+    cli::addSizeOption(app, "--size", w, h, "frame size (default 512x512)");
     app.add_flag("--no-ao", noAo, "frames without AO (G-buffer and composite only), so the G-buffer is most of the CPU time");
     if (auto code = cli::parse(app, argc, argv)) return *code;
     FrameRig* made = nullptr;

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <numeric>
 
+#include <time.h>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "BenchPaths.h"
@@ -224,14 +226,25 @@ void BenchScene::place(CCamera& camera, std::uint64_t frame) {
     camera.lookAt(glm::mix(path[k].eye, path[k1].eye, f), glm::mix(path[k].target, path[k1].target, f));
 }
 
-FrameRig& FrameRig::get() {
-    static FrameRig rig;
-    return rig;
+namespace {
+// CPU time of the calling thread (not of the driver's worker threads, nor time waiting).
+double threadCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+} // namespace
+
+FrameRig& FrameRig::get(const std::string& backend) {
+    static std::map<std::string, std::unique_ptr<FrameRig>> rigs;
+    auto& rig = rigs[backend];
+    if (!rig) rig.reset(new FrameRig(backend));   // a failed backend throws and leaves none behind
+    return *rig;
 }
 
-FrameRig::FrameRig() {
+FrameRig::FrameRig(const std::string& backend) : backendName_(backend) {
     registerBuiltinBackends();
-    offscreen_ = std::make_unique<COffscreenRenderer>(OffscreenOptions{.debug = false, .label = "bench.frame"});
+    offscreen_ = std::make_unique<COffscreenRenderer>(OffscreenOptions{.backend = backend, .debug = false, .label = "bench.frame"});
     fetchConstants_ = device().createBuffer({.size = sizeof(ao::SSAOConstants), .usage = BufferUsage::Dynamic,
                                              .bind = Bind::Uniform, .label = "fetchbound.params"});
     fetchTimer_ = device().createTimerQuery();
@@ -368,8 +381,10 @@ double FrameRig::frame(BenchScene& s, const ao::AOSettings& settings, std::uint3
     }
     fetchRan_ = false;
     const auto start = std::chrono::steady_clock::now();
+    const double threadStart = threadCpuMs();
     s.place(offscreen_->camera(), index);
     offscreen_->renderFrame(*s.manager, double(index) * kFrameStep);
+    lastSubmitMs_ = threadCpuMs() - threadStart;
     ctx.finish();
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (passes) *passes = offscreen_->ao().passTimesMs();
@@ -384,7 +399,7 @@ double FrameRig::frame(BenchScene& s, const ao::AOSettings& settings, std::uint3
 FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uint32_t w, std::uint32_t h,
                          const RunOptions& o, const std::function<void(double)>& onFrame) {
     FrameStats st;
-    std::vector<double> wall, fetch, bvhCpu;
+    std::vector<double> wall, fetch, bvhCpu, submit;
     std::map<std::string, std::vector<double>> passes;
     std::vector<ao::PassTime> pt;
     // This run's culling and order; the renderer's own come back after it.
@@ -400,6 +415,7 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
         const double ms = frame(s, settings, w, h, index, &pt, o.fetchBound ? &fb : nullptr, o.radius);
         if (i % 24 == 0) st.coverage = i == 0 ? coverage() : std::min(st.coverage, coverage());
         wall.push_back(ms);
+        submit.push_back(lastSubmitMs_);
         if (onFrame) onFrame(ms);
         if (o.fetchBound) fetch.push_back(fb);
         if (const ao::CSceneRays* rays = offscreen_->ao().sceneRays()) {
@@ -424,6 +440,7 @@ FrameStats FrameRig::run(BenchScene& s, const ao::AOSettings& settings, std::uin
     st.frames = o.frames;
     st.frameSpread = quartiles(wall);
     st.fetchSpread = quartiles(fetch);
+    st.submitSpread = quartiles(submit);
     if (!bvhCpu.empty()) st.bvhCpuSpread = quartiles(bvhCpu);
     for (const auto& [name, v] : passes) st.passSpread[name] = quartiles(v);
     if (!wall.empty()) {

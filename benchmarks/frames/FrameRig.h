@@ -82,6 +82,9 @@ struct FrameStats {
     std::vector<std::string> passOrder;     // the passes in the renderer's order
     std::map<std::string, Quartiles> passSpread;   // each pass's median and quartiles
     Quartiles frameSpread, fetchSpread;     // wall-clock frame, fetch-bound pass
+    // The CPU side of the frame: the calling thread's CPU time in the draw and pass calls
+    // (renderFrame), not the wait for the device to finish them nor the driver's own threads.
+    Quartiles submitSpread;
     double gpuSumMs = 0;                    // sum of the pass medians
     double fetchBoundMs = 0;                // the fetch floor's median, when asked for
     // A method that traces the scene: the CPU side of its BVH a frame (CSceneRays: MD2
@@ -99,7 +102,9 @@ struct FrameStats {
 
 class FrameRig {
 public:
-    static FrameRig& get();
+    // The rig on `backend` (a name registered in render/BackendRegistry.h), made on first
+    // use and kept for the process: one device each, so two backends compare in one run.
+    static FrameRig& get(const std::string& backend = "gl");
     ~FrameRig();
 
     // Scenes: "sponza", "sibenik" (3DS), "park" (built in code), "tess:<segments>" (the
@@ -121,6 +126,8 @@ public:
     // wall ms returned are less them. `radius` > 0 replaces the scene's AO radius.
     double frame(BenchScene& s, const ao::AOSettings& settings, std::uint32_t w, std::uint32_t h,
                  std::uint64_t frame, std::vector<ao::PassTime>* passes, double* fetchBoundMs, float radius = 0);
+    double lastSubmitMs() const { return lastSubmitMs_; }   // frame()'s CPU side (FrameStats::submitSpread)
+    const std::string& backendName() const { return backendName_; }
 
     render::CRenderDevice& device() { return offscreen_->device(); }
     // The scene's BVH while the method traces the scene (CAORenderer::sceneRays), else null.
@@ -130,7 +137,7 @@ public:
     std::string eglProvider() const;
 
 private:
-    FrameRig();
+    explicit FrameRig(const std::string& backend);
     // Puts the fetch floor into the renderer's frame (on) or takes it out; either rebuilds
     // the frame graph, so only a change does anything.
     void useFetchFloor(bool on);
@@ -151,6 +158,8 @@ private:
     render::BufferHandle fetchConstants_;
     render::TimerQueryHandle fetchTimer_;
     bool fetchFloorOn_ = false, fetchRan_ = false;
+    std::string backendName_;
+    double lastSubmitMs_ = 0;
 };
 
 // The thesis's AO radius as a fraction of a scene's diagonal: "Our sphere has radius 15",

@@ -29,6 +29,7 @@
 #include "core/Numbers.h"
 #include "MachineLoad.h"
 #include "ProgramOptions.h"
+#include "frames/Figure11.h"
 #include "frames/FrameRig.h"
 #include "frames/ProcessStats.h"
 #include "frames/PassRecord.h"
@@ -40,22 +41,6 @@ namespace {
 
 constexpr const char* kBegin = "<!-- rtgi-bench --thesis-table: begin (generated; edit outside these markers) -->";
 constexpr const char* kEnd = "<!-- rtgi-bench --thesis-table: end -->";
-
-struct ThesisRow {
-    const char* key;
-    const char* name;
-    int polygons;
-    int fps[4];
-};
-// Figure 11 of the thesis (facts.md): AMD Athlon64 X2 4400+, GeForce 8800GT 512 MB, 2008.
-constexpr ThesisRow kThesis[] = {{"park", "Park", 29174, {39, 38, 25, 20}},
-                                 {"sponza", "Sponza Atrium", 66454, {38, 38, 21, 18}},
-                                 {"sibenik", "Sibenik", 80479, {38, 31, 24, 17}}};
-const char* const kColumns[] = {"8 samples", "16", "32", "blurred 32"};
-
-ao::AOSettings column(int c) {
-    return {.method = ao::AOMethod::SSAO, .samples = c == 0 ? 8 : c == 1 ? 16 : 32, .blur = c == 3};
-}
 
 std::string fmt(const char* f, double a) { return formatNumber(f, a); }
 std::string thousands(std::size_t n) {
@@ -82,15 +67,7 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     app.add_option("--frames", o.frames, "timed frames per cell, spread over the camera path")
         ->check(cli::atLeast(1))
         ->type_name("N");
-    app.add_option_function<std::string>(
-           "--size",
-           [&](const std::string& s) {
-               const auto size = cli::toSize(s);
-               o.w = size.width, o.h = size.height;
-           },
-           "frame size (default 512x512)")
-        ->check(cli::sizeWxH(1, 16384))
-        ->type_name("WxH");
+    cli::addSizeOption(app, "--size", o.w, o.h, "frame size (default 512x512)");
     app.add_flag_function("--no-scaling", [&](std::int64_t) { o.scaling = false; }, "leave out the scaling with triangles, pixels and samples");
     app.add_flag_function("--no-extra", [&](std::int64_t) { o.extra = false; },
                           "leave out the HAAO and 1280x720 tables");
@@ -206,7 +183,7 @@ int runTable(int argc, char** argv) {
             for (int c = 0; c < 4; ++c) {
                 progress(scenes[r]->name + " " + kColumns[c] + ", " + kRadii[t].heading);
                 RunOptions run{.warmup = 5, .frames = o.frames, .fetchBound = true, .stride = stride, .radius = radius(t, r)};
-                cells[t][r][c] = {true, rig->run(*scenes[r], column(c), o.w, o.h, run)};
+                cells[t][r][c] = {true, rig->run(*scenes[r], figure11Column(c), o.w, o.h, run)};
                 now.cells.push_back(toCell(kRadii[t].id, kThesis[r].name, kColumns[c], cells[t][r][c].st));
             }
         }
@@ -288,7 +265,7 @@ int runTable(int argc, char** argv) {
         progress("Sponza SSAO 8 with 4x anisotropic material filtering");
         s->manager->setMaterialAnisotropy(4);
         const FrameStats a4 =
-            rig->run(*s, column(0), o.w, o.h, {.warmup = 5, .frames = o.frames, .stride = stride, .radius = radius(0, 1)});
+            rig->run(*s, figure11Column(0), o.w, o.h, {.warmup = 5, .frames = o.frames, .stride = stride, .radius = radius(0, 1)});
         s->manager->setMaterialAnisotropy(1);
         const FrameStats& a1 = cells[0][1][0].st;
         md << "Material textures are sampled trilinear without anisotropic filtering here. With 4x anisotropic "
@@ -301,7 +278,7 @@ int runTable(int argc, char** argv) {
     if (o.extra) {
         struct M { std::string name; ao::AOSettings s; };
         // The thesis's four SSAO columns, then every other technique at 16 samples (the registry's order).
-        std::vector<M> ms = {{"SSAO 8", column(0)}, {"SSAO 16", column(1)}, {"SSAO 32", column(2)}, {"SSAO 32 blurred", column(3)}};
+        std::vector<M> ms = {{"SSAO 8", figure11Column(0)}, {"SSAO 16", figure11Column(1)}, {"SSAO 32", figure11Column(2)}, {"SSAO 32 blurred", figure11Column(3)}};
         for (const ao::TechniqueInfo& t : ao::techniques())
             if (t.method != ao::AOMethod::SSAO) ms.push_back({std::string(t.label), {.method = t.method, .samples = 16}});
         const std::pair<std::uint32_t, std::uint32_t> sizes[] = {{o.w, o.h}, {1280, 720}};

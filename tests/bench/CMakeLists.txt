@@ -39,3 +39,7 @@ set_tests_properties(bench.culling_ab.quick PROPERTIES LABELS "bench" TIMEOUT 30
 add_test(NAME bench.thesis_table.before_after
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/before_after.sh $<TARGET_FILE:rtgi-bench> ${CMAKE_CURRENT_BINARY_DIR}/before-after)
 set_tests_properties(bench.thesis_table.before_after PROPERTIES LABELS "bench" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# --backend-table (benchmarks/frames/BackendTable.cpp): Figure 11 on GL and Vulkan in one run.
+add_test(NAME bench.backend_table.quick
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/backend_table.sh $<TARGET_FILE:rtgi-bench> ${CMAKE_CURRENT_BINARY_DIR}/backend-table)
+set_tests_properties(bench.backend_table.quick PROPERTIES LABELS "bench" TIMEOUT 300)
