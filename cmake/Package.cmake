@@ -6,8 +6,9 @@
 #     target_link_libraries(app PRIVATE rtgi::rtgi)   # engine, GL backend, EGL/OSMesa/GLFW contexts
 #
 # and includes headers as the engine does ("render/CRenderDevice.h"). Every library under
-# engine/ and backends/ is exported as rtgi::<name without rtgi_> (rtgi::core, rtgi::ao,
-# rtgi::backend_gl, ...); a library added there later is exported without a change here.
+# engine/ and backends/ is exported as rtgi::<name without rtgi_, a backend's without
+# rtgi_backend_> (rtgi::core, rtgi::ao, rtgi::gl, rtgi::null, rtgi::vulkan where it was built,
+# ...); a library added there later is exported without a change here.
 # rtgi::rtgi defines RTGI_DATA_DIR, the folder holding the package's shaders and scenes
 # (<prefix>/share/rtgi, wherever the prefix was moved; the source tree in this build).
 include(CMakePackageConfigHelpers)
@@ -53,7 +54,7 @@ foreach(t IN LISTS RTGI_ENGINE_LIBRARIES)
   list(APPEND mapped "$<INSTALL_INTERFACE:${RTGI_INCLUDE_INSTALL_DIR}>")
   set_target_properties(${t} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mapped}")
   target_compile_features(${t} INTERFACE cxx_std_20)
-  string(REGEX REPLACE "^rtgi_" "" name ${t})
+  string(REGEX REPLACE "^rtgi_(backend_)?" "" name ${t})
   set_target_properties(${t} PROPERTIES EXPORT_NAME ${name})
 endforeach()
 list(REMOVE_DUPLICATES RTGI_HEADER_FOLDERS)
@@ -81,7 +82,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/rtgiConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/rtgiConfig.cmake ${PROJECT_BINARY_DIR}/rtgiConfigVersion.cmake
   ${CMAKE_CURRENT_LIST_DIR}/EngineDependencies.cmake DESTINATION ${RTGI_CMAKE_INSTALL_DIR})
-# A build with the Vulkan backend (rtgi::backend_vulkan) hands its packages on too.
+# A build with the Vulkan backend (rtgi::vulkan) hands its packages on too.
 if(TARGET rtgi_backend_vulkan)
   install(FILES ${CMAKE_CURRENT_LIST_DIR}/VulkanDependencies.cmake DESTINATION ${RTGI_CMAKE_INSTALL_DIR})
 endif()

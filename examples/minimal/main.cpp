@@ -1,17 +1,19 @@
-// A box on a floor under one light, rendered headless (EGL, no display needed) with
-// screen-space ambient occlusion and saved as the PNG named by the first argument.
+// A box on a floor under one light, rendered headless (no display needed) with screen-space
+// ambient occlusion and saved as the PNG named by the first argument; the second names the
+// backend: gl (EGL, the default) or vulkan, where the package was built with it.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "BuiltinBackends.h"
 #include "app/COffscreenRenderer.h"
 #include "scene/MeshData.h"
 
 int main(int argc, char** argv) try {
-    if (argc != 2) return std::fprintf(stderr, "usage: rtgi-minimal OUT.png\n"), 2;
+    if (argc != 2 && argc != 3) return std::fprintf(stderr, "usage: rtgi-minimal OUT.png [gl|vulkan]\n"), 2;
     rtgi::registerBuiltinBackends();
     // RTGI_DATA_DIR (from rtgi::rtgi): the installed package's shaders and scenes.
-    rtgi::COffscreenRenderer r({.width = 320, .height = 240, .dataDir = RTGI_DATA_DIR});
+    rtgi::COffscreenRenderer r({.backend = argc == 3 ? argv[2] : "gl", .width = 320, .height = 240, .dataDir = RTGI_DATA_DIR});
     r.add(rtgi::makePlane(8, 8, 1));
     r.add(rtgi::makeBox({1, 1, 1}), {0, 0.5f, 0});
     r.scene().lights().push_back({.name = "lamp", .position = {2, 5, 3}});

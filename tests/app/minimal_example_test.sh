@@ -29,3 +29,9 @@ cmake --build "$work/build" > "$work/build.log" 2>&1 || { cat "$work/build.log";
 
 (cd / && RTGI_NO_SOURCE_TREE=1 "$work/build/rtgi-minimal" "$work/minimal.png") || { echo "FAIL: rtgi-minimal failed"; exit 1; }
 "$check" "$work/minimal.png"
+# A build with the Vulkan backend exports it as rtgi::vulkan, and the example renders on it.
+if [[ -f "$build/backends/vulkan/librtgi_backend_vulkan.a" ]]; then
+  grep -q "add_library(rtgi::vulkan " "$prefix"/lib*/cmake/rtgi/rtgiTargets.cmake || { echo "FAIL: the package does not export rtgi::vulkan"; exit 1; }
+  (cd / && RTGI_NO_SOURCE_TREE=1 "$work/build/rtgi-minimal" "$work/minimal-vulkan.png" vulkan) || { echo "FAIL: rtgi-minimal on vulkan failed"; exit 1; }
+  "$check" "$work/minimal-vulkan.png"
+fi
