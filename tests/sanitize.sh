@@ -78,11 +78,18 @@ asan_part() {
   # (Conformance.NullHandleIsReportedNotCrashed/gl) matched too, and with Mesa
   # 22.3.6-1+deb12u2 every GL context leaks 128 bytes inside eglInitialize, through JIT
   # frames LeakSanitizer's fast unwinder cannot name (so no suppression can match them).
-  # The Vulkan instance of such a case is left out too: lavapipe and the validation layer are
-  # uninstrumented and have no suppressions yet. The Vulkan backend's CPU-only parts do run:
-  # the GLSL preamble and #line rewriting, shaderc, and the SPIR-V location matching.
+  # The Vulkan instance of such a case runs apart, below. The Vulkan backend's CPU-only parts
+  # run here: the GLSL preamble and #line rewriting, shaderc, and the SPIR-V location matching.
   run_binary "$build" tests/backend/rtgi_backend_tests \
     '*null*:*Null*:VulkanGlsl.*:VulkanShaderCompiler.*:SpirvInterface.*-*/gl:*/vulkan'
+  # The Vulkan backend on lavapipe, with the validation layer on as in every test: ASan and
+  # UBSan check every memory access, leak detection is off for this run. The validation layer
+  # leaks on its own at vkDestroyInstance (6.8 KB directly, 1.5 MB held from it), and what
+  # lavapipe still holds when the loader unloads it LeakSanitizer reports from an unknown
+  # module, which no suppression can name (with lavapipe preloaded, so never unloaded, only
+  # the layer's leaks and two 56-byte blocks allocated from LLVM's JIT code remain).
+  ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
+    run_binary "$build" tests/backend/rtgi_backend_tests '*/vulkan:Vulkan*'
   if ((${#replay[@]})); then
     if (cd "$build" && ctest -R '^fuzz\.replay\.' --output-on-failure >"$build/replay.log" 2>&1); then
       say "  fuzz corpus replay: $(grep -E 'tests passed' "$build/replay.log")"

@@ -74,11 +74,21 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     CLI::Option* integrateOnly =
         app.add_flag("--integrate-only", o.integrateOnly, "fill the cache (references and limits of every view and target cell) and stop")
             ->excludes(fitOnly);
-    app.add_flag("--layers-only", o.layersOnly,
-                 "integrate, then only the screen-space limit with a second layer and a guard band (DIR/layers.md), and stop")
+    CLI::Option* layersOnly =
+        app.add_flag("--layers-only", o.layersOnly,
+                     "integrate, then only the screen-space limit with a second layer and a guard band (DIR/layers.md), and stop")
+            ->excludes(fitOnly)
+            ->excludes(integrateOnly);
+    app.add_flag("--temporal-only", o.temporalOnly,
+                 "the test views at r1 only, each method at its defaults (the fitted values): the temporal table, every view's "
+                 "PSNR and bias after each k and the pan (DIR/temporal.md), nothing else; not a timed report")
         ->excludes(fitOnly)
-        ->excludes(integrateOnly);
-    app.add_flag("--allow-load", o.allowLoad, std::string("a full run (not --quick, --fit-only, --integrate-only, --layers-only): ") + cli::kAllowLoadHelp);
+        ->excludes(integrateOnly)
+        ->excludes(layersOnly);
+    app.add_option("--methods", o.methods, "comma-separated sweep cases to measure (ssao, gtao, rtao, ...; default all)")
+        ->delimiter(',')
+        ->type_name("LIST");
+    app.add_flag("--allow-load", o.allowLoad, std::string("a full run (not --quick, --fit-only, --integrate-only, --layers-only, --temporal-only): ") + cli::kAllowLoadHelp);
     app.add_option("--cache", o.cacheDir, "reference and screen-space limit cache (default DIR/cache)")->type_name("DIR");
     CLI::Option* baseline =
         app.add_option("--baseline", o.baseline,

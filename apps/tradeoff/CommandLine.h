@@ -20,7 +20,8 @@ struct Options {
     int targetWidth = 512, targetHeight = 512;   // 0: no target cells
     std::vector<std::string> scenes{"sponza", "sibenik", "cornell"};
     int views = -1;   // -1: all in the file
-    bool quick = false, fitOnly = false, integrateOnly = false, layersOnly = false;
+    bool quick = false, fitOnly = false, integrateOnly = false, layersOnly = false, temporalOnly = false;
+    std::vector<std::string> methods;   // --methods: the families measured (empty: all)
     std::string backend = "gl";   // --backend: the renderer's (render/BackendRegistry.h)
     bool allowLoad = false;   // a full (timed, reported) run on a busy machine
     int threads = 0;

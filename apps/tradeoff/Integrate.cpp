@@ -17,9 +17,10 @@ IntegratedViews integrateViews(const RunContext& ctx) {
     for (std::size_t si = 0; si < scenes.size(); ++si)
         for (int vi = 0; vi < int(scenes[si].def.views.size()); ++vi) {
             const bool fit = scenes[si].def.views[std::size_t(vi)].fit;
-            if (o.fitOnly && !fit) continue;
+            if ((o.fitOnly && !fit) || (o.temporalOnly && fit)) continue;
+            const bool limits = !o.fitOnly && !o.temporalOnly;
             out.views.push_back(
-                integrate(bench, o, scenes[si], si, vi, o.fitOnly ? std::vector<int>{ctx.midRadius} : ctx.radiusIndices, !o.fitOnly));
+                integrate(bench, o, scenes[si], si, vi, o.fitOnly ? std::vector<int>{ctx.midRadius} : ctx.radiusIndices, limits));
         }
     if (ctx.targets) {
         bench.resize(std::uint32_t(o.targetWidth), std::uint32_t(o.targetHeight));

@@ -37,7 +37,7 @@ std::vector<SceneDef> chooseScenes(const Options& o, const ViewSet& set) {
 }
 
 std::vector<int> chosenRadii(const Options& o, std::size_t count) {
-    if (o.quick || o.layersOnly) return {int(count / 2)};
+    if (o.quick || o.layersOnly || o.temporalOnly) return {int(count / 2)};
     std::vector<int> r;
     for (int i = 0; i < int(count); ++i) r.push_back(i);
     return r;
@@ -79,11 +79,22 @@ RunContext prepareRun(const Options& o) {
     const std::vector<SceneDef> chosen = chooseScenes(o, ctx.set);
     ctx.radiusIndices = chosenRadii(o, fractions.size());
     ctx.midRadius = int(fractions.size() / 2);
-    ctx.targets = o.targetWidth > 0 && !o.fitOnly && !o.layersOnly;
+    ctx.targets = o.targetWidth > 0 && !o.fitOnly && !o.layersOnly && !o.temporalOnly;
 
     fs::create_directories(o.cacheDir);
     fs::create_directories(o.out / "heatmaps");
     ctx.families = families(o.quick);
+    if (!o.methods.empty()) {
+        std::vector<Family> chosenFamilies;
+        std::string known;
+        for (const Family& f : ctx.families) known += (known.empty() ? "" : ", ") + f.key;
+        for (const std::string& m : o.methods) {
+            const auto it = std::find_if(ctx.families.begin(), ctx.families.end(), [&](const Family& f) { return f.key == m; });
+            if (it == ctx.families.end()) throw UsageError("--methods: no sweep case '" + m + "' (" + known + ")");
+            chosenFamilies.push_back(*it);
+        }
+        ctx.families = std::move(chosenFamilies);
+    }
 
     registerBuiltinBackends();
     ctx.bench = std::make_unique<Bench>(o.width, o.height, o.backend);

@@ -26,9 +26,26 @@ struct TemporalTable {
     std::vector<std::vector<double>> db;   // [family][k]: mean capped PSNR sRGB (NaN without test views)
     std::vector<double> panDb;             // [family]: the same after the pan's kPanFps frames
     int views = 0;                         // the test views averaged
+    // Each test view's own, for the targets that hold per view.
+    struct ViewPoint {
+        double srgb = 0, linear = 0, bias = 0;   // PSNR sRGB (capped), PSNR linear (capped), bias
+    };
+    struct PerView {
+        std::size_t scene = 0;
+        int view = 0;
+        std::vector<std::vector<ViewPoint>> at;   // [family][k]
+    };
+    std::vector<PerView> perView;
 };
 
 TemporalTable measureTemporal(const RunContext& ctx, const std::vector<ViewData>& views, const std::vector<Agg>& overTest,
                               const std::vector<ao::AOSettings>& fitted);
+
+// --temporal-only: each family at its defaults (the code's fitted values, the fit's middle
+// sample count), what measureTemporal is given in place of a fit and a sweep.
+std::vector<ao::AOSettings> defaultSettings(const RunContext& ctx);
+// DIR/temporal.md: the mean table and, per test view, PSNR sRGB, PSNR linear and bias after
+// each k and the pan.
+void writeTemporalReport(const RunContext& ctx, const TemporalTable& t, double seconds);
 
 } // namespace rtgi::tradeoff

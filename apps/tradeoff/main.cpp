@@ -11,7 +11,8 @@
 //  1. integrate (Integrate.h): per view and radius, the G-buffer, the reference and the
 //     screen-space limits (cached in --cache, default DIR/cache);
 //  1b. layers (Layers.h): the limit with a second layer and a guard band, every view at r1
-//     (a full run and --layers-only; DIR/layers.md);
+//     (a full run and --layers-only; DIR/layers.md); --temporal-only goes from here to stage 5
+//     with each method's defaults (DIR/temporal.md);
 //  2. fit (Fit.h): each method's strength and fit-grid parameters, on the fitting views only
 //     (views.json "use": "fit"), maximising the PSNR sRGB of their mean squared error;
 //  3. sweep (Sweep.h): every setting on every view, timed (min/median/max over --frames);
@@ -49,8 +50,12 @@ int runAll(const Options& o) {
     const RunContext ctx = prepareRun(o);
     const IntegratedViews integrated = integrateViews(ctx);
     if (o.integrateOnly) return 0;
-    if (o.layersOnly || (!o.quick && !o.fitOnly)) writeLayerStudy(ctx, studyLayers(ctx, integrated.views));
+    if (o.layersOnly || (!o.quick && !o.fitOnly && !o.temporalOnly)) writeLayerStudy(ctx, studyLayers(ctx, integrated.views));
     if (o.layersOnly) return 0;
+    if (o.temporalOnly) {
+        writeTemporalReport(ctx, measureTemporal(ctx, integrated.views, {}, defaultSettings(ctx)), secondsSince(ctx.start));
+        return 0;
+    }
     const FitResult fit = fitMethods(ctx, integrated.views);
     if (o.fitOnly) {
         progress("wrote " + (o.out / "fitted-defaults.json").string() + " (copy it to docs/tradeoff/ with the code changes above)");
@@ -89,7 +94,8 @@ int main(int argc, char** argv) {
     try {
         if (!options.compare.empty()) return compareRuns(options);
         // A full run's report is committed with its timings: not started on a busy machine.
-        const bool report = !options.quick && !options.fitOnly && !options.integrateOnly && !options.layersOnly;
+        const bool report =
+            !options.quick && !options.fitOnly && !options.integrateOnly && !options.layersOnly && !options.temporalOnly;
         if (auto why = report ? rtgi::cli::busyMachine(options.allowLoad) : std::nullopt) {
             std::cerr << "rtgi-tradeoff: " << *why << "\n";
             return 1;

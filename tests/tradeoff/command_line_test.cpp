@@ -23,7 +23,8 @@ TEST(TradeoffCommandLine, HelpListsEveryOption) {
     for (const char* option : {"--help", "--out", "--size", "--scenes", "--views", "--quick", "--threads", "--min-rays",
                                "--max-rays", "--target-error", "--warmup", "--frames", "--views-file", "--scenes-dir",
                                "--target-size", "--fit-only", "--integrate-only", "--cache", "--limit-rays",
-                               "--baseline", "--compare", "--allow-load", "exit codes"})
+                               "--baseline", "--compare", "--allow-load", "--layers-only", "--temporal-only", "--methods",
+                               "--backend", "exit codes"})
         EXPECT_NE(help.output.find(option), std::string::npos) << option;
 }
 
@@ -38,6 +39,8 @@ TEST(TradeoffCommandLine, BadOptionsAreUsageErrorsNamingTheOption) {
         {{"--out", "x", "--target-size", "4x4"}, "--target-size"},
         {{"--out", "x", "--limit-rays", "-1"}, "--limit-rays"},
         {{"--out", "x", "--fit-only", "--integrate-only"}, "--integrate-only"},
+        {{"--out", "x", "--temporal-only", "--layers-only"}, "--layers-only"},
+        {{"--out", "x", "--backend", "nowhere"}, "--backend"},
         {{"--compare", "new.json"}, "--baseline"},   // --compare needs a baseline
         {{"--out", "x", "--baseline", "old.json", "--compare", "new.json"}, "--compare"},   // and renders nothing
     };
@@ -50,7 +53,8 @@ TEST(TradeoffCommandLine, BadOptionsAreUsageErrorsNamingTheOption) {
 
 // A full run makes the committed report: on a busy machine (RTGI_QUIET_LOAD=-1 makes
 // any load one) it refuses before it makes anything, naming the load and the override.
-// --quick, --fit-only and --allow-load go on (here to the unknown scene's usage error).
+// --quick, --fit-only, --layers-only, --temporal-only and --allow-load go on (here to the
+// unknown scene's usage error).
 TEST(TradeoffCommandLine, FullRunRefusesABusyMachine) {
     const auto out = outputDir("TradeoffCommandLine") / "busy";
     std::filesystem::remove_all(out);
@@ -61,7 +65,8 @@ TEST(TradeoffCommandLine, FullRunRefusesABusyMachine) {
     EXPECT_NE(refused.output.find("the one-minute load average is"), std::string::npos) << refused.output;
     EXPECT_NE(refused.output.find("--allow-load"), std::string::npos) << refused.output;
     EXPECT_FALSE(std::filesystem::exists(out)) << "a refused run made " << out;
-    for (const auto& extra : std::vector<std::vector<std::string>>{{"--quick"}, {"--fit-only"}, {"--allow-load"}}) {
+    for (const auto& extra : std::vector<std::vector<std::string>>{
+             {"--quick"}, {"--fit-only"}, {"--layers-only"}, {"--temporal-only"}, {"--allow-load"}}) {
         std::vector<std::string> args{"--out", out.string(), "--scenes", "nowhere"};
         args.insert(args.end(), extra.begin(), extra.end());
         auto r = runProgram(kTradeoff, args, busy);

@@ -162,4 +162,31 @@ TEST(TradeoffSmoke, LayersOnlyWritesTheLayerStudy) {
     EXPECT_EQ(text.find("nan"), std::string::npos) << text;
 }
 
+// --temporal-only --methods: the chosen methods alone, at their defaults, on the test view:
+// the mean table and the view's PSNR sRGB / linear / bias after every k, nothing timed; and an
+// unknown method is a usage error naming the cases there are.
+TEST(TradeoffSmoke, TemporalOnlyMeasuresTheChosenMethodsPerView) {
+    if (!rtgi::test::sceneFile("cornell-box/CornellBox-Original.obj")) RTGI_SKIP_MISSING() << "no Cornell box in the scenes folder";
+    const std::filesystem::path out = rtgi::test::outputDir("tradeoff-temporal");
+    std::filesystem::remove_all(out);
+    const std::string base = "\"" + rtgi::test::tradeoffPath() + "\" --temporal-only --scenes cornell --size 32x32 --max-rays 256 --scenes-dir \"" +
+                             rtgi::test::scenesDir().string() + "\" --out \"" + out.string() + "\"";
+    ASSERT_EQ(std::system((base + " --methods ssao,rtao 2> \"" + out.string() + ".log\"").c_str()), 0) << "see " << out.string() << ".log";
+    for (const char* absent : {"tradeoff.md", "layers.md", "fitted-defaults.json"})
+        EXPECT_FALSE(std::filesystem::exists(out / absent)) << absent;
+    std::ifstream md(out / "temporal.md");
+    const std::string text((std::istreambuf_iterator<char>(md)), {});
+    for (const char* piece : {"| method | k = 1 | k = 2 | k = 4 | k = 8 | k = 16 | k = 32 | k = 64 | after the pan |", "| ssao |",
+                              "| rtao |", "## cornell view 2: PSNR sRGB / PSNR linear / bias"})
+        EXPECT_NE(text.find(piece), std::string::npos) << piece << "\n" << text;
+    EXPECT_EQ(text.find("| gtao |"), std::string::npos) << "a method not asked for was measured";
+    EXPECT_EQ(text.find(" 0.00 / 0.00 "), std::string::npos) << "a view's cell was never measured\n" << text;
+    EXPECT_EQ(text.find("nan"), std::string::npos) << text;
+    EXPECT_EQ(std::system((base + " --methods nope 2> \"" + out.string() + "-bad.log\"").c_str()) >> 8, 2);
+    std::ifstream bad(out.string() + "-bad.log");
+    const std::string why((std::istreambuf_iterator<char>(bad)), {});
+    EXPECT_NE(why.find("no sweep case 'nope'"), std::string::npos) << why;
+    EXPECT_NE(why.find("rtao"), std::string::npos) << why;
+}
+
 } // namespace
