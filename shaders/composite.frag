@@ -109,16 +109,22 @@ void main() {
 #endif
     vec3 color = ambient.rgb * ambient.a * albedo.rgb * visibility;
     vec3 direct = vec3(0.0);
+    // A light that does not reach a point is masked with a select, not skipped with `continue`
+    // or an `if` around its contribution: GL's pictures are bit for bit the same, and Mesa
+    // 22.3's lavapipe does not crash. At a draw, lavapipe specialises a large shader on the
+    // uniforms its branches test ("uniform inlining"); that branch in this loop makes it record
+    // one in its constant-buffer slot 0, which its draw-time code looks up as slot -1.
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         vec3 toLight = lightPositionRange[i].xyz - P;
         float d = length(toLight);
-        if (d <= 1e-6) continue;
-        vec3 L = toLight / d;
+        bool reached = d > 1e-6;   // a point at the light itself gets none of it
+        vec3 L = toLight / (reached ? d : 1.0);
         float falloff = clamp(1.0 - d / max(lightPositionRange[i].w, 1e-6), 0.0, 1.0);
         falloff *= falloff;
         float nl = max(dot(N, L), 0.0);
         float spec = nl > 0.0 ? pow(max(dot(reflect(-L, N), V), 0.0), shininess) : 0.0;
-        direct += lightColor[i].rgb * falloff * (albedo.rgb * nl + vec3(albedo.a) * spec);
+        vec3 lit = lightColor[i].rgb * falloff * (albedo.rgb * nl + vec3(albedo.a) * spec);
+        direct += mix(vec3(0.0), lit, bvec3(reached));
     }
 #if AO_ON_ALL_LIGHT
     direct *= visibility;

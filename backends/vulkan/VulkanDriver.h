@@ -37,12 +37,12 @@
 // - The swap chain is headless: an RGBA8 image of the surface's size that reads back as GL's
 //   off-screen one does. (A window surface is not implemented yet.)
 //
-// Known on Mesa 22.3's lavapipe: composite.frag with LIGHT_COUNT > 0 makes lavapipe crash in
-// its own code when the draw executes (validation, synchronization validation and
-// spirv-val find nothing; spirv-opt's performance, legalisation and unroll passes do not
-// help). The crash goes when the light loop reads lightPositionRange[0] instead of [i], so it
-// is lavapipe's handling of that loop's dynamically indexed uniform array. Scenes without
-// lights, and every other pass, run and match GL (tests/ao/vulkan_ao_test.cpp).
+// Known on Mesa 22.3's lavapipe: at a draw it may specialise a large shader on the uniform
+// values its branches test ("uniform inlining"), and where it records such a value in its
+// constant-buffer slot 0 its draw-time code reads slot -1 and crashes in its own thread
+// (validation, synchronization validation and spirv-val find nothing). A `continue` in
+// composite.frag's light loop is such a case, so the loop masks with a select (see there); a
+// shader that crashes lavapipe at its first draw, and nowhere else, is worth reading for one.
 #include <map>
 #include <memory>
 #include <string>
