@@ -112,8 +112,9 @@ void main() {
     // A light that does not reach a point is masked with a select, not skipped with `continue`
     // or an `if` around its contribution: GL's pictures are bit for bit the same, and Mesa
     // 22.3's lavapipe does not crash. At a draw, lavapipe specialises a large shader on the
-    // uniforms its branches test ("uniform inlining"); that branch in this loop makes it record
-    // one in its constant-buffer slot 0, which its draw-time code looks up as slot -1.
+    // uniforms its branches test ("uniform inlining"); that branch in this loop, kept a loop
+    // by two or more lights (one is unrolled away), makes it record one in its constant-buffer
+    // slot 0, which its draw-time code then looks up as slot -1.
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         vec3 toLight = lightPositionRange[i].xyz - P;
         float d = length(toLight);

@@ -41,7 +41,8 @@
 // values its branches test ("uniform inlining"), and where it records such a value in its
 // constant-buffer slot 0 its draw-time code reads slot -1 and crashes in its own thread
 // (validation, synchronization validation and spirv-val find nothing). A `continue` in
-// composite.frag's light loop is such a case, so the loop masks with a select (see there); a
+// composite.frag's light loop with two or more lights is such a case, so the loop masks with
+// a select (see there; tests/ao/vulkan_ao_test.cpp draws two lights on every technique); a
 // shader that crashes lavapipe at its first draw, and nowhere else, is worth reading for one.
 #include <map>
 #include <memory>

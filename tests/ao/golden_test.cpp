@@ -1,7 +1,9 @@
 // Golden images of every AO method on the Cornell box and Sponza, 256x256 through EGL
 // (Mesa llvmpipe): the AO-only picture (visibility 1 - occlusion as 8-bit grey) and the
 // final Phong frame, compared with tests/golden/ao/<scene>-<method>-{ao,frame}.png within
-// the tolerances of GoldenTolerances.h (which says why each is what it is).
+// the tolerances of GoldenTolerances.h (which says why each is what it is). The same views
+// rendered on Vulkan (lavapipe here) are held to the same files and the same tolerances:
+// one set of goldens for every backend.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -36,12 +38,12 @@ std::vector<GoldenMethod> methods(float radius) {
     };
 }
 
-void renderAndCompare(COffscreenRenderer& rig, const std::string& scene, float radius) {
+void renderAndCompare(COffscreenRenderer& rig, const std::string& suite, const std::string& scene, float radius) {
     for (const GoldenMethod& m : methods(radius)) {
         SCOPED_TRACE(scene + " " + m.name);
         rig.render(m.settings, 0.0, 2);
         const std::string base = scene + "-" + m.name;
-        const auto dir = outputDir("AOGolden." + scene);
+        const auto dir = outputDir(suite + "." + scene);
         const bool none = m.settings.method == AOMethod::None;
         auto frame = compareToGolden(toImage(rig.frameImage()), goldenPath("ao/" + base + "-frame.png"), dir,
                                      none ? golden::kFrameNoAo : golden::kFrame);
@@ -56,9 +58,10 @@ void renderAndCompare(COffscreenRenderer& rig, const std::string& scene, float r
     }
 }
 
-TEST(AOGolden, CornellBox) {
+// The suite's name names the failure output's folder (build/test-output/<suite>.<scene>).
+void cornellBox(const std::string& backend, const std::string& suite) {
     RTGI_REQUIRE_SCENE(path, "cornell-box/CornellBox-Original.obj");
-    TestRenderer made("gl", 256, 256);
+    TestRenderer made(backend, 256, 256);
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
     const C3DModel model = loadModel(path);
@@ -69,12 +72,12 @@ TEST(AOGolden, CornellBox) {
     rig.scene().lights().push_back({.name = "ceiling", .position = {0.0f, 1.85f, 0.0f}, .color = {1.0f, 0.95f, 0.85f},
                                    .intensity = 1.0f, .range = 5.0f});
     rig.scene().ambientStrength = 0.5f;
-    renderAndCompare(rig, "cornell", 0.3f);
+    renderAndCompare(rig, suite, "cornell", 0.3f);
 }
 
-TEST(AOGolden, Sponza) {
+void sponza(const std::string& backend, const std::string& suite) {
     RTGI_REQUIRE_SCENE(path, "sponza/sponza.obj");
-    TestRenderer made("gl", 256, 256);
+    TestRenderer made(backend, 256, 256);
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
     const C3DModel model = loadModel(path);
@@ -92,8 +95,14 @@ TEST(AOGolden, Sponza) {
     rig.scene().lights().push_back({.name = "key", .position = centre + glm::vec3(0, size.y * 0.3f, 0),
                                    .color = {1.0f, 0.95f, 0.85f}, .intensity = 1.0f, .range = extent * 1.5f});
     rig.scene().ambientStrength = 0.5f;
-    renderAndCompare(rig, "sponza", 0.03f * glm::length(size));
+    renderAndCompare(rig, suite, "sponza", 0.03f * glm::length(size));
 }
+
+TEST(AOGolden, CornellBox) { cornellBox("gl", "AOGolden"); }
+TEST(AOGolden, Sponza) { sponza("gl", "AOGolden"); }
+
+TEST(AOGoldenOnVulkan, CornellBox) { cornellBox("vulkan", "AOGoldenOnVulkan"); }
+TEST(AOGoldenOnVulkan, Sponza) { sponza("vulkan", "AOGoldenOnVulkan"); }
 
 } // namespace
 } // namespace rtgi::test

@@ -1,9 +1,10 @@
-// One AO technique end to end on the Vulkan backend: SSAO (with and without its blur) on the
-// Cornell box, rendered by the engine's offscreen renderer on GL and on Vulkan from the same
-// shaders, and the two AO images compared within the AO goldens' tolerance
-// (GoldenTolerances.h). The scene has no point lights: with any, Mesa 22.3's lavapipe crashes
-// in its own code on composite.frag's light loop (GL's llvmpipe compiles the same GLSL fine;
-// see backends/vulkan/VulkanDriver.h), and the AO image does not depend on the lights.
+// The AO techniques end to end on the Vulkan backend: the Cornell box rendered by the engine's
+// offscreen renderer on GL and on Vulkan from the same shaders, and the two pictures compared
+// within the AO goldens' tolerances (GoldenTolerances.h): SSAO's AO image at 128x128 and
+// against GL's goldens at 256x256, then every technique and the passes around them (blur,
+// denoise, temporal accumulation, half resolution, the composite's options), AO image and
+// lit frame, under two point lights. (golden_test.cpp holds the lit frames of both backends
+// to the golden files.)
 #include <gtest/gtest.h>
 
 #include "AOTestCases.h"
@@ -14,7 +15,7 @@ namespace rtgi::test {
 namespace {
 using namespace rtgi::ao;
 
-// The AO image of golden_test.cpp's Cornell view (which adds a light; the AO image does not see it).
+// The AO image of golden_test.cpp's Cornell view, without its light (the AO image does not see it).
 Image cornellAo(const std::string& backend, const AOSettings& settings, const std::filesystem::path& scene,
                 std::uint32_t size) {
     TestRenderer made(backend, size, size);
@@ -70,6 +71,86 @@ TEST(VulkanAO, SSAOPassesGLsGoldensOnTheCornellBox) {
         std::cout << "[golden] " << r.message << "\n";
     }
 }
+
+struct Rendered {
+    Image frame, ao;
+};
+
+// The Cornell view under two point lights: with two or more, composite.frag's light loop is a
+// loop in the compiled shader (one light is unrolled away), which is where lavapipe 22.3 has
+// crashed. `frames` frames, so temporal accumulation has a history.
+Rendered cornellLit(const std::string& backend, const AOSettings& settings, const std::filesystem::path& scene, int frames) {
+    TestRenderer made(backend, 128, 128);
+    if (!made) throw Error(made.skipReason);
+    COffscreenRenderer& rig = *made;
+    rig.add(loadModel(scene), "cornell");
+    rig.camera().setPerspective(glm::radians(60.0f), 0.01f, 20.0f);
+    rig.camera().lookAt({0.0f, 1.0f, 3.0f}, {0.0f, 0.9f, 0.0f});
+    rig.scene().lights().push_back({.name = "ceiling", .position = {0.0f, 1.85f, 0.0f}, .color = {1.0f, 0.95f, 0.85f},
+                                   .intensity = 1.0f, .range = 5.0f});
+    rig.scene().lights().push_back({.name = "low", .position = {0.4f, 0.6f, 0.6f}, .color = {0.6f, 0.7f, 1.0f},
+                                   .intensity = 0.8f, .range = 2.0f});
+    rig.scene().ambientStrength = 0.5f;
+    rig.render(settings, 0.0, frames);
+    EXPECT_EQ(rig.device().validation().count(), 0u) << backend;
+    return {toImage(rig.frameImage()), settings.method == AOMethod::None ? Image() : toImage(rig.aoImage())};
+}
+
+struct TechniqueCase {
+    const char* name;
+    AOSettings settings;
+    int frames = 2;
+};
+void PrintTo(const TechniqueCase& c, std::ostream* os) { *os << c.name; }
+
+class VulkanMatchesGL : public ::testing::TestWithParam<TechniqueCase> {};
+
+TEST_P(VulkanMatchesGL, FrameAndAO) {
+    RTGI_REQUIRE_SCENE(path, "cornell-box/CornellBox-Original.obj");
+    const TechniqueCase& c = GetParam();
+    Rendered gl;
+    try {
+        gl = cornellLit("gl", c.settings, path, c.frames);
+    } catch (const Error& e) {
+        RTGI_SKIP_MISSING() << e.what();
+    }
+    const Rendered vk = cornellLit("vulkan", c.settings, path, c.frames);
+    const CompareResult frame = compareImages(vk.frame, gl.frame, golden::kFrame);
+    EXPECT_TRUE(frame.pass) << "frame: " << frame.message;
+    std::cout << "[vulkan-vs-gl] frame: " << frame.message << "\n";
+    if (c.settings.method == AOMethod::None) return;
+    const CompareResult ao = compareOcclusion(vk.ao, gl.ao, golden::kAoOnly);
+    EXPECT_TRUE(ao.pass) << "ao: " << ao.message;
+    std::cout << "[vulkan-vs-gl] ao: " << ao.message << "\n";
+}
+
+AOSettings raw(AOMethod method, int samples, float radius = 0.3f) {
+    return {.method = method, .samples = samples, .radius = radius, .strength = 1.0f, .blur = false, .denoise = false,
+            .temporal = false};
+}
+AOSettings with(AOSettings s, void (*change)(AOSettings&)) {
+    change(s);
+    return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Techniques, VulkanMatchesGL,
+    ::testing::Values(
+        TechniqueCase{"none", raw(AOMethod::None, 1)},
+        TechniqueCase{"ssao_blur_all_light_multibounce",
+                      with(raw(AOMethod::SSAO, 16), [](AOSettings& s) { s.blur = true, s.aoOnAllLight = true, s.multiBounce = true; })},
+        TechniqueCase{"ssao_half_resolution", with(raw(AOMethod::SSAO, 16), [](AOSettings& s) { s.halfResolution = true; })},
+        TechniqueCase{"haao", raw(AOMethod::HAAOCombined, 64)},
+        TechniqueCase{"gtao", raw(AOMethod::GTAO, 16)},
+        TechniqueCase{"gtao_denoise", with(raw(AOMethod::GTAO, 16), [](AOSettings& s) { s.denoise = true; })},
+        TechniqueCase{"gtao_temporal", with(raw(AOMethod::GTAO, 16), [](AOSettings& s) { s.temporal = true; }), 8},
+        TechniqueCase{"bitmask", raw(AOMethod::Bitmask, 16)},
+        TechniqueCase{"ssrt", raw(AOMethod::SSRT, 8)},
+        TechniqueCase{"rtao", raw(AOMethod::RTAO, 4)},
+        TechniqueCase{"rtao_denoise_temporal",
+                      with(raw(AOMethod::RTAO, 4), [](AOSettings& s) { s.denoise = true, s.temporal = true; }), 8},
+        TechniqueCase{"hybrid", raw(AOMethod::Hybrid, 4)}),
+    [](const ::testing::TestParamInfo<TechniqueCase>& info) { return std::string(info.param.name); });
 
 } // namespace
 } // namespace rtgi::test

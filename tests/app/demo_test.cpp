@@ -22,15 +22,25 @@ const std::string kDemo = rtgi::test::demoPath();
 // rounding at triangle edges (seen: none, but a driver update may add some).
 const Tolerance kRenderTolerance{.maxChannelDiff = 3, .maxFailingFraction = 0.002};
 
-Image renderHeadless(const std::string& context, const std::string& name, int frames = 30) {
+// `device`: where the demo renders, {"--context", "egl"} or {"--backend", "vulkan"}; `says`:
+// what its statistics line must then name ("gl/egl", "vulkan/headless").
+Image renderOn(const std::vector<std::string>& device, const std::string& says, const std::string& name, int frames = 30,
+               const std::vector<std::string>& environment = {}) {
     const auto out = outputDir("DemoTest") / (name + ".png");
     std::filesystem::remove(out);
-    auto r = runProgram(kDemo, {"--headless", "--context", context, "--size", "256x256", "--frames",
-                                std::to_string(frames), "--screenshot", out.string()});
+    std::vector<std::string> args{"--headless", "--size", "256x256", "--frames", std::to_string(frames), "--screenshot", out.string()};
+    args.insert(args.begin() + 1, device.begin(), device.end());
+    auto r = runProgram(kDemo, args, environment);
     EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.find("VUID"), std::string::npos) << "a Vulkan validation message:\n" << r.output;
+    EXPECT_NE(r.output.find(", " + says + " ("), std::string::npos) << "not rendered on " << says << ":\n" << r.output;
     Image img;
     EXPECT_TRUE(loadPng(out, img)) << "no screenshot at " << out << "\n" << r.output;
     return img;
+}
+
+Image renderHeadless(const std::string& context, const std::string& name, int frames = 30) {
+    return renderOn({"--context", context}, "gl/" + context, name, frames);
 }
 
 TEST(DemoTest, EglMatchesGolden) {
@@ -43,6 +53,15 @@ TEST(DemoTest, EglMatchesGolden) {
 TEST(DemoTest, OsmesaMatchesGolden) {
     Image img = renderHeadless("osmesa", "osmesa");
     auto r = compareToGolden(img, goldenPath("demo/default-scene-256.png"), outputDir("DemoTest.OsmesaMatchesGolden"),
+                             kRenderTolerance);
+    EXPECT_TRUE(r.pass) << r.message;
+}
+
+// The default scene's lights, moving object and AO on Vulkan (lavapipe here), under the
+// validation layer, against GL's golden within GL's tolerance.
+TEST(DemoTest, VulkanMatchesGolden) {
+    Image img = renderOn({"--backend", "vulkan"}, "vulkan/headless", "vulkan", 30, {"RTGI_VULKAN_VALIDATION=1"});
+    auto r = compareToGolden(img, goldenPath("demo/default-scene-256.png"), outputDir("DemoTest.VulkanMatchesGolden"),
                              kRenderTolerance);
     EXPECT_TRUE(r.pass) << r.message;
 }
