@@ -248,9 +248,10 @@ TEST(Md2Gpu, GpuAndCpuPathsDrawTheSameGBuffer) {
 }
 
 // sydney.md2 and faerie.md2 at two times: each image matches its golden, and the two
-// times differ (the animation moved).
-void goldenPair(const std::string& name, const char* animation) {
-    TestRenderer made("gl", 256, 256);
+// times differ (the animation moved). On Vulkan against the same goldens and tolerance; the
+// suite's name names the failure output's folder.
+void goldenPair(const std::string& backend, const std::string& suite, const std::string& name, const char* animation) {
+    TestRenderer made(backend, 256, 256);
     RTGI_REQUIRE_RENDERER(made);
     COffscreenRenderer& rig = *made;
     RTGI_REQUIRE_MD2_FILE(path, name);
@@ -269,18 +270,20 @@ void goldenPair(const std::string& name, const char* animation) {
         const std::vector<float> occ = rig.occlusion().pixels;
         std::size_t occluded = 0;
         for (float o : occ) occluded += o > 0.1f;
-        savePng(outputDir("Md2Gpu." + stem) / (stem + "-ao-t" + std::to_string(i) + ".png"), toImage(rig.aoImage()));
+        savePng(outputDir(suite + "." + stem) / (stem + "-ao-t" + std::to_string(i) + ".png"), toImage(rig.aoImage()));
         EXPECT_GT(occluded, occ.size() / 200) << "no visible occlusion at time " << times[i];
         const std::string golden = "md2/" + stem + "-" + animation + "-t" + std::to_string(i) + ".png";
-        auto r = compareToGolden(img[i], goldenPath(golden), outputDir("Md2Gpu." + stem), {.maxChannelDiff = 3, .maxFailingFraction = 0.002});
+        auto r = compareToGolden(img[i], goldenPath(golden), outputDir(suite + "." + stem), {.maxChannelDiff = 3, .maxFailingFraction = 0.002});
         EXPECT_TRUE(r.pass) << r.message;
     }
     const CompareResult d = compareImages(img[0], img[1], {.maxChannelDiff = 8, .maxFailingFraction = 0.0});
     EXPECT_GT(d.failingFraction, 0.005) << "the two times look the same: " << d.message;
 }
 
-TEST(Md2Gpu, SydneyGolden) { goldenPair("sydney.md2", "run"); }
-TEST(Md2Gpu, FaerieGolden) { goldenPair("faerie.md2", "run"); }
+TEST(Md2Gpu, SydneyGolden) { goldenPair("gl", "Md2Gpu", "sydney.md2", "run"); }
+TEST(Md2Gpu, FaerieGolden) { goldenPair("gl", "Md2Gpu", "faerie.md2", "run"); }
+TEST(Md2GpuOnVulkan, SydneyGolden) { goldenPair("vulkan", "Md2GpuOnVulkan", "sydney.md2", "run"); }
+TEST(Md2GpuOnVulkan, FaerieGolden) { goldenPair("vulkan", "Md2GpuOnVulkan", "faerie.md2", "run"); }
 
 
 // The G-buffer's motion vectors for an MD2 instance that both animates and moves: where a
