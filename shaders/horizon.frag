@@ -104,7 +104,11 @@ uint sectorsBetween(float a, float b, float lo) {
 }
 
 void main() {
-    ivec2 gsize = ivec2(gbufferSize.xy);
+    // The G-buffer's size from its depth texture rather than from gbufferSize (the same
+    // numbers): a value made of uniforms alone, stored in levelSize and levelRow (arrays indexed
+    // at run time, so kept in memory), makes Mesa 22.3's lavapipe compile this shader again at
+    // every draw and keep every copy, 1.4 MiB and several ms a frame (VulkanDriver.h).
+    ivec2 gsize = textureSize(depthLevel0, 0);
     ivec2 g = clamp(ivec2(gl_FragCoord.xy * gbufferSize.xy * targetSize.zw), ivec2(0), gsize - 1);
     float depth = texelFetch(depthLevel0, g, 0).r;
 #if BENT_NORMALS

@@ -37,13 +37,18 @@
 // - The swap chain is headless: an RGBA8 image of the surface's size that reads back as GL's
 //   off-screen one does. (A window surface is not implemented yet.)
 //
-// Known on Mesa 22.3's lavapipe: at a draw it may specialise a large shader on the uniform
-// values its branches test ("uniform inlining"), and where it records such a value in its
-// constant-buffer slot 0 its draw-time code reads slot -1 and crashes in its own thread
-// (validation, synchronization validation and spirv-val find nothing). A `continue` in
-// composite.frag's light loop with two or more lights is such a case, so the loop masks with
-// a select (see there; tests/ao/vulkan_ao_test.cpp draws two lights on every technique); a
-// shader that crashes lavapipe at its first draw, and nowhere else, is worth reading for one.
+// Known on Mesa 22.3's lavapipe: it specialises a large shader on the values of the uniforms
+// that decide its branches and loops, or that it keeps in local memory ("uniform inlining",
+// at draw time in its own thread). Such a shader may be compiled again at every draw whose
+// constant buffers changed, every copy kept; where the uniform lies in its
+// constant-buffer slot 0 the draw reads slot -1 and crashes (validation, synchronization
+// validation and spirv-val find nothing). Two shaders are written around it, GL's pictures
+// unchanged: composite.frag's light loop masks an unreached light with a select, since a
+// `continue` there crashes with two or more lights, and horizon.frag takes the G-buffer's
+// size from a texture, since from gbufferSize (stored in an array indexed at run time) it is
+// compiled at every frame, 1.4 MiB and several ms each. A new shader that crashes lavapipe
+// at its first draw, or makes the Vulkan soak (tests/ao/soak_test.cpp) grow, is worth reading
+// for the same; tests/ao/vulkan_ao_test.cpp draws two lights on every technique.
 #include <map>
 #include <memory>
 #include <string>

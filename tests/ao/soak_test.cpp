@@ -1,5 +1,6 @@
 // Soak: the demo's dynamic default scene (a circling light, an orbiting box) rendered at
-// 64x64 through EGL for RTGI_SOAK_FRAMES frames (2,000 unless set), switching AO method,
+// 64x64 through EGL, and again on Vulkan (lavapipe here, under the validation layer), for
+// RTGI_SOAK_FRAMES frames (2,000 unless set), switching AO method,
 // blur and resolution every 100 frames. Each configuration must hold exactly the same
 // resources every time it runs (nothing left behind by the rebuilds between), no frame
 // within a configuration may allocate, the renderer must give back everything when it
@@ -71,7 +72,7 @@ std::vector<Configuration> configurations() {
     return out;
 }
 
-// The default scene, a renderer and a frame target on one GL device.
+// The default scene, a renderer and a frame target on one device.
 struct SoakRig {
     explicit SoakRig(render::CRenderDevice& device) : dev(device) {
         frame = dev.createTexture({.width = kSize, .height = kSize, .format = render::Format::RGBA8,
@@ -117,7 +118,7 @@ struct SoakRig {
 
 double mib(std::size_t bytes) { return double(bytes) / double(1u << 20); }
 
-TEST(Soak, DefaultSceneSwitchingSettingsHoldsSteady) {
+void soak(const std::string& backendName) {
     std::string envError;
     const std::optional<int> frames = soakFrames(envError);
     ASSERT_TRUE(frames) << envError;
@@ -125,9 +126,9 @@ TEST(Soak, DefaultSceneSwitchingSettingsHoldsSteady) {
     registerBuiltinBackends();
     render::BackendInstance backend;
     try {
-        backend = render::createBackend("gl", {.width = kSize, .height = kSize});
+        backend = render::createBackend(backendName, {.width = kSize, .height = kSize});
     } catch (const Error& e) {
-        RTGI_SKIP_MISSING() << "GL on EGL unavailable here: " << e.what();
+        RTGI_SKIP_MISSING() << backendName << " unavailable here: " << e.what();
     }
     render::CRenderDevice& dev = *backend.device;
     SoakRig rig(dev);
@@ -176,7 +177,7 @@ TEST(Soak, DefaultSceneSwitchingSettingsHoldsSteady) {
     EXPECT_EQ(DeviceCounts::of(dev), rig.onlyFrame) << "the renderer or the scene left resources behind";
 
     const long long growth = (long long)(*rssEnd) - (long long)(*rssStart);
-    std::cout << "[soak] " << done << " frames at " << kSize << "x" << kSize << " (+"
+    std::cout << "[soak] " << backendName << ": " << done << " frames at " << kSize << "x" << kSize << " (+"
               << configs.size() * kWarmupFramesPerConfiguration << " warm-up), " << configs.size()
               << " configurations every " << kFramesPerConfiguration << " frames, " << revisits
               << " revisits; " << seconds * 1000.0 / done << " ms/frame (" << seconds << " s)\n";
@@ -184,12 +185,15 @@ TEST(Soak, DefaultSceneSwitchingSettingsHoldsSteady) {
     std::cout << "[soak] after renderer and scene are gone: " << rig.onlyFrame.summary() << "\n"
               << "[soak] RSS after warm-up " << mib(*rssStart) << " MiB, end " << mib(*rssEnd) << " MiB, growth "
               << double(growth) / double(1u << 20) << " MiB (limit " << mib(kMaxResidentGrowth) << ")\n";
-    RecordProperty("frames", done);
-    RecordProperty("ms_per_frame", std::to_string(seconds * 1000.0 / done));
-    RecordProperty("rss_growth_bytes", std::to_string(growth));
+    ::testing::Test::RecordProperty("frames", done);
+    ::testing::Test::RecordProperty("ms_per_frame", std::to_string(seconds * 1000.0 / done));
+    ::testing::Test::RecordProperty("rss_growth_bytes", std::to_string(growth));
     EXPECT_LT(growth, (long long)kMaxResidentGrowth)
         << "resident memory grew by " << double(growth) / double(1u << 20) << " MiB over " << done << " frames";
 }
+
+TEST(Soak, DefaultSceneSwitchingSettingsHoldsSteady) { soak("gl"); }
+TEST(SoakOnVulkan, DefaultSceneSwitchingSettingsHoldsSteady) { soak("vulkan"); }
 
 } // namespace
 } // namespace rtgi::test
