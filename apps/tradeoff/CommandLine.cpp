@@ -50,6 +50,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     addSize("--size", o.width, o.height, "render size (default 256x256; the reference costs per pixel)");
     addSize("--target-size", o.targetWidth, o.targetHeight,
             "size of the target cells: each method's best setting on the test views at r1 (default 512x512)");
+    app.add_option("--backend", o.backend, "the renderer's backend: gl (default) or vulkan; the reference and limits are the same")
+        ->check(CLI::IsMember({"gl", "vulkan"}))
+        ->type_name("NAME");
     app.add_option_function<std::string>(
            "--scenes",
            [&](const std::string& list) {
@@ -71,7 +74,11 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     CLI::Option* integrateOnly =
         app.add_flag("--integrate-only", o.integrateOnly, "fill the cache (references and limits of every view and target cell) and stop")
             ->excludes(fitOnly);
-    app.add_flag("--allow-load", o.allowLoad, std::string("a full run (not --quick, --fit-only, --integrate-only): ") + cli::kAllowLoadHelp);
+    app.add_flag("--layers-only", o.layersOnly,
+                 "integrate, then only the screen-space limit with a second layer and a guard band (DIR/layers.md), and stop")
+        ->excludes(fitOnly)
+        ->excludes(integrateOnly);
+    app.add_flag("--allow-load", o.allowLoad, std::string("a full run (not --quick, --fit-only, --integrate-only, --layers-only): ") + cli::kAllowLoadHelp);
     app.add_option("--cache", o.cacheDir, "reference and screen-space limit cache (default DIR/cache)")->type_name("DIR");
     CLI::Option* baseline =
         app.add_option("--baseline", o.baseline,

@@ -37,7 +37,7 @@ std::vector<SceneDef> chooseScenes(const Options& o, const ViewSet& set) {
 }
 
 std::vector<int> chosenRadii(const Options& o, std::size_t count) {
-    if (o.quick) return {int(count / 2)};
+    if (o.quick || o.layersOnly) return {int(count / 2)};
     std::vector<int> r;
     for (int i = 0; i < int(count); ++i) r.push_back(i);
     return r;
@@ -79,16 +79,16 @@ RunContext prepareRun(const Options& o) {
     const std::vector<SceneDef> chosen = chooseScenes(o, ctx.set);
     ctx.radiusIndices = chosenRadii(o, fractions.size());
     ctx.midRadius = int(fractions.size() / 2);
-    ctx.targets = o.targetWidth > 0 && !o.fitOnly;
+    ctx.targets = o.targetWidth > 0 && !o.fitOnly && !o.layersOnly;
 
     fs::create_directories(o.cacheDir);
     fs::create_directories(o.out / "heatmaps");
     ctx.families = families(o.quick);
 
     registerBuiltinBackends();
-    ctx.bench = std::make_unique<Bench>(o.width, o.height);
+    ctx.bench = std::make_unique<Bench>(o.width, o.height, o.backend);
     const render::DeviceInfo gl = ctx.bench->device().info();
-    ctx.renderer = gl.renderer + ", OpenGL " + gl.version + " on EGL";
+    ctx.renderer = o.backend == "gl" ? gl.renderer + ", OpenGL " + gl.version + " on EGL" : gl.renderer + ", " + gl.version + " (" + o.backend + ")";
     ctx.scenes = loadScenes(o, chosen, fractions, *ctx.bench);
     return ctx;
 }
