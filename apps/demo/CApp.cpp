@@ -660,7 +660,13 @@ void CApp::shutdown() {
         else std::printf("rtgi-demo: overlay box none\n");
     }
     std::fflush(stdout);
+    // The occlusion is read back before the overlay's font goes: its uniform buffer is still
+    // bound from the last frame's text, and a readback after destroying it would meet a stale handle.
+    writeAoOut();
     font_.reset();
+}
+
+void CApp::writeAoOut() {
     if (demo_.aoOut.empty()) return;
     auto tex = aoRenderer().occlusionTexture();
     if (!device().texture(tex)) throw Error(demo_.aoOut, "no occlusion buffer to write");

@@ -43,6 +43,8 @@ protected:
     std::string statisticsSuffix() const override;
 
 private:
+    // --ao-out: the last frame's occlusion buffer into that file.
+    void writeAoOut();
     struct Selectable {
         CSceneNode* node = nullptr;   // or
         int light = -1;               // an index into scene().lights()

@@ -3,6 +3,8 @@
 // and (under Xvfb) a real GLFW window.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -97,6 +99,27 @@ TEST(DemoTest, HeadlessSceneRaysWaitForTheirBvh) {
         for (int x = 0; x < ao.width; ++x) occlusion += 255.0 - double(ao.at(x, y)[0]);
     occlusion /= double(ao.width) * double(ao.height) * 255.0;
     EXPECT_GT(occlusion, 0.02) << "frame 1 of rtao shows no occlusion: it did not wait for the scene's BVH";
+}
+
+// --ao-out writes the last frame's occlusion whether or not the overlay was drawn: the same
+// file both ways, no validation error, exit 0 (the overlay's font once went first, and the
+// readback met its destroyed uniform buffer).
+TEST(DemoTest, AoOutIsTheSameWithTheOverlay) {
+    std::string bytes[2];
+    for (int overlay = 0; overlay < 2; ++overlay) {
+        const auto out = outputDir("DemoTest") / (overlay ? "ao-out-overlay.png" : "ao-out.png");
+        std::filesystem::remove(out);
+        auto r = runProgram(kDemo, {"--headless", "--size", "96x64", "--frames", "2", overlay ? "--overlay" : "--no-overlay",
+                                    "--ao-out", out.string()});
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
+        std::ifstream in(out, std::ios::binary);
+        bytes[overlay].assign(std::istreambuf_iterator<char>(in), {});
+        Image ao;
+        ASSERT_TRUE(loadPng(out, ao)) << out;
+        EXPECT_EQ(ao.width, 96);
+    }
+    EXPECT_EQ(bytes[0], bytes[1]) << "the overlay changed the occlusion written";
 }
 
 TEST(DemoTest, PrintsOneLineOfStatistics) {
