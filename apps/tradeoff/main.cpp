@@ -53,7 +53,8 @@ int runAll(const Options& o) {
     if (o.layersOnly || (!o.quick && !o.fitOnly && !o.temporalOnly)) writeLayerStudy(ctx, studyLayers(ctx, integrated.views));
     if (o.layersOnly) return 0;
     if (o.temporalOnly) {
-        writeTemporalReport(ctx, measureTemporal(ctx, integrated.views, {}, defaultSettings(ctx)), secondsSince(ctx.start));
+        const TemporalTable table = measureTemporal(ctx, integrated.views, {}, defaultSettings(ctx));
+        writeTemporalReport(ctx, table, secondsSince(ctx.start));   // the time taken after the table is made
         return 0;
     }
     const FitResult fit = fitMethods(ctx, integrated.views);
