@@ -81,9 +81,13 @@ int marchScreen(vec3 o, vec3 d, float len, float thickness, int maxSteps, float 
     float wA = ortho() ? 1.0 : -o.z, wB = ortho() ? 1.0 : -end.z;
     ivec2 gsize = ivec2(gbufferSize.xy);
     int top = clamp(depthLevels, 0, SCREEN_MAX_LEVELS) - 1;
+    // The atlas rows from the bound's own size, not from gbufferSize: lavapipe recompiles a
+    // shader whose run-time indexed array holds uniform values at every draw
+    // (backends/vulkan/VulkanDriver.h).
+    int height0 = textureSize(nearestMap, 0).y;
     int rows[SCREEN_MAX_LEVELS];
     rows[0] = 0, rows[1] = 0;
-    for (int l = 2; l <= top; ++l) rows[l] = rows[l - 1] + ((gsize.y + (1 << (l - 1)) - 1) >> (l - 1));
+    for (int l = 2; l <= top; ++l) rows[l] = rows[l - 1] + ((height0 + (1 << (l - 1)) - 1) >> (l - 1));
     int level = -1;   // -1: test sample s; 0 .. top: try to skip the samples in its cell of that level
     int s = 0;
     // Each turn moves on at least one sample or goes a level down, and a level up only after

@@ -150,7 +150,7 @@ INSTANTIATE_TEST_SUITE_P(
         TechniqueCase{"rtao_denoise_temporal",
                       with(raw(AOMethod::RTAO, 4), [](AOSettings& s) { s.denoise = true, s.temporal = true; }), 8},
         TechniqueCase{"hybrid", raw(AOMethod::Hybrid, 4)}),
-    [](const ::testing::TestParamInfo<TechniqueCase>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<TechniqueCase>& param) { return std::string(param.param.name); });
 
 } // namespace
 } // namespace rtgi::test
