@@ -10,7 +10,7 @@ OnePassTechnique::OnePassTechnique(const TechniqueServices& s, std::string pass,
                                    std::size_t constantBytes, ScreenBound bound)
     : s_(s), pass_(std::move(pass)), fragmentShader_(std::move(fragmentShader)) {
     constants_ = createConstantBuffer(s.device, constantBytes, ("ao." + pass_).c_str());
-    if (bound == ScreenBound::Yes) bound_ = std::make_unique<CNearestSurfaceChain>(s.device, s.resources, s.view);
+    screenBound_ = bound == ScreenBound::Yes;
 }
 
 OnePassTechnique::~OnePassTechnique() {
@@ -25,7 +25,9 @@ FGResource OnePassTechnique::addPasses(const TechniqueGraph& g) {
         pipeline_ = s_.device.createPipeline(fullscreenPipeline(program_, pass_.c_str()));
     }
     boundLevels_ = 0;
-    if (bound_ && usesScreenBound(g.settings)) {
+    if (screenBound_ && usesScreenBound(g.settings)) {
+        // Its programs too are built on first use, as the technique's own.
+        if (!bound_) bound_ = std::make_unique<CNearestSurfaceChain>(s_.device, s_.resources, s_.view);
         const CNearestSurfaceChain::Resources r = bound_->addPasses(g.addPass, g.normal, g.depth, g.width, g.height);
         boundLevel0_ = r.level0, boundChain_ = r.chain, boundLevels_ = r.levels;
     }
@@ -43,7 +45,7 @@ FGResource OnePassTechnique::addPasses(const TechniqueGraph& g) {
         [this](FGContext& c) {
             c.ctx.setShaderResource(RTGI_TEX_AO_NORMAL, c.srv(normal_), s_.pointSampler);
             c.ctx.setShaderResource(RTGI_TEX_AO_DEPTH, c.srv(depth_), s_.pointSampler);
-            if (bound_) {
+            if (screenBound_) {
                 // Without the bound (depthLevels 0) the shader never reads these slots; the depth
                 // stands in, so that every sampler the program declares is bound.
                 const bool on = boundLevels_ > 0;
@@ -53,7 +55,7 @@ FGResource OnePassTechnique::addPasses(const TechniqueGraph& g) {
             beforeDraw(c.ctx);
             drawFullscreen(c, pipeline_, c.rtv(raw_), s_.view, constants_);
             afterDraw(c.ctx);
-            if (bound_) {
+            if (screenBound_) {
                 c.ctx.setShaderResource(RTGI_TEX_AO_NEAREST, {});
                 c.ctx.setShaderResource(RTGI_TEX_AO_NEAREST_CHAIN, {});
             }

@@ -57,7 +57,8 @@ private:
     render::PipelineHandle pipeline_;
     render::BufferHandle constants_;
     FGResource normal_, depth_, raw_;
-    std::unique_ptr<CNearestSurfaceChain> bound_;
+    bool screenBound_ = false;
+    std::unique_ptr<CNearestSurfaceChain> bound_;   // made by the first addPasses that marches hierarchically
     FGResource boundLevel0_, boundChain_;
     int boundLevels_ = 0;
 };
