@@ -1,7 +1,6 @@
 #include "Temporal.h"
 
 #include <cmath>
-
 #include <filesystem>
 #include <fstream>
 
@@ -33,11 +32,11 @@ std::vector<float> afterPan(const RunContext& ctx, const ViewData& v, const ao::
     const glm::vec3 forward = glm::normalize(view.target - view.eye);
     glm::vec3 right = glm::cross(forward, glm::vec3(0, 1, 0));
     right = glm::dot(right, right) > 1e-8f ? glm::normalize(right) : glm::vec3(1, 0, 0);
-    const float metresASecond = kWalkExtentsPerSecond * ctx.scenes[v.scene].framing.extent;
+    const float unitsASecond = kWalkExtentsPerSecond * ctx.scenes[v.scene].framing.extent;   // scene units
     bench.ao().setSettings(s);
     bench.ao().resetHistory();
     for (int f = 1; f <= kPanFps; ++f) {
-        const glm::vec3 offset = right * (metresASecond * float(f - kPanFps) / float(kPanFps));   // 0 on the last frame
+        const glm::vec3 offset = right * (unitsASecond * float(f - kPanFps) / float(kPanFps));   // 0 on the last frame
         bench.camera().lookAt(view.eye + offset, view.target + offset);
         bench.renderFrame(double(f) / kPanFps);
     }
