@@ -17,6 +17,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "BenchExtensions.h"
@@ -70,8 +71,9 @@ int runBackendTable(int argc, char** argv) {
         for (int r = 0; r < 3; ++r) {
             std::vector<BenchScene*> scenes;
             for (FrameRig* rig : rigs) scenes.push_back(rig->scene(kThesis[r].key));
-            if (!scenes[0]) {
-                if (round == 0) absent += std::string("- ") + kThesis[r].name + ": " + rigs[0]->whyAbsent(kThesis[r].key) + "\n";
+            if (const auto missing = std::find(scenes.begin(), scenes.end(), nullptr); missing != scenes.end()) {
+                const FrameRig* rig = rigs[std::size_t(missing - scenes.begin())];
+                if (round == 0) absent += std::string("- ") + kThesis[r].name + ": " + rig->whyAbsent(kThesis[r].key) + "\n";
                 continue;
             }
             const BenchScene* sibenik = rigs[0]->scene("sibenik");
