@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "Format.h"
 #include "ViewReference.h"
