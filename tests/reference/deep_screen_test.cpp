@@ -57,14 +57,8 @@ struct Limits {
 Limits limits(const Mesh& m, float radius, float thickness, const DeepScreenOptions& d) {
     const ReferenceScene scene = m.build();
     Limits c{render(scene), {}, {}, {}};
-    ReferenceOptions ro;
-    ro.radius = radius;
-    ro.minRays = ro.maxRays = 256;
-    c.ref = computeReferenceAO(scene, c.g, ro);
-    ScreenSpaceLimitOptions lo;
-    lo.radius = radius;
-    lo.thicknesses = {thickness};
-    lo.raysPerPixel = c.ref.rays;
+    c.ref = rtgi::reference::test::reference256(scene, c.g, radius);
+    const ScreenSpaceLimitOptions lo = rtgi::reference::test::sameRays(c.ref, radius, {thickness});
     c.one = computeScreenSpaceLimit(c.g, kCamera, lo);
     const DeepScreen deep = castDeepScreen(scene, c.g, kCamera, d);
     c.deep = computeScreenSpaceLimit(c.g, kCamera, lo, &deep);

@@ -60,15 +60,8 @@ struct Compared {
 Compared compare(const Mesh& m, float radius, std::vector<float> thicknesses = {}) {
     const ReferenceScene scene = m.build();
     Compared c{render(scene), {}, {}};
-    ReferenceOptions ro;
-    ro.radius = radius;
-    ro.minRays = ro.maxRays = 256;
-    c.ref = computeReferenceAO(scene, c.g, ro);
-    ScreenSpaceLimitOptions lo;
-    lo.radius = radius;
-    lo.thicknesses = std::move(thicknesses);
-    lo.raysPerPixel = c.ref.rays;
-    c.limit = computeScreenSpaceLimit(c.g, kCamera, lo);
+    c.ref = rtgi::reference::test::reference256(scene, c.g, radius);
+    c.limit = computeScreenSpaceLimit(c.g, kCamera, rtgi::reference::test::sameRays(c.ref, radius, std::move(thicknesses)));
     return c;
 }
 
